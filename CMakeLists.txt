@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(ponder VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with optimisation unless the user asks otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Portable by default (images ship this build). Local builds may opt in to the
+# host's instruction set; every target gets the same flags because Eigen's
+# fixed-size alignment depends on them.
+option(PONDER_NATIVE "Compile for the host CPU (-march=native)" OFF)
+if(PONDER_NATIVE)
+  add_compile_options(-march=native)
+endif()
+# Never -ffast-math: the classic-control environments must match gym bit for bit.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(cppzmq CONFIG REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(absl CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# Where the reference trajectories live; tests read them from here.
+set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"
+    CACHE PATH "Folder holding spec/ and reference/")
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(envs)
+add_subdirectory(net)
+add_subdirectory(mcts)
+add_subdirectory(actor)
+add_subdirectory(learner)
+add_subdirectory(agent)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

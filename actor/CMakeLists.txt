@@ -1,0 +1,2 @@
+add_library(ponder_actor INTERFACE)
+target_link_libraries(ponder_actor INTERFACE ponder_mcts ponder_proto cppzmq)

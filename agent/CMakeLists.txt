@@ -1,0 +1,2 @@
+add_library(ponder_agent INTERFACE)
+target_link_libraries(ponder_agent INTERFACE ponder_actor ponder_learner)

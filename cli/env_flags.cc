@@ -1,0 +1,40 @@
+#include "cli/env_flags.h"
+
+#include <string>
+
+#include "absl/flags/flag.h"
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+
+ABSL_FLAG(std::string, env, "cartpole",
+          "Environment: cartpole, mountaincar or racecar.");
+ABSL_FLAG(std::string, time_limit, "",
+          "Episode step limit (default: the environment's; cartpole 200 = v0, "
+          "500 = v1).");
+ABSL_FLAG(std::string, reward, "",
+          "MountainCar reward: paper (+1 at goal, -0.005 per step; default) or "
+          "classic (-1 per step).");
+ABSL_FLAG(std::string, episode, "",
+          "RaceCar episode rule: paper (20 steps; default) or upstream "
+          "(physics counter > 1000, 21 steps).");
+
+namespace ponder::cli {
+
+absl::StatusOr<EnvConfig> EnvConfigFromFlags() {
+  EnvConfig config;
+  config.name = absl::GetFlag(FLAGS_env);
+  if (config.name.empty()) {
+    return absl::InvalidArgumentError("--env must name an environment");
+  }
+  const std::pair<const char*, std::string> optional[] = {
+      {"time_limit", absl::GetFlag(FLAGS_time_limit)},
+      {"reward", absl::GetFlag(FLAGS_reward)},
+      {"episode", absl::GetFlag(FLAGS_episode)},
+  };
+  for (const auto& [key, value] : optional) {
+    if (!value.empty()) config.options[key] = value;
+  }
+  return config;
+}
+
+}  // namespace ponder::cli

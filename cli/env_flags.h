@@ -1,0 +1,18 @@
+// The environment flags shared by every subcommand that makes an environment:
+// --env, --time_limit, --reward, --episode (see envs/registry.h).
+#ifndef PONDER_CLI_ENV_FLAGS_H_
+#define PONDER_CLI_ENV_FLAGS_H_
+
+#include "absl/status/statusor.h"
+#include "envs/registry.h"
+
+namespace ponder::cli {
+
+// The EnvConfig the flags describe; only flags given explicitly become
+// options, so each environment applies its own defaults. Fails, naming the
+// flag, on an empty --env.
+absl::StatusOr<EnvConfig> EnvConfigFromFlags();
+
+}  // namespace ponder::cli
+
+#endif  // PONDER_CLI_ENV_FLAGS_H_

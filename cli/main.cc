@@ -1,0 +1,100 @@
+// `ponder SUBCOMMAND [--flags] [args]`: the single entry point of Ponder.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "cli/subcommand.h"
+
+namespace ponder::cli {
+
+// Defined in the subcommands' own files; add new ones to kSubcommands.
+
+namespace {
+
+const std::vector<const Subcommand*> kSubcommands = {
+};
+
+std::string Usage() {
+  std::string usage = "usage: ponder SUBCOMMAND [--flag=value ...]\n\n";
+  for (const Subcommand* command : kSubcommands) {
+    absl::StrAppend(&usage, "  ", std::string(command->name), "\t",
+                    std::string(command->summary), "\n");
+  }
+  absl::StrAppend(&usage, "\n`ponder SUBCOMMAND --help` lists its flags.\n");
+  return usage;
+}
+
+const Subcommand* Find(std::string_view name) {
+  for (const Subcommand* command : kSubcommands) {
+    if (command->name == name) return command;
+  }
+  return nullptr;
+}
+
+bool IsAbseilFlag(std::string_view name) {
+  return name == "help" || name == "helpfull" || name == "helpshort" ||
+         name == "version" || name == "flagfile" || name == "fromenv" ||
+         name == "tryfromenv" || name == "undefok";
+}
+
+// Returns the first flag in argv that `command` does not accept, or "".
+std::string_view ForeignFlag(const Subcommand& command, int argc,
+                             char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    std::string_view arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 2 || arg[0] != '-') continue;
+    arg.remove_prefix(arg[1] == '-' ? 2 : 1);
+    std::string_view name = arg.substr(0, arg.find('='));
+    if (name.substr(0, 2) == "no") {
+      // --noflag negates a boolean flag.
+      std::string_view positive = name.substr(2);
+      for (std::string_view allowed : command.flags) {
+        if (allowed == positive) name = positive;
+      }
+    }
+    if (IsAbseilFlag(name)) continue;
+    bool known = false;
+    for (std::string_view allowed : command.flags) known |= allowed == name;
+    if (!known) return name;
+  }
+  return "";
+}
+
+}  // namespace
+}  // namespace ponder::cli
+
+int main(int argc, char** argv) {
+  using ponder::cli::Subcommand;
+  absl::SetProgramUsageMessage(ponder::cli::Usage());
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
+    std::fputs(ponder::cli::Usage().c_str(), argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const Subcommand* command = ponder::cli::Find(argv[1]);
+  if (command == nullptr) {
+    std::fprintf(stderr, "ponder: unknown subcommand '%s'\n\n%s", argv[1],
+                 ponder::cli::Usage().c_str());
+    return 2;
+  }
+  std::string_view foreign = ponder::cli::ForeignFlag(*command, argc, argv);
+  if (!foreign.empty()) {
+    std::vector<std::string> accepted(command->flags.begin(),
+                                      command->flags.end());
+    std::fprintf(stderr, "ponder %s: unknown flag --%.*s (accepted: --%s)\n",
+                 argv[1], static_cast<int>(foreign.size()), foreign.data(),
+                 absl::StrJoin(accepted, ", --").c_str());
+    return 2;
+  }
+  // Parse as if the subcommand were the program name.
+  std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
+  positional.erase(positional.begin());
+  return command->run(positional);
+}

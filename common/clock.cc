@@ -1,0 +1,26 @@
+#include "common/clock.h"
+
+#include <time.h>
+
+namespace ponder {
+namespace {
+
+double ReadClock(clockid_t id) {
+  timespec ts;
+  clock_gettime(id, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+double RealClock::WallSeconds() const { return ReadClock(CLOCK_MONOTONIC); }
+double RealClock::CpuSeconds() const {
+  return ReadClock(CLOCK_PROCESS_CPUTIME_ID);
+}
+
+RealClock* RealClock::Get() {
+  static RealClock* clock = new RealClock();
+  return clock;
+}
+
+}  // namespace ponder

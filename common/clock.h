@@ -1,0 +1,53 @@
+// Time sources for budgets, deadlines and the time ledger.
+//
+// Everything time-dependent takes a `Clock*` so tests can drive it with a
+// `SimulatedClock` instead of sleeping:
+//
+//   SimulatedClock clock;
+//   Deadline deadline(&clock, clock.WallSeconds() + 5.0);
+//   clock.AdvanceWall(6.0);
+//   EXPECT_TRUE(deadline.Passed());
+#ifndef PONDER_COMMON_CLOCK_H_
+#define PONDER_COMMON_CLOCK_H_
+
+namespace ponder {
+
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  // Monotonic wall time in seconds since an arbitrary origin.
+  virtual double WallSeconds() const = 0;
+  // CPU time consumed by this process (all threads) in seconds.
+  virtual double CpuSeconds() const = 0;
+};
+
+// The process's real clocks (CLOCK_MONOTONIC, CLOCK_PROCESS_CPUTIME_ID).
+class RealClock final : public Clock {
+ public:
+  double WallSeconds() const override;
+  double CpuSeconds() const override;
+  // A process-wide instance.
+  static RealClock* Get();
+};
+
+// A clock that only moves when told to. Not thread-safe.
+class SimulatedClock final : public Clock {
+ public:
+  double WallSeconds() const override { return wall_; }
+  double CpuSeconds() const override { return cpu_; }
+  void AdvanceWall(double seconds) { wall_ += seconds; }
+  void AdvanceCpu(double seconds) { cpu_ += seconds; }
+  // Advances both, as a busy single-threaded process would.
+  void Advance(double seconds) {
+    wall_ += seconds;
+    cpu_ += seconds;
+  }
+
+ private:
+  double wall_ = 0.0;
+  double cpu_ = 0.0;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_COMMON_CLOCK_H_

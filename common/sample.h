@@ -1,0 +1,20 @@
+// One training target produced by the search at one real step.
+//
+// Actors produce samples; the learner stores them in its replay buffer and
+// trains on them. Nothing else flows from actor to learner.
+#ifndef PONDER_COMMON_SAMPLE_H_
+#define PONDER_COMMON_SAMPLE_H_
+
+#include <vector>
+
+namespace ponder {
+
+struct Sample {
+  std::vector<float> observation;  // the real state's observation
+  std::vector<float> policy;       // root pi(a) = n(a)^(1/T) / sum
+  float value = 0.0f;              // root V_hat = sum_a n(a)/N * Q(a)
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_COMMON_SAMPLE_H_

@@ -1,0 +1,2 @@
+add_library(ponder_learner INTERFACE)
+target_link_libraries(ponder_learner INTERFACE ponder_net ponder_proto cppzmq)

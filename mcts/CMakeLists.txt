@@ -1,0 +1,2 @@
+add_library(ponder_mcts INTERFACE)
+target_link_libraries(ponder_mcts INTERFACE ponder_envs ponder_net)

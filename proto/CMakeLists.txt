@@ -1,0 +1,8 @@
+# The wire protocol between actors and the learner. Generated code lands in
+# build/proto/ so sources include it as "proto/ponder.pb.h".
+add_library(ponder_proto ponder.proto)
+target_link_libraries(ponder_proto PUBLIC protobuf::libprotobuf)
+target_include_directories(ponder_proto PUBLIC ${CMAKE_BINARY_DIR})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/proto)
+protobuf_generate(TARGET ponder_proto LANGUAGE cpp
+                  PROTOC_OUT_DIR ${CMAKE_BINARY_DIR}/proto)

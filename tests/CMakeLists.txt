@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# ponder_test(NAME src... LIBS lib...): one GoogleTest executable, its tests
+# registered with CTest. PONDER_SHARED_DIR tells tests where ../shared is.
+function(ponder_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    PONDER_SHARED_DIR="${PONDER_SHARED_DIR}"
+    PONDER_BINARY="$<TARGET_FILE:ponder>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ponder_test(toolchain_test toolchain_test.cc
+  LIBS ponder_proto cppzmq Eigen3::Eigen PkgConfig::BULLET absl::status absl::strings)
