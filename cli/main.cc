@@ -26,7 +26,9 @@ std::string Usage() {
     absl::StrAppend(&usage, "  ", std::string(command->name), "\t",
                     std::string(command->summary), "\n");
   }
-  absl::StrAppend(&usage, "\n`ponder SUBCOMMAND --help` lists its flags.\n");
+  absl::StrAppend(&usage,
+                  "\n`ponder SUBCOMMAND --help` describes its flags; "
+                  "`ponder flags SUBCOMMAND` lists their names.\n");
   return usage;
 }
 
@@ -77,6 +79,20 @@ int main(int argc, char** argv) {
       std::strcmp(argv[1], "help") == 0) {
     std::fputs(ponder::cli::Usage().c_str(), argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
+  }
+  // `ponder flags SUBCOMMAND`: the accepted flag names, one per line, so that
+  // deployment manifests can be checked against the real binary.
+  if (std::strcmp(argv[1], "flags") == 0) {
+    const Subcommand* listed =
+        argc == 3 ? ponder::cli::Find(argv[2]) : nullptr;
+    if (listed == nullptr) {
+      std::fprintf(stderr, "usage: ponder flags SUBCOMMAND\n");
+      return 2;
+    }
+    for (std::string_view flag : listed->flags) {
+      std::printf("%.*s\n", static_cast<int>(flag.size()), flag.data());
+    }
+    return 0;
   }
   const Subcommand* command = ponder::cli::Find(argv[1]);
   if (command == nullptr) {

@@ -13,24 +13,15 @@
 #ifndef PONDER_ENVS_REGISTRY_H_
 #define PONDER_ENVS_REGISTRY_H_
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/env_config.h"
 #include "envs/environment.h"
 
 namespace ponder {
-
-struct EnvConfig {
-  std::string name;
-  std::map<std::string, std::string> options;
-
-  // "name" or "name:key=value,key=value" with keys sorted; used in settings
-  // hashes and file names.
-  std::string Canonical() const;
-};
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
     const EnvConfig& config);
