@@ -14,3 +14,5 @@ endfunction()
 
 ponder_test(toolchain_test toolchain_test.cc
   LIBS ponder_proto cppzmq Eigen3::Eigen PkgConfig::BULLET absl::status absl::strings)
+
+ponder_test(json_test ../common/json_test.cc LIBS ponder_common)
