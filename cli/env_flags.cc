@@ -1,5 +1,6 @@
 #include "cli/env_flags.h"
 
+#include <cstdint>
 #include <string>
 
 #include "absl/flags/flag.h"
@@ -17,6 +18,9 @@ ABSL_FLAG(std::string, reward, "",
 ABSL_FLAG(std::string, episode, "",
           "RaceCar episode rule: paper (20 steps; default) or upstream "
           "(physics counter > 1000, 21 steps).");
+ABSL_FLAG(uint64_t, seed, 1,
+          "Random seed; the same seed and inputs give the same results on the "
+          "same build.");
 
 namespace ponder::cli {
 

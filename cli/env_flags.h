@@ -1,10 +1,16 @@
 // The environment flags shared by every subcommand that makes an environment:
-// --env, --time_limit, --reward, --episode (see envs/registry.h).
+// --env, --time_limit, --reward, --episode (see envs/registry.h), and the
+// --seed every seeded command reads as absl::GetFlag(FLAGS_seed).
 #ifndef PONDER_CLI_ENV_FLAGS_H_
 #define PONDER_CLI_ENV_FLAGS_H_
 
+#include <cstdint>
+
+#include "absl/flags/declare.h"
 #include "absl/status/statusor.h"
 #include "envs/registry.h"
+
+ABSL_DECLARE_FLAG(uint64_t, seed);
 
 namespace ponder::cli {
 
