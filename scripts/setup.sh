@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
   iproute2
+  python3-yaml docker-compose
 )
 
 missing=()
