@@ -1,2 +1,14 @@
-add_library(ponder_net INTERFACE)
-target_link_libraries(ponder_net INTERFACE ponder_common Eigen3::Eigen)
+add_library(ponder_net
+  checkpoint.cc
+  gradients.cc
+  layout.cc
+  network.cc
+  parameters.cc
+  trainer.cc
+)
+target_link_libraries(ponder_net PUBLIC
+  ponder_common Eigen3::Eigen absl::status absl::statusor absl::strings
+  absl::span)
+# GCC 12 warns inside its own AVX-512 intrinsics as Eigen uses them
+# (_mm512_undefined_ps); the warning is about the header, not this code.
+target_compile_options(ponder_net PRIVATE -Wno-maybe-uninitialized)

@@ -1,0 +1,94 @@
+// Trains a PolicyValueNetwork on search targets with Adam.
+//
+// Loss per minibatch: value_loss_weight * mean((V - V_hat)^2)
+//                     + mean(cross_entropy(pi_target, softmax(logits))),
+// gradients clipped to a global norm (TensorFlow's clip_by_global_norm), then
+// one Adam step (TensorFlow 1's AdamOptimizer: epsilon is added to sqrt(v)
+// and the bias correction is folded into the step size).
+//
+//   Trainer trainer(TrainerOptions(), &network);
+//   std::vector<const Sample*> batch = ...;  // 16 samples
+//   PONDER_ASSIGN_OR_RETURN(TrainStepReport report, trainer.Step(batch));
+//   PONDER_RETURN_IF_ERROR(trainer.SaveCheckpoint(run_dir + "/net.ckpt"));
+//
+// The trainer updates the network's parameters in place and bumps their
+// version; it must outlive no network (it holds a pointer) and, like the
+// network, is not thread-safe. Same network seed and same batches give a
+// bit-identical trajectory on the same build.
+#ifndef PONDER_NET_TRAINER_H_
+#define PONDER_NET_TRAINER_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
+#include "common/sample.h"
+#include "net/gradients.h"
+#include "net/network.h"
+
+namespace ponder {
+
+struct TrainerOptions {
+  float learning_rate = 1e-3f;     // the paper's
+  float adam_beta1 = 0.9f;         // TensorFlow's default
+  float adam_beta2 = 0.999f;       // TensorFlow's default
+  float adam_epsilon = 1e-5f;      // the paper's
+  float max_global_norm = 2.0f;    // the paper's; clipping threshold
+  float value_loss_weight = 0.5f;  // the paper's 0.5 * MSE
+
+  absl::Status Validate() const;
+};
+
+struct TrainStepReport {
+  float loss = 0.0f;           // value_loss_weight * value_loss + policy_loss
+  float value_loss = 0.0f;     // mean((V - V_hat)^2), unweighted
+  float policy_loss = 0.0f;    // mean cross-entropy
+  float gradient_norm = 0.0f;  // global norm before clipping
+};
+
+class Trainer {
+ public:
+  // `network` must outlive the trainer. Invalid options make every Step and
+  // LoadCheckpoint return the validation error.
+  Trainer(const TrainerOptions& options, PolicyValueNetwork* network);
+
+  // One Adam step on the minibatch, computed on the parameters before the
+  // step. Each sample needs observation_size() observations, num_actions()
+  // policy entries (non-negative) and everything finite; otherwise
+  // InvalidArgument naming the sample and nothing changes. Empty batch is
+  // InvalidArgument too.
+  absl::StatusOr<TrainStepReport> Step(absl::Span<const Sample* const> batch);
+
+  // The loss on a minibatch without training (same validation).
+  absl::StatusOr<TrainStepReport> Evaluate(
+      absl::Span<const Sample* const> batch);
+
+  int64_t steps() const { return steps_; }
+  const TrainerOptions& options() const { return options_; }
+
+  // Parameters, their version and the Adam state (m, v, step count) in the
+  // format of net/checkpoint.h, written atomically (temporary file + rename).
+  absl::Status SaveCheckpoint(const std::string& path) const;
+  // A checkpoint of another shape, a corrupt or truncated file is an error
+  // naming the problem; the network and optimizer are then untouched.
+  absl::Status LoadCheckpoint(const std::string& path);
+
+ private:
+  absl::Status ValidateBatch(absl::Span<const Sample* const> batch) const;
+
+  TrainerOptions options_;
+  absl::Status options_status_;
+  PolicyValueNetwork* network_;
+  LossGradient loss_gradient_;
+  std::vector<float> gradient_;
+  std::vector<float> adam_m_;
+  std::vector<float> adam_v_;
+  int64_t steps_ = 0;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_NET_TRAINER_H_
