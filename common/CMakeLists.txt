@@ -1,7 +1,10 @@
 add_library(ponder_common
   clock.cc
+  deadline.cc
+  experiment_config.cc
   file_util.cc
   json.cc
+  time_ledger.cc
 )
 target_link_libraries(ponder_common PUBLIC
   absl::status absl::statusor absl::strings absl::span)

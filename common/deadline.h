@@ -1,0 +1,86 @@
+// The run's global time budget and the deadlines derived from it.
+//
+// The learner keeps one GlobalBudget: it starts when every expected actor
+// holds the first weights and counts either wall seconds on the learner's
+// clock or the CPU seconds of all processes together (the learner's own plus
+// what each actor last reported). Actors turn the learner's "seconds
+// remaining" into a Deadline on their own monotonic clock.
+//
+//   GlobalBudget budget(BudgetKind::kWall, 60.0, RealClock::Get());
+//   budget.Start();
+//   Deadline deadline = Deadline::In(clock, budget.Remaining());
+//   while (!deadline.Passed()) { ... }
+#ifndef PONDER_COMMON_DEADLINE_H_
+#define PONDER_COMMON_DEADLINE_H_
+
+#include <map>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "common/clock.h"
+
+namespace ponder {
+
+enum class BudgetKind { kWall, kCpu };
+
+// "wall" or "cpu"; anything else is InvalidArgument naming --budget_kind.
+absl::StatusOr<BudgetKind> ParseBudgetKind(std::string_view text);
+const char* BudgetKindName(BudgetKind kind);
+
+// A point in time on one process's monotonic wall clock.
+class Deadline {
+ public:
+  // A deadline that never passes.
+  Deadline() = default;
+  // `seconds` from now on `clock` (which must outlive the deadline).
+  static Deadline In(Clock* clock, double seconds);
+
+  bool Passed() const;
+  // Seconds left (negative once passed; +inf for a deadline that never
+  // passes).
+  double Remaining() const;
+
+ private:
+  Deadline(Clock* clock, double at) : clock_(clock), at_(at) {}
+  Clock* clock_ = nullptr;
+  double at_ = 0.0;
+};
+
+class GlobalBudget {
+ public:
+  // `clock` is the learner's and must outlive the budget.
+  GlobalBudget(BudgetKind kind, double budget_seconds, Clock* clock);
+
+  // Starts counting now. Used() is 0 before.
+  void Start();
+  bool started() const { return started_; }
+
+  // The CPU seconds process `peer` has spent since the budget started, as
+  // it last reported. Ignored for wall budgets; a smaller figure than the
+  // last one for the same peer is ignored (reports can arrive out of order).
+  void ReportPeerCpu(int peer, double cpu_seconds);
+
+  // Seconds into the budget.
+  double Used() const;
+  // budget_seconds() - Used(); negative once overrun.
+  double Remaining() const { return budget_seconds_ - Used(); }
+  bool Exhausted() const { return started_ && Remaining() <= 0.0; }
+  // Max(0, Used() - budget_seconds()).
+  double Overshoot() const;
+
+  BudgetKind kind() const { return kind_; }
+  double budget_seconds() const { return budget_seconds_; }
+
+ private:
+  BudgetKind kind_;
+  double budget_seconds_;
+  Clock* clock_;
+  bool started_ = false;
+  double start_wall_ = 0.0;
+  double start_cpu_ = 0.0;
+  std::map<int, double> peer_cpu_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_COMMON_DEADLINE_H_

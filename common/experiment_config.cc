@@ -1,0 +1,183 @@
+#include "common/experiment_config.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+
+namespace ponder {
+namespace {
+
+absl::Status Refuse(absl::string_view flag, absl::string_view requirement,
+                    absl::string_view value) {
+  return absl::InvalidArgumentError(
+      absl::StrCat("--", flag, " must be ", requirement, " (got ", value, ")"));
+}
+
+// Shortest round-tripping text of a double, as JSON writes it.
+std::string Text(double value) {
+  std::string out;
+  AppendJsonNumber(value, &out);
+  return out;
+}
+
+}  // namespace
+
+const char* ScheduleName(Schedule schedule) {
+  return schedule == Schedule::kSync ? "sync" : "async";
+}
+
+absl::Status ExperimentConfig::Validate() const {
+  if (env.name.empty()) return Refuse("env", "an environment name", "''");
+  if (n_mcts < 1) return Refuse("n_mcts", ">= 1", absl::StrCat(n_mcts));
+  if (!(budget_seconds > 0.0) || !std::isfinite(budget_seconds)) {
+    return Refuse("budget", "a positive duration", Text(budget_seconds));
+  }
+  if (actors < 1) return Refuse("actors", ">= 1", absl::StrCat(actors));
+  if (hidden_units < 1 || hidden_layers < 1) {
+    return Refuse("hidden_units", "network sizes >= 1",
+                  absl::StrCat(hidden_units, "x", hidden_layers));
+  }
+  if (!(learning_rate > 0.0) || !(adam_epsilon > 0.0) ||
+      !(max_global_norm > 0.0)) {
+    return absl::InvalidArgumentError(
+        "trainer options (learning rate, epsilon, clip norm) must be > 0");
+  }
+  if (batch_size < 1 || replay_capacity < batch_size) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("replay capacity (", replay_capacity,
+                     ") must be >= batch size (", batch_size, ") >= 1"));
+  }
+  if (!std::isfinite(c_start) || c_start < 0.0) {
+    return Refuse("c_start", "finite and >= 0", Text(c_start));
+  }
+  if (!std::isfinite(c_end) || c_end < 0.0) {
+    return Refuse("c_end", "finite and >= 0", Text(c_end));
+  }
+  if (c_decay_steps < 0) {
+    return Refuse("c_decay_steps", ">= 0", absl::StrCat(c_decay_steps));
+  }
+  if (!std::isfinite(updates_per_sample) || updates_per_sample < 0.0) {
+    return Refuse("updates_per_sample", "finite and >= 0 (0: automatic)",
+                  Text(updates_per_sample));
+  }
+  if (publish_every < 1) {
+    return Refuse("publish_every", ">= 1", absl::StrCat(publish_every));
+  }
+  if (max_weights_lag < 0) {
+    return Refuse("max_weights_lag", ">= 0", absl::StrCat(max_weights_lag));
+  }
+  if (!std::isfinite(checkpoint_every_seconds) ||
+      checkpoint_every_seconds < 0.0) {
+    return Refuse("checkpoint_every", "a duration >= 0 (0: 10% of budget)",
+                  Text(checkpoint_every_seconds));
+  }
+  return absl::OkStatus();
+}
+
+Schedule ExperimentConfig::ResolvedSchedule() const {
+  if (schedule.has_value()) return *schedule;
+  return actors == 1 ? Schedule::kSync : Schedule::kAsync;
+}
+
+double ExperimentConfig::ResolvedCheckpointEvery() const {
+  return checkpoint_every_seconds > 0.0 ? checkpoint_every_seconds
+                                        : 0.1 * budget_seconds;
+}
+
+double ExperimentConfig::ResolvedUpdatesPerSample(int episode_steps) const {
+  if (updates_per_sample > 0.0 || episode_steps < 1) return updates_per_sample;
+  // Sync: one pass over the full buffer plus one over the episode, per
+  // episode of T new samples.
+  return static_cast<double>(replay_capacity + episode_steps) /
+         (static_cast<double>(batch_size) * episode_steps);
+}
+
+Json ExperimentConfig::ToJson() const {
+  Json options = Json::Object();
+  for (const auto& [key, value] : env.options) options.Set(key, value);
+  Json out = Json::Object();
+  out.Set("env", env.name)
+      .Set("env_options", std::move(options))
+      .Set("seed", seed)
+      .Set("n_mcts", n_mcts)
+      .Set("budget_s", budget_seconds)
+      .Set("budget_kind", BudgetKindName(budget_kind))
+      .Set("schedule", ScheduleName(ResolvedSchedule()))
+      .Set("actors", actors)
+      .Set("hidden_units", hidden_units)
+      .Set("hidden_layers", hidden_layers)
+      .Set("learning_rate", learning_rate)
+      .Set("adam_epsilon", adam_epsilon)
+      .Set("max_global_norm", max_global_norm)
+      .Set("batch_size", batch_size)
+      .Set("replay_capacity", replay_capacity)
+      .Set("c_start", c_start)
+      .Set("c_end", c_end)
+      .Set("c_decay_steps", c_decay_steps)
+      .Set("argmax_actions", argmax_actions)
+      .Set("updates_per_sample", updates_per_sample)
+      .Set("publish_every", publish_every)
+      .Set("max_weights_lag", max_weights_lag)
+      .Set("checkpoint_every_s", ResolvedCheckpointEvery());
+  return out;
+}
+
+std::vector<Setting> ExperimentConfig::AgreedSettings() const {
+  return {
+      {"env", env.Canonical()},
+      {"seed", absl::StrCat(seed)},
+      {"n_mcts", absl::StrCat(n_mcts)},
+      {"hidden_units", absl::StrCat(hidden_units)},
+      {"hidden_layers", absl::StrCat(hidden_layers)},
+      {"c_start", Text(c_start)},
+      {"c_end", Text(c_end)},
+      {"c_decay_steps", absl::StrCat(c_decay_steps)},
+      {"argmax_actions", argmax_actions ? "true" : "false"},
+  };
+}
+
+uint64_t ExperimentConfig::SettingsHash() const {
+  return HashSettings(AgreedSettings());
+}
+
+uint64_t HashSettings(const std::vector<Setting>& settings) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  auto mix = [&hash](absl::string_view text) {
+    // The terminating zero separates fields so "ab","c" != "a","bc".
+    for (char c : text) {
+      hash = (hash ^ static_cast<uint8_t>(c)) * 0x100000001b3ull;
+    }
+    hash *= 0x100000001b3ull;
+  };
+  for (const auto& [name, value] : settings) {
+    mix(name);
+    mix(value);
+  }
+  return hash;
+}
+
+std::optional<SettingDifference> FirstDifference(
+    const std::vector<Setting>& mine, const std::vector<Setting>& theirs) {
+  const std::map<std::string, std::string> theirs_by_name(theirs.begin(),
+                                                          theirs.end());
+  for (const auto& [name, value] : mine) {
+    auto it = theirs_by_name.find(name);
+    if (it == theirs_by_name.end()) return SettingDifference{name, value, ""};
+    if (it->second != value) {
+      return SettingDifference{name, value, it->second};
+    }
+  }
+  const std::map<std::string, std::string> mine_by_name(mine.begin(),
+                                                        mine.end());
+  for (const auto& [name, value] : theirs) {
+    if (!mine_by_name.contains(name)) {
+      return SettingDifference{name, "", value};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace ponder

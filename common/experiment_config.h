@@ -1,0 +1,115 @@
+// Every setting of one experiment, as plain values.
+//
+// Built from flags by cli/experiment_flags.h and shared by `ponder run`,
+// `ponder sweep`, the learner and the actors. Validate() checks ranges and
+// names the flag at fault; ToJson() is what config.json records.
+// AgreedSettings() lists, in a fixed order, what an actor and its learner
+// must agree on (the learner refuses an actor whose SettingsHash() differs
+// and names the first differing setting with FirstDifference()).
+//
+//   ExperimentConfig config;
+//   config.env = {"cartpole", {}};
+//   config.n_mcts = 8;
+//   PONDER_RETURN_IF_ERROR(config.Validate());
+//   uint64_t hash = config.SettingsHash();
+#ifndef PONDER_COMMON_EXPERIMENT_CONFIG_H_
+#define PONDER_COMMON_EXPERIMENT_CONFIG_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "common/deadline.h"
+#include "common/env_config.h"
+#include "common/json.h"
+
+namespace ponder {
+
+enum class Schedule { kSync, kAsync };
+const char* ScheduleName(Schedule schedule);
+
+// One named setting as text, e.g. {"n_mcts", "8"}.
+using Setting = std::pair<std::string, std::string>;
+
+struct ExperimentConfig {
+  EnvConfig env{"cartpole", {}};  // --env, --time_limit, --reward, --episode
+  uint64_t seed = 1;              // --seed
+  int n_mcts = 8;                 // --n_mcts: traces per real step, >= 1
+  double budget_seconds = 60.0;   // --budget, > 0
+  BudgetKind budget_kind = BudgetKind::kWall;  // --budget_kind
+  // --schedule; unset means sync with one actor and async with more.
+  std::optional<Schedule> schedule;
+  int actors = 1;  // --actors: actors the budget waits for, >= 1
+
+  // Network (the paper's).
+  int hidden_units = 256;
+  int hidden_layers = 2;
+  // Trainer (the paper's).
+  double learning_rate = 1e-3;
+  double adam_epsilon = 1e-5;
+  double max_global_norm = 2.0;
+  int batch_size = 16;
+  int replay_capacity = 5000;
+
+  // Exploration constant c: linear from c_start to c_end over c_decay_steps
+  // real steps (--c_start, --c_end, --c_decay_steps; the flags default to
+  // the paper's schedule for the environment).
+  double c_start = 0.8;
+  double c_end = 0.05;
+  int64_t c_decay_steps = 500;
+  bool argmax_actions = false;  // --argmax_actions: act greedily on pi
+
+  // Async schedule: training updates per new sample (0: the ratio the sync
+  // schedule produces with a full buffer and full-length episodes), a new
+  // weights version every publish_every updates, and samples planned with
+  // weights more than max_weights_lag versions old are dropped.
+  double updates_per_sample = 0.0;  // --updates_per_sample, >= 0
+  int publish_every = 100;          // --publish_every, >= 1
+  int max_weights_lag = 20;         // --max_weights_lag, >= 0
+
+  // Seconds of budget between intermediate checkpoints; 0 means 10% of the
+  // budget (--checkpoint_every).
+  double checkpoint_every_seconds = 0.0;
+
+  // Range checks; the error names the flag.
+  absl::Status Validate() const;
+
+  // The schedule in force: `schedule` if set, else by the number of actors.
+  Schedule ResolvedSchedule() const;
+  // checkpoint_every_seconds, or 10% of the budget when it is 0.
+  double ResolvedCheckpointEvery() const;
+  // updates_per_sample, or the sync ratio (replay_capacity + T) /
+  // (batch_size * T) for episodes of `episode_steps` T when it is 0.
+  double ResolvedUpdatesPerSample(int episode_steps) const;
+
+  // Every setting, resolved (config.json's "settings").
+  Json ToJson() const;
+
+  // What actor and learner must agree on, in a fixed order.
+  std::vector<Setting> AgreedSettings() const;
+  // Fnv1a-64 over AgreedSettings().
+  uint64_t SettingsHash() const;
+};
+
+// Fnv1a-64 over the settings' names and values.
+uint64_t HashSettings(const std::vector<Setting>& settings);
+
+struct SettingDifference {
+  std::string name;
+  std::string mine;    // empty if absent
+  std::string theirs;  // empty if absent
+};
+
+// The first setting of `mine` whose value differs in `theirs` or that
+// `theirs` lacks, else the first one `theirs` has and `mine` lacks; nullopt
+// if they agree. `theirs` may be in another order.
+std::optional<SettingDifference> FirstDifference(
+    const std::vector<Setting>& mine, const std::vector<Setting>& theirs);
+
+}  // namespace ponder
+
+#endif  // PONDER_COMMON_EXPERIMENT_CONFIG_H_

@@ -1,0 +1,86 @@
+#include "common/experiment_config.h"
+
+#include <string>
+
+#include "gtest/gtest.h"
+
+namespace ponder {
+namespace {
+
+bool Mentions(const absl::Status& status, const std::string& text) {
+  return std::string(status.message()).find(text) != std::string::npos;
+}
+
+TEST(ExperimentConfigTest, DefaultsAreValid) {
+  EXPECT_TRUE(ExperimentConfig().Validate().ok());
+}
+
+TEST(ExperimentConfigTest, ErrorsNameTheFlag) {
+  ExperimentConfig config;
+  config.n_mcts = 0;
+  EXPECT_TRUE(Mentions(config.Validate(), "--n_mcts"));
+  config = ExperimentConfig();
+  config.budget_seconds = -1;
+  EXPECT_TRUE(Mentions(config.Validate(), "--budget"));
+  config = ExperimentConfig();
+  config.actors = 0;
+  EXPECT_TRUE(Mentions(config.Validate(), "--actors"));
+  config = ExperimentConfig();
+  config.publish_every = 0;
+  EXPECT_TRUE(Mentions(config.Validate(), "--publish_every"));
+}
+
+TEST(ExperimentConfigTest, ScheduleDependsOnActorsUnlessSet) {
+  ExperimentConfig config;
+  EXPECT_EQ(config.ResolvedSchedule(), Schedule::kSync);
+  config.actors = 3;
+  EXPECT_EQ(config.ResolvedSchedule(), Schedule::kAsync);
+  config.schedule = Schedule::kSync;
+  EXPECT_EQ(config.ResolvedSchedule(), Schedule::kSync);
+}
+
+TEST(ExperimentConfigTest, AutomaticRatiosFollowTheSyncSchedule) {
+  ExperimentConfig config;
+  // (5000 + 200) / (16 * 200) updates per sample.
+  EXPECT_DOUBLE_EQ(config.ResolvedUpdatesPerSample(200), 5200.0 / 3200.0);
+  config.updates_per_sample = 2.0;
+  EXPECT_DOUBLE_EQ(config.ResolvedUpdatesPerSample(200), 2.0);
+  config.budget_seconds = 60;
+  EXPECT_DOUBLE_EQ(config.ResolvedCheckpointEvery(), 6.0);
+}
+
+TEST(ExperimentConfigTest, HashChangesWithAgreedSettingsOnly) {
+  ExperimentConfig a, b;
+  EXPECT_EQ(a.SettingsHash(), b.SettingsHash());
+  b.budget_seconds = 5;  // the learner's business
+  EXPECT_EQ(a.SettingsHash(), b.SettingsHash());
+  b.n_mcts = 16;
+  EXPECT_NE(a.SettingsHash(), b.SettingsHash());
+  std::optional<SettingDifference> diff =
+      FirstDifference(a.AgreedSettings(), b.AgreedSettings());
+  ASSERT_TRUE(diff.has_value());
+  EXPECT_EQ(diff->name, "n_mcts");
+  EXPECT_EQ(diff->mine, "8");
+  EXPECT_EQ(diff->theirs, "16");
+  EXPECT_FALSE(FirstDifference(a.AgreedSettings(), a.AgreedSettings()));
+}
+
+TEST(ExperimentConfigTest, MissingSettingIsADifference) {
+  std::vector<Setting> mine = {{"a", "1"}, {"b", "2"}};
+  std::vector<Setting> theirs = {{"b", "2"}};
+  EXPECT_EQ(FirstDifference(mine, theirs)->name, "a");
+  EXPECT_EQ(FirstDifference(theirs, mine)->name, "a");
+}
+
+TEST(ExperimentConfigTest, JsonRecordsResolvedSettings) {
+  ExperimentConfig config;
+  config.env.options["time_limit"] = "500";
+  Json json = config.ToJson();
+  EXPECT_EQ(json.Find("schedule")->string_value(), "sync");
+  EXPECT_EQ(json.Find("env_options")->Find("time_limit")->string_value(),
+            "500");
+  EXPECT_DOUBLE_EQ(json.Find("n_mcts")->number(), 8);
+}
+
+}  // namespace
+}  // namespace ponder
