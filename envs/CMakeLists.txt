@@ -1,2 +1,12 @@
-add_library(ponder_envs INTERFACE)
-target_link_libraries(ponder_envs INTERFACE ponder_common absl::status absl::statusor absl::span)
+add_library(ponder_envs
+  cartpole.cc
+  mountaincar.cc
+  options.cc
+  registry.cc
+)
+target_link_libraries(ponder_envs PUBLIC
+  ponder_common absl::status absl::statusor absl::span absl::strings)
+# GCC fuses a*b+c into FMA instructions when the target has them
+# (-march=native), which changes the last bits; gym parity needs plain
+# multiply-then-add.
+target_compile_options(ponder_envs PRIVATE -ffp-contract=off)

@@ -20,3 +20,5 @@ ponder_test(json_test ../common/json_test.cc LIBS ponder_common)
 ponder_test(time_budget_test ../common/time_ledger_test.cc
   ../common/deadline_test.cc ../common/experiment_config_test.cc
   LIBS ponder_common)
+
+ponder_test(classic_parity_test classic_parity_test.cc LIBS ponder_envs)

@@ -1,0 +1,46 @@
+// gym's CartPole (v0 and v1), reproduced bit for bit in float64.
+//
+//   CartPole env(CartPoleOptions{.time_limit = 500});  // CartPole-v1
+//   env.Reset(/*seed=*/3);
+//   absl::StatusOr<StepResult> step = env.Step(1);  // push right
+//
+// State and observation: x, x_dot, theta, theta_dot. Actions: 0 pushes left,
+// 1 right. Reward +1 per step; terminated when |x| > 2.4 or |theta| > 12 deg.
+// Reset(seed) draws each variable uniformly in [-0.05, 0.05) from
+// std::mt19937_64 (see envs/seeding.h), not gym's numpy generator.
+#ifndef PONDER_ENVS_CARTPOLE_H_
+#define PONDER_ENVS_CARTPOLE_H_
+
+#include <memory>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "common/env_config.h"
+#include "envs/classic_control.h"
+
+namespace ponder {
+
+struct CartPoleOptions {
+  // Steps before truncation: 200 is CartPole-v0 (the paper's), 500 is v1.
+  int time_limit = 200;
+};
+
+class CartPole final : public ClassicControlEnvironment<4> {
+ public:
+  explicit CartPole(const CartPoleOptions& options = {});
+
+  std::string_view name() const override { return "cartpole"; }
+  int num_actions() const override { return 2; }
+
+ private:
+  State InitialState(std::mt19937_64* rng) const override;
+  StepResult Advance(int action, State* state) const override;
+};
+
+// Registry factory; the option is time_limit.
+absl::StatusOr<std::unique_ptr<Environment>> MakeCartPole(
+    const EnvConfig& config);
+
+}  // namespace ponder
+
+#endif  // PONDER_ENVS_CARTPOLE_H_
