@@ -4,6 +4,7 @@
 #include <string>
 
 #include "absl/flags/flag.h"
+#include "absl/flags/internal/parse.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 
@@ -39,6 +40,11 @@ absl::StatusOr<EnvConfig> EnvConfigFromFlags() {
     if (!value.empty()) config.options[key] = value;
   }
   return config;
+}
+
+bool SeedGiven() {
+  // Abseil 20220623 has no public way to ask this.
+  return absl::flags_internal::WasPresentOnCommandLine("seed");
 }
 
 }  // namespace ponder::cli

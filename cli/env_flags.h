@@ -19,6 +19,9 @@ namespace ponder::cli {
 // flag, on an empty --env.
 absl::StatusOr<EnvConfig> EnvConfigFromFlags();
 
+// Whether --seed was given explicitly (rather than left at its default).
+bool SeedGiven();
+
 }  // namespace ponder::cli
 
 #endif  // PONDER_CLI_ENV_FLAGS_H_

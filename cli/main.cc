@@ -14,10 +14,12 @@
 namespace ponder::cli {
 
 // Defined in the subcommands' own files; add new ones to kSubcommands.
+extern const Subcommand kRolloutCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
+    &kRolloutCommand,
 };
 
 std::string Usage() {
