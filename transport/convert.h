@@ -1,0 +1,48 @@
+// Conversions between Ponder's types and their wire messages.
+//
+//   proto::Weights message = ToProto(parameters, version);
+//   Parameters received = FromProto(message);
+//
+// These copy without checking; validation.h checks a message before it is
+// converted.
+#ifndef PONDER_TRANSPORT_CONVERT_H_
+#define PONDER_TRANSPORT_CONVERT_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "common/experiment_config.h"
+#include "common/sample.h"
+#include "common/time_ledger.h"
+#include "net/parameters.h"
+#include "proto/ponder.pb.h"
+
+namespace ponder {
+
+// `version` replaces parameters.version: on the wire a weights version
+// counts publications, not training steps.
+proto::Weights ToProto(const Parameters& parameters, uint64_t version);
+Parameters FromProto(const proto::Weights& weights);
+
+void ToProto(const std::vector<Setting>& settings,
+             google::protobuf::RepeatedPtrField<proto::Setting>* out);
+std::vector<Setting> FromProto(
+    const google::protobuf::RepeatedPtrField<proto::Setting>& settings);
+
+void ToProto(const CategorySeconds& seconds, proto::CategorySeconds* out);
+CategorySeconds FromProto(const proto::CategorySeconds& seconds);
+
+Sample FromProto(const proto::Sample& sample);
+
+// The envelope around `body`, stamped with the current protocol version.
+template <typename Fill>
+proto::Envelope MakeEnvelope(Fill fill) {
+  proto::Envelope envelope;
+  envelope.set_protocol_version(proto::PROTOCOL_VERSION_CURRENT);
+  fill(&envelope);
+  return envelope;
+}
+
+}  // namespace ponder
+
+#endif  // PONDER_TRANSPORT_CONVERT_H_

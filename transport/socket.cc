@@ -1,0 +1,123 @@
+#include "transport/socket.h"
+
+#include <cmath>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+
+namespace ponder {
+namespace {
+
+absl::Status ZmqError(absl::string_view what, const zmq::error_t& error) {
+  return absl::UnavailableError(absl::StrCat(what, ": ", error.what()));
+}
+
+}  // namespace
+
+Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
+    : context_(1),
+      socket_(context_, type),
+      router_(type == zmq::socket_type::router) {
+  socket_.set(zmq::sockopt::maxmsgsize,
+              static_cast<int64_t>(max_message_bytes));
+  socket_.set(zmq::sockopt::linger, 0);
+  if (router_) {
+    // Report a send to a vanished peer instead of dropping it silently.
+    socket_.set(zmq::sockopt::router_mandatory, 1);
+  }
+}
+
+absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
+    const std::string& endpoint, size_t max_message_bytes) {
+  std::unique_ptr<Socket> socket(
+      new Socket(zmq::socket_type::router, max_message_bytes));
+  try {
+    socket->socket_.bind(endpoint);
+    socket->endpoint_ = socket->socket_.get(zmq::sockopt::last_endpoint);
+  } catch (const zmq::error_t& error) {
+    return ZmqError(absl::StrCat("cannot bind --bind=", endpoint), error);
+  }
+  return socket;
+}
+
+absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
+    const std::string& endpoint, const std::string& identity,
+    size_t max_message_bytes) {
+  std::unique_ptr<Socket> socket(
+      new Socket(zmq::socket_type::dealer, max_message_bytes));
+  try {
+    socket->socket_.set(zmq::sockopt::routing_id, identity);
+    socket->socket_.connect(endpoint);
+    socket->endpoint_ = endpoint;
+  } catch (const zmq::error_t& error) {
+    return ZmqError(absl::StrCat("cannot connect --connect=", endpoint), error);
+  }
+  return socket;
+}
+
+absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
+  try {
+    zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+    const long timeout_ms =
+        timeout_s <= 0.0 ? 0 : static_cast<long>(std::ceil(timeout_s * 1e3));
+    if (zmq::poll(&item, 1, std::chrono::milliseconds(timeout_ms)) == 0) {
+      return std::nullopt;
+    }
+    std::vector<zmq::message_t> frames;
+    do {
+      zmq::message_t frame;
+      if (!socket_.recv(frame, zmq::recv_flags::dontwait)) break;
+      frames.push_back(std::move(frame));
+    } while (socket_.get(zmq::sockopt::rcvmore));
+    if (frames.empty()) return std::nullopt;
+    RawMessage message;
+    size_t data = 0;
+    if (router_) {
+      message.peer = frames[0].to_string();
+      data = 1;
+    }
+    message.well_formed = frames.size() == data + 1;
+    if (frames.size() > data) message.payload = frames[data].to_string();
+    return message;
+  } catch (const zmq::error_t& error) {
+    return ZmqError("receive failed", error);
+  }
+}
+
+absl::Status Socket::SendFrames(const std::string* peer,
+                                const proto::Envelope& envelope) {
+  std::string payload;
+  if (!envelope.SerializeToString(&payload)) {
+    return absl::InternalError("cannot serialise a message");
+  }
+  try {
+    if (peer != nullptr &&
+        !socket_.send(zmq::buffer(*peer),
+                      zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {
+      return absl::UnavailableError("send queue full");
+    }
+    if (!socket_.send(zmq::buffer(payload), zmq::send_flags::dontwait)) {
+      return absl::UnavailableError("send queue full");
+    }
+  } catch (const zmq::error_t& error) {
+    return ZmqError("send failed", error);
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Socket::Send(const proto::Envelope& envelope) {
+  return SendFrames(nullptr, envelope);
+}
+
+absl::Status Socket::SendTo(const std::string& peer,
+                            const proto::Envelope& envelope) {
+  return SendFrames(&peer, envelope);
+}
+
+std::string Socket::endpoint() const { return endpoint_; }
+
+void Socket::SetLinger(double seconds) {
+  socket_.set(zmq::sockopt::linger, static_cast<int>(seconds * 1000));
+}
+
+}  // namespace ponder

@@ -1,0 +1,77 @@
+// One ZeroMQ socket carrying Envelopes: the learner's ROUTER or a peer's
+// DEALER.
+//
+// The learner binds a single ROUTER endpoint (one port to expose); actors and
+// probes connect DEALERs, each with its own routing id so the learner can
+// address it and a reconnect keeps its identity. Sends never block: the
+// protocol's acknowledgements keep every queue short.
+//
+//   PONDER_ASSIGN_OR_RETURN(auto learner, Socket::Bind("tcp://*:5555", max));
+//   PONDER_ASSIGN_OR_RETURN(std::optional<RawMessage> message,
+//                           learner->Receive(/*timeout_s=*/0.01));
+//   if (message) PONDER_RETURN_IF_ERROR(learner->SendTo(message->peer, reply));
+#ifndef PONDER_TRANSPORT_SOCKET_H_
+#define PONDER_TRANSPORT_SOCKET_H_
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <zmq.hpp>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "proto/ponder.pb.h"
+
+namespace ponder {
+
+struct RawMessage {
+  std::string peer;     // routing id of the sender (ROUTER only)
+  std::string payload;  // the encoded Envelope
+  // False if the frames were not one payload (plus the routing id); the
+  // payload is then the first data frame and should be counted as bad.
+  bool well_formed = true;
+};
+
+class Socket {
+ public:
+  // A ROUTER bound to `endpoint` (e.g. "tcp://*:5555"). ZMQ_MAXMSGSIZE is
+  // `max_message_bytes`.
+  static absl::StatusOr<std::unique_ptr<Socket>> Bind(
+      const std::string& endpoint, size_t max_message_bytes);
+  // A DEALER connecting to `endpoint` with routing id `identity`. ZeroMQ
+  // connects (and reconnects) in the background, so this succeeds before a
+  // learner exists.
+  static absl::StatusOr<std::unique_ptr<Socket>> Connect(
+      const std::string& endpoint, const std::string& identity,
+      size_t max_message_bytes);
+
+  // Waits up to `timeout_s` for one message; nullopt if none came.
+  absl::StatusOr<std::optional<RawMessage>> Receive(double timeout_s);
+
+  // DEALER: sends to the learner.
+  absl::Status Send(const proto::Envelope& envelope);
+  // ROUTER: sends to the peer with routing id `peer`; an error if that peer
+  // is gone.
+  absl::Status SendTo(const std::string& peer, const proto::Envelope& envelope);
+
+  // The endpoint actually bound (resolves a "*" port), or the one connected.
+  std::string endpoint() const;
+
+  // How long queued messages may still be sent after the socket closes.
+  void SetLinger(double seconds);
+
+ private:
+  Socket(zmq::socket_type type, size_t max_message_bytes);
+  absl::Status SendFrames(const std::string* peer,
+                          const proto::Envelope& envelope);
+
+  zmq::context_t context_;
+  zmq::socket_t socket_;
+  bool router_;
+  std::string endpoint_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_TRANSPORT_SOCKET_H_

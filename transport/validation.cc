@@ -1,0 +1,226 @@
+#include "transport/validation.h"
+
+#include <cmath>
+#include <string>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "net/parameters.h"
+#include "transport/convert.h"
+
+namespace ponder {
+namespace {
+
+using proto::Envelope;
+
+// Generous limits for the text fields of a Hello.
+constexpr size_t kMaxNameBytes = 256;
+constexpr int kMaxSettings = 256;
+constexpr size_t kMaxSettingBytes = 4096;
+// Any seconds figure beyond a year is nonsense.
+constexpr double kMaxSeconds = 365.0 * 24 * 3600;
+
+absl::Status Bad(absl::string_view what) {
+  return absl::InvalidArgumentError(std::string(what));
+}
+
+absl::Status CheckSeconds(absl::string_view what, double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0 || seconds > kMaxSeconds) {
+    return Bad(absl::StrCat(what, " is not a valid number of seconds"));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckSeconds(absl::string_view what,
+                          const proto::CategorySeconds& seconds) {
+  const CategorySeconds values = FromProto(seconds);
+  for (int i = 0; i < kNumTimeCategories; ++i) {
+    PONDER_RETURN_IF_ERROR(CheckSeconds(
+        absl::StrCat(what, ".", TimeCategoryName(static_cast<TimeCategory>(i))),
+        values.seconds[i]));
+  }
+  return absl::OkStatus();
+}
+
+template <typename Floats>
+bool AllFinite(const Floats& values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+absl::Status CheckHello(const proto::Hello& hello) {
+  if (hello.actor_name().size() > kMaxNameBytes ||
+      hello.env_name().size() > kMaxNameBytes) {
+    return Bad("hello: name too long");
+  }
+  if (hello.settings_size() > kMaxSettings)
+    return Bad("hello: too many settings");
+  for (const proto::Setting& setting : hello.settings()) {
+    if (setting.name().size() + setting.value().size() > kMaxSettingBytes) {
+      return Bad("hello: setting too long");
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
+                         int index) {
+  const std::string where = absl::StrCat("sample_batch: sample ", index);
+  if (sample.observation_size() != shape.network.observation_size) {
+    return Bad(absl::StrCat(where, " has ", sample.observation_size(),
+                            " observation values, expected ",
+                            shape.network.observation_size));
+  }
+  if (sample.policy_size() != shape.network.num_actions) {
+    return Bad(absl::StrCat(where, " has ", sample.policy_size(),
+                            " policy values, expected ",
+                            shape.network.num_actions));
+  }
+  if (!AllFinite(sample.observation()) || !AllFinite(sample.policy()) ||
+      !std::isfinite(sample.value())) {
+    return Bad(absl::StrCat(where, " holds a non-finite number"));
+  }
+  double sum = 0.0;
+  for (float p : sample.policy()) {
+    if (p < 0.0f) return Bad(absl::StrCat(where, " has a negative policy"));
+    sum += p;
+  }
+  if (std::abs(sum - 1.0) > 1e-3) {
+    return Bad(absl::StrCat(where, "'s policy sums to ", sum, ", not 1"));
+  }
+  if (sample.step() != index) {
+    return Bad(absl::StrCat(where, " claims step ", sample.step()));
+  }
+  if (sample.traces() < 0) return Bad(absl::StrCat(where, " has traces < 0"));
+  return CheckSeconds(absl::StrCat(where, " plan_seconds"),
+                      sample.plan_seconds());
+}
+
+absl::Status CheckSampleBatch(const proto::SampleBatch& batch,
+                              const WireShape& shape) {
+  if (batch.sequence() == 0) return Bad("sample_batch: sequence 0");
+  if (batch.episode() < 0) return Bad("sample_batch: negative episode");
+  if (batch.samples_size() > shape.max_episode_steps) {
+    return Bad(absl::StrCat("sample_batch: ", batch.samples_size(),
+                            " samples, more than the time limit ",
+                            shape.max_episode_steps));
+  }
+  for (int i = 0; i < batch.samples_size(); ++i) {
+    PONDER_RETURN_IF_ERROR(CheckSample(batch.samples(i), shape, i));
+  }
+  const proto::EpisodeResult& result = batch.result();
+  if (result.length() != batch.samples_size()) {
+    return Bad("sample_batch: result length differs from the samples");
+  }
+  if (!std::isfinite(result.total_return()) ||
+      !std::isfinite(result.traces_per_step()) ||
+      result.traces_per_step() < 0.0) {
+    return Bad("sample_batch: result holds a non-finite number");
+  }
+  if (result.weights_version_first() > result.weights_version_last()) {
+    return Bad("sample_batch: weights versions out of order");
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckWeights(const proto::Weights& weights,
+                          const WireShape& shape) {
+  if (static_cast<size_t>(weights.values_size()) != shape.parameter_count) {
+    return Bad(absl::StrCat("weights: ", weights.values_size(),
+                            " values, the network has ",
+                            shape.parameter_count));
+  }
+  if (!AllFinite(weights.values())) return Bad("weights: non-finite value");
+  const auto* bytes = reinterpret_cast<const uint8_t*>(weights.values().data());
+  if (Fnv1a64(
+          absl::MakeConstSpan(bytes, weights.values_size() * sizeof(float))) !=
+      weights.content_hash()) {
+    return Bad("weights: content hash does not match the values");
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckForLearner(const Envelope& envelope, const WireShape& shape) {
+  switch (envelope.body_case()) {
+    case Envelope::kHello:
+      return CheckHello(envelope.hello());
+    case Envelope::kSampleBatch:
+      return CheckSampleBatch(envelope.sample_batch(), shape);
+    case Envelope::kLedgerReport: {
+      const proto::LedgerReport& report = envelope.ledger_report();
+      PONDER_RETURN_IF_ERROR(CheckSeconds("ledger_report.wall", report.wall()));
+      PONDER_RETURN_IF_ERROR(CheckSeconds("ledger_report.cpu", report.cpu()));
+      if (report.bad_messages() < 0) return Bad("ledger_report: bad count");
+      return absl::OkStatus();
+    }
+    case Envelope::kWeightsAck:
+    case Envelope::kPing:
+      return absl::OkStatus();
+    default:
+      return Bad(absl::StrCat("the learner does not accept message type ",
+                              envelope.body_case()));
+  }
+}
+
+absl::Status CheckForActor(const Envelope& envelope, const WireShape& shape) {
+  switch (envelope.body_case()) {
+    case Envelope::kWelcome:
+      if (envelope.welcome().actor_index() < 0) {
+        return Bad("welcome: negative actor index");
+      }
+      return absl::OkStatus();
+    case Envelope::kWeights:
+      return CheckWeights(envelope.weights(), shape);
+    case Envelope::kStart:
+      if (!std::isfinite(envelope.start().remaining_seconds())) {
+        return Bad("start: non-finite remaining seconds");
+      }
+      return absl::OkStatus();
+    case Envelope::kRefusal:
+    case Envelope::kSampleAck:
+    case Envelope::kStop:
+    case Envelope::kPong:
+      return absl::OkStatus();
+    default:
+      return Bad(absl::StrCat("an actor does not accept message type ",
+                              envelope.body_case()));
+  }
+}
+
+}  // namespace
+
+absl::Status ValidateEnvelope(const Envelope& envelope, const WireShape& shape,
+                              Receiver receiver) {
+  if (envelope.protocol_version() != proto::PROTOCOL_VERSION_CURRENT) {
+    return Bad(absl::StrCat("protocol version ", envelope.protocol_version(),
+                            ", expected ",
+                            static_cast<int>(proto::PROTOCOL_VERSION_CURRENT)));
+  }
+  if (envelope.body_case() == Envelope::BODY_NOT_SET) {
+    return Bad("message without a body (unknown type?)");
+  }
+  return receiver == Receiver::kLearner ? CheckForLearner(envelope, shape)
+                                        : CheckForActor(envelope, shape);
+}
+
+absl::StatusOr<Envelope> DecodeEnvelope(absl::string_view bytes,
+                                        const WireShape& shape,
+                                        Receiver receiver) {
+  if (bytes.size() > shape.max_message_bytes) {
+    return Bad(absl::StrCat("message of ", bytes.size(),
+                            " bytes, more than the limit of ",
+                            shape.max_message_bytes));
+  }
+  Envelope envelope;
+  if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return Bad(
+        absl::StrCat("message of ", bytes.size(), " bytes does not parse"));
+  }
+  PONDER_RETURN_IF_ERROR(ValidateEnvelope(envelope, shape, receiver));
+  return envelope;
+}
+
+}  // namespace ponder
