@@ -1,2 +1,6 @@
-add_library(ponder_mcts INTERFACE)
-target_link_libraries(ponder_mcts INTERFACE ponder_envs ponder_net)
+add_library(ponder_mcts
+  exploration.cc
+  mcts.cc
+)
+target_link_libraries(ponder_mcts PUBLIC ponder_envs ponder_net
+  absl::function_ref absl::status absl::statusor absl::strings absl::span)

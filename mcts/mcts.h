@@ -194,7 +194,7 @@ class Mcts {
   std::vector<std::pair<int32_t, int32_t>> path_;  // (node, action)
   std::vector<double> observation_scratch_;
   std::vector<float> prior_scratch_;
-  std::vector<double> policy_scratch_;
+  std::vector<int32_t> order_;  // compaction's breadth-first queue
   std::vector<Node> spare_nodes_;
   std::vector<Edge> spare_edges_;
   std::vector<float> spare_observations_;

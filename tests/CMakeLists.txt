@@ -24,3 +24,4 @@ ponder_test(time_budget_test ../common/time_ledger_test.cc
 ponder_test(classic_parity_test classic_parity_test.cc LIBS ponder_envs)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
 ponder_test(env_bad_input_test env_bad_input_test.cc LIBS ponder_envs)
+ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
