@@ -1,0 +1,29 @@
+# Running experiments: child processes, `ponder run`'s launcher and progress
+# display, sweeps over n_mcts and seeds, their tables and figures.
+
+# plot/plot_sweep.py is compiled in, so `ponder plot` needs no source tree.
+set(PONDER_PLOT_SCRIPT_SOURCE ${CMAKE_SOURCE_DIR}/plot/plot_sweep.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PONDER_PLOT_SCRIPT_SOURCE})
+file(READ ${PONDER_PLOT_SCRIPT_SOURCE} PONDER_PLOT_SCRIPT)
+configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
+               @ONLY)
+
+add_library(ponder_experiment
+  child_process.cc
+  figures.cc
+  free_port.cc
+  interrupt.cc
+  policy_entropy.cc
+  progress_view.cc
+  status_line.cc
+  run_files.cc
+  run_launcher.cc
+  sweep_report.cc
+  sweep_runner.cc
+  sweep_spec.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
+)
+target_link_libraries(ponder_experiment PUBLIC
+  ponder_common ponder_net absl::status absl::statusor absl::strings
+  absl::str_format)

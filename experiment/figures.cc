@@ -1,0 +1,148 @@
+#include "experiment/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+#include "absl/status/status.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "common/file_util.h"
+#include "common/status_macros.h"
+#include "experiment/child_process.h"
+#include "experiment/plot_script.h"
+#include "experiment/run_files.h"
+#include "experiment/sweep_spec.h"
+
+namespace ponder {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMatplotlibMissing = 3;  // plot_sweep.py's exit code
+
+// checkpoints/t<SECONDS>.bin of a run, by time into the budget.
+std::vector<std::pair<double, std::string>> ListCheckpoints(
+    const std::string& run_dir) {
+  std::vector<std::pair<double, std::string>> found;
+  std::error_code error;
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(run_dir + "/checkpoints", error)) {
+    const std::string name = entry.path().filename().string();
+    double seconds = 0;
+    if (name.size() > 5 && name[0] == 't' && name.ends_with(".bin") &&
+        absl::SimpleAtod(name.substr(1, name.size() - 5), &seconds)) {
+      found.push_back({seconds, entry.path().string()});
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Up to `count` entries spread evenly, always keeping the first and last.
+template <typename T>
+std::vector<T> Spread(const std::vector<T>& all, int count) {
+  if (static_cast<int>(all.size()) <= count || count < 2) return all;
+  std::vector<T> chosen;
+  for (int i = 0; i < count; ++i) {
+    chosen.push_back(all[std::lround(i * (all.size() - 1.0) / (count - 1))]);
+  }
+  return chosen;
+}
+
+absl::Status WriteEntropyGrids(const std::string& sweep_dir,
+                               const SweepSpec& spec,
+                               const FigureOptions& options) {
+  const std::string data_dir = sweep_dir + "/figures/data";
+  std::error_code error;
+  fs::create_directories(data_dir, error);
+  if (error) {
+    return absl::InternalError(
+        absl::StrCat("cannot create ", data_dir, ": ", error.message()));
+  }
+  std::string index = "n_mcts,seed,time_s,max_entropy,file\n";
+  for (int n_mcts : spec.n_mcts) {
+    if (!options.entropy_n_mcts.empty() &&
+        std::find(options.entropy_n_mcts.begin(), options.entropy_n_mcts.end(),
+                  n_mcts) == options.entropy_n_mcts.end()) {
+      continue;
+    }
+    // The first finished seed: one run's network per budget.
+    for (int seed = 1; seed <= spec.seeds; ++seed) {
+      const std::string run_dir =
+          sweep_dir + "/runs/" + SweepRun{n_mcts, seed}.Name();
+      if (!RunFinished(run_dir)) continue;
+      for (const auto& [seconds, path] :
+           Spread(ListCheckpoints(run_dir), options.entropy_checkpoints)) {
+        PONDER_ASSIGN_OR_RETURN(EntropyGrid grid,
+                                ComputeEntropyGrid(path, options.grid));
+        const std::string file =
+            absl::StrFormat("entropy_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
+        PONDER_RETURN_IF_ERROR(
+            WriteFileAtomically(data_dir + "/" + file, EntropyGridCsv(grid)));
+        absl::StrAppend(
+            &index, absl::StrFormat("%d,%d,%g,%.6g,%s\n", n_mcts, seed, seconds,
+                                    std::log(grid.num_actions), file));
+      }
+      break;
+    }
+  }
+  return WriteFileAtomically(data_dir + "/entropy_index.csv", index);
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<std::string>> MakeFigures(
+    const std::string& sweep_dir, const FigureOptions& options) {
+  PONDER_ASSIGN_OR_RETURN(SweepSpec spec, ReadSweepSpec(sweep_dir));
+  std::error_code error;
+  if (!fs::exists(sweep_dir + "/sweep.csv", error)) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        sweep_dir, " has no sweep.csv yet: `ponder sweep` writes it"));
+  }
+  const std::string figures = sweep_dir + "/figures";
+  fs::create_directories(figures, error);
+  fs::create_directories(sweep_dir + "/logs", error);
+  if (error) {
+    return absl::InternalError(
+        absl::StrCat("cannot create ", figures, ": ", error.message()));
+  }
+  if (auto env = spec.settings.find("env");
+      env != spec.settings.end() && env->second == "racecar") {
+    PONDER_RETURN_IF_ERROR(WriteEntropyGrids(sweep_dir, spec, options));
+  }
+  const std::string script = figures + "/plot_sweep.py";
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(script, kPlotSweepScript));
+  const std::string log = sweep_dir + "/logs/plot.log";
+  PONDER_ASSIGN_OR_RETURN(
+      ChildProcess python,
+      ChildProcess::Spawn({.argv = {options.python, script, sweep_dir},
+                           .log_path = log,
+                           .name = "plot_sweep.py"}));
+  const int code = *python.WaitFor(1e9);
+  if (code == kMatplotlibMissing) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "matplotlib is missing for ", options.python,
+        " (Debian: apt-get install python3-matplotlib); see ", log));
+  }
+  if (code != 0) {
+    return absl::InternalError(absl::StrCat("plot_sweep.py exited with code ",
+                                            code, "; last lines of ", log,
+                                            ":\n", TailOfFile(log, 15)));
+  }
+  std::vector<std::string> written;
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(figures, error)) {
+    const std::string extension = entry.path().extension().string();
+    if (extension == ".png" || extension == ".svg") {
+      written.push_back(entry.path().string());
+    }
+  }
+  std::sort(written.begin(), written.end());
+  return written;
+}
+
+}  // namespace ponder

@@ -1,0 +1,37 @@
+// Makes a sweep's figures: `ponder plot DIR` and the end of `ponder sweep`.
+//
+//   PONDER_ASSIGN_OR_RETURN(std::vector<std::string> files,
+//                           MakeFigures("sweeps/cartpole", FigureOptions()));
+//
+// Needs DIR/sweep.json and DIR/sweep.csv (written by the sweep). For RaceCar
+// it first evaluates the policy network of kept checkpoints on a grid of
+// ball positions (policy_entropy.h) and writes the grids to
+// DIR/figures/data/. Then it writes plot/plot_sweep.py to
+// DIR/figures/plot_sweep.py and runs it with matplotlib, logging to
+// DIR/logs/plot.log. FailedPrecondition if matplotlib is missing.
+#ifndef PONDER_EXPERIMENT_FIGURES_H_
+#define PONDER_EXPERIMENT_FIGURES_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "experiment/policy_entropy.h"
+
+namespace ponder {
+
+struct FigureOptions {
+  std::string python = "/usr/bin/python3";  // Debian's, which has matplotlib
+  // RaceCar: the n_mcts values whose policy entropy is drawn; empty: all.
+  std::vector<int> entropy_n_mcts;
+  int entropy_checkpoints = 4;  // checkpoints per run, spread over the budget
+  EntropyGridOptions grid;
+};
+
+// The figure files written (PNG and SVG), sorted.
+absl::StatusOr<std::vector<std::string>> MakeFigures(
+    const std::string& sweep_dir, const FigureOptions& options);
+
+}  // namespace ponder
+
+#endif  // PONDER_EXPERIMENT_FIGURES_H_

@@ -1,0 +1,163 @@
+#include "experiment/run_launcher.h"
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <system_error>
+#include <thread>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "common/file_util.h"
+#include "common/json.h"
+#include "common/status_macros.h"
+#include "experiment/child_process.h"
+#include "experiment/free_port.h"
+#include "experiment/interrupt.h"
+#include "experiment/progress_view.h"
+#include "experiment/status_line.h"
+
+namespace ponder {
+namespace {
+
+constexpr int kLogTailLines = 20;
+constexpr int kBarWidth = 24;
+
+// Shows progress.json as it changes: a rewritten line on a terminal,
+// otherwise a plain line every few seconds and at every change of state.
+class ProgressDisplay {
+ public:
+  explicit ProgressDisplay(const RunLaunchOptions& options)
+      : path_(options.out_dir + "/progress.json"),
+        line_(options.display, options.rewrite_line,
+              options.plain_line_every_s) {}
+
+  void Update() {
+    absl::StatusOr<std::string> text = ReadFile(path_);
+    if (!text.ok()) return;  // not written yet
+    absl::StatusOr<Json> json = Json::Parse(*text);
+    if (!json.ok()) return;
+    absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
+    if (!progress.ok()) return;
+    line_.Show(FormatProgressLine(*progress, kBarWidth),
+               /*force=*/progress->state != last_state_);
+    last_state_ = progress->state;
+  }
+
+  void Close() { line_.Close(); }
+  void Say(const std::string& message) { line_.Say(message); }
+
+ private:
+  std::string path_;
+  StatusLine line_;
+  std::string last_state_;
+};
+
+absl::Status ChildFailed(ChildProcess& child, int code) {
+  return absl::InternalError(absl::StrCat(
+      child.name(), " exited with code ", code, "; last lines of ",
+      child.log_path(), ":\n", TailOfFile(child.log_path(), kLogTailLines)));
+}
+
+void StopAll(std::vector<ChildProcess>& children, double grace_s) {
+  for (ChildProcess& child : children) child.Signal(SIGTERM);
+  for (ChildProcess& child : children) child.Stop(grace_s);
+}
+
+}  // namespace
+
+absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
+  if (options.out_dir.empty()) {
+    return absl::InvalidArgumentError("LaunchRun: out_dir is required");
+  }
+  if (options.actors < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--actors must be at least 1, got ", options.actors));
+  }
+  const std::string logs = options.out_dir + "/logs";
+  std::error_code error;
+  std::filesystem::create_directories(logs, error);
+  if (error) {
+    return absl::InternalError(
+        absl::StrCat("cannot create ", logs, ": ", error.message()));
+  }
+  PONDER_ASSIGN_OR_RETURN(int port, FreeLoopbackPort());
+  const std::string endpoint = absl::StrCat("tcp://127.0.0.1:", port);
+
+  std::vector<std::string> learner_argv = {
+      options.binary, "learner", "--bind=" + endpoint,
+      absl::StrCat("--actors=", options.actors), "--out=" + options.out_dir};
+  learner_argv.insert(learner_argv.end(), options.experiment_args.begin(),
+                      options.experiment_args.end());
+  PONDER_ASSIGN_OR_RETURN(
+      ChildProcess learner,
+      ChildProcess::Spawn({.argv = learner_argv,
+                           .log_path = logs + "/learner.log",
+                           .name = "learner"}));
+  std::vector<ChildProcess> actors;
+  for (int i = 0; i < options.actors; ++i) {
+    const std::string name = absl::StrCat("actor-", i);
+    std::vector<std::string> argv = {options.binary, "actor",
+                                     "--connect=" + endpoint,
+                                     "--actor_name=" + name};
+    argv.insert(argv.end(), options.experiment_args.begin(),
+                options.experiment_args.end());
+    absl::StatusOr<ChildProcess> actor = ChildProcess::Spawn(
+        {.argv = argv, .log_path = logs + "/" + name + ".log", .name = name});
+    if (!actor.ok()) {
+      learner.Stop(options.learner_report_grace_s);
+      StopAll(actors, 1.0);
+      return actor.status();
+    }
+    actors.push_back(*std::move(actor));
+  }
+
+  ProgressDisplay display(options);
+  display.Say(absl::StrCat("run ", options.out_dir, ": learner on ", endpoint,
+                           ", ", options.actors, " actor(s); logs in ", logs));
+  const auto poll = std::chrono::duration<double>(options.poll_every_s);
+  while (true) {
+    display.Update();
+    if (InterruptRequested()) {
+      display.Say("interrupted: asking the learner to write its report");
+      learner.Stop(options.learner_report_grace_s);
+      StopAll(actors, 1.0);
+      return RunOutcome{.interrupted = true};
+    }
+    if (std::optional<int> code = learner.Poll(); code.has_value()) {
+      if (*code != 0) {
+        StopAll(actors, 1.0);
+        display.Close();
+        return ChildFailed(learner, *code);
+      }
+      for (ChildProcess& actor : actors) {
+        actor.WaitFor(options.actor_exit_grace_s);
+      }
+      for (ChildProcess& actor : actors) {
+        const int actor_code = actor.Stop(1.0);
+        if (actor_code != 0) {
+          display.Say(absl::StrCat("note: ", actor.name(), " exited with code ",
+                                   actor_code, " after the learner finished (",
+                                   actor.log_path(), ")"));
+        }
+      }
+      display.Update();
+      display.Close();
+      return RunOutcome{};
+    }
+    for (ChildProcess& actor : actors) {
+      std::optional<int> code = actor.Poll();
+      if (code.has_value() && *code != 0) {
+        learner.Stop(options.learner_report_grace_s);
+        StopAll(actors, 1.0);
+        display.Close();
+        return ChildFailed(actor, *code);
+      }
+    }
+    std::this_thread::sleep_for(poll);
+  }
+}
+
+}  // namespace ponder

@@ -1,0 +1,57 @@
+// Starts one experiment as a learner and N actors on loopback, shows its
+// progress and waits for it: the engine behind `ponder run`.
+//
+//   RunLaunchOptions options;
+//   options.out_dir = "runs/cartpole-8";
+//   options.actors = 2;
+//   options.experiment_args = {"--env=cartpole", "--n_mcts=8", ...};
+//   PONDER_ASSIGN_OR_RETURN(RunOutcome outcome, LaunchRun(options));
+//
+// The caller validates the settings first and makes sure out_dir does not
+// hold a run; LaunchRun creates out_dir and out_dir/logs, picks a free port,
+// starts `BINARY learner --bind=tcp://127.0.0.1:PORT --actors=N --out=DIR
+// ARGS` and N x `BINARY actor --connect=tcp://127.0.0.1:PORT
+// --actor_name=actor-i ARGS`, each logging to out_dir/logs/<name>.log.
+//
+// If a child fails, the others are stopped (the learner with SIGTERM first,
+// so it writes what it recorded) and the error names the child and quotes
+// the tail of its log. On SIGINT/SIGTERM (see interrupt.h) the learner gets
+// SIGTERM and writes its report, then the actors are stopped.
+#ifndef PONDER_EXPERIMENT_RUN_LAUNCHER_H_
+#define PONDER_EXPERIMENT_RUN_LAUNCHER_H_
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+namespace ponder {
+
+struct RunLaunchOptions {
+  std::string binary = "/proc/self/exe";  // the `ponder` executable
+  std::string out_dir;                    // required
+  int actors = 1;                         // >= 1
+  // Experiment flags ("--name=value") given to the learner and every actor.
+  std::vector<std::string> experiment_args;
+  // Where progress goes; nullptr shows none.
+  FILE* display = stdout;
+  // Rewrite one line in place (a terminal) rather than print plain lines.
+  bool rewrite_line = false;
+  double plain_line_every_s = 5.0;  // between plain progress lines
+  double poll_every_s = 0.2;        // how often children and progress are read
+  // After the learner ends, how long actors get to notice and exit.
+  double actor_exit_grace_s = 5.0;
+  // How long the learner gets after SIGTERM to write its report.
+  double learner_report_grace_s = 10.0;
+};
+
+struct RunOutcome {
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM
+};
+
+absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options);
+
+}  // namespace ponder
+
+#endif  // PONDER_EXPERIMENT_RUN_LAUNCHER_H_

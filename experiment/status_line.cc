@@ -1,0 +1,40 @@
+#include "experiment/status_line.h"
+
+#include <chrono>
+
+namespace ponder {
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+void StatusLine::Show(const std::string& line, bool force) {
+  if (out_ == nullptr) return;
+  if (rewrite_) {
+    std::fprintf(out_, "\r%s\x1b[K", line.c_str());
+    line_open_ = true;
+  } else if (force || Now() - last_plain_ >= plain_every_s_) {
+    std::fprintf(out_, "%s\n", line.c_str());
+    last_plain_ = Now();
+  }
+  std::fflush(out_);
+}
+
+void StatusLine::Say(const std::string& message) {
+  if (out_ == nullptr) return;
+  Close();
+  std::fprintf(out_, "%s\n", message.c_str());
+  std::fflush(out_);
+}
+
+void StatusLine::Close() {
+  if (line_open_ && out_ != nullptr) std::fputc('\n', out_);
+  line_open_ = false;
+}
+
+}  // namespace ponder

@@ -1,0 +1,199 @@
+#include "experiment/sweep_report.h"
+
+#include <cmath>
+#include <map>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "common/file_util.h"
+#include "common/status_macros.h"
+
+namespace ponder {
+namespace {
+
+std::string Optional(const std::optional<double>& value, const char* format) {
+  return value.has_value() ? absl::StrFormat(format, *value) : std::string("");
+}
+
+void AddSplit(const TimeSplit& from, double weight, TimeSplit* to) {
+  to->plan += weight * from.plan;
+  to->act += weight * from.act;
+  to->learn += weight * from.learn;
+  to->messaging += weight * from.messaging;
+  to->waiting += weight * from.waiting;
+  to->other += weight * from.other;
+  to->total += weight * from.total;
+}
+
+std::string Share(double part, double total) {
+  return total > 0 ? absl::StrFormat("%.1f (%.0f%%)", part, 100 * part / total)
+                   : absl::StrFormat("%.1f", part);
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const SweepSpec& spec) {
+  std::vector<RunRecord> records;
+  for (const SweepRun& run : spec.Runs()) {
+    const std::string dir = "runs/" + run.Name();
+    const std::string path = sweep_dir + "/" + dir;
+    if (!RunFinished(path)) continue;
+    RunRecord record;
+    record.run = run;
+    record.dir = dir;
+    PONDER_ASSIGN_OR_RETURN(record.summary, ReadRunSummary(path));
+    PONDER_ASSIGN_OR_RETURN(record.split,
+                            ReadTimeSplit(path, record.summary.budget_kind));
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+MeanAndError MeanWithError(const std::vector<double>& values) {
+  MeanAndError result;
+  if (values.empty()) return result;
+  double sum = 0.0;
+  for (double value : values) sum += value;
+  result.mean = sum / values.size();
+  if (values.size() >= 2) {
+    double squares = 0.0;
+    for (double value : values) {
+      squares += (value - result.mean) * (value - result.mean);
+    }
+    const double variance = squares / (values.size() - 1);
+    result.standard_error = std::sqrt(variance / values.size());
+  }
+  return result;
+}
+
+std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
+  std::map<int, std::vector<const RunRecord*>> by_budget;
+  for (const RunRecord& record : runs) {
+    by_budget[record.run.n_mcts].push_back(&record);
+  }
+  std::vector<BudgetRow> rows;
+  for (const auto& [n_mcts, records] : by_budget) {
+    BudgetRow row;
+    row.n_mcts = n_mcts;
+    row.runs = static_cast<int>(records.size());
+    std::vector<double> finals;
+    const double weight = 1.0 / records.size();
+    for (const RunRecord* record : records) {
+      if (record->summary.final_performance.has_value()) {
+        finals.push_back(*record->summary.final_performance);
+      }
+      row.mean_episodes += weight * record->summary.episodes;
+      row.mean_real_steps += weight * record->summary.real_steps;
+      AddSplit(record->split, weight, &row.mean_split);
+    }
+    row.runs_with_final = static_cast<int>(finals.size());
+    if (!finals.empty()) {
+      MeanAndError stats = MeanWithError(finals);
+      row.mean_final = stats.mean;
+      row.standard_error = stats.standard_error;
+    }
+    rows.push_back(row);
+  }
+  BudgetRow* best = nullptr;
+  for (BudgetRow& row : rows) {
+    if (row.mean_final.has_value() &&
+        (best == nullptr || *row.mean_final > *best->mean_final)) {
+      best = &row;
+    }
+  }
+  if (best != nullptr) best->best = true;
+  return rows;
+}
+
+absl::Status WriteSweepCsv(const std::string& path,
+                           const std::vector<RunRecord>& runs) {
+  std::string text =
+      "n_mcts,seed,final_performance,final_window_episodes,episodes,"
+      "unfinished_episodes,real_steps,traces,updates,weights_version,"
+      "samples_dropped,bad_messages,overshoot_s,budget_s,budget_kind,plan_s,"
+      "act_s,learn_s,messaging_s,waiting_s,other_s,total_s,dir\n";
+  for (const RunRecord& r : runs) {
+    const RunSummary& s = r.summary;
+    absl::StrAppend(
+        &text,
+        absl::StrFormat(
+            "%d,%d,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.6g,%g,%s,", r.run.n_mcts,
+            r.run.seed, Optional(s.final_performance, "%.17g"),
+            s.final_window_episodes, s.episodes, s.unfinished_episodes,
+            s.real_steps, s.traces, s.updates, s.weights_version,
+            s.samples_dropped, s.bad_messages, s.overshoot_s, s.budget_s,
+            s.budget_kind),
+        absl::StrFormat("%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", r.split.plan,
+                        r.split.act, r.split.learn, r.split.messaging,
+                        r.split.waiting, r.split.other, r.split.total, r.dir));
+  }
+  return WriteFileAtomically(path, text);
+}
+
+absl::Status WriteResultsMarkdown(const std::string& path,
+                                  const SweepSpec& spec,
+                                  const std::vector<BudgetRow>& rows,
+                                  const std::vector<RunRecord>& runs,
+                                  const std::vector<std::string>& notes) {
+  std::string text = "# Sweep results\n\n";
+  for (const std::string& note : notes) absl::StrAppend(&text, note, "\n\n");
+  absl::StrAppend(&text, "Settings shared by every run:");
+  for (const std::string& arg : spec.SettingArgs()) {
+    absl::StrAppend(&text, " `", arg, "`");
+  }
+  absl::StrAppend(
+      &text, "; seeds 1..", spec.seeds, ".\n\n",
+      "Final performance: mean return of the episodes that finished in the "
+      "last 15% of the budget (the paper's figure); mean +- standard error "
+      "over seeds. **Bold**: the best budget.\n\n",
+      "| n_mcts | runs | final performance | +- s.e. | episodes / run | "
+      "real steps / run |\n|---|---|---|---|---|---|\n");
+  for (const BudgetRow& row : rows) {
+    std::string mean = Optional(row.mean_final, "%.2f");
+    if (mean.empty()) mean = "n/a";
+    if (row.best) mean = absl::StrCat("**", mean, "** (best)");
+    std::string runs_text = absl::StrCat(row.runs);
+    if (row.runs_with_final != row.runs) {
+      absl::StrAppend(&runs_text, " (", row.runs_with_final,
+                      " with episodes in the final window)");
+    }
+    absl::StrAppend(&text, "| ", row.n_mcts, " | ", runs_text, " | ", mean,
+                    " | ", Optional(row.standard_error, "%.2f"), " | ",
+                    absl::StrFormat("%.1f", row.mean_episodes), " | ",
+                    absl::StrFormat("%.0f", row.mean_real_steps), " |\n");
+  }
+  absl::StrAppend(
+      &text,
+      "\n## Where the time went\n\nSeconds per run in the clock the budget "
+      "charges, summed over the run's processes (learner and actors), with "
+      "the share of that sum. In the sync schedule the learner waits while "
+      "an actor plans and the actor waits while the learner trains, so "
+      "waiting is large by design.\n\n",
+      "| n_mcts | plan | act | learn | messaging | waiting | other | total |\n"
+      "|---|---|---|---|---|---|---|---|\n");
+  for (const BudgetRow& row : rows) {
+    const TimeSplit& s = row.mean_split;
+    absl::StrAppend(&text, "| ", row.n_mcts, " | ", Share(s.plan, s.total),
+                    " | ", Share(s.act, s.total), " | ",
+                    Share(s.learn, s.total), " | ", Share(s.messaging, s.total),
+                    " | ", Share(s.waiting, s.total), " | ",
+                    Share(s.other, s.total), " | ",
+                    absl::StrFormat("%.1f", s.total), " |\n");
+  }
+  absl::StrAppend(&text,
+                  "\n## Runs\n\n| run | n_mcts | seed | final performance | "
+                  "episodes | real steps | traces | updates | overshoot s |\n"
+                  "|---|---|---|---|---|---|---|---|---|\n");
+  for (const RunRecord& r : runs) {
+    std::string final_text = Optional(r.summary.final_performance, "%.2f");
+    absl::StrAppend(&text, "| ", r.dir, " | ", r.run.n_mcts, " | ", r.run.seed,
+                    " | ", final_text.empty() ? "n/a" : final_text, " | ",
+                    r.summary.episodes, " | ", r.summary.real_steps, " | ",
+                    r.summary.traces, " | ", r.summary.updates, " | ",
+                    absl::StrFormat("%.3f", r.summary.overshoot_s), " |\n");
+  }
+  return WriteFileAtomically(path, text);
+}
+
+}  // namespace ponder

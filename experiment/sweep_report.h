@@ -1,0 +1,76 @@
+// Aggregates a sweep's finished runs into sweep.csv (one row per run) and
+// results.md (per n_mcts: mean and standard error over seeds of the final
+// performance, the best marked, episodes and real steps per run, and where
+// the time went).
+//
+//   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
+//                           CollectFinishedRuns(sweep_dir, spec));
+//   std::vector<BudgetRow> rows = AggregateByBudget(runs);
+//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir + "/sweep.csv", runs));
+//   PONDER_RETURN_IF_ERROR(WriteResultsMarkdown(sweep_dir + "/results.md",
+//                                               spec, rows, runs, notes));
+#ifndef PONDER_EXPERIMENT_SWEEP_REPORT_H_
+#define PONDER_EXPERIMENT_SWEEP_REPORT_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "experiment/run_files.h"
+#include "experiment/sweep_spec.h"
+
+namespace ponder {
+
+struct RunRecord {
+  SweepRun run;
+  std::string dir;  // relative to the sweep directory, e.g. "runs/n8-s1"
+  RunSummary summary;
+  TimeSplit split;  // in the clock the budget charges (wall or cpu)
+};
+
+// One line of the results table.
+struct BudgetRow {
+  int n_mcts = 0;
+  int runs = 0;  // finished runs aggregated
+  // Over the runs whose final window held an episode; none if no run's did.
+  std::optional<double> mean_final;
+  std::optional<double> standard_error;  // needs two such runs
+  int runs_with_final = 0;
+  double mean_episodes = 0.0;
+  double mean_real_steps = 0.0;
+  TimeSplit mean_split;  // seconds per run
+  bool best = false;     // highest mean_final of the table
+};
+
+// The finished runs of `spec` under `sweep_dir`/runs, in spec order. A run
+// without a finished summary is left out; a finished run whose files do not
+// parse is an error naming the file.
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const SweepSpec& spec);
+
+// One row per n_mcts present in `runs`, ascending; marks the best.
+std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs);
+
+// Sample mean and standard error (sample standard deviation / sqrt(n));
+// the error is none for fewer than two values.
+struct MeanAndError {
+  double mean = 0.0;
+  std::optional<double> standard_error;
+};
+MeanAndError MeanWithError(const std::vector<double>& values);
+
+absl::Status WriteSweepCsv(const std::string& path,
+                           const std::vector<RunRecord>& runs);
+
+// `notes` are printed under the title (e.g. how the runs shared the
+// machine).
+absl::Status WriteResultsMarkdown(const std::string& path,
+                                  const SweepSpec& spec,
+                                  const std::vector<BudgetRow>& rows,
+                                  const std::vector<RunRecord>& runs,
+                                  const std::vector<std::string>& notes);
+
+}  // namespace ponder
+
+#endif  // PONDER_EXPERIMENT_SWEEP_REPORT_H_

@@ -1,0 +1,191 @@
+#include "experiment/sweep_runner.h"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <numeric>
+#include <system_error>
+#include <thread>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "common/file_util.h"
+#include "common/json.h"
+#include "common/status_macros.h"
+#include "experiment/child_process.h"
+#include "experiment/interrupt.h"
+#include "experiment/run_files.h"
+#include "experiment/status_line.h"
+
+namespace ponder {
+namespace {
+
+constexpr int kLogTailLines = 12;
+
+double Now() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string Duration(double seconds) {
+  seconds = std::max(0.0, seconds);
+  const int total = static_cast<int>(std::lround(seconds));
+  if (total >= 3600) {
+    return absl::StrFormat("%dh%02dm", total / 3600, total / 60 % 60);
+  }
+  if (total >= 60) return absl::StrFormat("%dm%02ds", total / 60, total % 60);
+  return absl::StrFormat("%ds", total);
+}
+
+struct ActiveRun {
+  SweepRun run;
+  std::string dir;
+  ChildProcess child;
+  double started = 0.0;
+};
+
+// "12.3/20 s" from the run's progress.json, or "starting".
+std::string RunPosition(const std::string& dir) {
+  absl::StatusOr<std::string> text = ReadFile(dir + "/progress.json");
+  if (!text.ok()) return "starting";
+  absl::StatusOr<Json> json = Json::Parse(*text);
+  if (!json.ok()) return "starting";
+  absl::StatusOr<double> time = json->GetNumber("time_s");
+  absl::StatusOr<double> budget = json->GetNumber("budget_s");
+  if (!time.ok() || !budget.ok()) return "starting";
+  return absl::StrFormat("%.0f/%g s", *time, *budget);
+}
+
+}  // namespace
+
+absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
+  if (options.parallel < 1) {
+    return absl::InvalidArgumentError("--parallel must be at least 1");
+  }
+  const std::string logs = options.out_dir + "/logs";
+  std::error_code error;
+  std::filesystem::create_directories(options.out_dir + "/runs", error);
+  if (!error) std::filesystem::create_directories(logs, error);
+  if (error) {
+    return absl::InternalError(absl::StrCat(
+        "cannot create folders in ", options.out_dir, ": ", error.message()));
+  }
+
+  SweepRunnerReport report;
+  std::deque<SweepRun> pending;
+  for (const SweepRun& run : options.spec.Runs()) {
+    const std::string dir = options.out_dir + "/runs/" + run.Name();
+    if (RunFinished(dir)) {
+      ++report.skipped;
+    } else {
+      pending.push_back(run);
+    }
+  }
+  const int total = report.skipped + static_cast<int>(pending.size());
+  StatusLine display(options.display, options.rewrite_line,
+                     options.plain_line_every_s);
+  display.Say(absl::StrCat("sweep ", options.out_dir, ": ", total, " runs, ",
+                           report.skipped, " already finished, ",
+                           pending.size(), " to run, ", options.parallel,
+                           " at a time"));
+
+  std::vector<ActiveRun> active;
+  std::vector<double> durations;
+  auto start_next = [&]() -> absl::Status {
+    SweepRun run = pending.front();
+    pending.pop_front();
+    const std::string dir = options.out_dir + "/runs/" + run.Name();
+    std::error_code remove_error;
+    std::filesystem::remove_all(dir, remove_error);  // an unfinished attempt
+    if (remove_error) {
+      return absl::InternalError(
+          absl::StrCat("cannot clear ", dir, ": ", remove_error.message()));
+    }
+    std::vector<std::string> argv = {options.binary, "run", "--out=" + dir,
+                                     absl::StrCat("--n_mcts=", run.n_mcts),
+                                     absl::StrCat("--seed=", run.seed)};
+    for (std::string& arg : options.spec.SettingArgs()) {
+      argv.push_back(std::move(arg));
+    }
+    const std::string log = logs + "/" + run.Name() + ".log";
+    std::filesystem::remove(log, remove_error);
+    PONDER_ASSIGN_OR_RETURN(
+        ChildProcess child,
+        ChildProcess::Spawn(
+            {.argv = argv, .log_path = log, .name = run.Name()}));
+    active.push_back({run, dir, std::move(child), Now()});
+    return absl::OkStatus();
+  };
+
+  while (!pending.empty() || !active.empty()) {
+    if (InterruptRequested()) {
+      display.Say(
+          "interrupted: stopping the running runs (they keep what "
+          "they recorded and are redone next time)");
+      for (ActiveRun& a : active) a.child.Signal(SIGINT);
+      for (ActiveRun& a : active) a.child.Stop(30.0);
+      report.interrupted = true;
+      return report;
+    }
+    while (!pending.empty() &&
+           static_cast<int>(active.size()) < options.parallel) {
+      PONDER_RETURN_IF_ERROR(start_next());
+    }
+    for (auto it = active.begin(); it != active.end();) {
+      std::optional<int> code = it->child.Poll();
+      if (!code.has_value()) {
+        ++it;
+        continue;
+      }
+      if (*code == 0 && RunFinished(it->dir)) {
+        ++report.finished;
+        durations.push_back(Now() - it->started);
+      } else {
+        const std::string failure = absl::StrCat(
+            it->run.Name(), ": exited with code ", *code,
+            " without a finished summary; last lines of ", it->child.log_path(),
+            ":\n", TailOfFile(it->child.log_path(), kLogTailLines));
+        display.Say(failure);
+        report.failures.push_back(failure);
+      }
+      it = active.erase(it);
+    }
+    const double expected =
+        durations.empty()
+            ? options.expected_run_s
+            : std::accumulate(durations.begin(), durations.end(), 0.0) /
+                  durations.size();
+    double work_left = expected * pending.size();
+    std::vector<std::string> running;
+    for (const ActiveRun& a : active) {
+      work_left += std::max(0.0, expected - (Now() - a.started));
+      running.push_back(
+          absl::StrCat(a.run.Name(), " (", RunPosition(a.dir), ")"));
+    }
+    const int done = report.skipped + report.finished +
+                     static_cast<int>(report.failures.size());
+    display.Show(absl::StrCat("sweep: ", done, "/", total, " runs done",
+                              running.empty() ? "" : " | running ",
+                              absl::StrJoin(running, ", "), " | about ",
+                              Duration(work_left / options.parallel), " left"),
+                 /*force=*/false);
+    if (!pending.empty() || !active.empty()) {
+      std::this_thread::sleep_for(
+          std::chrono::duration<double>(options.poll_every_s));
+    }
+  }
+  display.Say(absl::StrCat("sweep: ", report.skipped + report.finished, "/",
+                           total, " runs finished (", report.skipped,
+                           " before this invocation), ", report.failures.size(),
+                           " failed"));
+  return report;
+}
+
+}  // namespace ponder

@@ -1,0 +1,54 @@
+// Runs the (n_mcts, seed) grid of a sweep as `ponder run` children, skipping
+// finished runs, and shows overall progress: the engine behind `ponder
+// sweep` (which then aggregates with sweep_report.h).
+//
+//   SweepRunnerOptions options;
+//   options.out_dir = "sweeps/cartpole";
+//   options.spec = spec;
+//   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
+//
+// Run r lives in out_dir/runs/<r.Name()> and logs its own output (plain
+// progress lines and its summary) to out_dir/logs/<r.Name()>.log. A run
+// counts as done iff its summary.json says finished; any other folder left
+// by an earlier invocation is cleared and the run redone. A failed run does
+// not stop the sweep: it is reported and redone by the next invocation.
+// On SIGINT/SIGTERM the running children get SIGINT (they stop cleanly and
+// keep what they recorded) and RunSweep returns with `interrupted` set.
+#ifndef PONDER_EXPERIMENT_SWEEP_RUNNER_H_
+#define PONDER_EXPERIMENT_SWEEP_RUNNER_H_
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "experiment/sweep_spec.h"
+
+namespace ponder {
+
+struct SweepRunnerOptions {
+  std::string binary = "/proc/self/exe";  // the `ponder` executable
+  std::string out_dir;                    // required
+  SweepSpec spec;                         // required
+  int parallel = 1;                       // runs at a time, >= 1
+  // Expected seconds of one run before any has been timed here.
+  double expected_run_s = 60.0;
+  FILE* display = stdout;     // nullptr shows nothing
+  bool rewrite_line = false;  // a terminal: one line rewritten in place
+  double plain_line_every_s = 10.0;
+  double poll_every_s = 0.2;
+};
+
+struct SweepRunnerReport {
+  int skipped = 0;   // already finished before this invocation
+  int finished = 0;  // finished by this invocation
+  // "n8-s2: <error>" for runs that failed or did not finish.
+  std::vector<std::string> failures;
+  bool interrupted = false;
+};
+
+absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options);
+
+}  // namespace ponder
+
+#endif  // PONDER_EXPERIMENT_SWEEP_RUNNER_H_

@@ -1,0 +1,167 @@
+#include "experiment/sweep_spec.h"
+
+#include <algorithm>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
+#include "common/file_util.h"
+#include "common/status_macros.h"
+
+namespace ponder {
+
+std::string SweepRun::Name() const {
+  return absl::StrCat("n", n_mcts, "-s", seed);
+}
+
+std::vector<SweepRun> SweepSpec::Runs() const {
+  std::vector<SweepRun> runs;
+  for (int n : n_mcts) {
+    for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed});
+  }
+  return runs;
+}
+
+std::vector<std::string> SweepSpec::SettingArgs() const {
+  std::vector<std::string> args;
+  for (const auto& [name, value] : settings) {
+    args.push_back(absl::StrCat("--", name, "=", value));
+  }
+  return args;
+}
+
+Json SweepSpec::ToJson() const {
+  Json grid = Json::Array();
+  for (int n : n_mcts) grid.Append(n);
+  Json shared = Json::Object();
+  for (const auto& [name, value] : settings) shared.Set(name, value);
+  Json json = Json::Object();
+  json.Set("n_mcts", std::move(grid))
+      .Set("seeds", seeds)
+      .Set("settings", std::move(shared));
+  return json;
+}
+
+absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
+  SweepSpec spec;
+  PONDER_ASSIGN_OR_RETURN(const Json* grid, json.GetArray("n_mcts"));
+  for (const Json& n : grid->array()) {
+    if (!n.is_number() || n.number() < 1) {
+      return absl::InvalidArgumentError("'n_mcts' must hold integers >= 1");
+    }
+    spec.n_mcts.push_back(static_cast<int>(n.number()));
+  }
+  PONDER_ASSIGN_OR_RETURN(double seeds, json.GetNumber("seeds"));
+  spec.seeds = static_cast<int>(seeds);
+  PONDER_ASSIGN_OR_RETURN(const Json* shared, json.GetObject("settings"));
+  for (size_t i = 0; i < shared->size(); ++i) {
+    const Json& value = shared->array()[i];
+    if (!value.is_string()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("setting '", shared->keys()[i], "' is not a string"));
+    }
+    spec.settings[shared->keys()[i]] = value.string_value();
+  }
+  return spec;
+}
+
+absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
+  const std::string path = sweep_dir + "/sweep.json";
+  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  absl::StatusOr<Json> json = Json::Parse(text);
+  absl::StatusOr<SweepSpec> spec =
+      json.ok() ? SweepSpec::FromJson(*json) : json.status();
+  if (!spec.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(path, ": ", spec.status().message()));
+  }
+  return spec;
+}
+
+absl::Status WriteSweepSpec(const std::string& sweep_dir,
+                            const SweepSpec& spec) {
+  return WriteFileAtomically(sweep_dir + "/sweep.json",
+                             spec.ToJson().Dump() + "\n");
+}
+
+absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
+  std::vector<int> values;
+  for (absl::string_view item :
+       absl::StrSplit(absl::string_view(text.data(), text.size()), ',')) {
+    item = absl::StripAsciiWhitespace(item);
+    int value = 0;
+    if (!absl::SimpleAtoi(item, &value) || value < 1) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--n_mcts must be a comma-separated list of integers >= 1, got '",
+          std::string(text), "'"));
+    }
+    values.push_back(value);
+  }
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
+absl::Status CheckSameSettings(const SweepSpec& stored,
+                               const SweepSpec& current) {
+  auto describe = [](const std::map<std::string, std::string>& settings,
+                     const std::string& name) {
+    auto it = settings.find(name);
+    return it == settings.end() ? std::string("(not set)")
+                                : absl::StrCat("--", name, "=", it->second);
+  };
+  std::vector<std::string> names;
+  for (const auto& [name, value] : stored.settings) names.push_back(name);
+  for (const auto& [name, value] : current.settings) names.push_back(name);
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const std::string before = describe(stored.settings, name);
+    const std::string now = describe(current.settings, name);
+    if (before != now) {
+      return absl::FailedPreconditionError(
+          absl::StrCat("this sweep directory was run with ", before,
+                       " but this command "
+                       "has ",
+                       now,
+                       "; runs under different settings are not mixed: use "
+                       "the same settings or another --out"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<SweepPreset> FindPreset(std::string_view name) {
+  // Grids bracket the paper's best budgets (8, 32, 32); RaceCar's is the
+  // grid of the original's recorded runs plus 8 below it. The exploration
+  // schedule is left to the flags' defaults, which are the paper's per
+  // environment.
+  static const auto* presets = new std::vector<SweepPreset>{
+      {"paper-cartpole",
+       500.0,
+       {1, 2, 4, 8, 16, 32, 64},
+       3,
+       {{"env", "cartpole"}, {"schedule", "sync"}}},
+      {"paper-mountaincar",
+       150.0 * 60,
+       {4, 8, 16, 32, 64, 128},
+       3,
+       {{"env", "mountaincar"}, {"reward", "paper"}, {"schedule", "sync"}}},
+      {"paper-racecar",
+       270.0 * 60,
+       {8, 16, 32, 64, 128},
+       3,
+       {{"env", "racecar"}, {"episode", "paper"}, {"schedule", "sync"}}},
+  };
+  std::vector<std::string> known;
+  for (const SweepPreset& preset : *presets) {
+    if (preset.name == name) return preset;
+    known.push_back(preset.name);
+  }
+  return absl::NotFoundError(
+      absl::StrCat("--preset: unknown preset '", std::string(name),
+                   "' (known: ", absl::StrJoin(known, ", "), ")"));
+}
+
+}  // namespace ponder
