@@ -3,3 +3,6 @@ function(ponder_benchmark name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
 endfunction()
+
+ponder_benchmark(env_bench env_bench.cc)
+target_link_libraries(env_bench PRIVATE ponder_envs)
