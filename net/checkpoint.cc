@@ -1,13 +1,10 @@
 #include "net/checkpoint.h"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "absl/strings/str_cat.h"
+#include "common/file_util.h"
+#include "common/status_macros.h"
 #include "net/layout.h"
 
 namespace ponder {
@@ -89,36 +86,11 @@ absl::Status WriteCheckpoint(const std::string& path,
   AppendFloats(bytes, checkpoint.adam_v);
   Append(bytes, Checksum(bytes, bytes.size()));
 
-  const std::string temporary = absl::StrCat(path, ".tmp.", getpid());
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) {
-    return absl::UnavailableError(
-        absl::StrCat("cannot create checkpoint file ", temporary));
-  }
-  const bool written =
-      std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() &&
-      std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(temporary.c_str());
-    return absl::UnavailableError(
-        absl::StrCat("cannot write checkpoint file ", temporary));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return absl::UnavailableError(
-        absl::StrCat("cannot rename ", temporary, " to ", path));
-  }
-  return absl::OkStatus();
+  return WriteFileAtomically(path, bytes);
 }
 
 absl::StatusOr<Checkpoint> ReadCheckpoint(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    return absl::NotFoundError(absl::StrCat("cannot open checkpoint ", path));
-  }
-  const std::string bytes((std::istreambuf_iterator<char>(file)),
-                          std::istreambuf_iterator<char>());
+  PONDER_ASSIGN_OR_RETURN(std::string bytes, ReadFile(path));
   if (bytes.size() < kHeaderSize + kChecksumSize) {
     return absl::DataLossError(
         absl::StrCat("checkpoint ", path, " is truncated: ", bytes.size(),

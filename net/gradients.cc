@@ -13,7 +13,7 @@ using VectorMap = Eigen::Map<Eigen::VectorXf>;
 using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXf>;
 using ConstVectorMap = Eigen::Map<const Eigen::VectorXf>;
 
-void Reserve(std::vector<float>& buffer, size_t size) {
+void Reserve(AlignedFloats& buffer, size_t size) {
   if (buffer.size() < size) buffer.resize(size);
 }
 
@@ -44,7 +44,7 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
   const float* input = inputs_.data();
   for (int l = 0; l <= trunk; ++l) {
     const DenseLayer& layer = layout_.layers[l];
-    std::vector<float>& out = l < trunk ? activations_[l] : head_;
+    AlignedFloats& out = l < trunk ? activations_[l] : head_;
     Reserve(out, static_cast<size_t>(layer.outputs) * rows);
     MatrixMap y(out.data(), layer.outputs, rows);
     y.noalias() = ConstMatrixMap(parameters.data() + layer.weights_offset,

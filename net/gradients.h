@@ -42,10 +42,10 @@ class LossGradient {
   // The batch's observations, each trunk layer's ELU output (its derivative
   // is recovered from it), the head output and the backpropagated error;
   // resized only when the batch grows.
-  std::vector<float> inputs_;
-  std::vector<std::vector<float>> activations_;
-  std::vector<float> head_;
-  std::vector<float> delta_[2];
+  AlignedFloats inputs_;
+  std::vector<AlignedFloats> activations_;
+  AlignedFloats head_;
+  AlignedFloats delta_[2];
 };
 
 }  // namespace ponder

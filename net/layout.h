@@ -8,9 +8,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "Eigen/Core"
+
 namespace ponder {
 
 struct NetworkOptions;
+
+// Every buffer Eigen writes to or reduces over. Eigen peels the unaligned head
+// of a vectorised loop into scalar code whose rounding differs from the
+// packet code, so results would depend on where malloc put a buffer; a fixed
+// alignment makes them depend on the build only.
+using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
 
 struct DenseLayer {
   int inputs = 0;

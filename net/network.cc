@@ -52,29 +52,29 @@ absl::StatusOr<PolicyValueNetwork> PolicyValueNetwork::Create(
     const NetworkOptions& options, uint64_t seed) {
   if (absl::Status status = options.Validate(); !status.ok()) return status;
   const Layout layout = Layout::For(options);
-  Parameters parameters;
-  parameters.values.assign(layout.parameter_count, 0.0f);
+  AlignedFloats weights(layout.parameter_count, 0.0f);
   std::mt19937_64 rng(seed);
   for (const DenseLayer& layer : layout.layers) {
     const float scale =
         std::sqrt(6.0f / static_cast<float>(layer.inputs + layer.outputs));
-    float* weights = parameters.values.data() + layer.weights_offset;
+    float* layer_weights = weights.data() + layer.weights_offset;
     for (size_t i = 0; i < static_cast<size_t>(layer.inputs) * layer.outputs;
          ++i) {
       const float unit = static_cast<float>(rng() >> 40) * 0x1p-24f;
-      weights[i] = (2.0f * unit - 1.0f) * scale;
+      layer_weights[i] = (2.0f * unit - 1.0f) * scale;
     }
   }
-  return PolicyValueNetwork(options, std::move(parameters));
+  return PolicyValueNetwork(options, std::move(weights));
 }
 
 PolicyValueNetwork::PolicyValueNetwork(const NetworkOptions& options,
-                                       Parameters parameters)
+                                       AlignedFloats weights)
     : options_(options),
       layout_(Layout::For(options)),
-      parameters_(std::move(parameters)) {
+      weights_(std::move(weights)) {
+  parameters_.values.assign(weights_.begin(), weights_.end());
   // Room for one observation up front: the search's calls never allocate.
-  for (std::vector<float>& scratch : scratch_) {
+  for (AlignedFloats& scratch : scratch_) {
     scratch.resize(layout_.widest());
   }
 }
@@ -91,8 +91,23 @@ absl::Status PolicyValueNetwork::SetParameters(const Parameters& parameters) {
           "parameter ", i, " is not finite (", parameters.values[i], ")"));
     }
   }
+  weights_.assign(parameters.values.begin(), parameters.values.end());
   parameters_ = parameters;
+  values_stale_ = false;
   return absl::OkStatus();
+}
+
+const Parameters& PolicyValueNetwork::parameters() const {
+  if (values_stale_) {
+    parameters_.values.assign(weights_.begin(), weights_.end());
+    values_stale_ = false;
+  }
+  return parameters_;
+}
+
+absl::Span<float> PolicyValueNetwork::mutable_weights() {
+  values_stale_ = true;
+  return absl::MakeSpan(weights_);
 }
 
 bool PolicyValueNetwork::ShapesMatch(absl::Span<const float> observations,
@@ -107,10 +122,10 @@ bool PolicyValueNetwork::ShapesMatch(absl::Span<const float> observations,
 const float* PolicyValueNetwork::RunForward(
     absl::Span<const float> observations, int batch) {
   const size_t needed = static_cast<size_t>(layout_.widest()) * batch;
-  for (std::vector<float>& scratch : scratch_) {
+  for (AlignedFloats& scratch : scratch_) {
     if (scratch.size() < needed) scratch.resize(needed);
   }
-  const float* weights = parameters_.values.data();
+  const float* weights = weights_.data();
   const float* input = observations.data();
   for (size_t l = 0; l < layout_.layers.size(); ++l) {
     const DenseLayer& layer = layout_.layers[l];

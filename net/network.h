@@ -69,7 +69,9 @@ class PolicyValueNetwork final : public Evaluator {
   const NetworkOptions& options() const { return options_; }
   const Layout& layout() const { return layout_; }
   size_t parameter_count() const { return layout_.parameter_count; }
-  const Parameters& parameters() const { return parameters_; }
+  // A copy of the weights and their version, refreshed on demand after
+  // training steps.
+  const Parameters& parameters() const;
 
   // Replaces the weights and the version. A buffer of the wrong size or with
   // a non-finite value is InvalidArgument and leaves the network untouched.
@@ -89,7 +91,11 @@ class PolicyValueNetwork final : public Evaluator {
  private:
   friend class Trainer;
 
-  PolicyValueNetwork(const NetworkOptions& options, Parameters parameters);
+  PolicyValueNetwork(const NetworkOptions& options, AlignedFloats weights);
+  // For the trainer: the weights to update in place, which makes
+  // parameters() stale until it is next called, and the version bump.
+  absl::Span<float> mutable_weights();
+  void BumpVersion() { ++parameters_.version; }
   // Runs the trunk and head; returns the head output, (num_actions + 1) x
   // batch column-major inside scratch_, valid until the next call.
   const float* RunForward(absl::Span<const float> observations, int batch);
@@ -99,10 +105,15 @@ class PolicyValueNetwork final : public Evaluator {
 
   NetworkOptions options_;
   Layout layout_;
-  Parameters parameters_;
+  // What forward passes read (aligned, see net/layout.h).
+  AlignedFloats weights_;
+  // parameters_.version is the version; its values mirror weights_ unless
+  // values_stale_.
+  mutable Parameters parameters_;
+  mutable bool values_stale_ = false;
   // Ping-pong activations, widest() floats per sample; grown only when a
   // larger batch arrives, so a steady batch size never allocates.
-  std::vector<float> scratch_[2];
+  AlignedFloats scratch_[2];
 };
 
 }  // namespace ponder

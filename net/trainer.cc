@@ -102,16 +102,14 @@ absl::Status Trainer::ValidateBatch(
 absl::StatusOr<TrainStepReport> Trainer::Evaluate(
     absl::Span<const Sample* const> batch) {
   PONDER_RETURN_IF_ERROR(ValidateBatch(batch));
-  const LossTerms terms =
-      loss_gradient_.Compute(network_->parameters().values, batch, {});
+  const LossTerms terms = loss_gradient_.Compute(network_->weights_, batch, {});
   return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss, 0.0f};
 }
 
 absl::StatusOr<TrainStepReport> Trainer::Step(
     absl::Span<const Sample* const> batch) {
   PONDER_RETURN_IF_ERROR(ValidateBatch(batch));
-  Parameters& parameters = network_->parameters_;
-  const LossTerms terms = loss_gradient_.Compute(parameters.values, batch,
+  const LossTerms terms = loss_gradient_.Compute(network_->weights_, batch,
                                                  absl::MakeSpan(gradient_));
   const size_t count = gradient_.size();
   ArrayMap gradient(gradient_.data(), count);
@@ -134,12 +132,12 @@ absl::StatusOr<TrainStepReport> Trainer::Step(
       (1.0 - std::pow(static_cast<double>(options_.adam_beta1), t)));
   ArrayMap m(adam_m_.data(), count);
   ArrayMap v(adam_v_.data(), count);
-  ArrayMap theta(parameters.values.data(), count);
+  ArrayMap theta(network_->mutable_weights().data(), count);
   m = options_.adam_beta1 * m + (1.0f - options_.adam_beta1) * gradient;
   v = options_.adam_beta2 * v +
       (1.0f - options_.adam_beta2) * gradient.square();
   theta -= step_size * m / (v.sqrt() + options_.adam_epsilon);
-  ++parameters.version;
+  network_->BumpVersion();
   return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss, norm};
 }
 
@@ -147,8 +145,8 @@ absl::Status Trainer::SaveCheckpoint(const std::string& path) const {
   Checkpoint checkpoint;
   checkpoint.shape = network_->options();
   checkpoint.parameters = network_->parameters();
-  checkpoint.adam_m = adam_m_;
-  checkpoint.adam_v = adam_v_;
+  checkpoint.adam_m.assign(adam_m_.begin(), adam_m_.end());
+  checkpoint.adam_v.assign(adam_v_.begin(), adam_v_.end());
   checkpoint.adam_step = steps_;
   return WriteCheckpoint(path, checkpoint);
 }
@@ -174,8 +172,8 @@ absl::Status Trainer::LoadCheckpoint(const std::string& path) {
     }
   }
   PONDER_RETURN_IF_ERROR(network_->SetParameters(checkpoint.parameters));
-  adam_m_ = std::move(checkpoint.adam_m);
-  adam_v_ = std::move(checkpoint.adam_v);
+  adam_m_.assign(checkpoint.adam_m.begin(), checkpoint.adam_m.end());
+  adam_v_.assign(checkpoint.adam_v.begin(), checkpoint.adam_v.end());
   steps_ = checkpoint.adam_step;
   return absl::OkStatus();
 }

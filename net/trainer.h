@@ -83,9 +83,9 @@ class Trainer {
   absl::Status options_status_;
   PolicyValueNetwork* network_;
   LossGradient loss_gradient_;
-  std::vector<float> gradient_;
-  std::vector<float> adam_m_;
-  std::vector<float> adam_v_;
+  AlignedFloats gradient_;
+  AlignedFloats adam_m_;
+  AlignedFloats adam_v_;
   int64_t steps_ = 0;
 };
 

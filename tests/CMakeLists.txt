@@ -23,8 +23,30 @@ ponder_test(time_budget_test ../common/time_ledger_test.cc
   LIBS ponder_common)
 
 ponder_test(classic_parity_test classic_parity_test.cc LIBS ponder_envs)
+
+ponder_test(net_test ../net/network_test.cc ../net/gradients_test.cc
+  ../net/trainer_test.cc ../net/checkpoint_test.cc LIBS ponder_net)
+ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
 ponder_test(env_bad_input_test env_bad_input_test.cc LIBS ponder_envs)
-ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(rollout_cli_test rollout_cli_test.cc LIBS ponder_envs)
 add_dependencies(rollout_cli_test ponder)
+
+# Deployment files (docker/, deploy/) checked offline against the real
+# binary's flags. A missing docker-compose or kubectl fails them with a
+# message naming the tool: CI machines have both, and a skip there would let
+# a broken compose file or kustomization through unnoticed.
+foreach(check compose manifests dockerfile)
+  add_test(NAME deploy_${check}_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy/${check}_test.py
+      --source=${CMAKE_SOURCE_DIR} --ponder=$<TARGET_FILE:ponder>
+      --build=${CMAKE_BINARY_DIR})
+endforeach()
+ponder_test(episode_player_test episode_player_test.cc LIBS ponder_actor)
+ponder_test(training_pass_test training_pass_test.cc LIBS ponder_learner)
+ponder_test(local_agent_test local_agent_test.cc LIBS ponder_agent)
+
+ponder_test(experiment_test experiment/child_process_test.cc
+  experiment/policy_entropy_test.cc experiment/progress_view_test.cc
+  experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
+  LIBS ponder_experiment)
