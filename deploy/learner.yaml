@@ -1,0 +1,100 @@
+# The learner: one pod (a Job, so a learner that finished is not restarted
+# into its own run directory), the Service actors reach it by, and the volume
+# holding the run directory.
+apiVersion: v1
+kind: PersistentVolumeClaim
+metadata:
+  name: runs
+  labels: {app.kubernetes.io/name: ponder}
+spec:
+  accessModes: [ReadWriteOnce]
+  resources:
+    requests:
+      storage: 1Gi
+---
+apiVersion: v1
+kind: Service
+metadata:
+  name: learner
+  labels: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
+spec:
+  selector: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
+  ports:
+    - name: ponder
+      port: 5555
+      targetPort: ponder
+---
+apiVersion: batch/v1
+kind: Job
+metadata:
+  name: learner
+  labels: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
+spec:
+  parallelism: 1
+  completions: 1
+  # A learner cannot resume a run, and a new one would refuse the old run
+  # directory: a failed learner is left failed for you to inspect.
+  backoffLimit: 0
+  template:
+    metadata:
+      labels: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
+    spec:
+      restartPolicy: Never
+      # SIGTERM makes the learner write its report and checkpoint first.
+      terminationGracePeriodSeconds: 60
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+      containers:
+        - name: learner
+          image: ponder
+          args:
+            - learner
+            - --actors=2  # set from the actors' replicas by kustomization.yaml
+            - --flagfile=/config/experiment.flags
+            - --bind=tcp://*:5555
+            - --out=/runs/experiment
+          ports:
+            - name: ponder
+              containerPort: 5555
+          readinessProbe:
+            exec:
+              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s]
+            periodSeconds: 5
+            timeoutSeconds: 5
+          # Lenient: a learner killed mid-run loses the run.
+          livenessProbe:
+            exec:
+              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s]
+            initialDelaySeconds: 10
+            periodSeconds: 20
+            timeoutSeconds: 5
+            failureThreshold: 6
+          resources:
+            requests: {cpu: "1", memory: 1Gi}
+            limits: {cpu: "2", memory: 2Gi}
+          securityContext:
+            allowPrivilegeEscalation: false
+          volumeMounts:
+            - {name: config, mountPath: /config, readOnly: true}
+            - {name: runs, mountPath: /runs}
+        # Keeps the pod, and so the run directory, reachable by `kubectl cp`
+        # after the learner has exited.
+        - name: results
+          image: ponder
+          # sleep alone, as PID 1, would ignore SIGTERM and hold up deletion.
+          command: [sh, -c, 'trap "exit 0" TERM; sleep infinity & wait']
+          resources:
+            requests: {cpu: 10m, memory: 16Mi}
+            limits: {cpu: 100m, memory: 64Mi}
+          securityContext:
+            allowPrivilegeEscalation: false
+          volumeMounts:
+            - {name: runs, mountPath: /runs}
+      volumes:
+        - name: config
+          configMap: {name: experiment}
+        - name: runs
+          persistentVolumeClaim: {claimName: runs}

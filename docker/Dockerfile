@@ -1,0 +1,37 @@
+# The Ponder image: `ponder` as the entrypoint, so a container runs one
+# subcommand, e.g. `docker run ponder:0.1.0 learner --flagfile=...`.
+#
+# Build from the repository's top folder:
+#   docker build -f docker/Dockerfile -t ponder:0.1.0 .
+# (docker-compose.yml and deploy/README.md do this for you.)
+
+# Build stage: the same setup step as the README, then a portable Release
+# build. No -DPONDER_NATIVE: the image must run on any x86-64 host, not only
+# the one that built it. Only the binary is built; the tests read ../shared,
+# which is outside the build context.
+FROM debian:bookworm AS build
+WORKDIR /src
+# Setup first, alone, so the package layer is reused when only sources change.
+COPY scripts/setup.sh scripts/setup.sh
+RUN ./scripts/setup.sh
+COPY . .
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=OFF \
+ && cmake --build /build --target ponder -j"$(nproc)"
+
+# Runtime stage: the shared libraries the binary links and nothing else
+# (tests/deploy/manifests_test.py checks this list against the binary).
+FROM debian:bookworm-slim
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+      libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 \
+ && rm -rf /var/lib/apt/lists/*
+# A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs belongs to
+# it so that a fresh named volume mounted there is writable.
+RUN groupadd --system --gid 10001 ponder \
+ && useradd --system --uid 10001 --gid 10001 --create-home ponder \
+ && mkdir /runs && chown ponder:ponder /runs
+COPY --from=build /build/cli/ponder /usr/local/bin/ponder
+USER 10001:10001
+WORKDIR /runs
+ENTRYPOINT ["ponder"]
+CMD ["--help"]

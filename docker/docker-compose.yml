@@ -1,0 +1,68 @@
+# A Ponder cluster on one host: one learner and ACTORS actors.
+#
+#   export ACTORS=4   # the one setting for the number of actors (default 2)
+#   docker-compose -f docker/docker-compose.yml build
+#   docker-compose -f docker/docker-compose.yml up --exit-code-from learner
+#
+# ACTORS sets both the learner's --actors and the actor service's scale; if
+# you pass `--scale actor=N` as well, use the same N. The experiment's
+# settings live in deploy/experiment.flags (shared with Kubernetes), results
+# in the `runs` volume under /runs/${RUN_NAME:-experiment}. Version 2.4 for
+# `scale`, `init` and the resource limits without swarm.
+version: "2.4"
+
+x-ponder: &ponder
+  image: ${PONDER_IMAGE:-ponder:0.1.0}
+  build:
+    context: ..
+    dockerfile: docker/Dockerfile
+  # An init process as PID 1 forwards SIGTERM to ponder and reaps children.
+  init: true
+  volumes:
+    - ../deploy/experiment.flags:/config/experiment.flags:ro
+
+services:
+  learner:
+    <<: *ponder
+    command:
+      - learner
+      - --flagfile=/config/experiment.flags
+      - --bind=tcp://*:5555
+      - --actors=${ACTORS:-2}
+      - --out=/runs/${RUN_NAME:-experiment}
+    volumes:
+      - ../deploy/experiment.flags:/config/experiment.flags:ro
+      - runs:/runs
+    healthcheck:
+      test: ["CMD", "ponder", "probe", "--connect=tcp://127.0.0.1:5555", "--timeout=2s"]
+      interval: 5s
+      timeout: 5s
+      retries: 3
+      start_period: 5s
+    # On SIGTERM the learner writes its report and checkpoint before exiting.
+    stop_grace_period: 60s
+    cpus: 2
+    mem_limit: 2g
+
+  actor:
+    <<: *ponder
+    command:
+      - actor
+      - --flagfile=/config/experiment.flags
+      - --connect=tcp://learner:5555
+    scale: ${ACTORS:-2}
+    # Start order only: an actor that comes up first waits for the learner.
+    depends_on:
+      - learner
+    restart: on-failure
+    healthcheck:
+      test: ["CMD", "ponder", "probe", "--connect=tcp://learner:5555", "--timeout=2s"]
+      interval: 10s
+      timeout: 5s
+      retries: 3
+    stop_grace_period: 30s
+    cpus: 1
+    mem_limit: 1g
+
+volumes:
+  runs:

@@ -1,0 +1,135 @@
+"""Checks docker/docker-compose.yml as docker-compose itself reads it.
+
+`docker-compose config` must accept the file; then the rendered services are
+checked: every ponder command and health check uses only flags the binary
+accepts (the shared flagfile included), actors reach the learner by its
+service name on the port it binds, ACTORS sets both the learner's --actors
+and the actor scale, and the run directory is on a named volume.
+
+    compose_test.py --source=REPO --ponder=BUILD/cli/ponder --build=BUILD
+"""
+
+import os
+
+from deploy_files import (FLAGFILE, DeployFiles, Failures, ToolMissing,
+                          arguments, flag_value, parse_endpoint)
+
+
+def volumes(service):
+    """The service's mounts as (source, target) pairs."""
+    pairs = []
+    for volume in service.get("volumes", []):
+        if isinstance(volume, dict):
+            pairs.append((volume.get("source", ""), volume.get("target", "")))
+        else:
+            parts = volume.split(":")
+            pairs.append((parts[0], parts[1] if len(parts) > 1 else parts[0]))
+    return pairs
+
+
+def mounted_flagfiles(files, service):
+    """{path in the container: repository file} for the mounted flagfile."""
+    flagfile = os.path.realpath(files.path(FLAGFILE))
+    return {target: flagfile for source, target in volumes(service)
+            if os.path.realpath(source) == flagfile}
+
+
+def health_command(service):
+    """The health check's ponder arguments (after CMD ponder), or None."""
+    test = service.get("healthcheck", {}).get("test", [])
+    if len(test) >= 3 and test[0] == "CMD" and test[1] == "ponder":
+        return test[2:]
+    return None
+
+
+def check_services(failures, files, services):
+    for name, service in services.items():
+        where = f"compose service {name}"
+        command = service.get("command", [])
+        failures.expect(isinstance(command, list) and command,
+                        f"{where}: command must be a list (exec form)")
+        flagfiles = mounted_flagfiles(files, service)
+        failures.expect(flagfiles, f"{where}: does not mount {FLAGFILE}")
+        failures.expect(flag_value(command, "flagfile") in flagfiles,
+                        f"{where}: does not read the mounted {FLAGFILE}")
+        files.check_command(failures, f"{where} command", command, flagfiles)
+        probe = health_command(service)
+        if failures.expect(probe and probe[0] == "probe",
+                           f"{where}: health check is not `ponder probe`"):
+            files.check_command(failures, f"{where} healthcheck", probe, {})
+        failures.expect("stop_grace_period" in service,
+                        f"{where}: no stop_grace_period")
+        failures.expect(service.get("init") is True,
+                        f"{where}: no init process to forward SIGTERM")
+
+
+def check_learner_and_actor(failures, compose):
+    services = compose["services"]
+    learner, actor = services["learner"], services["actor"]
+    bind = flag_value(learner["command"], "bind")
+    connect = flag_value(actor["command"], "connect")
+    try:
+        _, port = parse_endpoint(bind or "")
+        actor_host, actor_port = parse_endpoint(connect or "")
+    except ValueError as e:
+        failures.expect(False, f"compose: {e}")
+        return
+    failures.expect((actor_host, actor_port) == ("learner", port),
+                    f"compose: actors connect to {connect}, not to the "
+                    f"learner service on its port {port}")
+    failures.expect(flag_value(health_command(learner) or [], "connect") ==
+                    f"tcp://127.0.0.1:{port}",
+                    "compose: the learner's health check does not probe "
+                    "its own port")
+    failures.expect(flag_value(health_command(actor) or [], "connect") ==
+                    connect, "compose: the actors' health check does not "
+                    "probe the endpoint they connect to")
+    failures.expect("container_name" not in actor and "ports" not in actor,
+                    "compose: the actor service cannot scale with a "
+                    "container_name or published ports")
+    out = flag_value(learner["command"], "out") or ""
+    named = {target: source for source, target in volumes(learner)
+             if source in compose.get("volumes", {})}
+    failures.expect(any(out.startswith(target.rstrip("/") + "/")
+                        for target in named),
+                    f"compose: the learner's --out={out} is not on a named "
+                    f"volume ({', '.join(named) or 'none mounted'})")
+
+
+def check_actor_count(failures, compose, expected):
+    learner = compose["services"]["learner"]
+    actor = compose["services"]["actor"]
+    actors = flag_value(learner["command"], "actors")
+    failures.expect(actors == str(actor.get("scale")),
+                    f"compose: learner --actors={actors} but the actor "
+                    f"service scales to {actor.get('scale')}")
+    if expected is not None:
+        failures.expect(actors == str(expected),
+                        f"compose: ACTORS={expected} gives --actors={actors}")
+
+
+def main():
+    args = arguments()
+    files = DeployFiles(args.source, args.ponder)
+    failures = Failures()
+    try:
+        compose = files.compose()
+        scaled = files.compose(ACTORS="3")
+        failures.expect(set(compose["services"]) == {"learner", "actor"},
+                        f"compose: services are {sorted(compose['services'])}"
+                        ", expected learner and actor")
+        check_services(failures, files, compose["services"])
+        check_learner_and_actor(failures, compose)
+        check_actor_count(failures, compose, None)
+        check_actor_count(failures, scaled, 3)
+        # The flag check must have teeth: a made-up flag is refused.
+        failures.expect(
+            files.unknown_flags("actor", ["--connect=x", "--no_such_flag=1"])
+            == ["no_such_flag"], "the flag check missed an unknown flag")
+    except (ToolMissing, RuntimeError, KeyError) as e:
+        failures.expect(False, f"{type(e).__name__}: {e}")
+    failures.exit("compose_test")
+
+
+if __name__ == "__main__":
+    main()
