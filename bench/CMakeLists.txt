@@ -6,3 +6,6 @@ endfunction()
 
 ponder_benchmark(env_bench env_bench.cc)
 target_link_libraries(env_bench PRIVATE ponder_envs)
+
+ponder_benchmark(net_bench net_bench.cc)
+target_link_libraries(net_bench PRIVATE ponder_net)
