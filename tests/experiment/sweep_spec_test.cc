@@ -1,0 +1,88 @@
+#include "experiment/sweep_spec.h"
+
+#include <string>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace ponder {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+TEST(ParseNmctsListTest, SortsAndDeduplicates) {
+  absl::StatusOr<std::vector<int>> values = ParseNmctsList("16, 1,4,16");
+  ASSERT_TRUE(values.ok()) << values.status();
+  EXPECT_THAT(*values, ElementsAre(1, 4, 16));
+}
+
+TEST(ParseNmctsListTest, RefusesBadEntriesNamingTheFlag) {
+  for (const char* bad : {"", "0", "1,x", "4,-2", "1,,2"}) {
+    absl::StatusOr<std::vector<int>> values = ParseNmctsList(bad);
+    ASSERT_FALSE(values.ok()) << bad;
+    EXPECT_THAT(values.status().message(), HasSubstr("--n_mcts")) << bad;
+  }
+}
+
+TEST(SweepSpecTest, RunsCoverTheGridInOrder) {
+  SweepSpec spec;
+  spec.n_mcts = {2, 8};
+  spec.seeds = 2;
+  std::vector<std::string> names;
+  for (const SweepRun& run : spec.Runs()) names.push_back(run.Name());
+  EXPECT_THAT(names, ElementsAre("n2-s1", "n2-s2", "n8-s1", "n8-s2"));
+}
+
+TEST(SweepSpecTest, JsonRoundTrip) {
+  SweepSpec spec{.n_mcts = {1, 4},
+                 .seeds = 3,
+                 .settings = {{"env", "cartpole"}, {"budget", "20s"}}};
+  absl::StatusOr<Json> parsed = Json::Parse(spec.ToJson().Dump());
+  ASSERT_TRUE(parsed.ok());
+  absl::StatusOr<SweepSpec> back = SweepSpec::FromJson(*parsed);
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->n_mcts, spec.n_mcts);
+  EXPECT_EQ(back->seeds, spec.seeds);
+  EXPECT_EQ(back->settings, spec.settings);
+  EXPECT_THAT(spec.SettingArgs(),
+              ElementsAre("--budget=20s", "--env=cartpole"));
+}
+
+TEST(CheckSameSettingsTest, NamesTheDifferingSetting) {
+  SweepSpec stored;
+  stored.settings = {{"env", "cartpole"}, {"budget", "20s"}};
+  SweepSpec current = stored;
+  EXPECT_TRUE(CheckSameSettings(stored, current).ok());
+  current.n_mcts = {1, 2, 3};  // the grid may grow
+  current.seeds = 7;
+  EXPECT_TRUE(CheckSameSettings(stored, current).ok());
+
+  current.settings["budget"] = "30s";
+  absl::Status status = CheckSameSettings(stored, current);
+  EXPECT_THAT(status.message(), HasSubstr("--budget=20s"));
+  EXPECT_THAT(status.message(), HasSubstr("--budget=30s"));
+
+  current = stored;
+  current.settings["reward"] = "classic";
+  EXPECT_THAT(CheckSameSettings(stored, current).message(),
+              HasSubstr("--reward=classic"));
+}
+
+TEST(FindPresetTest, KnowsThePapersThreeExperiments) {
+  for (const char* name :
+       {"paper-cartpole", "paper-mountaincar", "paper-racecar"}) {
+    absl::StatusOr<SweepPreset> preset = FindPreset(name);
+    ASSERT_TRUE(preset.ok()) << name;
+    EXPECT_GT(preset->budget_seconds, 0);
+    EXPECT_EQ(preset->seeds, 3);
+    EXPECT_FALSE(preset->n_mcts.empty());
+    EXPECT_TRUE(preset->settings.contains("env"));
+  }
+  absl::StatusOr<SweepPreset> unknown = FindPreset("paper-pong");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_THAT(unknown.status().message(), HasSubstr("paper-cartpole"));
+}
+
+}  // namespace
+}  // namespace ponder
