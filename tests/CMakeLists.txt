@@ -42,3 +42,8 @@ foreach(check compose manifests dockerfile)
       --source=${CMAKE_SOURCE_DIR} --ponder=$<TARGET_FILE:ponder>
       --build=${CMAKE_BINARY_DIR})
 endforeach()
+
+ponder_test(experiment_test experiment/child_process_test.cc
+  experiment/policy_entropy_test.cc experiment/progress_view_test.cc
+  experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
+  LIBS ponder_experiment)
