@@ -1,0 +1,276 @@
+// `ponder sweep`: every (n_mcts, seed) pair as a `ponder run`, resumable,
+// then sweep.csv, results.md and the figures (experiment/sweep_runner.h,
+// sweep_report.h, figures.h).
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "cli/experiment_flags.h"
+#include "cli/flag_values.h"
+#include "cli/out_flag.h"
+#include "cli/subcommand.h"
+#include "common/status_macros.h"
+#include "experiment/figures.h"
+#include "experiment/interrupt.h"
+#include "experiment/sweep_report.h"
+#include "experiment/sweep_runner.h"
+#include "experiment/sweep_spec.h"
+
+ABSL_FLAG(int, seeds, 3, "Runs per n_mcts, with seeds 1..N.");
+ABSL_FLAG(int, parallel, 1,
+          "Runs at a time. More than 1 only where it is fair: with "
+          "--budget_kind=cpu, or when the cores suffice for every run's "
+          "learner and actors.");
+ABSL_FLAG(std::string, preset, "",
+          "One of the paper's experiments: paper-cartpole, paper-mountaincar, "
+          "paper-racecar (its budget, settings, n_mcts grid and 3 seeds; "
+          "flags given explicitly override it).");
+ABSL_FLAG(double, budget_scale, 1.0,
+          "Multiplies the budget (e.g. 0.1 runs a preset at a tenth of the "
+          "paper's budget).");
+ABSL_FLAG(bool, plot, true, "Make the figures at the end (ponder plot).");
+
+namespace ponder::cli {
+namespace {
+
+// Flags a preset fills in when the user left them at their defaults.
+absl::Status ApplyPreset(const std::string& name) {
+  PONDER_ASSIGN_OR_RETURN(SweepPreset preset, FindPreset(name));
+  std::vector<std::pair<std::string, std::string>> values(
+      preset.settings.begin(), preset.settings.end());
+  values.push_back({"budget", absl::StrFormat("%gs", preset.budget_seconds)});
+  std::string grid;
+  for (int n : preset.n_mcts)
+    absl::StrAppend(&grid, grid.empty() ? "" : ",", n);
+  values.push_back({"n_mcts", grid});
+  values.push_back({"seeds", absl::StrCat(preset.seeds)});
+  for (const auto& [flag, value] : values) {
+    if (FlagAtDefault(flag))
+      PONDER_RETURN_IF_ERROR(SetFlagFromText(flag, value));
+  }
+  return absl::OkStatus();
+}
+
+// Every experiment flag but the two the sweep varies.
+std::vector<std::string_view> SharedSettingNames() {
+  std::vector<std::string_view> names;
+  for (std::string_view name : ExperimentFlagNames()) {
+    if (name != "n_mcts" && name != "seed") names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string_view> SweepFlagNames() {
+  std::vector<std::string_view> names = SharedSettingNames();
+  for (std::string_view name : {"n_mcts", "out", "seeds", "parallel", "preset",
+                                "budget_scale", "plot"}) {
+    names.push_back(name);
+  }
+  return names;
+}
+
+struct ValidatedSweep {
+  SweepSpec spec;
+  ExperimentConfig first_run;  // the settings of the grid's first run
+};
+
+// Applies the preset and the budget scale and validates every setting with
+// the grid's first n_mcts (ParseNmctsList has checked all of them).
+absl::StatusOr<ValidatedSweep> ValidateFlags() {
+  const std::string preset = absl::GetFlag(FLAGS_preset);
+  if (!preset.empty()) PONDER_RETURN_IF_ERROR(ApplyPreset(preset));
+  ValidatedSweep sweep;
+  PONDER_ASSIGN_OR_RETURN(sweep.spec.n_mcts, ParseNmctsList(NMctsFlagText()));
+  sweep.spec.seeds = absl::GetFlag(FLAGS_seeds);
+  if (sweep.spec.seeds < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--seeds must be at least 1, got ", sweep.spec.seeds));
+  }
+  const double scale = absl::GetFlag(FLAGS_budget_scale);
+  if (!(scale > 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--budget_scale must be > 0, got ", scale));
+  }
+  const std::string grid = NMctsFlagText();
+  PONDER_RETURN_IF_ERROR(
+      SetFlagFromText("n_mcts", absl::StrCat(sweep.spec.n_mcts.front())));
+  absl::StatusOr<ExperimentConfig> config = ExperimentConfigFromFlags();
+  if (config.ok() && scale != 1.0) {
+    PONDER_RETURN_IF_ERROR(SetFlagFromText(
+        "budget", absl::StrFormat("%.6gs", config->budget_seconds * scale)));
+    config = ExperimentConfigFromFlags();
+  }
+  PONDER_RETURN_IF_ERROR(SetFlagFromText("n_mcts", grid));
+  PONDER_RETURN_IF_ERROR(config.status());
+  sweep.first_run = *config;
+  for (const std::string& arg : FlagArguments(SharedSettingNames())) {
+    const size_t equals = arg.find('=');
+    sweep.spec.settings[arg.substr(2, equals - 2)] = arg.substr(equals + 1);
+  }
+  return sweep;
+}
+
+// Whether --parallel is fair here; the sentence results.md records.
+absl::StatusOr<std::string> FairnessNote(int parallel,
+                                         const ExperimentConfig& config) {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  const int processes = config.actors + 1;
+  if (parallel < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--parallel must be at least 1, got ", parallel));
+  }
+  if (parallel == 1) {
+    return std::string(
+        "Runs went one at a time, so no two runs of this sweep competed for "
+        "the machine.");
+  }
+  if (config.budget_kind == BudgetKind::kCpu) {
+    return absl::StrFormat(
+        "Runs went %d at a time under a CPU budget, which charges each run "
+        "its own processes' CPU seconds, so sharing the machine's %d cores "
+        "does not change what a run can compute.",
+        parallel, cores);
+  }
+  if (static_cast<long>(parallel) * processes <= cores) {
+    return absl::StrFormat(
+        "Runs went %d at a time under a wall budget: %d runs x %d processes "
+        "fit the machine's %d cores.",
+        parallel, parallel, processes, cores);
+  }
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "--parallel=%d is unfair under a wall budget: %d runs x %d processes "
+      "(learner + %d actors) need %d cores, this machine has %d. Use "
+      "--budget_kind=cpu or a smaller --parallel.",
+      parallel, parallel, processes, config.actors, parallel * processes,
+      cores));
+}
+
+// A new sweep directory, or one this sweep's settings have run in before.
+absl::Status PrepareSweepDir(const std::string& dir, const SweepSpec& spec) {
+  if (dir.empty()) {
+    return absl::InvalidArgumentError(
+        "--out must name the sweep directory, e.g. --out=sweeps/cartpole");
+  }
+  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  if (stored.ok()) {
+    PONDER_RETURN_IF_ERROR(CheckSameSettings(*stored, spec));
+  } else if (!absl::IsNotFound(stored.status())) {
+    return stored.status();
+  } else {
+    std::error_code error;
+    if (std::filesystem::exists(dir, error) &&
+        !std::filesystem::is_empty(dir, error)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--out=", dir,
+          " exists, is not empty and holds no sweep.json: not a sweep "
+          "directory; choose another --out"));
+    }
+    std::filesystem::create_directories(dir, error);
+    if (error) {
+      return absl::InternalError(
+          absl::StrCat("cannot create ", dir, ": ", error.message()));
+    }
+  }
+  return WriteSweepSpec(dir, spec);
+}
+
+absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
+                         const std::string& fairness) {
+  PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
+                          CollectFinishedRuns(dir, spec));
+  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir + "/sweep.csv", runs));
+  std::vector<std::string> notes = {fairness};
+  const int expected = static_cast<int>(spec.Runs().size());
+  if (static_cast<int>(runs.size()) < expected) {
+    notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
+                                 expected,
+                                 " runs finished; rerun the same command to "
+                                 "finish the rest."));
+  }
+  return WriteResultsMarkdown(dir + "/results.md", spec,
+                              AggregateByBudget(runs), runs, notes);
+}
+
+int Fail(const absl::Status& status, int code) {
+  std::fprintf(stderr, "ponder sweep: %s\n",
+               std::string(status.message()).c_str());
+  return code;
+}
+
+int SweepMain(const std::vector<char*>& args) {
+  if (!args.empty()) {
+    std::fprintf(stderr, "ponder sweep: unexpected argument '%s'\n", args[0]);
+    return 2;
+  }
+  absl::StatusOr<ValidatedSweep> sweep = ValidateFlags();
+  if (!sweep.ok()) return Fail(sweep.status(), 2);
+  const int parallel = absl::GetFlag(FLAGS_parallel);
+  absl::StatusOr<std::string> fairness =
+      FairnessNote(parallel, sweep->first_run);
+  if (!fairness.ok()) return Fail(fairness.status(), 2);
+  const std::string dir = absl::GetFlag(FLAGS_out);
+  if (absl::Status prepared = PrepareSweepDir(dir, sweep->spec);
+      !prepared.ok()) {
+    return Fail(prepared, 2);
+  }
+  std::printf("%s\n", fairness->c_str());
+
+  InstallInterruptHandler();
+  SweepRunnerOptions options;
+  options.out_dir = dir;
+  options.spec = sweep->spec;
+  options.parallel = parallel;
+  // A wall-budget run takes its budget plus start-up and reporting; a CPU
+  // budget is spent by the run's processes together.
+  options.expected_run_s =
+      sweep->first_run.budget_seconds /
+          (sweep->first_run.budget_kind == BudgetKind::kCpu
+               ? std::min<long>(sweep->first_run.actors + 1,
+                                sysconf(_SC_NPROCESSORS_ONLN))
+               : 1) +
+      3.0;
+  options.rewrite_line = isatty(STDOUT_FILENO) != 0;
+  absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
+  if (!report.ok()) return Fail(report.status(), 1);
+  if (absl::Status written = WriteTables(dir, sweep->spec, *fairness);
+      !written.ok()) {
+    return Fail(written, 1);
+  }
+  std::printf("results: %s/results.md, %s/sweep.csv\n", dir.c_str(),
+              dir.c_str());
+  if (report->interrupted) return 130;
+  if (absl::GetFlag(FLAGS_plot)) {
+    absl::StatusOr<std::vector<std::string>> figures =
+        MakeFigures(dir, FigureOptions());
+    if (!figures.ok()) return Fail(figures.status(), 1);
+    std::printf("figures: %s/figures/ (%zu files)\n", dir.c_str(),
+                figures->size());
+  }
+  if (!report->failures.empty()) {
+    return Fail(absl::InternalError(absl::StrCat(
+                    report->failures.size(),
+                    " run(s) failed; rerun the same command to redo them")),
+                1);
+  }
+  return 0;
+}
+
+}  // namespace
+
+extern const Subcommand kSweepCommand = {
+    .name = "sweep",
+    .summary = "run an (n_mcts x seeds) grid of experiments and aggregate it",
+    .flags = SweepFlagNames(),
+    .run = SweepMain,
+};
+
+}  // namespace ponder::cli
