@@ -2,10 +2,13 @@ add_library(ponder_envs
   cartpole.cc
   mountaincar.cc
   options.cc
+  racecar.cc
+  racecar_world.cc
   registry.cc
 )
 target_link_libraries(ponder_envs PUBLIC
-  ponder_common absl::status absl::statusor absl::span absl::strings)
+  ponder_common absl::status absl::statusor absl::span absl::strings
+  PkgConfig::BULLET)
 # GCC fuses a*b+c into FMA instructions when the target has them
 # (-march=native), which changes the last bits; gym parity needs plain
 # multiply-then-add.

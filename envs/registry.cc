@@ -7,6 +7,7 @@
 #include "absl/strings/str_join.h"
 #include "envs/cartpole.h"
 #include "envs/mountaincar.h"
+#include "envs/racecar.h"
 
 namespace ponder {
 namespace {
@@ -23,6 +24,7 @@ struct Entry {
 constexpr Entry kEnvironments[] = {
     {"cartpole", &MakeCartPole},
     {"mountaincar", &MakeMountainCar},
+    {"racecar", &MakeRaceCar},
 };
 
 }  // namespace
