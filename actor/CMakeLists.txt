@@ -1,2 +1,7 @@
-add_library(ponder_actor INTERFACE)
-target_link_libraries(ponder_actor INTERFACE ponder_mcts ponder_proto cppzmq)
+add_library(ponder_actor
+  episode_environments.cc
+  episode_player.cc
+)
+target_link_libraries(ponder_actor PUBLIC ponder_mcts ponder_proto cppzmq
+  ponder_envs ponder_common absl::function_ref absl::status absl::statusor
+  absl::strings)

@@ -79,6 +79,9 @@ class EpisodePlayer {
                                      absl::FunctionRef<bool()> should_stop);
 
  private:
+  // The real step must land where the tree's new root says it would.
+  absl::Status CheckPrediction(const StepResult& step, int t);
+
   EpisodePlayerOptions options_;
   Environment* real_;
   PlanningBudget* budget_;

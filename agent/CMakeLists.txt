@@ -1,2 +1,6 @@
-add_library(ponder_agent INTERFACE)
-target_link_libraries(ponder_agent INTERFACE ponder_actor ponder_learner)
+add_library(ponder_agent
+  local_agent.cc
+)
+target_link_libraries(ponder_agent PUBLIC ponder_actor ponder_learner
+  ponder_envs ponder_mcts ponder_net ponder_common absl::status
+  absl::statusor absl::strings)

@@ -1,0 +1,90 @@
+#include "agent/local_agent.h"
+
+#include <random>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "actor/episode_environments.h"
+#include "actor/episode_player.h"
+#include "common/clock.h"
+#include "common/status_macros.h"
+#include "learner/replay_buffer.h"
+#include "mcts/planning_budget.h"
+
+namespace ponder {
+namespace {
+
+// Independent streams for the parts that draw random numbers, from one seed
+// (splitmix64 finaliser).
+uint64_t StreamSeed(uint64_t seed, uint64_t stream) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+enum Stream : uint64_t { kNetwork, kSearch, kShuffle, kEpisodes };
+
+}  // namespace
+
+absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
+    const LocalAgentOptions& options) {
+  if (options.n_mcts < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("local agent: n_mcts must be >= 1, got ", options.n_mcts));
+  }
+  if (options.episodes < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "local agent: episodes must be >= 0, got ", options.episodes));
+  }
+  PONDER_RETURN_IF_ERROR(options.trainer.Validate());
+  PONDER_ASSIGN_OR_RETURN(EpisodeEnvironments envs,
+                          MakeEpisodeEnvironments(options.env));
+  EpisodePlayerOptions player_options;
+  player_options.mcts = options.mcts;
+  player_options.time_limit = envs.time_limit;
+  if (options.exploration.has_value()) {
+    player_options.exploration = *options.exploration;
+  } else {
+    PONDER_ASSIGN_OR_RETURN(player_options.exploration,
+                            PaperExploration(options.env.name));
+  }
+  NetworkOptions network_options = options.network;
+  network_options.observation_size = envs.real->observation_size();
+  network_options.num_actions = envs.real->num_actions();
+  PONDER_ASSIGN_OR_RETURN(
+      PolicyValueNetwork network,
+      PolicyValueNetwork::Create(network_options,
+                                 StreamSeed(options.seed, kNetwork)));
+  Trainer trainer(options.trainer, &network);
+  FixedBudget budget(options.n_mcts);
+  EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
+                       &network, &budget, RealClock::Get(),
+                       StreamSeed(options.seed, kSearch));
+  ReplayBuffer buffer(options.replay_capacity);
+  std::mt19937_64 shuffle_rng(StreamSeed(options.seed, kShuffle));
+
+  std::vector<LocalEpisodeSummary> summaries;
+  std::vector<Sample> episode_samples;
+  int64_t total_steps = 0;
+  for (int e = 0; e < options.episodes; ++e) {
+    PONDER_ASSIGN_OR_RETURN(EpisodeResult episode,
+                            player.Play(StreamSeed(options.seed, kEpisodes + e),
+                                        total_steps, [] { return false; }));
+    const int length = static_cast<int>(episode.steps.size());
+    total_steps += length;
+    summaries.push_back({e, episode.total_return, length});
+    episode_samples.clear();
+    for (StepRecord& step : episode.steps) {
+      buffer.Add(step.sample);
+      episode_samples.push_back(std::move(step.sample));
+    }
+    PONDER_RETURN_IF_ERROR(RunEpisodeTrainingPass(options.training, buffer,
+                                                  episode_samples, &trainer,
+                                                  &shuffle_rng)
+                               .status());
+  }
+  return summaries;
+}
+
+}  // namespace ponder

@@ -1,0 +1,199 @@
+// The episode player on toy MDPs and on CartPole with the real network.
+#include "actor/episode_player.h"
+
+#include <memory>
+#include <numeric>
+#include <vector>
+
+#include "actor/episode_environments.h"
+#include "common/clock.h"
+#include "gtest/gtest.h"
+#include "mcts/planning_budget.h"
+#include "net/network.h"
+#include "tests/toy_mdp.h"
+
+namespace ponder {
+namespace {
+
+constexpr auto kNeverStop = [] { return false; };
+
+// Records what the player asked for, and answers a fixed number.
+class RecordingBudget final : public PlanningBudget {
+ public:
+  explicit RecordingBudget(int traces) : traces_(traces) {}
+  int TracesForStep(const BudgetContext& context) override {
+    contexts.push_back(context);
+    return traces_;
+  }
+  std::vector<BudgetContext> contexts;
+
+ private:
+  int traces_;
+};
+
+EpisodePlayerOptions ToyOptions(int time_limit = 0) {
+  EpisodePlayerOptions options;
+  options.exploration = {1.0, 1.0, 0};
+  options.time_limit = time_limit;
+  return options;
+}
+
+TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
+  ToyMdp real = ChainMdp(4), model = ChainMdp(4);
+  UniformEvaluator evaluator(1, 3);
+  FixedBudget budget(60);
+  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  ASSERT_TRUE(episode.ok()) << episode.status();
+  EXPECT_TRUE(episode->finished);
+  ASSERT_FALSE(episode->steps.empty());
+  double total = 0.0;
+  for (size_t t = 0; t < episode->steps.size(); ++t) {
+    const StepRecord& step = episode->steps[t];
+    total += step.reward;
+    EXPECT_EQ(step.traces, 60);
+    EXPECT_GE(step.plan_seconds, 0.0);
+    EXPECT_GE(step.act_seconds, 0.0);
+    ASSERT_EQ(step.sample.policy.size(), 3u);
+    EXPECT_NEAR(std::accumulate(step.sample.policy.begin(),
+                                step.sample.policy.end(), 0.0),
+                1.0, 1e-6);
+    EXPECT_GT(step.sample.policy[step.action], 0.0f);
+    ASSERT_EQ(step.sample.observation.size(), 1u);
+  }
+  EXPECT_EQ(episode->steps[0].sample.observation[0], 0.0f);
+  EXPECT_EQ(episode->total_return, total);
+}
+
+TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
+  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
+  UniformEvaluator evaluator(1, 2);
+  FixedBudget budget(4);
+  EpisodePlayer player(ToyOptions(/*time_limit=*/7), &real, &model, &evaluator,
+                       &budget, RealClock::Get(), 1);
+  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  ASSERT_TRUE(episode.ok()) << episode.status();
+  EXPECT_TRUE(episode->finished);
+  EXPECT_EQ(episode->steps.size(), 7u);
+}
+
+TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
+  // The search's model has no limit, so deep traces never see it.
+  ToyMdp real(ToyMdp({{{0, 1.0}, {0, 1.0}}}, /*time_limit=*/5));
+  ToyMdp model = EndlessMdp(2);
+  UniformEvaluator evaluator(1, 2);
+  FixedBudget budget(30);
+  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  // The model pays 0 where the real world pays 1, but observations agree.
+  ASSERT_TRUE(episode.ok()) << episode.status();
+  EXPECT_EQ(episode->steps.size(), 5u);
+  EXPECT_EQ(episode->total_return, 5.0);
+}
+
+TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
+  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
+  UniformEvaluator evaluator(1, 2);
+  RecordingBudget budget(3);
+  EpisodePlayer player(ToyOptions(4), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  ASSERT_TRUE(player.Play(0, /*total_real_steps_before=*/100, kNeverStop).ok());
+  ASSERT_EQ(budget.contexts.size(), 4u);
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_EQ(budget.contexts[t].episode_step, t);
+    EXPECT_EQ(budget.contexts[t].total_real_steps, 100 + t);
+  }
+}
+
+TEST(EpisodePlayer, StopsMidSearchWhenTold) {
+  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
+  UniformEvaluator evaluator(1, 2);
+  FixedBudget budget(10);
+  EpisodePlayer player(ToyOptions(50), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  int calls = 0;
+  absl::StatusOr<EpisodeResult> episode =
+      player.Play(0, 0, [&] { return ++calls > 25; });
+  ASSERT_TRUE(episode.ok()) << episode.status();
+  EXPECT_FALSE(episode->finished);
+  EXPECT_EQ(episode->steps.size(), 2u);  // the third step's search was cut
+}
+
+TEST(EpisodePlayer, RefusesAnEmptyBudget) {
+  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
+  UniformEvaluator evaluator(1, 2);
+  FixedBudget budget(0);
+  EpisodePlayer player(ToyOptions(5), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  EXPECT_EQ(player.Play(0, 0, kNeverStop).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(EpisodePlayer, DetectsAModelThatDisagreesWithTheWorld) {
+  ToyMdp real = ChainMdp(4);
+  ToyMdp model({{{-1, 0.0}, {0, 0.0}, {3, 0.0}},  // "right" jumps ahead
+                {{-1, 0.0}, {0, 0.0}, {2, 0.0}},
+                {{-1, 0.0}, {0, 0.0}, {3, 0.0}},
+                {{-1, 0.0}, {0, 0.0}, {-1, 1.0}}});
+  UniformEvaluator evaluator(1, 3);
+  FixedBudget budget(200);
+  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
+                       RealClock::Get(), 1);
+  EXPECT_EQ(player.Play(0, 0, kNeverStop).status().code(),
+            absl::StatusCode::kInternal);
+}
+
+TEST(EpisodePlayer, SameSeedsSameEpisode) {
+  std::vector<std::vector<int>> actions(2);
+  for (int run = 0; run < 2; ++run) {
+    ToyMdp real = ChainMdp(6), model = ChainMdp(6);
+    UniformEvaluator evaluator(1, 3);
+    FixedBudget budget(20);
+    EpisodePlayer player(ToyOptions(30), &real, &model, &evaluator, &budget,
+                         RealClock::Get(), 5);
+    for (int episode = 0; episode < 3; ++episode) {
+      absl::StatusOr<EpisodeResult> result =
+          player.Play(episode, 0, kNeverStop);
+      ASSERT_TRUE(result.ok());
+      for (const StepRecord& step : result->steps) {
+        actions[run].push_back(step.action);
+      }
+    }
+  }
+  EXPECT_EQ(actions[0], actions[1]);
+}
+
+TEST(EpisodePlayer, PlaysCartPoleWithTheNetwork) {
+  absl::StatusOr<EpisodeEnvironments> envs =
+      MakeEpisodeEnvironments({"cartpole", {}});
+  ASSERT_TRUE(envs.ok()) << envs.status();
+  EXPECT_EQ(envs->time_limit, 200);
+  absl::StatusOr<PolicyValueNetwork> network =
+      PolicyValueNetwork::Create({.observation_size = 4, .num_actions = 2}, 1);
+  ASSERT_TRUE(network.ok());
+  FixedBudget budget(8);
+  EpisodePlayerOptions options;
+  options.exploration = {0.8, 0.05, 500};
+  options.time_limit = envs->time_limit;
+  EpisodePlayer player(options, envs->real.get(), envs->model.get(), &*network,
+                       &budget, RealClock::Get(), 1);
+  for (uint64_t seed = 0; seed < 3; ++seed) {
+    absl::StatusOr<EpisodeResult> episode = player.Play(seed, 0, kNeverStop);
+    ASSERT_TRUE(episode.ok()) << episode.status();
+    EXPECT_TRUE(episode->finished);
+    EXPECT_LE(episode->steps.size(), 200u);
+    EXPECT_EQ(episode->total_return, episode->steps.size());  // +1 per step
+    EXPECT_EQ(episode->steps[0].sample.observation.size(), 4u);
+  }
+}
+
+TEST(EpisodeEnvironments, UnknownEnvironmentIsAnError) {
+  EXPECT_FALSE(MakeEpisodeEnvironments({"pong", {}}).ok());
+  EXPECT_FALSE(
+      MakeEpisodeEnvironments({"cartpole", {{"time_limit", "-3"}}}).ok());
+}
+
+}  // namespace
+}  // namespace ponder
