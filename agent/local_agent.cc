@@ -1,5 +1,6 @@
 #include "agent/local_agent.h"
 
+#include <memory>
 #include <random>
 #include <utility>
 
@@ -8,6 +9,7 @@
 #include "actor/episode_player.h"
 #include "common/clock.h"
 #include "common/status_macros.h"
+#include "envs/registry.h"
 #include "learner/replay_buffer.h"
 #include "mcts/planning_budget.h"
 
@@ -25,10 +27,7 @@ uint64_t StreamSeed(uint64_t seed, uint64_t stream) {
 
 enum Stream : uint64_t { kNetwork, kSearch, kShuffle, kEpisodes };
 
-}  // namespace
-
-absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
-    const LocalAgentOptions& options) {
+absl::Status ValidateOptions(const LocalAgentOptions& options) {
   if (options.n_mcts < 1) {
     return absl::InvalidArgumentError(
         absl::StrCat("local agent: n_mcts must be >= 1, got ", options.n_mcts));
@@ -37,9 +36,38 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
     return absl::InvalidArgumentError(absl::StrCat(
         "local agent: episodes must be >= 0, got ", options.episodes));
   }
-  PONDER_RETURN_IF_ERROR(options.trainer.Validate());
+  return options.trainer.Validate();
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
+    const LocalAgentOptions& options) {
+  PONDER_RETURN_IF_ERROR(ValidateOptions(options));
+  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<Environment> env,
+                          MakeEnvironment(options.env));
+  NetworkOptions network_options = options.network;
+  network_options.observation_size = env->observation_size();
+  network_options.num_actions = env->num_actions();
+  PONDER_ASSIGN_OR_RETURN(
+      PolicyValueNetwork network,
+      PolicyValueNetwork::Create(network_options,
+                                 StreamSeed(options.seed, kNetwork)));
+  return TrainLocalAgent(options, &network);
+}
+
+absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
+    const LocalAgentOptions& options, PolicyValueNetwork* network) {
+  PONDER_RETURN_IF_ERROR(ValidateOptions(options));
   PONDER_ASSIGN_OR_RETURN(EpisodeEnvironments envs,
                           MakeEpisodeEnvironments(options.env));
+  if (network->observation_size() != envs.real->observation_size() ||
+      network->num_actions() != envs.real->num_actions()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "local agent: the network is ", network->options().ShapeString(),
+        " but ", options.env.name, " has ", envs.real->observation_size(),
+        " observations and ", envs.real->num_actions(), " actions"));
+  }
   EpisodePlayerOptions player_options;
   player_options.mcts = options.mcts;
   player_options.time_limit = envs.time_limit;
@@ -49,17 +77,10 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
     PONDER_ASSIGN_OR_RETURN(player_options.exploration,
                             PaperExploration(options.env.name));
   }
-  NetworkOptions network_options = options.network;
-  network_options.observation_size = envs.real->observation_size();
-  network_options.num_actions = envs.real->num_actions();
-  PONDER_ASSIGN_OR_RETURN(
-      PolicyValueNetwork network,
-      PolicyValueNetwork::Create(network_options,
-                                 StreamSeed(options.seed, kNetwork)));
-  Trainer trainer(options.trainer, &network);
+  Trainer trainer(options.trainer, network);
   FixedBudget budget(options.n_mcts);
   EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
-                       &network, &budget, RealClock::Get(),
+                       network, &budget, RealClock::Get(),
                        StreamSeed(options.seed, kSearch));
   ReplayBuffer buffer(options.replay_capacity);
   std::mt19937_64 shuffle_rng(StreamSeed(options.seed, kShuffle));

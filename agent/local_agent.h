@@ -53,6 +53,12 @@ struct LocalEpisodeSummary {
 absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
     const LocalAgentOptions& options);
 
+// The same loop training a given network (its sizes must match the
+// environment; options.network is then unused), e.g. to benchmark the search
+// with weights that play long episodes.
+absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
+    const LocalAgentOptions& options, PolicyValueNetwork* network);
+
 }  // namespace ponder
 
 #endif  // PONDER_AGENT_LOCAL_AGENT_H_

@@ -9,3 +9,6 @@ target_link_libraries(env_bench PRIVATE ponder_envs)
 
 ponder_benchmark(net_bench net_bench.cc)
 target_link_libraries(net_bench PRIVATE ponder_net)
+
+ponder_benchmark(search_bench search_bench.cc)
+target_link_libraries(search_bench PRIVATE ponder_agent ponder_actor ponder_mcts)

@@ -1,0 +1,186 @@
+// Search speed on every registered environment with the paper's network.
+//
+// The network has the paper's sizes and weights from a short training run
+// (kWarmupEpisodes episodes of the local agent). Each benchmark iteration is
+// one real step: `n_mcts` traces from the root,
+// the real action, and the re-rooting; episodes restart when they end. The
+// evaluator is wrapped in a timing decorator so the report separates the
+// network's share from the tree and the environment:
+//   traces_per_s        traces per second of search time (one core)
+//   search_over_eval    search time / network-evaluation time inside it
+//   tree_env_over_eval  (search - evaluation) / evaluation; the goal for
+//                       CartPole is <= 1 (tree + environment no dearer than
+//                       the network)
+//   evals_per_trace     network calls per trace (traces ending at a known
+//                       terminal node evaluate nothing)
+//   bytes_per_node      Mcts::MemoryBytes() / node_count() at the largest tree
+//
+//   build/bench/search_bench --benchmark_repetitions=5 \
+//       --benchmark_report_aggregates_only=true
+#include <time.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "actor/episode_environments.h"
+#include "agent/local_agent.h"
+#include "benchmark/benchmark.h"
+#include "common/status_macros.h"
+#include "envs/registry.h"
+#include "mcts/exploration.h"
+#include "mcts/mcts.h"
+#include "net/network.h"
+
+namespace ponder {
+namespace {
+
+// Thread CPU time: the machine is shared, and wall time would charge other
+// processes' slices to whichever part happened to be running.
+double ThreadSeconds() {
+  timespec now;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) +
+         1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Passes evaluations through and adds up the time they take.
+class TimingEvaluator final : public Evaluator {
+ public:
+  explicit TimingEvaluator(Evaluator* inner) : inner_(inner) {}
+  int observation_size() const override { return inner_->observation_size(); }
+  int num_actions() const override { return inner_->num_actions(); }
+  void Evaluate(absl::Span<const float> observations, int batch,
+                absl::Span<float> priors, absl::Span<float> values) override {
+    const double start = ThreadSeconds();
+    inner_->Evaluate(observations, batch, priors, values);
+    seconds_ += ThreadSeconds() - start;
+    ++calls_;
+  }
+  double seconds() const { return seconds_; }
+  int64_t calls() const { return calls_; }
+  void Reset() {
+    seconds_ = 0.0;
+    calls_ = 0;
+  }
+
+ private:
+  Evaluator* inner_;
+  double seconds_ = 0.0;
+  int64_t calls_ = 0;
+};
+
+// Untrained weights lose CartPole within a few steps, and the search then
+// mostly revisits terminal states; a short training run gives the trees of a
+// real run. Trained once per environment and reused.
+constexpr int kWarmupEpisodes = 30;
+
+absl::StatusOr<PolicyValueNetwork> TrainedNetwork(const std::string& env_name) {
+  static auto* cache = new std::map<std::string, PolicyValueNetwork>();
+  if (auto it = cache->find(env_name); it != cache->end()) return it->second;
+  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<Environment> env,
+                          MakeEnvironment({env_name, {}}));
+  PONDER_ASSIGN_OR_RETURN(
+      PolicyValueNetwork network,
+      PolicyValueNetwork::Create({.observation_size = env->observation_size(),
+                                  .num_actions = env->num_actions()},
+                                 /*seed=*/1));
+  LocalAgentOptions options;
+  options.env = {env_name, {}};
+  options.episodes = kWarmupEpisodes;
+  PONDER_RETURN_IF_ERROR(TrainLocalAgent(options, &network).status());
+  cache->emplace(env_name, network);
+  return network;
+}
+
+void BM_Search(benchmark::State& state, const std::string& env_name) {
+  const int n_mcts = static_cast<int>(state.range(0));
+  absl::StatusOr<EpisodeEnvironments> envs =
+      MakeEpisodeEnvironments({env_name, {}});
+  absl::StatusOr<ExplorationSchedule> exploration = PaperExploration(env_name);
+  if (!envs.ok() || !exploration.ok()) {
+    state.SkipWithError("cannot make the environment");
+    return;
+  }
+  absl::StatusOr<PolicyValueNetwork> network = TrainedNetwork(env_name);
+  if (!network.ok()) {
+    state.SkipWithError(std::string(network.status().message()).c_str());
+    return;
+  }
+  TimingEvaluator evaluator(&*network);
+  Mcts search({}, envs->model.get(), &evaluator, /*seed=*/1);
+  uint64_t episode = 0;
+  auto start_episode = [&] {
+    envs->real->Reset(episode++);
+    return search.StartEpisode(envs->real->Save());
+  };
+  if (!start_episode().ok()) {
+    state.SkipWithError("cannot start an episode");
+    return;
+  }
+  evaluator.Reset();
+  double search_seconds = 0.0;
+  int64_t traces = 0;
+  int64_t total_steps = 0;
+  size_t peak_nodes = 0, peak_bytes = 0;
+  for (auto _ : state) {
+    const double start = ThreadSeconds();
+    absl::StatusOr<int> ran = search.Search(
+        n_mcts, exploration->At(total_steps), [] { return false; });
+    search_seconds += ThreadSeconds() - start;
+    if (!ran.ok()) {
+      state.SkipWithError(std::string(ran.status().message()).c_str());
+      return;
+    }
+    traces += *ran;
+    const int action = search.ChooseAction();
+    absl::StatusOr<StepResult> step = envs->real->Step(action);
+    if (!step.ok() || !search.Advance(action).ok()) {
+      state.SkipWithError("stepping failed");
+      return;
+    }
+    ++total_steps;
+    if (search.node_count() > peak_nodes) {
+      peak_nodes = search.node_count();
+      peak_bytes = search.MemoryBytes();
+    }
+    if (step->terminated || envs->real->elapsed_steps() >= envs->time_limit) {
+      state.PauseTiming();
+      if (!start_episode().ok()) state.SkipWithError("cannot restart");
+      state.ResumeTiming();
+    }
+  }
+  // Episode starts evaluate their root outside the search; that one call per
+  // episode is counted in with the search's.
+  const double eval_seconds = evaluator.seconds();
+  state.SetItemsProcessed(traces);
+  state.counters["traces_per_s"] = traces / search_seconds;
+  state.counters["search_over_eval"] = search_seconds / eval_seconds;
+  state.counters["tree_env_over_eval"] =
+      (search_seconds - eval_seconds) / eval_seconds;
+  state.counters["evals_per_trace"] =
+      static_cast<double>(evaluator.calls()) / traces;
+  state.counters["bytes_per_node"] =
+      static_cast<double>(peak_bytes) / peak_nodes;
+}
+
+void RegisterAll() {
+  for (const std::string& name : EnvironmentNames()) {
+    benchmark::RegisterBenchmark(("BM_Search/" + name).c_str(), BM_Search, name)
+        ->Arg(8)
+        ->Arg(32)
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
+}  // namespace
+}  // namespace ponder
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  ponder::RegisterAll();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
