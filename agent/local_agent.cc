@@ -8,6 +8,7 @@
 #include "actor/episode_environments.h"
 #include "actor/episode_player.h"
 #include "common/clock.h"
+#include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "envs/registry.h"
 #include "learner/replay_buffer.h"
@@ -16,15 +17,7 @@
 namespace ponder {
 namespace {
 
-// Independent streams for the parts that draw random numbers, from one seed
-// (splitmix64 finaliser).
-uint64_t StreamSeed(uint64_t seed, uint64_t stream) {
-  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
+// Streams of MixSeed(options.seed, stream).
 enum Stream : uint64_t { kNetwork, kSearch, kShuffle, kEpisodes };
 
 absl::Status ValidateOptions(const LocalAgentOptions& options) {
@@ -52,7 +45,7 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> RunLocalAgent(
   PONDER_ASSIGN_OR_RETURN(
       PolicyValueNetwork network,
       PolicyValueNetwork::Create(network_options,
-                                 StreamSeed(options.seed, kNetwork)));
+                                 MixSeed(options.seed, kNetwork)));
   return TrainLocalAgent(options, &network);
 }
 
@@ -81,16 +74,16 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
   FixedBudget budget(options.n_mcts);
   EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
                        network, &budget, RealClock::Get(),
-                       StreamSeed(options.seed, kSearch));
+                       MixSeed(options.seed, kSearch));
   ReplayBuffer buffer(options.replay_capacity);
-  std::mt19937_64 shuffle_rng(StreamSeed(options.seed, kShuffle));
+  std::mt19937_64 shuffle_rng(MixSeed(options.seed, kShuffle));
 
   std::vector<LocalEpisodeSummary> summaries;
   std::vector<Sample> episode_samples;
   int64_t total_steps = 0;
   for (int e = 0; e < options.episodes; ++e) {
     PONDER_ASSIGN_OR_RETURN(EpisodeResult episode,
-                            player.Play(StreamSeed(options.seed, kEpisodes + e),
+                            player.Play(MixSeed(options.seed, kEpisodes + e),
                                         total_steps, [] { return false; }));
     const int length = static_cast<int>(episode.steps.size());
     total_steps += length;
