@@ -48,13 +48,24 @@ std::vector<std::string> Fields(const std::string& text) {
   return absl::StrSplit(text, ',');
 }
 
-absl::StatusOr<std::vector<double>> ParseInitState(const std::string& text) {
-  std::vector<double> values;
+bool ParseField(absl::string_view field, double* value) {
+  return absl::SimpleAtod(field, value);
+}
+bool ParseField(absl::string_view field, int* value) {
+  return absl::SimpleAtoi(field, value);
+}
+
+// The comma-separated values of flag --`flag`; `kind` names T in errors.
+template <typename T>
+absl::StatusOr<std::vector<T>> ParseList(absl::string_view flag,
+                                         const std::string& text,
+                                         absl::string_view kind) {
+  std::vector<T> values;
   for (const std::string& field : Fields(text)) {
-    double value = 0.0;
-    if (!absl::SimpleAtod(field, &value)) {
+    T value{};
+    if (!ParseField(field, &value)) {
       return absl::InvalidArgumentError(
-          absl::StrCat("--init_state: '", field, "' is not a number"));
+          absl::StrCat("--", flag, ": '", field, "' is not ", kind));
     }
     values.push_back(value);
   }
@@ -63,19 +74,14 @@ absl::StatusOr<std::vector<double>> ParseInitState(const std::string& text) {
 
 absl::StatusOr<std::vector<int>> ParseActions(const std::string& text,
                                               int num_actions) {
-  std::vector<int> actions;
-  for (const std::string& field : Fields(text)) {
-    int action = 0;
-    if (!absl::SimpleAtoi(field, &action)) {
+  PONDER_ASSIGN_OR_RETURN(std::vector<int> actions,
+                          ParseList<int>("actions", text, "an integer"));
+  for (size_t i = 0; i < actions.size(); ++i) {
+    if (actions[i] < 0 || actions[i] >= num_actions) {
       return absl::InvalidArgumentError(
-          absl::StrCat("--actions: '", field, "' is not an integer"));
+          absl::StrCat("--actions: action ", actions[i], " at position ", i + 1,
+                       " is outside [0, ", num_actions, ")"));
     }
-    if (action < 0 || action >= num_actions) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "--actions: action ", action, " at position ", actions.size() + 1,
-          " is outside [0, ", num_actions, ")"));
-    }
-    actions.push_back(action);
   }
   return actions;
 }
@@ -105,8 +111,9 @@ absl::Status ResetFromFlags(Environment* env) {
     return absl::InvalidArgumentError(
         "--seed and --init_state both given; use one");
   }
-  PONDER_ASSIGN_OR_RETURN(std::vector<double> state,
-                          ParseInitState(init_state));
+  PONDER_ASSIGN_OR_RETURN(
+      std::vector<double> state,
+      ParseList<double>("init_state", init_state, "a number"));
   absl::Status status = env->ResetTo(state);
   if (!status.ok()) {
     return absl::InvalidArgumentError(

@@ -33,39 +33,34 @@ const char* TypeName(Json::Type type) {
   return "unknown";
 }
 
+// JSON's two-character escapes: the letter after the backslash and the byte
+// it stands for. '/' may be escaped on input but need not be on output.
+struct Escape {
+  char letter;
+  char byte;
+};
+constexpr Escape kEscapes[] = {{'"', '"'},  {'\\', '\\'}, {'/', '/'},
+                               {'b', '\b'}, {'f', '\f'},  {'n', '\n'},
+                               {'r', '\r'}, {'t', '\t'}};
+
 void AppendEscaped(const std::string& text, std::string* out) {
   out->push_back('"');
   for (unsigned char c : text) {
-    switch (c) {
-      case '"':
-        out->append("\\\"");
-        break;
-      case '\\':
-        out->append("\\\\");
-        break;
-      case '\n':
-        out->append("\\n");
-        break;
-      case '\r':
-        out->append("\\r");
-        break;
-      case '\t':
-        out->append("\\t");
-        break;
-      case '\b':
-        out->append("\\b");
-        break;
-      case '\f':
-        out->append("\\f");
-        break;
-      default:
-        if (c < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-          out->append(buffer);
-        } else {
-          out->push_back(static_cast<char>(c));
-        }
+    const Escape* escape = nullptr;
+    for (const Escape& candidate : kEscapes) {
+      if (candidate.byte == static_cast<char>(c) && c != '/') {
+        escape = &candidate;
+      }
+    }
+    if (escape != nullptr) {
+      out->push_back('\\');
+      out->push_back(escape->letter);
+    } else if (c < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+      out->append(buffer);
+    } else {
+      out->push_back(static_cast<char>(c));
     }
   }
   out->push_back('"');
@@ -262,49 +257,35 @@ class Parser {
       }
       ++pos_;
       if (pos_ >= text_.size()) return Fail("unterminated string");
-      const char escape = text_[pos_++];
-      switch (escape) {
-        case '"':
-        case '\\':
-        case '/':
-          out->push_back(escape);
-          break;
-        case 'b':
-          out->push_back('\b');
-          break;
-        case 'f':
-          out->push_back('\f');
-          break;
-        case 'n':
-          out->push_back('\n');
-          break;
-        case 'r':
-          out->push_back('\r');
-          break;
-        case 't':
-          out->push_back('\t');
-          break;
-        case 'u': {
-          uint32_t code = 0;
-          if (!ParseHex4(&code)) return false;
-          if (code >= 0xDC00 && code <= 0xDFFF) {
-            return Fail("unpaired low surrogate in \\u escape");
+      const char letter = text_[pos_++];
+      if (letter != 'u') {
+        bool known = false;
+        for (const Escape& escape : kEscapes) {
+          if (escape.letter == letter) {
+            out->push_back(escape.byte);
+            known = true;
           }
-          if (code >= 0xD800 && code <= 0xDBFF) {
-            uint32_t low = 0;
-            if (!Consume("\\u") || !ParseHex4(&low) || low < 0xDC00 ||
-                low > 0xDFFF) {
-              return Fail("unpaired high surrogate in \\u escape");
-            }
-            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-          }
-          AppendUtf8(code, out);
-          break;
         }
-        default:
+        if (!known) {
           --pos_;
           return Fail("unknown escape in a string");
+        }
+        continue;
       }
+      uint32_t code = 0;
+      if (!ParseHex4(&code)) return false;
+      if (code >= 0xDC00 && code <= 0xDFFF) {
+        return Fail("unpaired low surrogate in \\u escape");
+      }
+      if (code >= 0xD800 && code <= 0xDBFF) {
+        uint32_t low = 0;
+        if (!Consume("\\u") || !ParseHex4(&low) || low < 0xDC00 ||
+            low > 0xDFFF) {
+          return Fail("unpaired high surrogate in \\u escape");
+        }
+        code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+      }
+      AppendUtf8(code, out);
     }
   }
 
