@@ -11,6 +11,7 @@
 //   tree_env_over_eval  (search - evaluation) / evaluation; the goal for
 //                       CartPole is <= 1 (tree + environment no dearer than
 //                       the network)
+//   episode_length      mean real steps per episode (the tree's depth scale)
 //   evals_per_trace     network calls per trace (traces ending at a known
 //                       terminal node evaluate nothing)
 //   bytes_per_node      Mcts::MemoryBytes() / node_count() at the largest tree
@@ -159,6 +160,8 @@ void BM_Search(benchmark::State& state, const std::string& env_name) {
   state.counters["search_over_eval"] = search_seconds / eval_seconds;
   state.counters["tree_env_over_eval"] =
       (search_seconds - eval_seconds) / eval_seconds;
+  state.counters["episode_length"] =
+      static_cast<double>(total_steps) / static_cast<double>(episode);
   state.counters["evals_per_trace"] =
       static_cast<double>(evaluator.calls()) / traces;
   state.counters["bytes_per_node"] =
