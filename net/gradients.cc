@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "Eigen/Core"
+#include "net/activation.h"
 
 namespace ponder {
 namespace {
@@ -53,7 +54,7 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
     y.colwise() +=
         ConstVectorMap(parameters.data() + layer.bias_offset, layer.outputs);
     if (l < trunk) {
-      y.array() = y.array().cwiseMax(0.0f) + y.array().cwiseMin(0.0f).expm1();
+      ApplyElu(y);
     }
     input = out.data();
   }
@@ -110,14 +111,13 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
     VectorMap(gradient.data() + layer.bias_offset, layer.outputs) =
         d.rowwise().sum();
     if (l == 0) break;
-    // Through W, then through the ELU below: elu'(z) = 1 for z > 0 and
-    // exp(z) = elu(z) + 1 otherwise, i.e. min(elu(z), 0) + 1.
+    // Through W, then through the ELU below.
     MatrixMap next(delta_[l % 2].data(), layer.inputs, rows);
     next.noalias() = ConstMatrixMap(parameters.data() + layer.weights_offset,
                                     layer.outputs, layer.inputs)
                          .transpose() *
                      d;
-    next.array() *= x.array().cwiseMin(0.0f) + 1.0f;
+    next.array() *= EluDerivative(x);
     delta = next.data();
   }
   return terms;

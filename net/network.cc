@@ -8,6 +8,7 @@
 
 #include "Eigen/Core"
 #include "absl/strings/str_cat.h"
+#include "net/activation.h"
 
 namespace ponder {
 namespace {
@@ -15,12 +16,6 @@ namespace {
 using MatrixMap = Eigen::Map<Eigen::MatrixXf>;
 using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXf>;
 using ConstVectorMap = Eigen::Map<const Eigen::VectorXf>;
-
-// ELU(x) = max(x, 0) + expm1(min(x, 0)): exact on both sides and, unlike a
-// select, vectorised by Eigen.
-void ApplyElu(MatrixMap y) {
-  y.array() = y.array().cwiseMax(0.0f) + y.array().cwiseMin(0.0f).expm1();
-}
 
 void FillNaN(absl::Span<float> out) {
   std::fill(out.begin(), out.end(), std::numeric_limits<float>::quiet_NaN());

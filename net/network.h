@@ -19,7 +19,8 @@
 //     Rows 0 .. num_actions-1 are the policy logits, row num_actions is the
 //     value.
 // Matrices are column-major: W(o, i) is at offset o + i * outputs. A layer
-// computes y = W x + b; the trunk applies ELU (alpha = 1) after each layer.
+// computes y = W x + b; the trunk applies ELU (alpha = 1, net/activation.h)
+// after each layer.
 // Initialisation: W ~ Uniform(-s, s) with s = sqrt(6 / (in + out)) (Glorot
 // uniform, TensorFlow's dense default), b = 0, drawn from std::mt19937_64
 // seeded with `seed` in layout order (the 24 high bits of each draw make the
