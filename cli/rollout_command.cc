@@ -37,7 +37,8 @@ ABSL_FLAG(std::string, init_state, "",
           "mountaincar: position,velocity; racecar: ball x,y). Without it the "
           "environment resets from --seed; give one or the other.");
 ABSL_FLAG(std::string, actions, "",
-          "Comma-separated actions to apply, e.g. 0,1,1,0.");
+          "Comma-separated actions to apply, e.g. 0,1,1,0. Actions left when "
+          "the episode ends are not applied (reported on stderr, exit 0).");
 
 namespace ponder::cli {
 namespace {
