@@ -1,10 +1,11 @@
 # The actor/learner transport: ZeroMQ sockets carrying validated Envelopes.
 add_library(ponder_transport
   convert.cc
+  log.cc
   socket.cc
   validation.cc
   wire_shape.cc
 )
 target_link_libraries(ponder_transport PUBLIC
   ponder_proto ponder_common ponder_envs ponder_net cppzmq
-  absl::status absl::statusor absl::strings)
+  absl::status absl::statusor absl::strings absl::time)

@@ -1,0 +1,50 @@
+// The actor process: plays episodes with the search and ships their samples
+// to the learner, under the learner's budget.
+//
+//   ActorOptions options;
+//   options.connect = "tcp://learner:5555";
+//   absl::Status status = RunActor(config, options, [] { return false; });
+//
+// The actor says Hello (name, environment, protocol version, settings and
+// their hash) and retries until a learner answers or connect_timeout_s
+// passes. Once welcomed it takes the learner's weights, waits for Start, and
+// plays until the deadline (wall budgets: converted from the learner's
+// "seconds remaining" to this process's clock and checked inside the search,
+// between traces), the learner's Stop (CPU budgets, SIGTERM of the learner)
+// or `interrupted()`. The episode cut short is sent marked unfinished. A
+// learner silent for learner_timeout_s, or a refusal, is an error; the
+// refusal's reason names the setting that differs.
+#ifndef PONDER_ACTOR_ACTOR_PROCESS_H_
+#define PONDER_ACTOR_ACTOR_PROCESS_H_
+
+#include <string>
+
+#include "absl/functional/function_ref.h"
+#include "absl/status/status.h"
+#include "common/experiment_config.h"
+
+namespace ponder {
+
+struct ActorOptions {
+  std::string connect;               // required, e.g. "tcp://host:5555"
+  std::string name;                  // empty: hostname-pid
+  double connect_timeout_s = 120.0;  // waiting for a learner to answer
+  double learner_timeout_s = 30.0;   // silence that counts as a lost learner
+  int max_unacked_batches = 4;       // episodes in flight before waiting
+  double poll_every_s = 0.005;       // inbox checks during the search
+  // Ledger reports while playing: frequent under a CPU budget, which the
+  // learner sums from them.
+  double report_every_wall_s = 1.0;
+  double report_every_cpu_s = 0.05;
+};
+
+absl::Status RunActor(const ExperimentConfig& config,
+                      const ActorOptions& options,
+                      absl::FunctionRef<bool()> interrupted);
+
+// hostname-pid.
+std::string DefaultActorName();
+
+}  // namespace ponder
+
+#endif  // PONDER_ACTOR_ACTOR_PROCESS_H_

@@ -1,0 +1,63 @@
+// `ponder learner`: the learner process of one experiment (see
+// learner/learner_process.h). Binds --bind, waits for --actors actors and
+// writes the run directory --out. SIGTERM/SIGINT end the run cleanly.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/status/status.h"
+#include "cli/experiment_flags.h"
+#include "cli/out_flag.h"
+#include "cli/subcommand.h"
+#include "experiment/interrupt.h"
+#include "learner/learner_process.h"
+
+ABSL_FLAG(std::string, bind, "tcp://*:5555",
+          "The one endpoint the learner binds; actors and probes connect to "
+          "it.");
+
+namespace ponder::cli {
+namespace {
+
+int RunLearnerMain(const std::vector<char*>& args) {
+  if (!args.empty()) {
+    std::fprintf(stderr, "ponder learner: unexpected argument '%s'\n", args[0]);
+    return 2;
+  }
+  absl::StatusOr<ExperimentConfig> config = ExperimentConfigFromFlags();
+  absl::Status valid = config.status();
+  LearnerOptions options;
+  options.bind = absl::GetFlag(FLAGS_bind);
+  options.out_dir = absl::GetFlag(FLAGS_out);
+  if (valid.ok() && options.out_dir.empty()) {
+    valid = absl::InvalidArgumentError(
+        "--out must name the run directory, e.g. --out=runs/test");
+  }
+  if (!valid.ok()) {
+    std::fprintf(stderr, "ponder learner: %s\n",
+                 std::string(valid.message()).c_str());
+    return 2;
+  }
+  InstallInterruptHandler();
+  absl::Status status =
+      RunLearner(*config, options, [] { return InterruptRequested(); });
+  if (!status.ok()) {
+    std::fprintf(stderr, "ponder learner: %s\n",
+                 std::string(status.message()).c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+extern const Subcommand kLearnerCommand;
+const Subcommand kLearnerCommand = {
+    "learner",
+    "the learner process: bind --bind, train, write the run directory --out",
+    ExperimentFlagNames({"bind", "out"}),
+    &RunLearnerMain,
+};
+
+}  // namespace ponder::cli

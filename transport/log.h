@@ -1,0 +1,20 @@
+// One-line log messages to stderr for the learner, actor and probe
+// processes (in containers stderr is the log; `ponder run` redirects it to
+// logs/<process>.log).
+//
+//   Log("learner", absl::StrCat("listening on ", endpoint));
+//   // 2026-12-13T14:55:01.123Z learner: listening on tcp://0.0.0.0:5555
+#ifndef PONDER_TRANSPORT_LOG_H_
+#define PONDER_TRANSPORT_LOG_H_
+
+#include <string>
+
+#include "absl/strings/string_view.h"
+
+namespace ponder {
+
+void Log(absl::string_view process, absl::string_view message);
+
+}  // namespace ponder
+
+#endif  // PONDER_TRANSPORT_LOG_H_
