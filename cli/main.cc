@@ -14,12 +14,24 @@
 namespace ponder::cli {
 
 // Defined in the subcommands' own files; add new ones to kSubcommands.
+extern const Subcommand kActorCommand;
+extern const Subcommand kLearnerCommand;
+extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
+extern const Subcommand kRunCommand;
+extern const Subcommand kSweepCommand;
+extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
     &kRolloutCommand,
+    &kRunCommand,
+    &kSweepCommand,
+    &kPlotCommand,
+    &kLearnerCommand,
+    &kActorCommand,
+    &kProbeCommand,
 };
 
 std::string Usage() {
