@@ -51,3 +51,11 @@ ponder_test(experiment_test experiment/child_process_test.cc
   experiment/policy_entropy_test.cc experiment/progress_view_test.cc
   experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
   LIBS ponder_experiment)
+
+# The learner and two actors on separate network hosts (ip netns), compared
+# with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
+add_test(NAME multihost_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/multihost_test.sh
+    $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
+set_tests_properties(multihost_test PROPERTIES
+  RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400)
