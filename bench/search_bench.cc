@@ -2,12 +2,15 @@
 //
 // The network has the paper's sizes and weights from a short training run
 // (kWarmupEpisodes episodes of the local agent). Each benchmark iteration is
-// one real step: `n_mcts` traces from the root,
-// the real action, and the re-rooting; episodes restart when they end. The
-// evaluator is wrapped in a timing decorator so the report separates the
-// network's share from the tree and the environment:
-//   traces_per_s        traces per second of search time (one core)
-//   search_over_eval    search time / network-evaluation time inside it
+// one real step: `n_mcts` traces from the root, the real action, and the
+// re-rooting; episodes restart when they end. The evaluator is wrapped in a
+// decorator that records the evaluations, which are then timed again on
+// their own, so the report separates the network's share from the tree and
+// the environment:
+//   items_per_second    traces per CPU second of the whole loop (search,
+//                       real steps, re-rooting), one core
+//   search_over_eval    search time / time of the same network evaluations
+//                       run on their own (both wall time)
 //   tree_env_over_eval  (search - evaluation) / evaluation; the goal for
 //                       CartPole is <= 1 (tree + environment no dearer than
 //                       the network)
@@ -18,12 +21,12 @@
 //
 //   build/bench/search_bench --benchmark_repetitions=5 \
 //       --benchmark_report_aggregates_only=true
-#include <time.h>
-
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "actor/episode_environments.h"
 #include "agent/local_agent.h"
@@ -39,37 +42,53 @@ namespace {
 
 // Thread CPU time: the machine is shared, and wall time would charge other
 // processes' slices to whichever part happened to be running.
-double ThreadSeconds() {
+double Now() {
   timespec now;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) +
          1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// Passes evaluations through and adds up the time they take.
-class TimingEvaluator final : public Evaluator {
+// Passes evaluations through and keeps their inputs, so that the same
+// evaluations can be timed again on their own afterwards. Timing each call
+// in place would need two clock reads per evaluation, which cost about as
+// much as a CartPole tree step on this VM.
+class RecordingEvaluator final : public Evaluator {
  public:
-  explicit TimingEvaluator(Evaluator* inner) : inner_(inner) {}
+  explicit RecordingEvaluator(Evaluator* inner) : inner_(inner) {}
   int observation_size() const override { return inner_->observation_size(); }
   int num_actions() const override { return inner_->num_actions(); }
   void Evaluate(absl::Span<const float> observations, int batch,
                 absl::Span<float> priors, absl::Span<float> values) override {
-    const double start = ThreadSeconds();
     inner_->Evaluate(observations, batch, priors, values);
-    seconds_ += ThreadSeconds() - start;
-    ++calls_;
+    recorded_.insert(recorded_.end(), observations.begin(), observations.end());
+    batches_.push_back(batch);
   }
-  double seconds() const { return seconds_; }
-  int64_t calls() const { return calls_; }
-  void Reset() {
-    seconds_ = 0.0;
-    calls_ = 0;
+  int64_t calls() const { return static_cast<int64_t>(batches_.size()); }
+  void Clear() {
+    recorded_.clear();
+    batches_.clear();
+  }
+  // Runs every recorded evaluation again, back to back; returns the seconds.
+  double TimeReplay() {
+    std::vector<float> priors, values;
+    const double start = Now();
+    size_t offset = 0;
+    for (int batch : batches_) {
+      const size_t size = static_cast<size_t>(batch) * observation_size();
+      priors.resize(static_cast<size_t>(batch) * num_actions());
+      values.resize(batch);
+      inner_->Evaluate(absl::MakeConstSpan(recorded_.data() + offset, size),
+                       batch, absl::MakeSpan(priors), absl::MakeSpan(values));
+      offset += size;
+    }
+    return Now() - start;
   }
 
  private:
   Evaluator* inner_;
-  double seconds_ = 0.0;
-  int64_t calls_ = 0;
+  std::vector<float> recorded_;
+  std::vector<int> batches_;
 };
 
 // Untrained weights lose CartPole within a few steps, and the search then
@@ -109,7 +128,7 @@ void BM_Search(benchmark::State& state, const std::string& env_name) {
     state.SkipWithError(std::string(network.status().message()).c_str());
     return;
   }
-  TimingEvaluator evaluator(&*network);
+  RecordingEvaluator evaluator(&*network);
   Mcts search({}, envs->model.get(), &evaluator, /*seed=*/1);
   uint64_t episode = 0;
   auto start_episode = [&] {
@@ -120,16 +139,16 @@ void BM_Search(benchmark::State& state, const std::string& env_name) {
     state.SkipWithError("cannot start an episode");
     return;
   }
-  evaluator.Reset();
+  evaluator.Clear();
   double search_seconds = 0.0;
   int64_t traces = 0;
   int64_t total_steps = 0;
   size_t peak_nodes = 0, peak_bytes = 0;
   for (auto _ : state) {
-    const double start = ThreadSeconds();
+    const double start = Now();
     absl::StatusOr<int> ran = search.Search(
         n_mcts, exploration->At(total_steps), [] { return false; });
-    search_seconds += ThreadSeconds() - start;
+    search_seconds += Now() - start;
     if (!ran.ok()) {
       state.SkipWithError(std::string(ran.status().message()).c_str());
       return;
@@ -154,9 +173,8 @@ void BM_Search(benchmark::State& state, const std::string& env_name) {
   }
   // Episode starts evaluate their root outside the search; that one call per
   // episode is counted in with the search's.
-  const double eval_seconds = evaluator.seconds();
+  const double eval_seconds = evaluator.TimeReplay();
   state.SetItemsProcessed(traces);
-  state.counters["traces_per_s"] = traces / search_seconds;
   state.counters["search_over_eval"] = search_seconds / eval_seconds;
   state.counters["tree_env_over_eval"] =
       (search_seconds - eval_seconds) / eval_seconds;
