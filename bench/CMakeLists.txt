@@ -12,3 +12,10 @@ target_link_libraries(net_bench PRIVATE ponder_net)
 
 ponder_benchmark(search_bench search_bench.cc)
 target_link_libraries(search_bench PRIVATE ponder_agent ponder_actor ponder_mcts)
+
+# Not a benchmark: the racecar's errors against the PyBullet reference for a
+# trial calibration (see racecar_fit.cc).
+add_executable(racecar_fit racecar_fit.cc)
+target_link_libraries(racecar_fit PRIVATE ponder_envs)
+target_compile_definitions(racecar_fit PRIVATE
+  PONDER_SHARED_DIR="${PONDER_SHARED_DIR}")

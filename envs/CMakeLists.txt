@@ -3,6 +3,7 @@ add_library(ponder_envs
   mountaincar.cc
   options.cc
   racecar.cc
+  racecar_reference.cc
   racecar_world.cc
   registry.cc
 )

@@ -44,7 +44,8 @@ bool IsCount(double value, double max) {
 RaceCar::RaceCar(const RaceCarOptions& options)
     : episode_(options.episode),
       time_limit_(TimeLimit(options)),
-      owner_(SnapshotOwner(Resolved(options))) {
+      owner_(SnapshotOwner(Resolved(options))),
+      world_(options.car) {
   Reset(0);
 }
 

@@ -41,6 +41,9 @@ struct RaceCarOptions {
   RaceCarEpisode episode = RaceCarEpisode::kPaper;
   // Steps per episode under the paper's rule; the upstream rule fixes 21.
   int time_limit = 20;
+  // The car's calibration; only a recalibration (bench/racecar_fit) changes
+  // it, and the registry always uses the defaults.
+  RaceCarParams car;
 };
 
 class RaceCar final : public Environment {

@@ -2,8 +2,6 @@
 // ../shared/reference/racecar_pybullet_trajectories.json, within the issue's
 // tolerances), its episode rules, its exact restore when the car pushes the
 // ball, and its racecar-specific bad input.
-#include "envs/racecar.h"
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -14,8 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "common/file_util.h"
-#include "common/json.h"
+#include "envs/racecar_reference.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -42,56 +39,29 @@ std::map<std::string, double> DiagnosticsOf(const Environment& env) {
   return named;
 }
 
-double Number(const Json& record, const char* key) {
-  absl::StatusOr<double> value = record.GetNumber(key);
-  EXPECT_TRUE(value.ok()) << value.status();
-  return value.ok() ? *value : std::nan("");
-}
-
 TEST(RaceCarReferenceTest, EverySequenceStaysWithinTolerance) {
-  const std::string path = std::string(PONDER_SHARED_DIR) +
-                           "/reference/racecar_pybullet_trajectories.json";
-  absl::StatusOr<std::string> text = ReadFile(path);
-  ASSERT_TRUE(text.ok()) << "the reference file is required: " << text.status();
-  absl::StatusOr<Json> reference = Json::Parse(*text);
-  ASSERT_TRUE(reference.ok()) << reference.status();
-  ASSERT_EQ(reference->keys().size(), 8u);
-
+  absl::StatusOr<std::vector<RaceCarSequence>> sequences =
+      ReadRaceCarReference(std::string(PONDER_SHARED_DIR) +
+                           "/reference/racecar_pybullet_trajectories.json");
+  ASSERT_TRUE(sequences.ok())
+      << "the reference file is required: " << sequences.status();
+  ASSERT_EQ(sequences->size(), 8u);
   std::unique_ptr<Environment> env =
       Make({"racecar", {{"episode", "upstream"}}});
   ASSERT_NE(env, nullptr);
   std::printf("%-16s %10s %12s %10s\n", "sequence", "position_m", "heading_rad",
               "reward");
-  for (size_t s = 0; s < reference->size(); ++s) {
-    const std::string& name = reference->keys()[s];
-    SCOPED_TRACE(name);
-    const std::vector<Json>& records = reference->array()[s].array();
-    ASSERT_EQ(records.size(), 22u);
-    ASSERT_TRUE(
-        env->ResetTo({Number(records[0], "ballx"), Number(records[0], "bally")})
-            .ok());
-    double position = 0.0, heading = 0.0, reward = 0.0;
-    for (size_t t = 1; t < records.size(); ++t) {
-      absl::StatusOr<StepResult> step =
-          env->Step(static_cast<int>(Number(records[t], "action")));
-      ASSERT_TRUE(step.ok()) << step.status();
-      EXPECT_EQ(step->truncated, t + 1 == records.size()) << "step " << t;
-      std::map<std::string, double> pose = DiagnosticsOf(*env);
-      position += std::hypot(pose["x"] - Number(records[t], "x"),
-                             pose["y"] - Number(records[t], "y"));
-      heading += std::abs(
-          std::remainder(pose["yaw"] - Number(records[t], "yaw"), 2 * M_PI));
-      reward += std::abs(step->reward - Number(records[t], "reward"));
-    }
-    const double steps = static_cast<double>(records.size() - 1);
-    position /= steps;
-    heading /= steps;
-    reward /= steps;
-    std::printf("%-16s %10.4f %12.4f %10.4f\n", name.c_str(), position, heading,
-                reward);
-    EXPECT_LE(position, kTolerance);
-    EXPECT_LE(heading, kTolerance);
-    EXPECT_LE(reward, kTolerance);
+  for (const RaceCarSequence& sequence : *sequences) {
+    SCOPED_TRACE(sequence.name);
+    EXPECT_EQ(sequence.steps.size(), 21u);
+    absl::StatusOr<RaceCarErrors> errors =
+        CompareWithReference(sequence, env.get());
+    ASSERT_TRUE(errors.ok()) << errors.status();
+    std::printf("%-16s %10.4f %12.4f %10.4f\n", sequence.name.c_str(),
+                errors->position, errors->heading, errors->reward);
+    EXPECT_LE(errors->position, kTolerance);
+    EXPECT_LE(errors->heading, kTolerance);
+    EXPECT_LE(errors->reward, kTolerance);
   }
 }
 
