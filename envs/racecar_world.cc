@@ -262,6 +262,10 @@ void RaceCarWorld::PurgeCaches() {
   world_->addRigidBody(ball_.get());
 }
 
+// Of the wheel state only the rotation carries over between physics steps
+// (it enters the wheel transforms whose axle feeds the friction); contacts,
+// suspension and friction are recomputed from the chassis every step, and the
+// engine forces are set before every step.
 void RaceCarWorld::Save(std::vector<double>* out) const {
   SaveBody(*chassis_, out);
   SaveBody(*ball_, out);
