@@ -59,3 +59,11 @@ add_test(NAME multihost_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(multihost_test PROPERTIES
   RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400)
+
+# Learner and actor as PID 1 of their own PID namespaces (as in a container)
+# stop cleanly on SIGTERM. Skips (77) when not root.
+add_test(NAME container_signal_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/container_signal_test.sh
+    $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
+set_tests_properties(container_signal_test PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 200)
