@@ -140,7 +140,8 @@ absl::Status WriteResultsMarkdown(const std::string& path,
   for (const std::string& note : notes) absl::StrAppend(&text, note, "\n\n");
   absl::StrAppend(&text, "Settings shared by every run:");
   for (const std::string& arg : spec.SettingArgs()) {
-    absl::StrAppend(&text, " `", arg, "`");
+    // An empty value leaves the setting to its default: not worth a word.
+    if (arg.back() != '=') absl::StrAppend(&text, " `", arg, "`");
   }
   absl::StrAppend(
       &text, "; seeds 1..", spec.seeds, ".\n\n",

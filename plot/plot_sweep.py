@@ -109,7 +109,7 @@ def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
     axes.set_title("%s: learning curves (mean over seeds, shaded +- s.e.)"
                    % env)
     axes.set_xlabel("time into the budget (s, %s clock)" % kind)
-    axes.set_ylabel("episode return (mean over the last %.0f s)"
+    axes.set_ylabel("episode return (mean over the last %.3g s)"
                     % (budget / 10))
     axes.grid(alpha=0.3)
     axes.legend(fontsize="small")

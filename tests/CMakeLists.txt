@@ -25,7 +25,8 @@ ponder_test(time_budget_test ../common/time_ledger_test.cc
 ponder_test(classic_parity_test classic_parity_test.cc LIBS ponder_envs)
 
 ponder_test(net_test ../net/network_test.cc ../net/gradients_test.cc
-  ../net/trainer_test.cc ../net/checkpoint_test.cc LIBS ponder_net)
+  ../net/trainer_test.cc ../net/checkpoint_test.cc ../net/dense_test.cc
+  LIBS ponder_net)
 ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
 ponder_test(env_bad_input_test env_bad_input_test.cc LIBS ponder_envs)
@@ -51,6 +52,10 @@ ponder_test(experiment_test experiment/child_process_test.cc
   experiment/policy_entropy_test.cc experiment/progress_view_test.cc
   experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
   LIBS ponder_experiment)
+# `ponder run`, `sweep` and `plot` end to end, through the real binary.
+ponder_test(experiment_cli_test experiment/run_cli_test.cc
+  experiment/sweep_cli_test.cc LIBS ponder_experiment)
+add_dependencies(experiment_cli_test ponder)
 
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
@@ -59,6 +64,11 @@ add_test(NAME multihost_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(multihost_test PROPERTIES
   RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400)
+
+# The learner and actors as real processes over loopback sockets.
+ponder_test(distributed_test distributed/distributed_test.cc
+  LIBS ponder_experiment ponder_common absl::strings)
+add_dependencies(distributed_test ponder)
 
 # Learner and actor as PID 1 of their own PID namespaces (as in a container)
 # stop cleanly on SIGTERM. Skips (77) when not root.

@@ -1,0 +1,194 @@
+// `ponder sweep` and `ponder plot` end to end, on tiny CartPole runs.
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
+#include "common/file_util.h"
+#include "experiment/run_files.h"
+#include "experiment/sweep_report.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/experiment/ponder_process.h"
+
+namespace ponder {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// Two budgets x two seeds; a CPU budget lets two runs share the machine
+// fairly, so the sweep takes half the time.
+std::vector<std::string> SweepArgs(const std::string& out,
+                                   const std::string& budget) {
+  return {"sweep",        "--env=cartpole",        "--n_mcts=1,8",
+          "--seeds=2",    "--budget=" + budget,    "--budget_kind=cpu",
+          "--parallel=2", "--checkpoint_every=1s", "--noplot",
+          "--out=" + out};
+}
+
+fs::file_time_type SummaryTime(const std::string& sweep, const char* run) {
+  return fs::last_write_time(sweep + "/runs/" + run + "/summary.json");
+}
+
+class SweepCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(FreshDir("sweep"));
+    sweep_ = new std::string(*dir_ + "/sweep");
+    first_ = new PonderResult(RunPonder(SweepArgs(*sweep_, "2s"), *dir_));
+  }
+  static void TearDownTestSuite() {
+    delete first_;
+    delete sweep_;
+    delete dir_;
+  }
+  static std::string* dir_;
+  static std::string* sweep_;
+  static PonderResult* first_;
+};
+std::string* SweepCliTest::dir_ = nullptr;
+std::string* SweepCliTest::sweep_ = nullptr;
+PonderResult* SweepCliTest::first_ = nullptr;
+
+TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  EXPECT_THAT(first_->output, HasSubstr("2 at a time"));
+  absl::StatusOr<std::string> csv = ReadFile(*sweep_ + "/sweep.csv");
+  ASSERT_TRUE(csv.ok());
+  std::vector<std::string> lines =
+      absl::StrSplit(*csv, '\n', absl::SkipEmpty());
+  ASSERT_EQ(lines.size(), 5u);  // header + 4 runs
+  const std::vector<std::string> header = absl::StrSplit(lines[0], ',');
+  auto column = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  std::map<int, std::vector<double>> finals;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> cells = absl::StrSplit(lines[i], ',');
+    absl::StatusOr<RunSummary> summary =
+        ReadRunSummary(*sweep_ + "/" + cells[column("dir")]);
+    ASSERT_TRUE(summary.ok()) << summary.status();
+    EXPECT_EQ(cells[column("n_mcts")], std::to_string(summary->n_mcts));
+    EXPECT_EQ(cells[column("seed")], std::to_string(summary->seed));
+    EXPECT_EQ(cells[column("episodes")], std::to_string(summary->episodes));
+    EXPECT_EQ(cells[column("real_steps")], std::to_string(summary->real_steps));
+    if (summary->final_performance.has_value()) {
+      double value = 0;
+      ASSERT_TRUE(absl::SimpleAtod(cells[column("final_performance")], &value));
+      EXPECT_EQ(value, *summary->final_performance);
+      finals[summary->n_mcts].push_back(value);
+    }
+  }
+  // results.md: each budget's row shows the mean and standard error of its
+  // runs' final performance.
+  absl::StatusOr<std::string> results = ReadFile(*sweep_ + "/results.md");
+  ASSERT_TRUE(results.ok());
+  for (const auto& [n_mcts, values] : finals) {
+    const std::string prefix = "| " + std::to_string(n_mcts) + " | ";
+    const size_t at = results->find(prefix);
+    ASSERT_NE(at, std::string::npos) << n_mcts;
+    const std::string row = results->substr(at, results->find('\n', at) - at);
+    std::vector<std::string> cells = absl::StrSplit(row, '|');
+    // cells: "", n_mcts, runs, mean, s.e., ...
+    std::string mean_text(absl::StripAsciiWhitespace(cells[3]));
+    mean_text = mean_text.substr(mean_text.find_first_not_of('*'));
+    double mean = 0, error = 0;
+    ASSERT_TRUE(
+        absl::SimpleAtod(mean_text.substr(0, mean_text.find('*')), &mean))
+        << row;
+    MeanAndError expected = MeanWithError(values);
+    EXPECT_NEAR(mean, expected.mean, 0.005) << row;
+    if (expected.standard_error.has_value()) {
+      ASSERT_TRUE(
+          absl::SimpleAtod(absl::StripAsciiWhitespace(cells[4]), &error))
+          << row;
+      EXPECT_NEAR(error, *expected.standard_error, 0.005) << row;
+    }
+  }
+  EXPECT_THAT(*results, HasSubstr("(best)"));
+  EXPECT_THAT(*results, HasSubstr("Where the time went"));
+}
+
+TEST_F(SweepCliTest, RerunSkipsFinishedRunsAndRedoesADeletedOne) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const auto kept = SummaryTime(*sweep_, "n8-s1");
+  PonderResult again = RunPonder(SweepArgs(*sweep_, "2s"), *dir_);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("4 already finished, 0 to run"));
+  EXPECT_EQ(SummaryTime(*sweep_, "n8-s1"), kept);
+
+  fs::remove_all(*sweep_ + "/runs/n1-s2");
+  PonderResult redo = RunPonder(SweepArgs(*sweep_, "2s"), *dir_);
+  ASSERT_EQ(redo.exit_code, 0) << redo.output;
+  EXPECT_THAT(redo.output, HasSubstr("3 already finished, 1 to run"));
+  EXPECT_TRUE(RunFinished(*sweep_ + "/runs/n1-s2"));
+  EXPECT_EQ(SummaryTime(*sweep_, "n8-s1"), kept);
+}
+
+TEST_F(SweepCliTest, ChangedSettingIsRefusedNamingIt) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const auto kept = SummaryTime(*sweep_, "n1-s1");
+  PonderResult mixed = RunPonder(SweepArgs(*sweep_, "3s"), *dir_);
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_THAT(mixed.output, HasSubstr("--budget=2s"));
+  EXPECT_THAT(mixed.output, HasSubstr("--budget=3s"));
+  EXPECT_EQ(SummaryTime(*sweep_, "n1-s1"), kept);
+}
+
+TEST(SweepFlagsTest, UnfairParallelWallBudgetIsRefused) {
+  const std::string dir = FreshDir("sweep_unfair");
+  PonderResult result = RunPonder({"sweep", "--n_mcts=1,2", "--parallel=64",
+                                   "--budget=1s", "--out=" + dir + "/sweep"},
+                                  dir);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output, HasSubstr("--parallel"));
+  EXPECT_FALSE(fs::exists(dir + "/sweep"));
+}
+
+bool HaveMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") ==
+         0;
+}
+
+TEST_F(SweepCliTest, PlotMakesEveryFigure) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  if (!HaveMatplotlib()) {
+    GTEST_SKIP() << "matplotlib is missing for /usr/bin/python3 "
+                    "(apt-get install python3-matplotlib)";
+  }
+  PonderResult plot = RunPonder({"plot", *sweep_}, *dir_);
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  for (const char* figure : {"learning_curves", "tradeoff", "time_split"}) {
+    for (const char* extension : {".png", ".svg"}) {
+      const std::string path = *sweep_ + "/figures/" + figure + extension;
+      EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 0) << path;
+    }
+  }
+}
+
+TEST(RaceCarPlotTest, PolicyEntropyMapsFromCheckpoints) {
+  if (!HaveMatplotlib()) {
+    GTEST_SKIP() << "matplotlib is missing for /usr/bin/python3 "
+                    "(apt-get install python3-matplotlib)";
+  }
+  const std::string dir = FreshDir("sweep_racecar");
+  const std::string sweep = dir + "/sweep";
+  PonderResult result =
+      RunPonder({"sweep", "--env=racecar", "--n_mcts=2", "--seeds=1",
+                 "--budget=3s", "--checkpoint_every=1s", "--out=" + sweep},
+                dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(sweep + "/figures/data/entropy_index.csv"));
+  for (const char* extension : {".png", ".svg"}) {
+    EXPECT_TRUE(
+        fs::exists(sweep + "/figures/policy_entropy" + std::string(extension)));
+  }
+}
+
+}  // namespace
+}  // namespace ponder
