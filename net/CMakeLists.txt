@@ -1,5 +1,6 @@
 add_library(ponder_net
   checkpoint.cc
+  dense.cc
   gradients.cc
   layout.cc
   network.cc

@@ -5,6 +5,7 @@
 
 #include "Eigen/Core"
 #include "net/activation.h"
+#include "net/dense.h"
 
 namespace ponder {
 namespace {
@@ -48,9 +49,8 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
     AlignedFloats& out = l < trunk ? activations_[l] : head_;
     Reserve(out, static_cast<size_t>(layer.outputs) * rows);
     MatrixMap y(out.data(), layer.outputs, rows);
-    y.noalias() = ConstMatrixMap(parameters.data() + layer.weights_offset,
-                                 layer.outputs, layer.inputs) *
-                  ConstMatrixMap(input, layer.inputs, rows);
+    MatMul(parameters.data() + layer.weights_offset, layer.outputs,
+           layer.inputs, input, 1, layer.inputs, rows, y.data());
     y.colwise() +=
         ConstVectorMap(parameters.data() + layer.bias_offset, layer.outputs);
     if (l < trunk) {
@@ -105,9 +105,9 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
     const float* layer_input =
         l > 0 ? activations_[l - 1].data() : inputs_.data();
     ConstMatrixMap x(layer_input, layer.inputs, rows);
-    MatrixMap(gradient.data() + layer.weights_offset, layer.outputs,
-              layer.inputs)
-        .noalias() = d * x.transpose();
+    // dW = delta x^T.
+    MatMul(delta, layer.outputs, rows, layer_input, layer.inputs, 1,
+           layer.inputs, gradient.data() + layer.weights_offset);
     VectorMap(gradient.data() + layer.bias_offset, layer.outputs) =
         d.rowwise().sum();
     if (l == 0) break;

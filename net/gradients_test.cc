@@ -12,10 +12,12 @@ namespace {
 // Central differences in float on a small network: step 1e-2 keeps the
 // rounding error (~1e-5) and the truncation error (~1e-4) well below the
 // tolerance, while a wrong index or a missing term shows up at O(1e-1).
+// 32 hidden units put the trunk on net/dense.h's blocked kernel where the
+// build has one.
 TEST(LossGradientTest, MatchesFiniteDifferences) {
   const NetworkOptions options{.observation_size = 3,
                                .num_actions = 4,
-                               .hidden_units = 6,
+                               .hidden_units = 32,
                                .hidden_layers = 2};
   std::vector<float> parameters = MakeNetwork(options, 21).parameters().values;
   const std::vector<Sample> samples = RandomSamples(options, 5, 8);

@@ -9,6 +9,7 @@
 #include "Eigen/Core"
 #include "absl/strings/str_cat.h"
 #include "net/activation.h"
+#include "net/dense.h"
 
 namespace ponder {
 namespace {
@@ -125,18 +126,10 @@ const float* PolicyValueNetwork::RunForward(
   for (size_t l = 0; l < layout_.layers.size(); ++l) {
     const DenseLayer& layer = layout_.layers[l];
     float* output = scratch_[l % 2].data();
-    ConstMatrixMap w(weights + layer.weights_offset, layer.outputs,
-                     layer.inputs);
     ConstVectorMap b(weights + layer.bias_offset, layer.outputs);
-    ConstMatrixMap x(input, layer.inputs, batch);
+    MatMul(weights + layer.weights_offset, layer.outputs, layer.inputs, input,
+           1, layer.inputs, batch, output);
     MatrixMap y(output, layer.outputs, batch);
-    if (batch == 1) {
-      // Eigen's matrix-vector kernel; the general product would go through
-      // its blocked GEMM path.
-      y.col(0).noalias() = w * x.col(0);
-    } else {
-      y.noalias() = w * x;
-    }
     y.colwise() += b;
     if (l + 1 < layout_.layers.size()) ApplyElu(y);
     input = output;

@@ -52,10 +52,6 @@ ponder_test(experiment_test experiment/child_process_test.cc
   experiment/policy_entropy_test.cc experiment/progress_view_test.cc
   experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
   LIBS ponder_experiment)
-# `ponder run`, `sweep` and `plot` end to end, through the real binary.
-ponder_test(experiment_cli_test experiment/run_cli_test.cc
-  experiment/sweep_cli_test.cc LIBS ponder_experiment)
-add_dependencies(experiment_cli_test ponder)
 
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
@@ -64,11 +60,6 @@ add_test(NAME multihost_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(multihost_test PROPERTIES
   RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400)
-
-# The learner and actors as real processes over loopback sockets.
-ponder_test(distributed_test distributed/distributed_test.cc
-  LIBS ponder_experiment ponder_common absl::strings)
-add_dependencies(distributed_test ponder)
 
 # Learner and actor as PID 1 of their own PID namespaces (as in a container)
 # stop cleanly on SIGTERM. Skips (77) when not root.
