@@ -3,11 +3,14 @@
 
 #include <memory>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "actor/episode_environments.h"
 #include "common/clock.h"
+#include "envs/registry.h"
 #include "gtest/gtest.h"
+#include "mcts/exploration.h"
 #include "mcts/planning_budget.h"
 #include "net/network.h"
 #include "tests/toy_mdp.h"
@@ -186,6 +189,29 @@ TEST(EpisodePlayer, PlaysCartPoleWithTheNetwork) {
     EXPECT_LE(episode->steps.size(), 200u);
     EXPECT_EQ(episode->total_return, episode->steps.size());  // +1 per step
     EXPECT_EQ(episode->steps[0].sample.observation.size(), 4u);
+  }
+}
+
+// The real environment and the search's model must agree step for step on
+// every task, or the player reports the divergence as an error.
+TEST(EpisodePlayer, PlaysEveryRegisteredEnvironment) {
+  for (const std::string& name : EnvironmentNames()) {
+    SCOPED_TRACE(name);
+    absl::StatusOr<EpisodeEnvironments> envs =
+        MakeEpisodeEnvironments({name, {}});
+    ASSERT_TRUE(envs.ok()) << envs.status();
+    UniformEvaluator evaluator(envs->real->observation_size(),
+                               envs->real->num_actions());
+    FixedBudget budget(4);
+    EpisodePlayerOptions options;
+    options.exploration = PaperExploration(name).value();
+    options.time_limit = envs->time_limit;
+    EpisodePlayer player(options, envs->real.get(), envs->model.get(),
+                         &evaluator, &budget, RealClock::Get(), 1);
+    absl::StatusOr<EpisodeResult> episode = player.Play(3, 0, kNeverStop);
+    ASSERT_TRUE(episode.ok()) << episode.status();
+    EXPECT_TRUE(episode->finished);
+    EXPECT_LE(static_cast<int>(episode->steps.size()), envs->time_limit);
   }
 }
 
