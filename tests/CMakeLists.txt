@@ -61,6 +61,11 @@ add_test(NAME multihost_test
 set_tests_properties(multihost_test PROPERTIES
   RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400)
 
+# The learner and actors as real processes over loopback sockets.
+ponder_test(distributed_test distributed/distributed_test.cc
+  LIBS ponder_experiment ponder_common ponder_proto cppzmq absl::strings)
+add_dependencies(distributed_test ponder)
+
 # Learner and actor as PID 1 of their own PID namespaces (as in a container)
 # stop cleanly on SIGTERM. Skips (77) when not root.
 add_test(NAME container_signal_test
@@ -68,3 +73,5 @@ add_test(NAME container_signal_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200)
+ponder_test(validation_test ../transport/validation_test.cc
+  LIBS ponder_transport)

@@ -1,5 +1,6 @@
 #include "transport/socket.h"
 
+#include <cerrno>
 #include <cmath>
 #include <vector>
 
@@ -80,6 +81,8 @@ absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
     if (frames.size() > data) message.payload = frames[data].to_string();
     return message;
   } catch (const zmq::error_t& error) {
+    // A signal (SIGTERM) interrupts the wait; the caller's loop sees it.
+    if (error.num() == EINTR) return std::nullopt;
     return ZmqError("receive failed", error);
   }
 }

@@ -46,7 +46,8 @@ class Socket {
       const std::string& endpoint, const std::string& identity,
       size_t max_message_bytes);
 
-  // Waits up to `timeout_s` for one message; nullopt if none came.
+  // Waits up to `timeout_s` for one message; nullopt if none came or a
+  // signal interrupted the wait.
   absl::StatusOr<std::optional<RawMessage>> Receive(double timeout_s);
 
   // DEALER: sends to the learner.

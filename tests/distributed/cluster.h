@@ -1,0 +1,102 @@
+// A learner and actors as real `ponder` processes (PONDER_BINARY) on a free
+// loopback port, for the distributed system's end-to-end tests.
+//
+//   Cluster cluster("sync_two");
+//   cluster.StartLearner({"--actors=2", "--budget=3s"});
+//   cluster.StartActor({});
+//   cluster.StartActor({});
+//   EXPECT_EQ(cluster.WaitLearner(), 0);
+//   Json summary = cluster.ReadJson("summary.json");
+#ifndef PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
+#define PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "common/file_util.h"
+#include "common/json.h"
+#include "experiment/child_process.h"
+#include "experiment/free_port.h"
+#include "gtest/gtest.h"
+
+namespace ponder {
+
+class Cluster {
+ public:
+  explicit Cluster(const std::string& name)
+      : dir_(::testing::TempDir() + "/ponder_distributed/" + name) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_ + "/logs");
+    absl::StatusOr<int> port = FreeLoopbackPort();
+    EXPECT_TRUE(port.ok()) << port.status();
+    endpoint_ = absl::StrCat("tcp://127.0.0.1:", port.value_or(0));
+  }
+
+  const std::string& endpoint() const { return endpoint_; }
+  std::string run_dir() const { return dir_ + "/run"; }
+
+  void StartLearner(std::vector<std::string> args) {
+    args.insert(args.begin(),
+                {"learner", "--bind=" + endpoint_, "--out=" + run_dir()});
+    learner_.push_back(Spawn("learner", std::move(args)));
+  }
+  // Returns the actor's position, for WaitActor and ActorLog.
+  int StartActor(std::vector<std::string> args) {
+    args.insert(args.begin(),
+                {"actor", "--connect=" + endpoint_, "--connect_timeout=30s"});
+    actors_.push_back(
+        Spawn(absl::StrCat("actor", actors_.size()), std::move(args)));
+    return static_cast<int>(actors_.size()) - 1;
+  }
+
+  // Exit codes (-1 if the process did not end within the timeout).
+  int WaitLearner(double timeout_s = 60) {
+    return Wait(&learner_.at(0), timeout_s);
+  }
+  int WaitActor(int i, double timeout_s = 30) {
+    return Wait(&actors_.at(i), timeout_s);
+  }
+  ChildProcess& learner() { return learner_.at(0); }
+
+  std::string LearnerLog() const { return Log(learner_.at(0)); }
+  std::string ActorLog(int i) const { return Log(actors_.at(i)); }
+
+  Json ReadJson(const std::string& name) const {
+    absl::StatusOr<std::string> text = ReadFile(run_dir() + "/" + name);
+    EXPECT_TRUE(text.ok()) << text.status();
+    absl::StatusOr<Json> json = Json::Parse(text.value_or("null"));
+    EXPECT_TRUE(json.ok()) << json.status();
+    return json.value_or(Json());
+  }
+  std::string ReadText(const std::string& name) const {
+    return ReadFile(run_dir() + "/" + name).value_or("");
+  }
+
+ private:
+  ChildProcess Spawn(const std::string& name, std::vector<std::string> args) {
+    args.insert(args.begin(), PONDER_BINARY);
+    absl::StatusOr<ChildProcess> child =
+        ChildProcess::Spawn({.argv = args,
+                             .log_path = dir_ + "/logs/" + name + ".log",
+                             .name = name});
+    EXPECT_TRUE(child.ok()) << child.status();
+    return std::move(child).value();
+  }
+  static int Wait(ChildProcess* child, double timeout_s) {
+    return child->WaitFor(timeout_s).value_or(-1);
+  }
+  static std::string Log(const ChildProcess& child) {
+    return ReadFile(child.log_path()).value_or("");
+  }
+
+  std::string dir_;
+  std::string endpoint_;
+  std::vector<ChildProcess> learner_;
+  std::vector<ChildProcess> actors_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_TESTS_DISTRIBUTED_CLUSTER_H_

@@ -1,0 +1,222 @@
+// The learner and actors as real processes over real sockets: runs finish,
+// every actor's samples arrive, weights advance, each process's ledger adds
+// up, the deadline holds, mismatched actors are refused and bad messages are
+// counted and dropped.
+#include <signal.h>
+
+#include <set>
+#include <string>
+#include <vector>
+#include <zmq.hpp>
+
+#include "absl/strings/str_split.h"
+#include "common/experiment_config.h"
+#include "gtest/gtest.h"
+#include "proto/ponder.pb.h"
+#include "tests/distributed/cluster.h"
+
+namespace ponder {
+namespace {
+
+double Number(const Json& json, const char* key) {
+  const Json* value = json.Find(key);
+  EXPECT_NE(value, nullptr) << key;
+  return value == nullptr ? 0.0 : value->number();
+}
+
+// Every process's categories sum to its total, in both clocks; returns the
+// process names.
+std::set<std::string> CheckLedgers(const Json& budget) {
+  std::set<std::string> names;
+  const Json* processes = budget.Find("processes");
+  EXPECT_NE(processes, nullptr);
+  if (processes == nullptr) return names;
+  for (const Json& process : processes->array()) {
+    names.insert(process.Find("name")->string_value());
+    for (const char* clock : {"wall", "cpu"}) {
+      const Json& ledger = *process.Find(clock);
+      double sum = 0.0;
+      for (const char* category :
+           {"plan", "act", "learn", "messaging", "waiting", "other"}) {
+        EXPECT_GE(Number(ledger, category), 0.0) << category;
+        sum += Number(ledger, category);
+      }
+      EXPECT_NEAR(sum, Number(ledger, "total"), 1e-6)
+          << process.Find("name")->string_value() << " " << clock;
+    }
+    // A process's wall ledger spans the budget it took part in.
+    EXPECT_GT(Number(*process.Find("wall"), "total"), 0.0);
+  }
+  return names;
+}
+
+// The actors named in episodes.csv.
+std::set<std::string> ActorsWithEpisodes(const std::string& csv) {
+  std::set<std::string> actors;
+  std::vector<std::string> lines = absl::StrSplit(csv, '\n', absl::SkipEmpty());
+  for (size_t i = 1; i < lines.size(); ++i) {
+    std::vector<std::string> fields = absl::StrSplit(lines[i], ',');
+    if (fields.size() > 1) actors.insert(fields[1]);
+  }
+  return actors;
+}
+
+void RunTwoActors(const std::string& name, const std::string& schedule) {
+  Cluster cluster(name);
+  cluster.StartLearner(
+      {"--actors=2", "--budget=3s", "--schedule=" + schedule, "--n_mcts=4"});
+  cluster.StartActor({"--n_mcts=4"});
+  cluster.StartActor({"--n_mcts=4"});
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
+  EXPECT_EQ(cluster.WaitActor(1), 0) << cluster.ActorLog(1);
+
+  Json summary = cluster.ReadJson("summary.json");
+  EXPECT_TRUE(summary.Find("finished")->bool_value());
+  EXPECT_EQ(summary.Find("schedule")->string_value(), schedule);
+  EXPECT_GT(Number(summary, "episodes"), 0);
+  EXPECT_GT(Number(summary, "updates"), 0);
+  EXPECT_GT(Number(summary, "weights_version"), 1);
+  EXPECT_EQ(Number(summary, "bad_messages"), 0);
+  EXPECT_EQ(Number(summary, "samples_received"), Number(summary, "real_steps"));
+  EXPECT_EQ(ActorsWithEpisodes(cluster.ReadText("episodes.csv")),
+            (std::set<std::string>{"actor-0", "actor-1"}));
+
+  Json budget = cluster.ReadJson("budget.json");
+  EXPECT_EQ(CheckLedgers(budget),
+            (std::set<std::string>{"learner", "actor-0", "actor-1"}));
+  const double overshoot = Number(budget, "overshoot_s");
+  EXPECT_GE(overshoot, 0.0);
+  EXPECT_LT(overshoot, 2.0);  // generous: the machine is shared
+  std::printf(
+      "%s: %g episodes, %g updates, weights version %g, overshoot "
+      "%.3f s\n",
+      schedule.c_str(), Number(summary, "episodes"), Number(summary, "updates"),
+      Number(summary, "weights_version"), overshoot);
+  // Progress ends in "done".
+  EXPECT_EQ(cluster.ReadJson("progress.json").Find("state")->string_value(),
+            "done");
+  EXPECT_FALSE(cluster.ReadText("checkpoint.bin").empty());
+}
+
+TEST(DistributedTest, SyncRunWithTwoActorsFinishes) {
+  RunTwoActors("sync_two", "sync");
+}
+
+TEST(DistributedTest, AsyncRunWithTwoActorsFinishes) {
+  RunTwoActors("async_two", "async");
+}
+
+TEST(DistributedTest, CpuBudgetChargesEveryProcess) {
+  Cluster cluster("cpu");
+  cluster.StartLearner({"--actors=1", "--budget=2s", "--budget_kind=cpu"});
+  cluster.StartActor({});
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
+  Json budget = cluster.ReadJson("budget.json");
+  CheckLedgers(budget);
+  EXPECT_EQ(budget.Find("kind")->string_value(), "cpu");
+  // The budget's use is the CPU of all processes together.
+  EXPECT_NEAR(Number(budget, "elapsed_s"),
+              Number(*budget.Find("total")->Find("cpu"), "total"), 0.2);
+  EXPECT_GE(Number(budget, "elapsed_s"), 2.0);
+}
+
+TEST(DistributedTest, MismatchedActorIsRefusedNamingTheSetting) {
+  Cluster cluster("mismatch");
+  cluster.StartLearner({"--actors=1", "--budget=60s", "--n_mcts=8"});
+  const int actor = cluster.StartActor({"--n_mcts=16"});
+  EXPECT_EQ(cluster.WaitActor(actor), 1);
+  const std::string log = cluster.ActorLog(actor);
+  EXPECT_NE(log.find("refused"), std::string::npos) << log;
+  EXPECT_NE(log.find("n_mcts"), std::string::npos) << log;
+  // SIGTERM ends the learner cleanly, with its report written.
+  cluster.learner().Signal(SIGTERM);
+  EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  Json summary = cluster.ReadJson("summary.json");
+  EXPECT_FALSE(summary.Find("finished")->bool_value());
+}
+
+std::string Encode(const proto::Envelope& envelope) {
+  return envelope.SerializeAsString();
+}
+
+proto::Envelope Current() {
+  proto::Envelope envelope;
+  envelope.set_protocol_version(proto::PROTOCOL_VERSION_CURRENT);
+  return envelope;
+}
+
+TEST(DistributedTest, BadMessagesAreCountedAndDropped) {
+  Cluster cluster("bad_messages");
+  cluster.StartLearner({"--actors=1", "--budget=2s"});
+  zmq::context_t context;
+  zmq::socket_t raw(context, zmq::socket_type::dealer);
+  raw.set(zmq::sockopt::linger, 0);
+  raw.connect(cluster.endpoint());
+
+  std::vector<std::string> bad;
+  bad.push_back("\x07 not a protocol buffer");
+  proto::Envelope wrong_version = Current();
+  wrong_version.set_protocol_version(static_cast<proto::ProtocolVersion>(7));
+  wrong_version.mutable_ping()->set_nonce(1);
+  bad.push_back(Encode(wrong_version));
+  bad.push_back(Encode(Current()));  // no body
+  proto::Envelope oversized = Current();
+  oversized.mutable_hello()->set_actor_name(std::string(600 * 1024, 'x'));
+  bad.push_back(Encode(oversized));
+  proto::Envelope stranger = Current();  // samples before any Hello
+  stranger.mutable_sample_batch()->set_sequence(1);
+  bad.push_back(Encode(stranger));
+  for (const std::string& message : bad) raw.send(zmq::buffer(message));
+  // Two frames where one is expected.
+  raw.send(zmq::str_buffer("a"), zmq::send_flags::sndmore);
+  raw.send(zmq::str_buffer("b"));
+  // A welcomed peer sending samples of the wrong size.
+  proto::Envelope hello = Current();
+  ExperimentConfig defaults;
+  hello.mutable_hello()->set_actor_name("raw");
+  hello.mutable_hello()->set_settings_hash(defaults.SettingsHash());
+  raw.send(zmq::buffer(Encode(hello)));
+  proto::Envelope wrong_size = Current();
+  proto::SampleBatch* batch = wrong_size.mutable_sample_batch();
+  batch->set_sequence(1);
+  batch->add_samples()->add_observation(1.0f);  // cartpole has 4
+  batch->mutable_result()->set_length(1);
+  raw.send(zmq::buffer(Encode(wrong_size)));
+  const int bad_count = static_cast<int>(bad.size()) + 2;
+
+  // The learner still answers.
+  proto::Envelope ping = Current();
+  ping.mutable_ping()->set_nonce(42);
+  raw.send(zmq::buffer(Encode(ping)));
+  bool answered = false;
+  raw.set(zmq::sockopt::rcvtimeo, 20000);
+  for (int i = 0; i < 10 && !answered; ++i) {
+    zmq::message_t reply;
+    if (!raw.recv(reply)) break;
+    proto::Envelope envelope;
+    answered = envelope.ParseFromString(reply.to_string()) &&
+               envelope.has_pong() && envelope.pong().nonce() == 42;
+  }
+  EXPECT_TRUE(answered);
+
+  // So does `ponder probe`, and a real actor completes the run.
+  Cluster probe_dir("bad_messages_probe");
+  ChildProcess probe =
+      ChildProcess::Spawn(
+          {.argv = {PONDER_BINARY, "probe", "--connect=" + cluster.endpoint(),
+                    "--timeout=10s"},
+           .log_path = probe_dir.run_dir() + ".log"})
+          .value();
+  EXPECT_EQ(probe.WaitFor(30).value_or(-1), 0);
+  cluster.StartActor({});
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
+  Json summary = cluster.ReadJson("summary.json");
+  EXPECT_EQ(Number(summary, "bad_messages"), bad_count);
+  EXPECT_GT(Number(summary, "episodes"), 0);
+}
+
+}  // namespace
+}  // namespace ponder
