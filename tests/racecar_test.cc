@@ -186,7 +186,7 @@ TEST(RaceCarTest, RestoreIsExactWhilePushingTheBall) {
   auto same = [](double a, double b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
   };
-  for (int cycle = 0; cycle < 60; ++cycle) {
+  for (int cycle = 0; cycle < 500; ++cycle) {
     SCOPED_TRACE("cycle " + std::to_string(cycle));
     (void)model->Step(static_cast<int>(rng() % 9));  // wander off first
     size_t at = rng() % records.size();
