@@ -3,7 +3,6 @@
 // sweep_report.h, figures.h).
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -229,15 +228,10 @@ int SweepMain(const std::vector<char*>& args) {
   options.out_dir = dir;
   options.spec = sweep->spec;
   options.parallel = parallel;
-  // A wall-budget run takes its budget plus start-up and reporting; a CPU
-  // budget is spent by the run's processes together.
-  options.expected_run_s =
-      sweep->first_run.budget_seconds /
-          (sweep->first_run.budget_kind == BudgetKind::kCpu
-               ? std::min<long>(sweep->first_run.actors + 1,
-                                sysconf(_SC_NPROCESSORS_ONLN))
-               : 1) +
-      3.0;
+  // A run takes about its budget plus start-up and reporting (a CPU budget
+  // too: in the sync schedule one process computes at a time); measured
+  // durations replace this guess as runs finish.
+  options.expected_run_s = sweep->first_run.budget_seconds + 3.0;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
   if (!report.ok()) return Fail(report.status(), 1);
