@@ -5,8 +5,8 @@ resources:
   - learner.yaml
   - actors.yaml
 
-# The image every container runs; point it at your registry with
-# `kustomize edit set image ponder=REGISTRY/ponder:TAG` (or edit here).
+# The image every container runs; point it at your registry here (or with
+# `kustomize edit set image ponder=REGISTRY/ponder:TAG`).
 images:
   - name: ponder
     newName: ponder
