@@ -41,7 +41,8 @@ services:
       start_period: 5s
     # On SIGTERM the learner writes its report and checkpoint before exiting.
     stop_grace_period: 60s
-    cpus: 2
+    # Learner and actors are single-threaded: one core each.
+    cpus: 1
     mem_limit: 2g
 
   actor:
