@@ -19,3 +19,6 @@ add_executable(racecar_fit racecar_fit.cc)
 target_link_libraries(racecar_fit PRIVATE ponder_envs)
 target_compile_definitions(racecar_fit PRIVATE
   PONDER_SHARED_DIR="${PONDER_SHARED_DIR}")
+
+ponder_benchmark(transport_bench transport_bench.cc)
+target_link_libraries(transport_bench PRIVATE ponder_transport ponder_learner)

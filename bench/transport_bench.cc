@@ -1,0 +1,118 @@
+// What the actor/learner protocol costs: encoding and validating an
+// episode's samples and a set of weights, a batch's round trip over a real
+// loopback socket, and how many samples per second the learner can absorb
+// (decode, validate, convert, store) on one core. CartPole shapes (4
+// observations, 2 actions, the paper's 4-256-256-3 network, 200-step
+// episodes).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/experiment_config.h"
+#include "learner/replay_buffer.h"
+#include "net/network.h"
+#include "transport/convert.h"
+#include "transport/socket.h"
+#include "transport/validation.h"
+#include "transport/wire_shape.h"
+
+namespace ponder {
+namespace {
+
+constexpr int kSteps = 200;
+
+const WireShape& Shape() {
+  static const WireShape shape = *WireShape::For(ExperimentConfig());
+  return shape;
+}
+
+proto::Envelope Episode() {
+  return MakeEnvelope([](proto::Envelope* e) {
+    proto::SampleBatch* batch = e->mutable_sample_batch();
+    batch->set_sequence(1);
+    for (int t = 0; t < kSteps; ++t) {
+      proto::Sample* sample = batch->add_samples();
+      for (float v : {0.01f * t, -0.02f, 0.03f, 0.5f})
+        sample->add_observation(v);
+      sample->add_policy(0.375f);
+      sample->add_policy(0.625f);
+      sample->set_value(200.0f - t);
+      sample->set_step(t);
+      sample->set_traces(8);
+      sample->set_plan_seconds(1e-4);
+    }
+    batch->mutable_result()->set_length(kSteps);
+    batch->mutable_result()->set_finished(true);
+    batch->mutable_result()->set_total_return(kSteps);
+  });
+}
+
+void BM_LearnerAbsorbsEpisode(benchmark::State& state) {
+  const std::string bytes = Episode().SerializeAsString();
+  ReplayBuffer buffer(5000);
+  for (auto _ : state) {
+    absl::StatusOr<proto::Envelope> envelope =
+        DecodeEnvelope(bytes, Shape(), Receiver::kLearner);
+    for (const proto::Sample& sample : envelope->sample_batch().samples()) {
+      buffer.Add(FromProto(sample));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+  state.SetBytesProcessed(state.iterations() * bytes.size());
+}
+BENCHMARK(BM_LearnerAbsorbsEpisode);
+
+void BM_ActorEncodesEpisode(benchmark::State& state) {
+  const proto::Envelope episode = Episode();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(episode.SerializeAsString());
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_ActorEncodesEpisode);
+
+void BM_WeightsEncodeAndValidate(benchmark::State& state) {
+  PolicyValueNetwork network = *PolicyValueNetwork::Create(Shape().network, 1);
+  for (auto _ : state) {
+    const std::string bytes = MakeEnvelope([&](proto::Envelope* e) {
+                                *e->mutable_weights() =
+                                    ToProto(network.parameters(), 1);
+                              }).SerializeAsString();
+    absl::StatusOr<proto::Envelope> decoded =
+        DecodeEnvelope(bytes, Shape(), Receiver::kActor);
+    benchmark::DoNotOptimize(decoded.ok());
+  }
+  state.SetBytesProcessed(state.iterations() * 4 * Shape().parameter_count);
+}
+BENCHMARK(BM_WeightsEncodeAndValidate);
+
+// An episode's batch from a DEALER to a ROUTER over loopback TCP, validated
+// there, and its acknowledgement back: the messaging an actor pays per
+// episode under the sync schedule, excluding training.
+void BM_EpisodeRoundTripLoopback(benchmark::State& state) {
+  std::unique_ptr<Socket> learner =
+      *Socket::Bind("tcp://127.0.0.1:*", Shape().socket_max_bytes);
+  std::unique_ptr<Socket> actor = *Socket::Connect(
+      learner->endpoint(), "bench-actor", Shape().socket_max_bytes);
+  const proto::Envelope episode = Episode();
+  const proto::Envelope ack = MakeEnvelope(
+      [](proto::Envelope* e) { e->mutable_sample_ack()->set_sequence(1); });
+  for (auto _ : state) {
+    (void)actor->Send(episode);
+    std::optional<RawMessage> received = *learner->Receive(5.0);
+    absl::StatusOr<proto::Envelope> decoded =
+        DecodeEnvelope(received->payload, Shape(), Receiver::kLearner);
+    benchmark::DoNotOptimize(decoded.ok());
+    (void)learner->SendTo(received->peer, ack);
+    benchmark::DoNotOptimize(actor->Receive(5.0));
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_EpisodeRoundTripLoopback)->UseRealTime();
+
+}  // namespace
+}  // namespace ponder
+
+BENCHMARK_MAIN();
