@@ -50,8 +50,12 @@ ponder_test(local_agent_test local_agent_test.cc LIBS ponder_agent)
 
 ponder_test(experiment_test experiment/child_process_test.cc
   experiment/policy_entropy_test.cc experiment/progress_view_test.cc
-  experiment/sweep_report_test.cc experiment/sweep_spec_test.cc
-  LIBS ponder_experiment)
+  experiment/run_launcher_test.cc experiment/sweep_report_test.cc
+  experiment/sweep_spec_test.cc LIBS ponder_experiment)
+# `ponder run`, `sweep` and `plot` end to end, through the real binary.
+ponder_test(experiment_cli_test experiment/run_cli_test.cc
+  experiment/sweep_cli_test.cc LIBS ponder_experiment)
+add_dependencies(experiment_cli_test ponder)
 
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
