@@ -170,7 +170,8 @@ absl::Status WriteResultsMarkdown(const std::string& path,
       "charges, summed over the run's processes (learner and actors), with "
       "the share of that sum. In the sync schedule the learner waits while "
       "an actor plans and the actor waits while the learner trains, so "
-      "waiting is large by design.\n\n",
+      "on the wall clock waiting is large by design; on the CPU clock it "
+      "costs little.\n\n",
       "| n_mcts | plan | act | learn | messaging | waiting | other | total |\n"
       "|---|---|---|---|---|---|---|---|\n");
   for (const BudgetRow& row : rows) {
