@@ -67,7 +67,8 @@ set_tests_properties(multihost_test PROPERTIES
 
 # The learner and actors as real processes over loopback sockets.
 ponder_test(distributed_test distributed/distributed_test.cc
-  LIBS ponder_experiment ponder_common ponder_proto cppzmq absl::strings)
+  LIBS ponder_experiment ponder_common ponder_proto cppzmq absl::strings
+  absl::time)
 add_dependencies(distributed_test ponder)
 
 # Learner and actor as PID 1 of their own PID namespaces (as in a container)

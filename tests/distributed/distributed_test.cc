@@ -10,6 +10,7 @@
 #include <zmq.hpp>
 
 #include "absl/strings/str_split.h"
+#include "absl/time/clock.h"
 #include "common/experiment_config.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
@@ -109,8 +110,10 @@ TEST(DistributedTest, AsyncRunWithTwoActorsFinishes) {
 
 TEST(DistributedTest, CpuBudgetChargesEveryProcess) {
   Cluster cluster("cpu");
-  cluster.StartLearner({"--actors=1", "--budget=2s", "--budget_kind=cpu"});
+  // An actor that starts before its learner waits for it.
   cluster.StartActor({});
+  absl::SleepFor(absl::Seconds(1));
+  cluster.StartLearner({"--actors=1", "--budget=2s", "--budget_kind=cpu"});
   ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
   EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
   Json budget = cluster.ReadJson("budget.json");
@@ -135,6 +138,25 @@ TEST(DistributedTest, MismatchedActorIsRefusedNamingTheSetting) {
   EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
   Json summary = cluster.ReadJson("summary.json");
   EXPECT_FALSE(summary.Find("finished")->bool_value());
+}
+
+TEST(DistributedTest, ActorGivesUpOnASilentLearner) {
+  Cluster cluster("silent");
+  cluster.StartLearner({"--actors=1", "--budget=60s"});
+  const int actor = cluster.StartActor({"--learner_timeout=2s"});
+  // Once the run is under way, the learner vanishes without a word.
+  for (int i = 0; i < 300; ++i) {
+    // The learner may be replacing the file: read quietly.
+    absl::StatusOr<Json> progress =
+        Json::Parse(cluster.ReadText("progress.json"));
+    const Json* state = progress.ok() ? progress->Find("state") : nullptr;
+    if (state != nullptr && state->string_value() == "running") break;
+    absl::SleepFor(absl::Milliseconds(100));
+  }
+  cluster.learner().Signal(SIGKILL);
+  EXPECT_EQ(cluster.WaitActor(actor), 1);
+  const std::string log = cluster.ActorLog(actor);
+  EXPECT_NE(log.find("silent"), std::string::npos) << log;
 }
 
 std::string Encode(const proto::Envelope& envelope) {
