@@ -4,6 +4,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "actor/episode_environments.h"
@@ -41,13 +42,31 @@ EpisodePlayerOptions ToyOptions(int time_limit = 0) {
   return options;
 }
 
+// A player acting in `real` and planning in `model`, with uniform priors.
+struct ToyPlayer {
+  ToyPlayer(ToyMdp real_mdp, ToyMdp model_mdp, PlanningBudget* budget,
+            int time_limit = 0, uint64_t seed = 1)
+      : real(std::move(real_mdp)),
+        model(std::move(model_mdp)),
+        evaluator(1, real.num_actions()),
+        player(ToyOptions(time_limit), &real, &model, &evaluator, budget,
+               RealClock::Get(), seed) {}
+  absl::StatusOr<EpisodeResult> Play(
+      uint64_t episode_seed = 0, int64_t steps_before = 0,
+      absl::FunctionRef<bool()> should_stop = kNeverStop) {
+    return player.Play(episode_seed, steps_before, should_stop);
+  }
+
+  ToyMdp real;
+  ToyMdp model;
+  UniformEvaluator evaluator;
+  EpisodePlayer player;
+};
+
 TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
-  ToyMdp real = ChainMdp(4), model = ChainMdp(4);
-  UniformEvaluator evaluator(1, 3);
   FixedBudget budget(60);
-  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
-  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  ToyPlayer toy(ChainMdp(4), ChainMdp(4), &budget);
+  absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_TRUE(episode->finished);
   ASSERT_FALSE(episode->steps.empty());
@@ -70,12 +89,9 @@ TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
 }
 
 TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
-  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
-  UniformEvaluator evaluator(1, 2);
   FixedBudget budget(4);
-  EpisodePlayer player(ToyOptions(/*time_limit=*/7), &real, &model, &evaluator,
-                       &budget, RealClock::Get(), 1);
-  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 7);
+  absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_TRUE(episode->finished);
   EXPECT_EQ(episode->steps.size(), 7u);
@@ -83,13 +99,10 @@ TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
 
 TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
   // The search's model has no limit, so deep traces never see it.
-  ToyMdp real(ToyMdp({{{0, 1.0}, {0, 1.0}}}, /*time_limit=*/5));
-  ToyMdp model = EndlessMdp(2);
-  UniformEvaluator evaluator(1, 2);
   FixedBudget budget(30);
-  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
-  absl::StatusOr<EpisodeResult> episode = player.Play(0, 0, kNeverStop);
+  ToyPlayer toy(ToyMdp({{{0, 1.0}, {0, 1.0}}}, /*time_limit=*/5), EndlessMdp(2),
+                &budget);
+  absl::StatusOr<EpisodeResult> episode = toy.Play();
   // The model pays 0 where the real world pays 1, but observations agree.
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_EQ(episode->steps.size(), 5u);
@@ -97,12 +110,9 @@ TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
 }
 
 TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
-  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
-  UniformEvaluator evaluator(1, 2);
   RecordingBudget budget(3);
-  EpisodePlayer player(ToyOptions(4), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
-  ASSERT_TRUE(player.Play(0, /*total_real_steps_before=*/100, kNeverStop).ok());
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 4);
+  ASSERT_TRUE(toy.Play(0, /*steps_before=*/100).ok());
   ASSERT_EQ(budget.contexts.size(), 4u);
   for (int t = 0; t < 4; ++t) {
     EXPECT_EQ(budget.contexts[t].episode_step, t);
@@ -111,54 +121,41 @@ TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
 }
 
 TEST(EpisodePlayer, StopsMidSearchWhenTold) {
-  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
-  UniformEvaluator evaluator(1, 2);
   FixedBudget budget(10);
-  EpisodePlayer player(ToyOptions(50), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 50);
   int calls = 0;
   absl::StatusOr<EpisodeResult> episode =
-      player.Play(0, 0, [&] { return ++calls > 25; });
+      toy.Play(0, 0, [&] { return ++calls > 25; });
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_FALSE(episode->finished);
   EXPECT_EQ(episode->steps.size(), 2u);  // the third step's search was cut
 }
 
 TEST(EpisodePlayer, RefusesAnEmptyBudget) {
-  ToyMdp real = EndlessMdp(2), model = EndlessMdp(2);
-  UniformEvaluator evaluator(1, 2);
   FixedBudget budget(0);
-  EpisodePlayer player(ToyOptions(5), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
-  EXPECT_EQ(player.Play(0, 0, kNeverStop).status().code(),
-            absl::StatusCode::kInvalidArgument);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 5);
+  EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(EpisodePlayer, DetectsAModelThatDisagreesWithTheWorld) {
-  ToyMdp real = ChainMdp(4);
-  ToyMdp model({{{-1, 0.0}, {0, 0.0}, {3, 0.0}},  // "right" jumps ahead
-                {{-1, 0.0}, {0, 0.0}, {2, 0.0}},
-                {{-1, 0.0}, {0, 0.0}, {3, 0.0}},
-                {{-1, 0.0}, {0, 0.0}, {-1, 1.0}}});
-  UniformEvaluator evaluator(1, 3);
   FixedBudget budget(200);
-  EpisodePlayer player(ToyOptions(), &real, &model, &evaluator, &budget,
-                       RealClock::Get(), 1);
-  EXPECT_EQ(player.Play(0, 0, kNeverStop).status().code(),
-            absl::StatusCode::kInternal);
+  ToyPlayer toy(ChainMdp(4),
+                ToyMdp({{{-1, 0.0}, {0, 0.0}, {3, 0.0}},  // "right" jumps ahead
+                        {{-1, 0.0}, {0, 0.0}, {2, 0.0}},
+                        {{-1, 0.0}, {0, 0.0}, {3, 0.0}},
+                        {{-1, 0.0}, {0, 0.0}, {-1, 1.0}}}),
+                &budget);
+  EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInternal);
 }
 
 TEST(EpisodePlayer, SameSeedsSameEpisode) {
   std::vector<std::vector<int>> actions(2);
   for (int run = 0; run < 2; ++run) {
-    ToyMdp real = ChainMdp(6), model = ChainMdp(6);
-    UniformEvaluator evaluator(1, 3);
     FixedBudget budget(20);
-    EpisodePlayer player(ToyOptions(30), &real, &model, &evaluator, &budget,
-                         RealClock::Get(), 5);
+    ToyPlayer toy(ChainMdp(6), ChainMdp(6), &budget, /*time_limit=*/30,
+                  /*seed=*/5);
     for (int episode = 0; episode < 3; ++episode) {
-      absl::StatusOr<EpisodeResult> result =
-          player.Play(episode, 0, kNeverStop);
+      absl::StatusOr<EpisodeResult> result = toy.Play(episode);
       ASSERT_TRUE(result.ok());
       for (const StepRecord& step : result->steps) {
         actions[run].push_back(step.action);
