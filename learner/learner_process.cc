@@ -101,6 +101,9 @@ class LearnerSession {
   absl::Status OnHello(const std::string& peer, const proto::Hello& hello);
   absl::Status OnSamples(ActorState* actor, const proto::SampleBatch& batch);
   absl::Status OnWeightsAck(ActorState* actor, uint64_t version);
+  // Answers a Hello of another protocol version with a Refusal, so that the
+  // actor learns why instead of timing out.
+  absl::Status RefuseOtherProtocol(const RawMessage& raw);
   absl::Status SendTo(const std::string& peer, const proto::Envelope& envelope);
   absl::Status SendWeights(const std::string& peer, ActorState* actor);
   absl::Status Publish();
@@ -297,6 +300,23 @@ absl::Status LearnerSession::OnHello(const std::string& peer,
   return absl::OkStatus();
 }
 
+absl::Status LearnerSession::RefuseOtherProtocol(const RawMessage& raw) {
+  proto::Envelope hello;
+  if (!raw.well_formed || !hello.ParseFromString(raw.payload) ||
+      !hello.has_hello() ||
+      hello.protocol_version() == proto::PROTOCOL_VERSION_CURRENT) {
+    return absl::OkStatus();
+  }
+  const std::string reason = absl::StrCat(
+      "protocol version ", hello.protocol_version(), ", the learner speaks ",
+      static_cast<int>(proto::PROTOCOL_VERSION_CURRENT));
+  Log(kWho, absl::StrCat("refused ", hello.hello().actor_name(), ": ", reason));
+  return SendTo(raw.peer, MakeEnvelope([&](proto::Envelope* e) {
+                  e->mutable_refusal()->set_reason(reason);
+                  e->mutable_refusal()->set_setting("protocol_version");
+                }));
+}
+
 absl::Status LearnerSession::OnWeightsAck(ActorState* actor, uint64_t version) {
   actor->weights_in_flight = false;
   if (!actor->acked_version.has_value() || version > *actor->acked_version) {
@@ -433,7 +453,7 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
     ++bad_messages_;
     Log(kWho, absl::StrCat("dropped a bad message (", bad_messages_,
                            " so far): ", envelope.status().message()));
-    return absl::OkStatus();
+    return RefuseOtherProtocol(raw);
   }
   ActorState* actor = known == actors_.end() ? nullptr : &known->second;
   switch (envelope->body_case()) {

@@ -206,22 +206,29 @@ TEST(DistributedTest, BadMessagesAreCountedAndDropped) {
   batch->add_samples()->add_observation(1.0f);  // cartpole has 4
   batch->mutable_result()->set_length(1);
   raw.send(zmq::buffer(Encode(wrong_size)));
-  const int bad_count = static_cast<int>(bad.size()) + 2;
+  // A Hello of another protocol version is refused, saying why.
+  proto::Envelope future_hello = hello;
+  future_hello.set_protocol_version(static_cast<proto::ProtocolVersion>(2));
+  raw.send(zmq::buffer(Encode(future_hello)));
+  const int bad_count = static_cast<int>(bad.size()) + 3;
 
   // The learner still answers.
   proto::Envelope ping = Current();
   ping.mutable_ping()->set_nonce(42);
   raw.send(zmq::buffer(Encode(ping)));
   bool answered = false;
+  std::string refusal;
   raw.set(zmq::sockopt::rcvtimeo, 20000);
   for (int i = 0; i < 10 && !answered; ++i) {
     zmq::message_t reply;
     if (!raw.recv(reply)) break;
     proto::Envelope envelope;
-    answered = envelope.ParseFromString(reply.to_string()) &&
-               envelope.has_pong() && envelope.pong().nonce() == 42;
+    if (!envelope.ParseFromString(reply.to_string())) continue;
+    if (envelope.has_refusal()) refusal = envelope.refusal().reason();
+    answered = envelope.has_pong() && envelope.pong().nonce() == 42;
   }
   EXPECT_TRUE(answered);
+  EXPECT_NE(refusal.find("protocol version 2"), std::string::npos) << refusal;
 
   // So does `ponder probe`, and a real actor completes the run.
   Cluster probe_dir("bad_messages_probe");
