@@ -109,7 +109,8 @@ absl::Span<float> PolicyValueNetwork::mutable_weights() {
 bool PolicyValueNetwork::ShapesMatch(absl::Span<const float> observations,
                                      int batch, size_t outputs_size,
                                      size_t values_size) const {
-  if (batch <= 0) return false;
+  // A moved-from network has no weights left; it answers NaN, not garbage.
+  if (batch <= 0 || weights_.size() != layout_.parameter_count) return false;
   const size_t rows = static_cast<size_t>(batch);
   return observations.size() == rows * options_.observation_size &&
          outputs_size == rows * options_.num_actions && values_size == rows;

@@ -29,7 +29,8 @@
 // Not thread-safe: forward passes use scratch buffers inside the network (so
 // the single-observation forward does not allocate). Use one network per
 // thread. Copyable and movable; moves and copies keep no pointers into the
-// other object.
+// other object, and a moved-from network answers every Forward/Evaluate with
+// NaN (as for a shape mismatch) until it is assigned again.
 #ifndef PONDER_NET_NETWORK_H_
 #define PONDER_NET_NETWORK_H_
 

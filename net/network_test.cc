@@ -193,6 +193,12 @@ TEST(NetworkTest, MovedAndCopiedNetworksComputeTheSame) {
     EXPECT_EQ(priors, expected);
     EXPECT_EQ(values, expected_values);
   }
+
+  // NOLINTNEXTLINE(bugprone-use-after-move): the moved-from state is defined.
+  std::vector<float> priors(8 * 2), values(8);
+  original.Evaluate(observations, 8, absl::MakeSpan(priors),
+                    absl::MakeSpan(values));
+  EXPECT_TRUE(std::isnan(priors[0]) && std::isnan(values[7]));
 }
 
 }  // namespace

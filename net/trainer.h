@@ -12,9 +12,9 @@
 //   PONDER_RETURN_IF_ERROR(trainer.SaveCheckpoint(run_dir + "/net.ckpt"));
 //
 // The trainer updates the network's parameters in place and bumps their
-// version; it must outlive no network (it holds a pointer) and, like the
-// network, is not thread-safe. Same network seed and same batches give a
-// bit-identical trajectory on the same build.
+// version. It holds a pointer: the network must outlive it and stay where it
+// is (do not move it). Like the network it is not thread-safe. Same network
+// seed and same batches give a bit-identical trajectory on the same build.
 #ifndef PONDER_NET_TRAINER_H_
 #define PONDER_NET_TRAINER_H_
 
@@ -51,7 +51,8 @@ struct TrainStepReport {
 
 class Trainer {
  public:
-  // `network` must outlive the trainer. Invalid options make every Step and
+  // `network` (not null) must outlive the trainer. Invalid options make
+  // every Step and
   // LoadCheckpoint return the validation error.
   Trainer(const TrainerOptions& options, PolicyValueNetwork* network);
 
