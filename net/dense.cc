@@ -57,7 +57,17 @@ void BlockedMatMul(const float* a, int m, int k, const float* b,
     for (; col + kBlockCols <= n; col += kBlockCols) {
       Block<kBlockCols>(a, m, k, b, b_row_stride, b_col_stride, c, row, col);
     }
-    for (; col < n; ++col) {
+    // The learner's last minibatch of a pass holds 16 to 31 samples: a tail
+    // of up to 7 columns in at most three more sweeps over A, not seven.
+    if (n - col >= 4) {
+      Block<4>(a, m, k, b, b_row_stride, b_col_stride, c, row, col);
+      col += 4;
+    }
+    if (n - col >= 2) {
+      Block<2>(a, m, k, b, b_row_stride, b_col_stride, c, row, col);
+      col += 2;
+    }
+    if (n - col >= 1) {
       Block<1>(a, m, k, b, b_row_stride, b_col_stride, c, row, col);
     }
   }

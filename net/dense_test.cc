@@ -15,8 +15,8 @@ TEST(MatMulTest, MatchesADoubleReference) {
   struct Shape {
     int m, k, n;
   };
-  const Shape shapes[] = {{64, 5, 13}, {32, 16, 8},  {256, 4, 16},
-                          {64, 7, 1},  {3, 256, 16}, {10, 9, 2}};
+  const Shape shapes[] = {{64, 5, 13},  {32, 16, 8}, {256, 4, 16}, {64, 7, 1},
+                          {3, 256, 16}, {10, 9, 2},  {32, 3, 23},  {64, 2, 6}};
   std::mt19937_64 rng(1);
   std::normal_distribution<float> normal;
   for (const Shape& s : shapes) {
