@@ -9,7 +9,7 @@
 // and 2 * in * out for the input gradient of every layer but the first.
 // Activations, softmax, loss and the Adam update are not counted.
 //
-//   build-net/bench/net_bench --benchmark_repetitions=5 \
+//   build/bench/net_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 #include <cstdint>
 #include <random>
