@@ -192,8 +192,9 @@ def policy_entropy(sweep_dir, env, out_dir, written):
                         if int(r["n_mcts"]) == n}) for n in budgets}
     columns = max(len(t) for t in times.values())
     figure, grid_axes = plt.subplots(
-        len(budgets), columns, figsize=(3.0 * columns + 1.2,
-                                        2.8 * len(budgets)), squeeze=False)
+        len(budgets), columns, figsize=(2.6 * columns + 1.6,
+                                        2.5 * len(budgets) + 0.6),
+        squeeze=False, constrained_layout=True)
     max_entropy = max(float(r["max_entropy"]) for r in index)
     image = None
     for row_i, n_mcts in enumerate(budgets):
@@ -214,14 +215,19 @@ def policy_entropy(sweep_dir, env, out_dir, written):
                       linestyle="none", label="car (facing +x)")
             axes.set_title("n_mcts=%d seed %s, t=%.0f s"
                            % (n_mcts, entry["seed"], t), fontsize="small")
-            axes.set_xlabel("ball x in car frame (m, forward)",
-                            fontsize="small")
-            axes.set_ylabel("ball y (m, left)", fontsize="small")
+            # Outer axes only: every panel shares the same extent.
+            if row_i == len(budgets) - 1:
+                axes.set_xlabel("ball x in car frame (m, forward)",
+                                fontsize="small")
+            if col == 0:
+                axes.set_ylabel("ball y in car frame (m, left)",
+                                fontsize="small")
             if row_i == 0 and col == 0:
                 axes.legend(fontsize="x-small", loc="lower left")
-    figure.suptitle("%s: policy entropy over the observation space" % env)
+    figure.suptitle("%s: policy entropy over the observation space "
+                    "(t: time into the budget)" % env)
     if image is not None:
-        figure.colorbar(image, ax=grid_axes, shrink=0.8,
+        figure.colorbar(image, ax=grid_axes, shrink=0.6,
                         label="policy entropy (nats; max ln 9 = %.2f)"
                         % max_entropy)
     for extension in ("png", "svg"):
@@ -234,7 +240,7 @@ def policy_entropy(sweep_dir, env, out_dir, written):
 def read_env(sweep_dir, row):
     try:
         with open(os.path.join(sweep_dir, row["dir"], "summary.json")) as f:
-            return json.load(f).get("env", "?")
+            return json.load(f).get("env", "?").split(":")[0]
     except (OSError, ValueError):
         return "?"
 
