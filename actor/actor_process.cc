@@ -365,6 +365,7 @@ absl::Status ActorSession::PlayEpisodes() {
     proto::SampleBatch* batch = batch_message.mutable_sample_batch();
     batch->set_sequence(next_sequence_++);
     batch->set_episode(episode);
+    batch->set_actor_index(welcome_->actor_index());
     int64_t traces = 0;
     for (size_t i = 0; i < result->steps.size(); ++i) {
       const StepRecord& step = result->steps[i];

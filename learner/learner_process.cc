@@ -197,10 +197,11 @@ absl::Status LearnerSession::Setup() {
                .Set("zeromq",
                     absl::StrCat(ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".",
                                  ZMQ_VERSION_PATCH)));
-  PONDER_ASSIGN_OR_RETURN(recorder_,
-                          RunRecorder::Open(options_.out_dir, config_json));
+  // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(socket_,
                           Socket::Bind(options_.bind, shape_.socket_max_bytes));
+  PONDER_ASSIGN_OR_RETURN(recorder_,
+                          RunRecorder::Open(options_.out_dir, config_json));
   weights_message_ = MakeEnvelope([&](proto::Envelope* e) {
     *e->mutable_weights() = ToProto(network_->parameters(), weights_version_);
   });
@@ -448,6 +449,12 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
       envelope->body_case() != proto::Envelope::kPing) {
     envelope = absl::InvalidArgumentError(
         "a message from a peer that has not said Hello");
+  } else if (envelope.ok() && envelope->has_sample_batch() &&
+             envelope->sample_batch().actor_index() != known->second.index) {
+    envelope = absl::InvalidArgumentError(
+        absl::StrCat("samples claiming to come from actor ",
+                     envelope->sample_batch().actor_index(), " sent by ",
+                     known->second.name));
   }
   if (!envelope.ok()) {
     ++bad_messages_;
