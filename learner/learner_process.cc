@@ -14,6 +14,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "common/clock.h"
 #include "common/deadline.h"
 #include "common/status_macros.h"
@@ -702,11 +703,16 @@ absl::Status LearnerSession::Run() {
     }
   }
   PONDER_RETURN_IF_ERROR(WriteReport());
-  Log(kWho, absl::StrCat("done: ", episodes_, " episodes, ", updates_,
-                         " updates, weights version ", weights_version_,
-                         ", overshoot ",
-                         std::max(0.0, final_used_ - config_.budget_seconds),
-                         " s, ", bad_messages_, " bad messages"));
+  Log(kWho,
+      absl::StrCat(
+          "done: ", episodes_, " episodes, ", updates_,
+          " updates, weights version ", weights_version_, ", overshoot ",
+          std::max(0.0, final_used_ - config_.budget_seconds), " s, ",
+          bad_messages_, " bad messages; ",
+          absl::StrFormat("%.3f", static_cast<double>(updates_) /
+                                      std::max<int64_t>(samples_accepted_, 1)),
+          " updates per sample (async target ",
+          absl::StrFormat("%.3f", updates_per_sample_), ")"));
   return absl::OkStatus();
 }
 
