@@ -14,4 +14,4 @@ add_executable(ponder main.cc
   rollout_command.cc
 )
 target_link_libraries(ponder PRIVATE ponder_common ponder_envs
-  ponder_actor_process ponder_learner_process ponder_experiment ponder_mcts absl::time absl::flags absl::flags_parse absl::strings)
+  ponder_actor_process ponder_learner_process ponder_experiment ponder_mcts absl::time absl::flags absl::flags_parse absl::flags_reflection absl::strings)

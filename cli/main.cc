@@ -5,7 +5,9 @@
 #include <string_view>
 #include <vector>
 
+#include "absl/flags/commandlineflag.h"
 #include "absl/flags/parse.h"
+#include "absl/flags/reflection.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -25,13 +27,8 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand,
-    &kRunCommand,
-    &kSweepCommand,
-    &kPlotCommand,
-    &kLearnerCommand,
-    &kActorCommand,
-    &kProbeCommand,
+    &kRolloutCommand, &kRunCommand,   &kSweepCommand, &kPlotCommand,
+    &kLearnerCommand, &kActorCommand, &kProbeCommand,
 };
 
 std::string Usage() {
@@ -53,6 +50,30 @@ const Subcommand* Find(std::string_view name) {
   return nullptr;
 }
 
+// `ponder SUBCOMMAND --help`: that subcommand's flags only, with their help
+// text and defaults (absl's own --help would list every subcommand's flags).
+std::string SubcommandHelp(const Subcommand& command) {
+  std::string help = absl::StrCat("usage: ponder ", std::string(command.name),
+                                  " [--flag=value ...]\n  ",
+                                  std::string(command.summary), "\n\nflags:\n");
+  for (std::string_view name : command.flags) {
+    const absl::CommandLineFlag* flag =
+        absl::FindCommandLineFlag(std::string(name));
+    if (flag == nullptr) continue;
+    absl::StrAppend(&help, "  --", std::string(name), "  ", flag->Help(),
+                    "\n      default: ", flag->DefaultValue(), "\n");
+  }
+  return help;
+}
+
+bool AsksForHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0)
+      return true;
+  }
+  return false;
+}
+
 bool IsAbseilFlag(std::string_view name) {
   return name == "help" || name == "helpfull" || name == "helpshort" ||
          name == "version" || name == "flagfile" || name == "fromenv" ||
@@ -60,8 +81,7 @@ bool IsAbseilFlag(std::string_view name) {
 }
 
 // Returns the first flag in argv that `command` does not accept, or "".
-std::string_view ForeignFlag(const Subcommand& command, int argc,
-                             char** argv) {
+std::string_view ForeignFlag(const Subcommand& command, int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     std::string_view arg = argv[i];
     if (arg == "--") break;
@@ -97,8 +117,7 @@ int main(int argc, char** argv) {
   // `ponder flags SUBCOMMAND`: the accepted flag names, one per line, so that
   // deployment manifests can be checked against the real binary.
   if (std::strcmp(argv[1], "flags") == 0) {
-    const Subcommand* listed =
-        argc == 3 ? ponder::cli::Find(argv[2]) : nullptr;
+    const Subcommand* listed = argc == 3 ? ponder::cli::Find(argv[2]) : nullptr;
     if (listed == nullptr) {
       std::fprintf(stderr, "usage: ponder flags SUBCOMMAND\n");
       return 2;
@@ -113,6 +132,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder: unknown subcommand '%s'\n\n%s", argv[1],
                  ponder::cli::Usage().c_str());
     return 2;
+  }
+  if (ponder::cli::AsksForHelp(argc, argv)) {
+    std::fputs(ponder::cli::SubcommandHelp(*command).c_str(), stdout);
+    return 0;
   }
   std::string_view foreign = ponder::cli::ForeignFlag(*command, argc, argv);
   if (!foreign.empty()) {
