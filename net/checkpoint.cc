@@ -50,7 +50,7 @@ class Reader {
 };
 
 uint64_t Checksum(const std::string& bytes, size_t length) {
-  return Fnv1a64(absl::MakeConstSpan(
+  return HashBytes(absl::MakeConstSpan(
       reinterpret_cast<const uint8_t*>(bytes.data()), length));
 }
 

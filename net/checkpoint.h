@@ -8,7 +8,7 @@
 //   u64           parameters version
 //   i64           Adam step count
 //   f32 x P       parameters, then f32 x P Adam m, then f32 x P Adam v
-//   u64           Fnv1a64 (net/parameters.h) of every byte before it
+//   u64           HashBytes (net/parameters.h) of every byte before it
 // Readers check size, magic, format version, checksum and shape and say
 // which one failed.
 //

@@ -17,15 +17,18 @@
 
 namespace ponder {
 
-// 64-bit FNV-1a (offset basis 0xcbf29ce484222325, prime 0x100000001b3) over
-// `bytes`, one byte at a time.
-uint64_t Fnv1a64(absl::Span<const uint8_t> bytes);
+// A 64-bit FNV-1a-style hash (offset basis 0xcbf29ce484222325, prime
+// 0x100000001b3) taken over `bytes` eight at a time as little-endian words,
+// then over the trailing bytes one at a time. Word steps make hashing the
+// 271 KB of paper-sized weights about ten times cheaper than byte steps; the
+// learner and every actor hash each weights message.
+uint64_t HashBytes(absl::Span<const uint8_t> bytes);
 
 struct Parameters {
   uint64_t version = 0;       // bumped by every training step
   std::vector<float> values;  // layout: see net/network.h
 
-  // Fnv1a64 over the bytes of `values` in order, as stored in memory (IEEE
+  // HashBytes over the bytes of `values` in order, as stored in memory (IEEE
   // float32, little-endian on the hosts we build for). `version` is not
   // included: equal weights hash equal whatever their version.
   uint64_t ContentHash() const;
