@@ -16,6 +16,7 @@
 #include "actor/episode_player.h"
 #include "common/clock.h"
 #include "common/deadline.h"
+#include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "common/time_ledger.h"
 #include "mcts/planning_budget.h"
@@ -28,14 +29,6 @@
 
 namespace ponder {
 namespace {
-
-// Seeds of actor `index`'s search and episodes, distinct per actor.
-uint64_t MixSeed(uint64_t a, uint64_t b) {
-  uint64_t z = a + 0x9e3779b97f4a7c15ull * (b + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 class ActorSession {
  public:
@@ -185,6 +178,8 @@ absl::Status ActorSession::Handshake() {
   player_options.exploration = {config_.c_start, config_.c_end,
                                 config_.c_decay_steps};
   budget_ = std::make_unique<FixedBudget>(config_.n_mcts);
+  // Actor `index` draws its search from stream 2 * index and its episode
+  // resets from stream 2 * index + 1, so no two actors share a stream.
   player_ = std::make_unique<EpisodePlayer>(
       player_options, envs_.real.get(), envs_.model.get(), &*network_,
       budget_.get(), clock_, MixSeed(config_.seed, 2 * index));

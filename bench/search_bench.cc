@@ -19,7 +19,7 @@
 //                       terminal node evaluate nothing)
 //   bytes_per_node      Mcts::MemoryBytes() / node_count() at the largest tree
 //
-//   build/bench/search_bench --benchmark_repetitions=5 \
+//   build/bench/search_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 #include <chrono>
 #include <cstdint>

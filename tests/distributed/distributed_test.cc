@@ -236,7 +236,8 @@ TEST(DistributedTest, BadMessagesAreCountedAndDropped) {
       ChildProcess::Spawn(
           {.argv = {PONDER_BINARY, "probe", "--connect=" + cluster.endpoint(),
                     "--timeout=10s"},
-           .log_path = probe_dir.run_dir() + ".log"})
+           .log_path = probe_dir.run_dir() + ".log",
+           .name = "probe"})
           .value();
   EXPECT_EQ(probe.WaitFor(30).value_or(-1), 0);
   cluster.StartActor({});
