@@ -98,6 +98,8 @@ TEST(RunCliTest, InterruptKeepsWhatWasRecorded) {
   absl::StatusOr<RunSummary> summary = ReadRunSummary(out);
   ASSERT_TRUE(summary.ok()) << summary.status();
   EXPECT_GT(summary->episodes, 0);
+  // What makes a sweep redo an interrupted run.
+  EXPECT_FALSE(summary->finished);
 }
 
 }  // namespace
