@@ -32,7 +32,8 @@ ABSL_FLAG(int, parallel, 1,
 ABSL_FLAG(std::string, preset, "",
           "One of the paper's experiments: paper-cartpole, paper-mountaincar, "
           "paper-racecar (its budget, settings, n_mcts grid and 3 seeds; "
-          "flags given explicitly override it).");
+          "a flag set to something other than its default overrides the "
+          "preset).");
 ABSL_FLAG(double, budget_scale, 1.0,
           "Multiplies the budget (e.g. 0.1 runs a preset at a tenth of the "
           "paper's budget).");
