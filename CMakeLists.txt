@@ -35,7 +35,24 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"
     CACHE PATH "Folder holding spec/ and reference/")
 
-include_directories(${CMAKE_SOURCE_DIR})
+include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+# Build provenance for config.json (common/build_info.h).
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PONDER_GIT_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PONDER_GIT_REVISION)
+  set(PONDER_GIT_REVISION "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" PONDER_BUILD_TYPE_UPPER)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${PONDER_BUILD_TYPE_UPPER}}"
+       PONDER_COMPILER_FLAGS)
+if(PONDER_NATIVE)
+  string(APPEND PONDER_COMPILER_FLAGS " -march=native")
+endif()
+configure_file(common/build_info.h.in ${CMAKE_BINARY_DIR}/common/build_info.h
+               @ONLY)
 
 add_subdirectory(proto)
 add_subdirectory(common)

@@ -15,6 +15,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/build_info.h"
 #include "common/clock.h"
 #include "common/deadline.h"
 #include "common/status_macros.h"
@@ -183,6 +184,9 @@ absl::Status LearnerSession::Setup() {
       .Set("parameter_count", shape_.parameter_count)
       .Set("build", Json::Object()
                         .Set("compiler", __VERSION__)
+                        .Set("flags", build_info::kCompilerFlags)
+                        .Set("build_type", build_info::kBuildType)
+                        .Set("git_revision", build_info::kGitRevision)
 #ifdef NDEBUG
                         .Set("assertions", false)
 #else
@@ -191,7 +195,7 @@ absl::Status LearnerSession::Setup() {
                )
       .Set("versions",
            Json::Object()
-               .Set("ponder", "0.1.0")
+               .Set("ponder", build_info::kVersion)
                .Set("protocol",
                     static_cast<int>(proto::PROTOCOL_VERSION_CURRENT))
                .Set("protobuf", GOOGLE_PROTOBUF_VERSION)
