@@ -23,8 +23,8 @@ struct Subcommand {
 };
 
 // The flags every environment-making command shares (see env_flags.h).
-inline constexpr std::string_view kEnvFlags[] = {"env", "time_limit",
-                                                 "reward", "episode"};
+inline constexpr std::string_view kEnvFlags[] = {"env", "time_limit", "reward",
+                                                 "episode"};
 
 }  // namespace ponder::cli
 

@@ -8,9 +8,9 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 
-#define PONDER_RETURN_IF_ERROR(expr)                \
-  do {                                              \
-    const absl::Status ponder_status_ = (expr);     \
+#define PONDER_RETURN_IF_ERROR(expr)                 \
+  do {                                               \
+    const absl::Status ponder_status_ = (expr);      \
     if (!ponder_status_.ok()) return ponder_status_; \
   } while (0)
 

@@ -25,8 +25,7 @@ class Evaluator {
   // Writes `batch` rows of num_actions() probabilities (each row sums to 1)
   // into `priors` and `batch` values into `values`.
   virtual void Evaluate(absl::Span<const float> observations, int batch,
-                        absl::Span<float> priors,
-                        absl::Span<float> values) = 0;
+                        absl::Span<float> priors, absl::Span<float> values) = 0;
 };
 
 // Uniform priors and zero values: search guided by nothing but the model.

@@ -31,8 +31,8 @@ TEST(ToolchainTest, BulletBodyFallsUnderGravity) {
   btSphereShape shape(0.5);
   btVector3 inertia;
   shape.calculateLocalInertia(1.0, inertia);
-  btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(),
-                                          btVector3(0, 0, 10)));
+  btDefaultMotionState motion(
+      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 10)));
   btRigidBody body(1.0, &motion, &shape, inertia);
   world.addRigidBody(&body);
   for (int i = 0; i < 100; ++i) world.stepSimulation(0.01, 0);
