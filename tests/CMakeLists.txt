@@ -15,17 +15,17 @@ endfunction()
 ponder_test(toolchain_test toolchain_test.cc
   LIBS ponder_proto cppzmq Eigen3::Eigen PkgConfig::BULLET absl::status absl::strings)
 
-ponder_test(json_test ../common/json_test.cc LIBS ponder_common)
-ponder_test(file_util_test ../common/file_util_test.cc LIBS ponder_common)
+ponder_test(json_test common/json_test.cc LIBS ponder_common)
+ponder_test(file_util_test common/file_util_test.cc LIBS ponder_common)
 
-ponder_test(time_budget_test ../common/time_ledger_test.cc
-  ../common/deadline_test.cc ../common/experiment_config_test.cc
+ponder_test(time_budget_test common/time_ledger_test.cc
+  common/deadline_test.cc common/experiment_config_test.cc
   LIBS ponder_common)
 
 ponder_test(classic_parity_test classic_parity_test.cc LIBS ponder_envs)
 
-ponder_test(net_test ../net/network_test.cc ../net/gradients_test.cc
-  ../net/trainer_test.cc ../net/checkpoint_test.cc ../net/dense_test.cc
+ponder_test(net_test net/network_test.cc net/gradients_test.cc
+  net/trainer_test.cc net/checkpoint_test.cc net/dense_test.cc
   LIBS ponder_net)
 ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
@@ -78,5 +78,5 @@ add_test(NAME container_signal_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200)
-ponder_test(validation_test ../transport/validation_test.cc
+ponder_test(validation_test transport/validation_test.cc
   LIBS ponder_transport)

@@ -6,7 +6,7 @@
 #include "common/file_util.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "net/test_util.h"
+#include "tests/net/test_util.h"
 #include "net/trainer.h"
 
 namespace ponder {

@@ -3,8 +3,8 @@
 //   PolicyValueNetwork network = MakeNetwork(options, /*seed=*/1);
 //   std::vector<Sample> samples = RandomSamples(options, 8, /*seed=*/3);
 //   trainer.Step(Pointers(samples));
-#ifndef PONDER_NET_TEST_UTIL_H_
-#define PONDER_NET_TEST_UTIL_H_
+#ifndef PONDER_TESTS_NET_TEST_UTIL_H_
+#define PONDER_TESTS_NET_TEST_UTIL_H_
 
 #include <cstdint>
 #include <random>
@@ -63,4 +63,4 @@ inline std::vector<const Sample*> Pointers(const std::vector<Sample>& samples) {
 
 }  // namespace ponder
 
-#endif  // PONDER_NET_TEST_UTIL_H_
+#endif  // PONDER_TESTS_NET_TEST_UTIL_H_

@@ -5,7 +5,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "net/test_util.h"
+#include "tests/net/test_util.h"
 
 namespace ponder {
 namespace {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "net/test_util.h"
+#include "tests/net/test_util.h"
 
 namespace ponder {
 namespace {
