@@ -14,38 +14,17 @@ import math
 import os
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_sweep import mean_and_error, plt, smoothed_curve  # noqa: E402
 
 ORIGINAL_BUDGET_S = 16200.0
 FINAL_WINDOW = 0.15
 POINTS = 60
 
 
-def mean_se(values):
-    if not values:
-        return float("nan"), float("nan")
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, float("nan")
-    var = sum((v - m) ** 2 for v in values) / (len(values) - 1)
-    return m, math.sqrt(var / len(values))
-
-
 def final(points, budget):
     inside = [r for t, r in points if budget * (1 - FINAL_WINDOW) < t <= budget]
     return sum(inside) / len(inside) if inside else None
-
-
-def curve(points, budget):
-    window = 0.1
-    out = []
-    for i in range(POINTS):
-        f = (i + 1) / POINTS
-        inside = [r for t, r in points if f - window < t / budget <= f]
-        out.append(sum(inside) / len(inside) if inside else float("nan"))
-    return out
 
 
 def original_runs(path):
@@ -100,7 +79,7 @@ def main():
         for table in (original, ponder):
             runs = table.get(n, [])
             finals = [final(p, b) for p, b in runs]
-            cells.append(fmt(*mean_se([v for v in finals if v is not None])))
+            cells.append(fmt(*mean_and_error([v for v in finals if v is not None])))
             cells.append("%.0f" % (sum(len(p) for p, _ in runs) / len(runs))
                          if runs else "n/a")
         print("| %d | %s |" % (n, " | ".join(cells)))
@@ -115,7 +94,9 @@ def main():
         for n in budgets:
             if n not in table:
                 continue
-            curves = [curve(p, b) for p, b in table[n]]
+            curves = [smoothed_curve(p, b, [b * (i + 1) / POINTS
+                                            for i in range(POINTS)])
+                      for p, b in table[n]]
             xs = [100.0 * (i + 1) / POINTS for i in range(POINTS)]
             ms = []
             for j in range(POINTS):
