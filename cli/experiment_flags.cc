@@ -106,7 +106,11 @@ absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags() {
   ExperimentConfig config;
   PONDER_ASSIGN_OR_RETURN(config.env, EnvConfigFromFlags());
   // Refuse an unknown environment or option before anything starts.
-  PONDER_RETURN_IF_ERROR(MakeEnvironment(config.env).status());
+  if (absl::Status made = MakeEnvironment(config.env).status(); !made.ok()) {
+    return absl::Status(
+        made.code(),
+        absl::StrCat("--env=", config.env.Canonical(), ": ", made.message()));
+  }
   config.seed = absl::GetFlag(FLAGS_seed);
 
   const std::string n_mcts = absl::GetFlag(FLAGS_n_mcts);
