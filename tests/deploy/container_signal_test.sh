@@ -27,33 +27,9 @@ fi
 
 box="ponder$$-box"
 work=$(mktemp -d "/tmp/ponder$$.XXXXXX")
-pids=()
-made=0
+source "$(dirname "$0")/netns_harness.sh"
 
-cleanup() {
-  local status=$?
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  ((made)) && ip netns delete "$box" 2>/dev/null
-  if ((status != 0)); then
-    for log in "$work"/*.log; do
-      [[ -f $log ]] && { echo "--- $(basename "$log")"; tail -n 20 "$log"; }
-    done
-  fi
-  rm -rf "$work"
-  exit "$status"
-}
-trap cleanup EXIT
-trap 'exit 1' INT TERM
-
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-
-ip netns add "$box" || fail "cannot create network namespace $box"
-made=1
-ip -n "$box" link set lo up
+netns_add "$box"
 
 # start NAME ARGS...: ponder as PID 1 of a new PID namespace; sets $pid to
 # the host's id of that process (unshare's child, the one to signal).

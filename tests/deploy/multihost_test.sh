@@ -38,41 +38,7 @@ declare -A address=([learner]=10.231.0.1 [actor1]=10.231.0.2
 learner_endpoint="tcp://${address[learner]}:5555"
 budget=5s
 work=$(mktemp -d "/tmp/$tag.XXXXXX")
-pids=()
-made=()
-
-cleanup() {
-  local status=$?
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  for ns in "${made[@]}"; do ip netns delete "$ns" 2>/dev/null || true; done
-  for ns in "${made[@]}"; do
-    if ip netns list | grep -qw "$ns"; then
-      echo "FAIL: could not remove network namespace $ns"
-      status=1
-    fi
-  done
-  if ((status != 0)); then
-    for log in "$work"/*.log; do
-      [[ -f $log ]] && { echo "--- $(basename "$log")"; tail -n 20 "$log"; }
-    done
-  fi
-  rm -rf "$work"
-  exit "$status"
-}
-trap cleanup EXIT
-trap 'exit 1' INT TERM
-
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-
-netns_add() {
-  ip netns add "$1" || fail "cannot create network namespace $1"
-  made+=("$1")
-  ip -n "$1" link set lo up
-}
+source "$here/netns_harness.sh"
 
 # Topology: one bridge in the switch namespace, one veth pair per host.
 netns_add "$switch"
