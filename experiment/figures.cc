@@ -63,7 +63,7 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
     return absl::InternalError(
         absl::StrCat("cannot create ", data_dir, ": ", error.message()));
   }
-  std::string index = "n_mcts,seed,time_s,max_entropy,file\n";
+  std::string index = "n_mcts,seed,time_s,max_entropy,file,states\n";
   for (int n_mcts : spec.n_mcts) {
     if (!options.entropy_n_mcts.empty() &&
         std::find(options.entropy_n_mcts.begin(), options.entropy_n_mcts.end(),
@@ -83,9 +83,22 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
             absl::StrFormat("entropy_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
         PONDER_RETURN_IF_ERROR(
             WriteFileAtomically(data_dir + "/" + file, EntropyGridCsv(grid)));
+        // The states visited up to this checkpoint, when the learner kept
+        // them (checkpoints/t<S>.states.csv beside t<S>.bin).
+        std::string states_file;
+        const std::string states_path =
+            path.substr(0, path.size() - 4) + ".states.csv";
+        if (absl::StatusOr<std::string> states = ReadFile(states_path);
+            states.ok()) {
+          states_file =
+              absl::StrFormat("states_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
+          PONDER_RETURN_IF_ERROR(
+              WriteFileAtomically(data_dir + "/" + states_file, *states));
+        }
         absl::StrAppend(
-            &index, absl::StrFormat("%d,%d,%g,%.6g,%s\n", n_mcts, seed, seconds,
-                                    std::log(grid.num_actions), file));
+            &index,
+            absl::StrFormat("%d,%d,%g,%.6g,%s,%s\n", n_mcts, seed, seconds,
+                            std::log(grid.num_actions), file, states_file));
       }
       break;
     }

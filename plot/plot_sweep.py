@@ -8,7 +8,8 @@ grids `ponder plot` computed from the runs' checkpoints
   tradeoff         final performance vs n_mcts (log2 axis), +- s.e.
   time_split       stacked plan/act/learn/messaging/waiting per n_mcts
   policy_entropy   RaceCar: policy entropy over the ball's (x, y) at
-                   several checkpoints (only when the grids exist)
+                   several checkpoints (only when the grids exist), with
+                   the states visited (the replay buffer at each checkpoint)
 Exits 3 if matplotlib is missing, 2 on unusable input.
 """
 import csv
@@ -211,6 +212,16 @@ def policy_entropy(sweep_dir, env, out_dir, written):
             image = axes.imshow(values, origin="lower", aspect="equal",
                                 extent=(xs[0], xs[-1], ys[0], ys[-1]),
                                 vmin=0, vmax=max_entropy, cmap="magma")
+            if entry.get("states"):
+                states = read_csv(os.path.join(out_dir, "data",
+                                               entry["states"]))
+                step = max(1, len(states) // 1500)
+                axes.scatter([float(r["o0"]) for r in states[::step]],
+                             [float(r["o1"]) for r in states[::step]],
+                             s=3, color="tab:blue", alpha=0.5, linewidths=0,
+                             label="states visited (replay buffer)")
+                axes.set_xlim(xs[0], xs[-1])
+                axes.set_ylim(ys[0], ys[-1])
             axes.plot([0], [0], marker=">", color="cyan", markersize=7,
                       linestyle="none", label="car (facing +x)")
             axes.set_title("n_mcts=%d seed %s, t=%.0f s"

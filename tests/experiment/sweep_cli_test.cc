@@ -1,4 +1,5 @@
 // `ponder sweep` and `ponder plot` end to end, on tiny CartPole runs.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -183,10 +184,36 @@ TEST(RaceCarPlotTest, PolicyEntropyMapsFromCheckpoints) {
                  "--budget=3s", "--checkpoint_every=1s", "--out=" + sweep},
                 dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_TRUE(fs::exists(sweep + "/figures/data/entropy_index.csv"));
   for (const char* extension : {".png", ".svg"}) {
     EXPECT_TRUE(
         fs::exists(sweep + "/figures/policy_entropy" + std::string(extension)));
+  }
+  // Beside every checkpoint the learner keeps the states visited (the replay
+  // buffer's ball positions), and each map's index row points at a copy.
+  int checkpoints = 0;
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(sweep + "/runs/n2-s1/checkpoints")) {
+    const std::string path = entry.path().string();
+    if (!path.ends_with(".bin")) continue;
+    ++checkpoints;
+    absl::StatusOr<std::string> states =
+        ReadFile(path.substr(0, path.size() - 4) + ".states.csv");
+    ASSERT_TRUE(states.ok()) << states.status();
+    EXPECT_TRUE(states->starts_with("o0,o1\n")) << path;
+    EXPECT_GT(std::count(states->begin(), states->end(), '\n'), 1) << path;
+  }
+  EXPECT_GT(checkpoints, 0);
+  absl::StatusOr<std::string> index =
+      ReadFile(sweep + "/figures/data/entropy_index.csv");
+  ASSERT_TRUE(index.ok()) << index.status();
+  std::vector<std::string> rows =
+      absl::StrSplit(*index, '\n', absl::SkipEmpty());
+  ASSERT_GT(rows.size(), 1u);
+  EXPECT_THAT(rows[0], HasSubstr(",states"));
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const std::string states_file = rows[i].substr(rows[i].rfind(',') + 1);
+    ASSERT_FALSE(states_file.empty()) << rows[i];
+    EXPECT_TRUE(fs::exists(sweep + "/figures/data/" + states_file));
   }
 }
 
