@@ -1,10 +1,13 @@
 include(GoogleTest)
 
 # ponder_test(NAME src... LIBS lib...): one GoogleTest executable, its tests
-# registered with CTest. PONDER_SHARED_DIR tells tests where ../shared is.
+# registered with CTest. PONDER_SHARED_DIR tells tests where ../shared is;
+# unique_tmpdir.cc gives each test process a TempDir() of its own.
+set(PONDER_UNIQUE_TMPDIR_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unique_tmpdir.cc)
 function(ponder_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS}
+    ${PONDER_UNIQUE_TMPDIR_SOURCE})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     PONDER_SHARED_DIR="${PONDER_SHARED_DIR}"
