@@ -6,8 +6,8 @@
 #include "common/file_util.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/net/test_util.h"
 #include "net/trainer.h"
+#include "tests/net/test_util.h"
 
 namespace ponder {
 namespace {
