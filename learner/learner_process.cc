@@ -18,7 +18,6 @@
 #include "common/build_info.h"
 #include "common/clock.h"
 #include "common/deadline.h"
-#include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
 #include "common/time_ledger.h"
@@ -81,28 +80,6 @@ struct LossMeans {
   }
   double Mean(double sum) const { return count > 0 ? sum / count : 0.0; }
 };
-
-// The observations held in the replay buffer, oldest first, one per line:
-// the states the actors visited most recently, kept beside each checkpoint
-// so a figure can show where the policy was trained.
-std::string ReplayObservationsCsv(const ReplayBuffer& buffer) {
-  std::string csv;
-  if (buffer.size() == 0) return csv;
-  const size_t width = buffer.at(0).observation.size();
-  for (size_t i = 0; i < width; ++i) {
-    absl::StrAppend(&csv, i == 0 ? "" : ",", "o", i);
-  }
-  csv += '\n';
-  for (size_t i = 0; i < buffer.size(); ++i) {
-    const std::vector<float>& observation = buffer.at(i).observation;
-    for (size_t j = 0; j < observation.size(); ++j) {
-      if (j > 0) csv += ',';
-      AppendJsonNumber(observation[j], &csv);
-    }
-    csv += '\n';
-  }
-  return csv;
-}
 
 class LearnerSession {
  public:
@@ -561,8 +538,7 @@ absl::Status LearnerSession::MaybeCheckpoint() {
   const std::string stem = absl::StrCat("checkpoints/t", seconds);
   PONDER_RETURN_IF_ERROR(
       trainer_->SaveCheckpoint(recorder_->PathOf(stem + ".bin")));
-  return WriteFileAtomically(recorder_->PathOf(stem + ".states.csv"),
-                             ReplayObservationsCsv(buffer_));
+  return recorder_->WriteStates(stem + ".states.csv", buffer_);
 }
 
 absl::Status LearnerSession::WriteProgress(State state) {

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -93,6 +94,27 @@ absl::Status RunRecorder::AppendLearner(const LearnerRow& row) {
 
 absl::Status RunRecorder::WriteJson(const std::string& name, const Json& json) {
   return WriteFileAtomically(PathOf(name), json.Dump() + "\n");
+}
+
+absl::Status RunRecorder::WriteStates(const std::string& name,
+                                      const ReplayBuffer& buffer) {
+  std::string csv;
+  if (buffer.size() > 0) {
+    const size_t width = buffer.at(0).observation.size();
+    for (size_t i = 0; i < width; ++i) {
+      absl::StrAppend(&csv, i == 0 ? "" : ",", "o", i);
+    }
+    csv += '\n';
+  }
+  for (size_t i = 0; i < buffer.size(); ++i) {
+    const std::vector<float>& observation = buffer.at(i).observation;
+    for (size_t j = 0; j < observation.size(); ++j) {
+      if (j > 0) csv += ',';
+      AppendJsonNumber(observation[j], &csv);
+    }
+    csv += '\n';
+  }
+  return WriteFileAtomically(PathOf(name), csv);
 }
 
 std::string RunRecorder::PathOf(const std::string& name) const {

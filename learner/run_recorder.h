@@ -17,6 +17,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/json.h"
+#include "learner/replay_buffer.h"
 
 namespace ponder {
 
@@ -55,6 +56,11 @@ class RunRecorder {
   absl::Status AppendLearner(const LearnerRow& row);
   // Atomically replaces dir/`name`.
   absl::Status WriteJson(const std::string& name, const Json& json);
+  // Atomically replaces dir/`name` with the observations the buffer holds,
+  // oldest first, one per line under a header o0,o1,...: the states the
+  // actors visited most recently (kept beside each checkpoint for the
+  // policy-entropy figure).
+  absl::Status WriteStates(const std::string& name, const ReplayBuffer& buffer);
   // dir/`name`.
   std::string PathOf(const std::string& name) const;
 
