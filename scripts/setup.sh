@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libzmq3-dev cppzmq-dev
   libprotobuf-dev protobuf-compiler
-  libeigen3-dev
+  libeigen3-dev nlohmann-json3-dev
   libbullet-dev
   libabsl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
