@@ -5,6 +5,7 @@ add_library(ponder_common
   file_util.cc
   json.cc
   operation_counts.cc
+  shortest_decimal.cc
   time_ledger.cc
 )
 target_link_libraries(ponder_common PUBLIC

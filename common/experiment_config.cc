@@ -6,6 +6,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/shortest_decimal.h"
 
 namespace ponder {
 namespace {
@@ -14,13 +15,6 @@ absl::Status Refuse(absl::string_view flag, absl::string_view requirement,
                     absl::string_view value) {
   return absl::InvalidArgumentError(
       absl::StrCat("--", flag, " must be ", requirement, " (got ", value, ")"));
-}
-
-// Shortest round-tripping text of a double, as JSON writes it.
-std::string Text(double value) {
-  std::string out;
-  AppendJsonNumber(value, &out);
-  return out;
 }
 
 }  // namespace
@@ -33,7 +27,8 @@ absl::Status ExperimentConfig::Validate() const {
   if (env.name.empty()) return Refuse("env", "an environment name", "''");
   if (n_mcts < 1) return Refuse("n_mcts", ">= 1", absl::StrCat(n_mcts));
   if (!(budget_seconds > 0.0) || !std::isfinite(budget_seconds)) {
-    return Refuse("budget", "a positive duration", Text(budget_seconds));
+    return Refuse("budget", "a positive duration",
+                  ShortestDecimal(budget_seconds));
   }
   if (budget_kind == BudgetKind::kModeled && cost_profile.empty()) {
     return Refuse("cost_profile", "a profile name or file", "''");
@@ -54,17 +49,17 @@ absl::Status ExperimentConfig::Validate() const {
                      ") must be >= batch size (", batch_size, ") >= 1"));
   }
   if (!std::isfinite(c_start) || c_start < 0.0) {
-    return Refuse("c_start", "finite and >= 0", Text(c_start));
+    return Refuse("c_start", "finite and >= 0", ShortestDecimal(c_start));
   }
   if (!std::isfinite(c_end) || c_end < 0.0) {
-    return Refuse("c_end", "finite and >= 0", Text(c_end));
+    return Refuse("c_end", "finite and >= 0", ShortestDecimal(c_end));
   }
   if (c_decay_steps < 0) {
     return Refuse("c_decay_steps", ">= 0", absl::StrCat(c_decay_steps));
   }
   if (!std::isfinite(updates_per_sample) || updates_per_sample < 0.0) {
     return Refuse("updates_per_sample", "finite and >= 0 (0: automatic)",
-                  Text(updates_per_sample));
+                  ShortestDecimal(updates_per_sample));
   }
   if (publish_every < 1) {
     return Refuse("publish_every", ">= 1", absl::StrCat(publish_every));
@@ -75,7 +70,7 @@ absl::Status ExperimentConfig::Validate() const {
   if (!std::isfinite(checkpoint_every_seconds) ||
       checkpoint_every_seconds < 0.0) {
     return Refuse("checkpoint_every", "a duration >= 0 (0: 10% of budget)",
-                  Text(checkpoint_every_seconds));
+                  ShortestDecimal(checkpoint_every_seconds));
   }
   return absl::OkStatus();
 }
@@ -138,8 +133,8 @@ std::vector<Setting> ExperimentConfig::AgreedSettings() const {
       {"n_mcts", absl::StrCat(n_mcts)},
       {"hidden_units", absl::StrCat(hidden_units)},
       {"hidden_layers", absl::StrCat(hidden_layers)},
-      {"c_start", Text(c_start)},
-      {"c_end", Text(c_end)},
+      {"c_start", ShortestDecimal(c_start)},
+      {"c_end", ShortestDecimal(c_end)},
       {"c_decay_steps", absl::StrCat(c_decay_steps)},
       {"argmax_actions", argmax_actions ? "true" : "false"},
       {"value_target", return_value_targets ? "return" : "search"},

@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/file_util.h"
+#include "common/shortest_decimal.h"
 #include "common/status_macros.h"
 
 namespace ponder {
@@ -23,12 +24,6 @@ absl::StatusOr<FILE*> OpenCsv(const std::string& path, const char* header) {
   std::fputs(header, file);
   std::fflush(file);
   return file;
-}
-
-std::string Number(double value) {
-  std::string out;
-  AppendJsonNumber(value, &out);
-  return out;
 }
 
 }  // namespace
@@ -77,24 +72,25 @@ absl::Status RunRecorder::AppendLine(FILE* file, const std::string& line) {
 absl::Status RunRecorder::AppendEpisode(const EpisodeRow& row) {
   return AppendLine(
       episodes_,
-      absl::StrCat(absl::StrFormat("%.3f", row.time_s), ",", row.actor, ",",
-                   row.episode, ",", Number(row.total_return), ",", row.length,
-                   ",", Number(row.traces_per_step), ",",
-                   row.weights_version_first, ",", row.weights_version_last,
-                   ",", Number(row.mean_depth), ",", row.terminated ? 1 : 0,
-                   ",", Number(row.value_bias), ",",
-                   Number(row.value_abs_error), ",", Number(row.policy_entropy),
-                   ",", Number(row.sigma), ",", Number(row.nu), ",",
-                   Number(row.exploration_c), ",",
-                   Number(row.replay_terminated_share), "\n"));
+      absl::StrCat(
+          absl::StrFormat("%.3f", row.time_s), ",", row.actor, ",", row.episode,
+          ",", ShortestDecimal(row.total_return), ",", row.length, ",",
+          ShortestDecimal(row.traces_per_step), ",", row.weights_version_first,
+          ",", row.weights_version_last, ",", ShortestDecimal(row.mean_depth),
+          ",", row.terminated ? 1 : 0, ",", ShortestDecimal(row.value_bias),
+          ",", ShortestDecimal(row.value_abs_error), ",",
+          ShortestDecimal(row.policy_entropy), ",", ShortestDecimal(row.sigma),
+          ",", ShortestDecimal(row.nu), ",", ShortestDecimal(row.exploration_c),
+          ",", ShortestDecimal(row.replay_terminated_share), "\n"));
 }
 
 absl::Status RunRecorder::AppendLearner(const LearnerRow& row) {
   return AppendLine(
       learner_,
       absl::StrCat(absl::StrFormat("%.3f", row.time_s), ",", row.updates, ",",
-                   Number(row.loss), ",", Number(row.value_loss), ",",
-                   Number(row.policy_loss), ",", row.buffer_size, ",",
+                   ShortestDecimal(row.loss), ",",
+                   ShortestDecimal(row.value_loss), ",",
+                   ShortestDecimal(row.policy_loss), ",", row.buffer_size, ",",
                    row.weights_version, ",", row.samples_received, ",",
                    row.samples_dropped, "\n"));
 }
@@ -117,7 +113,7 @@ absl::Status RunRecorder::WriteStates(const std::string& name,
     const std::vector<float>& observation = buffer.at(i).observation;
     for (size_t j = 0; j < observation.size(); ++j) {
       if (j > 0) csv += ',';
-      AppendJsonNumber(observation[j], &csv);
+      csv += ShortestDecimal(observation[j]);
     }
     csv += '\n';
   }

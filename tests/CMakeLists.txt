@@ -18,7 +18,8 @@ endfunction()
 ponder_test(toolchain_test toolchain_test.cc
   LIBS ponder_proto cppzmq Eigen3::Eigen PkgConfig::BULLET absl::status absl::strings)
 
-ponder_test(json_test common/json_test.cc LIBS ponder_common)
+ponder_test(json_test common/json_test.cc common/shortest_decimal_test.cc
+  LIBS ponder_common)
 ponder_test(file_util_test common/file_util_test.cc LIBS ponder_common)
 
 ponder_test(time_budget_test common/time_ledger_test.cc
