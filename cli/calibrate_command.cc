@@ -13,6 +13,7 @@
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
 #include "common/file_util.h"
+#include "common/json.h"
 #include "costs/calibration.h"
 #include "costs/cost_profile.h"
 
@@ -46,7 +47,7 @@ int CalibrateMain(const std::vector<char*>& args) {
   }
   absl::StatusOr<Json> profile = CalibrateNativeProfile(options);
   if (!profile.ok()) return Fail(profile.status(), 1);
-  const std::string text = profile->Dump() + "\n";
+  const std::string text = DumpJson(*profile) + "\n";
   // What is written must load as a profile.
   if (absl::Status valid = CostProfile::Parse(text, "calibrated").status();
       !valid.ok()) {

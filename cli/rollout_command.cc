@@ -125,16 +125,16 @@ absl::Status ResetFromFlags(Environment* env) {
 
 void PrintLine(const Environment& env, int t, const int* action,
                const StepResult* step, bool terminated, bool truncated) {
-  Json line = Json::Object();
-  line.Set("t", t);
-  if (action != nullptr) line.Set("action", *action);
-  line.Set("obs", Json::NumberArray(env.Observation()));
-  if (step != nullptr) line.Set("reward", step->reward);
-  line.Set("terminated", terminated).Set("truncated", truncated);
+  Json line = {{"t", t}};
+  if (action != nullptr) line["action"] = *action;
+  line["obs"] = env.Observation();
+  if (step != nullptr) line["reward"] = step->reward;
+  line["terminated"] = terminated;
+  line["truncated"] = truncated;
   for (const NamedValue& value : env.Diagnostics()) {
-    line.Set(value.name, value.value);
+    line[value.name] = value.value;
   }
-  std::string text = line.Dump();
+  std::string text = DumpJson(line);
   text.push_back('\n');
   std::fwrite(text.data(), 1, text.size(), stdout);
 }

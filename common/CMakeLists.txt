@@ -8,5 +8,7 @@ add_library(ponder_common
   shortest_decimal.cc
   time_ledger.cc
 )
+# PUBLIC: common/json.h exposes nlohmann's types.
 target_link_libraries(ponder_common PUBLIC
-  absl::status absl::statusor absl::strings absl::span)
+  absl::status absl::statusor absl::strings absl::span
+  nlohmann_json::nlohmann_json)

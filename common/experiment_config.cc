@@ -94,36 +94,34 @@ double ExperimentConfig::ResolvedUpdatesPerSample(int episode_steps) const {
 }
 
 Json ExperimentConfig::ToJson() const {
-  Json options = Json::Object();
-  for (const auto& [key, value] : env.options) options.Set(key, value);
-  Json out = Json::Object();
-  out.Set("env", env.name)
-      .Set("env_options", std::move(options))
-      .Set("seed", seed)
-      .Set("n_mcts", n_mcts)
-      .Set("budget_s", budget_seconds)
-      .Set("budget_kind", BudgetKindName(budget_kind))
-      .Set("cost_profile",
-           budget_kind == BudgetKind::kModeled ? Json(cost_profile) : Json())
-      .Set("schedule", ScheduleName(ResolvedSchedule()))
-      .Set("actors", actors)
-      .Set("hidden_units", hidden_units)
-      .Set("hidden_layers", hidden_layers)
-      .Set("learning_rate", learning_rate)
-      .Set("adam_epsilon", adam_epsilon)
-      .Set("max_global_norm", max_global_norm)
-      .Set("batch_size", batch_size)
-      .Set("replay_capacity", replay_capacity)
-      .Set("c_start", c_start)
-      .Set("c_end", c_end)
-      .Set("c_decay_steps", c_decay_steps)
-      .Set("argmax_actions", argmax_actions)
-      .Set("value_target", return_value_targets ? "return" : "search")
-      .Set("updates_per_sample", updates_per_sample)
-      .Set("publish_every", publish_every)
-      .Set("max_weights_lag", max_weights_lag)
-      .Set("checkpoint_every_s", ResolvedCheckpointEvery());
-  return out;
+  return {
+      {"env", env.name},
+      {"env_options", env.options},
+      {"seed", seed},
+      {"n_mcts", n_mcts},
+      {"budget_s", budget_seconds},
+      {"budget_kind", BudgetKindName(budget_kind)},
+      {"cost_profile",
+       budget_kind == BudgetKind::kModeled ? Json(cost_profile) : Json()},
+      {"schedule", ScheduleName(ResolvedSchedule())},
+      {"actors", actors},
+      {"hidden_units", hidden_units},
+      {"hidden_layers", hidden_layers},
+      {"learning_rate", learning_rate},
+      {"adam_epsilon", adam_epsilon},
+      {"max_global_norm", max_global_norm},
+      {"batch_size", batch_size},
+      {"replay_capacity", replay_capacity},
+      {"c_start", c_start},
+      {"c_end", c_end},
+      {"c_decay_steps", c_decay_steps},
+      {"argmax_actions", argmax_actions},
+      {"value_target", return_value_targets ? "return" : "search"},
+      {"updates_per_sample", updates_per_sample},
+      {"publish_every", publish_every},
+      {"max_weights_lag", max_weights_lag},
+      {"checkpoint_every_s", ResolvedCheckpointEvery()},
+  };
 }
 
 std::vector<Setting> ExperimentConfig::AgreedSettings() const {

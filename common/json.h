@@ -1,123 +1,96 @@
-// A small JSON value: build it, dump it on one line, parse it back.
+// JSON for everything Ponder writes or reads as JSON (rollout lines, run
+// files such as config.json and summary.json, cost profiles, reference data
+// in tests): nlohmann's ordered_json, which keeps an object's keys in
+// insertion order so that output is stable, and a few functions that report
+// problems as an absl::Status naming the key instead of throwing.
 //
-// Used for everything Ponder writes or reads as JSON (rollout lines, run files
-// such as config.json and summary.json, reference data in tests). Numbers are
-// doubles and are written so that parsing gives back the same bits; objects
-// keep their keys in insertion order, so output is stable.
+//   Json line = {{"t", 0}, {"obs", std::vector<double>{0.25, -1.5}}};
+//   line["terminated"] = false;
+//   std::string text = DumpJson(line);  // {"t":0,"obs":[0.25,-1.5],...}
+//   PONDER_ASSIGN_OR_RETURN(Json parsed, ParseJson(text));
+//   PONDER_ASSIGN_OR_RETURN(int64_t t, JsonGet<int64_t>(parsed, "t"));
+//   PONDER_ASSIGN_OR_RETURN(double plan,
+//                           JsonGet<double>(budget, {"total", "wall",
+//                           "plan"}));
 //
-//   Json line = Json::Object();
-//   line.Set("t", 0).Set("obs", Json::Array().Append(0.25).Append(-1.5));
-//   std::string text = line.Dump();  // {"t":0,"obs":[0.25,-1.5]}
-//   PONDER_ASSIGN_OR_RETURN(Json parsed, Json::Parse(text));
-//   PONDER_ASSIGN_OR_RETURN(double t, parsed.GetNumber("t"));
+// Integers stay integers, so int64 and uint64 values are exact (a 64-bit seed
+// survives); doubles are written in the shortest form that parses back to the
+// same bits, always with a fraction or an exponent (60.0); NaN and
+// infinities, which JSON cannot express, are written as null.
 //
-// Accessors of the wrong type (e.g. number() on a string) return a neutral
-// value (0, false, empty) rather than crash; the Get* helpers return a status
-// naming the key instead, which is what file readers want.
+// nlohmann throws on misuse (get<double>() of a string, at() of a missing
+// key, dump() of a string that is not UTF-8): read values with JsonGet and
+// friends, or check their type first, and write text with DumpJson.
 #ifndef PONDER_COMMON_JSON_H_
 #define PONDER_COMMON_JSON_H_
 
-#include <concepts>
-#include <cstddef>
+#include <initializer_list>
 #include <string>
-#include <string_view>
-#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "nlohmann/json.hpp"
 
 namespace ponder {
 
-class Json {
+using Json = nlohmann::ordered_json;
+
+// Nesting deeper than this is a parse error: copying, comparing and dumping a
+// value recurse, so hostile input must not be able to exhaust the stack.
+inline constexpr int kMaxJsonDepth = 256;
+
+// Parses one JSON value (RFC 8259) surrounded by optional whitespace. Errors
+// are InvalidArgument giving the line, column and byte offset; nesting deeper
+// than kMaxJsonDepth and a key repeated in an object (named by its path) are
+// errors too. Meant for Ponder's files, which are small: the checks run in
+// nlohmann's callback parser, which rescans an array after each object in it
+// (an array of 50,000 objects takes 0.4 s).
+absl::StatusOr<Json> ParseJson(absl::string_view text);
+
+// Compact one-line text. Never throws: bytes of strings that are not UTF-8
+// are written as U+FFFD.
+std::string DumpJson(const Json& json);
+
+// Names a value in nested objects by its keys, outermost first: "seed" or
+// {"total", "wall", "plan"}. Errors write it with dots: 'total.wall.plan'.
+class JsonPath {
  public:
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
+  JsonPath(const char* key) : keys_{key} {}
+  JsonPath(absl::string_view key) : keys_{key} {}
+  JsonPath(const std::string& key) : keys_{key} {}
+  JsonPath(std::initializer_list<absl::string_view> keys) : keys_(keys) {}
 
-  // Nesting deeper than this is a parse error, so hostile input cannot
-  // exhaust the stack.
-  static constexpr int kMaxDepth = 256;
-
-  Json() = default;  // null
-  Json(std::nullptr_t) {}
-  Json(bool value) : type_(Type::kBool), number_(value ? 1.0 : 0.0) {}
-  Json(double value) : type_(Type::kNumber), number_(value) {}
-  template <std::integral T>
-  requires(!std::same_as<T, bool>) Json(T value)
-      : type_(Type::kNumber), number_(static_cast<double>(value)) {}
-  Json(const char* value) : type_(Type::kString), string_(value) {}
-  Json(std::string value) : type_(Type::kString), string_(std::move(value)) {}
-  Json(absl::string_view value) : type_(Type::kString), string_(value) {}
-#ifndef ABSL_USES_STD_STRING_VIEW
-  // Debian's Abseil has its own string_view; accept the standard one too.
-  Json(std::string_view value) : type_(Type::kString), string_(value) {}
-#endif
-
-  static Json Array();
-  static Json Object();
-  // An array of numbers, e.g. an observation.
-  static Json NumberArray(const std::vector<double>& values);
-
-  // On an object: sets `key`, replacing an existing value in place (so the
-  // key keeps its position). Turns a null into an object first. Returns *this
-  // for chaining. Ignored on other types.
-  Json& Set(absl::string_view key, Json value);
-  // On an array: appends. Turns a null into an array first. Ignored on other
-  // types.
-  Json& Append(Json value);
-
-  Type type() const { return type_; }
-  bool is_null() const { return type_ == Type::kNull; }
-  bool is_bool() const { return type_ == Type::kBool; }
-  bool is_number() const { return type_ == Type::kNumber; }
-  bool is_string() const { return type_ == Type::kString; }
-  bool is_array() const { return type_ == Type::kArray; }
-  bool is_object() const { return type_ == Type::kObject; }
-
-  bool bool_value() const { return is_bool() && number_ != 0.0; }
-  double number() const { return is_number() ? number_ : 0.0; }
-  const std::string& string_value() const { return string_; }
-  // Elements of an array, or the values of an object (in key order).
-  const std::vector<Json>& array() const { return elements_; }
-  // Keys of an object, parallel to array().
-  const std::vector<std::string>& keys() const { return keys_; }
-  // Elements of an array or members of an object; 0 otherwise.
-  size_t size() const { return elements_.size(); }
-
-  // The member named `key` of an object, or nullptr.
-  const Json* Find(absl::string_view key) const;
-
-  // Typed member access for readers of files: NotFound if `key` is missing,
-  // InvalidArgument if it holds another type; both name the key.
-  absl::StatusOr<double> GetNumber(absl::string_view key) const;
-  absl::StatusOr<bool> GetBool(absl::string_view key) const;
-  absl::StatusOr<std::string> GetString(absl::string_view key) const;
-  absl::StatusOr<const Json*> GetArray(absl::string_view key) const;
-  absl::StatusOr<const Json*> GetObject(absl::string_view key) const;
-
-  // Parses one JSON value (RFC 8259) surrounded by optional whitespace.
-  // Errors are InvalidArgument and give the line, column and byte offset.
-  // Duplicate keys in an object are an error.
-  static absl::StatusOr<Json> Parse(absl::string_view text);
-
-  // Compact one-line text. Doubles use the shortest form that parses back to
-  // the same bits (integers up to 2^53 without a fraction or exponent);
-  // NaN and infinities, which JSON cannot express, are written as null.
-  std::string Dump() const;
-  void DumpTo(std::string* out) const;
-
-  // Structural equality; object key order matters, numbers compare by value.
-  bool operator==(const Json& other) const;
+  const std::vector<absl::string_view>& keys() const { return keys_; }
+  // The first `count` keys joined by dots.
+  std::string Prefix(size_t count) const;
 
  private:
-  Type type_ = Type::kNull;
-  double number_ = 0.0;  // also holds a bool as 0/1
-  std::string string_;
-  std::vector<Json> elements_;
-  std::vector<std::string> keys_;
+  std::vector<absl::string_view> keys_;
 };
 
-// Appends the shortest text that parses back to exactly `value` (see Dump()).
-void AppendJsonNumber(double value, std::string* out);
+// The value at `path` in `json`: NotFound("missing key 'total.wall'") if a key
+// is absent, InvalidArgument if a step on the way is not an object.
+absl::StatusOr<const Json*> JsonFind(const Json& json, const JsonPath& path);
+
+// `value` as a T, one of bool, int, int64_t, uint64_t, double, std::string.
+// Otherwise InvalidArgument("<what> holds a string, expected a number").
+// Integer types take only JSON integers in their range (no fraction, no
+// exponent), exactly; double takes any number.
+template <typename T>
+absl::StatusOr<T> JsonAs(const Json& value, absl::string_view what);
+
+// The value at `path` as a T (see JsonAs), errors naming the key path:
+// NotFound("missing key 'a.b'"), InvalidArgument("key 'a.b' holds a string,
+// expected a number").
+template <typename T>
+absl::StatusOr<T> JsonGet(const Json& json, const JsonPath& path);
+
+// The object or array at `path`, errors as JsonGet's.
+absl::StatusOr<const Json*> JsonGetObject(const Json& json,
+                                          const JsonPath& path);
+absl::StatusOr<const Json*> JsonGetArray(const Json& json,
+                                         const JsonPath& path);
 
 }  // namespace ponder
 

@@ -3,16 +3,17 @@
 namespace ponder {
 
 Json OperationCountsJson(const OperationCounts& counts) {
-  return Json::Object()
-      .Set("traces", counts.traces)
-      .Set("path_steps", counts.path_steps)
-      .Set("model_steps", counts.model_steps)
-      .Set("evaluations", counts.evaluations)
-      .Set("real_steps", counts.real_steps)
-      .Set("episodes", counts.episodes)
-      .Set("updates", counts.updates)
-      .Set("update_samples", counts.update_samples)
-      .Set("training_calls", counts.training_calls);
+  return {
+      {"traces", counts.traces},
+      {"path_steps", counts.path_steps},
+      {"model_steps", counts.model_steps},
+      {"evaluations", counts.evaluations},
+      {"real_steps", counts.real_steps},
+      {"episodes", counts.episodes},
+      {"updates", counts.updates},
+      {"update_samples", counts.update_samples},
+      {"training_calls", counts.training_calls},
+  };
 }
 
 }  // namespace ponder

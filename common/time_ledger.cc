@@ -34,11 +34,11 @@ CategorySeconds& CategorySeconds::operator+=(const CategorySeconds& other) {
 }
 
 Json CategorySeconds::ToJson() const {
-  Json out = Json::Object();
+  Json out = Json::object();
   for (int i = 0; i < kNumTimeCategories; ++i) {
-    out.Set(TimeCategoryName(static_cast<TimeCategory>(i)), seconds[i]);
+    out[TimeCategoryName(static_cast<TimeCategory>(i))] = seconds[i];
   }
-  out.Set("total", Total());
+  out["total"] = Total();
   return out;
 }
 

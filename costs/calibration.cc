@@ -232,13 +232,12 @@ absl::StatusOr<TrainingCosts> MeasureTraining(
 }
 
 Json Section(const EnvironmentCosts& env) {
-  return Json::Object()
-      .Set("trace_s", Rounded(env.trace))
-      .Set("search_step_s", Rounded(env.search_step))
-      .Set("replay_path", false)
-      .Set("evaluation_s", Rounded(env.evaluation))
-      .Set("real_step_s", Rounded(env.real_step))
-      .Set("episode_s", Rounded(env.episode));
+  return {{"trace_s", Rounded(env.trace)},
+          {"search_step_s", Rounded(env.search_step)},
+          {"replay_path", false},
+          {"evaluation_s", Rounded(env.evaluation)},
+          {"real_step_s", Rounded(env.real_step)},
+          {"episode_s", Rounded(env.episode)}};
 }
 
 }  // namespace
@@ -250,65 +249,58 @@ absl::StatusOr<Json> CalibrateNativeProfile(const CalibrationOptions& options) {
         "calibration: batch_seconds must be > 0, batches and n_mcts >= 1");
   }
   PONDER_ASSIGN_OR_RETURN(TrainingCosts training, MeasureTraining(options));
-  Json costs = Json::Object();
-  Json default_section;
+  // The default section first, then one per environment.
+  Json costs = {{"default", Json::object()}};
   for (const std::string& name : EnvironmentNames()) {
     PONDER_ASSIGN_OR_RETURN(EnvironmentCosts env,
                             MeasureEnvironment(options, name));
-    if (name == "cartpole") default_section = Section(env);
-    costs.Set(name, Section(env));
+    if (name == "cartpole") costs["default"] = Section(env);
+    costs[name] = Section(env);
   }
-  default_section.Set("update_s", Rounded(training.update))
-      .Set("update_sample_s", Rounded(training.update_sample))
-      .Set("training_call_s", Rounded(training.training_call))
-      .Set("flop_s", 0.0);
-  Json ordered = Json::Object();
-  ordered.Set("default", std::move(default_section));
-  for (size_t i = 0; i < costs.size(); ++i) {
-    ordered.Set(costs.keys()[i], costs.array()[i]);
-  }
+  Json& default_section = costs["default"];
+  default_section["update_s"] = Rounded(training.update);
+  default_section["update_sample_s"] = Rounded(training.update_sample);
+  default_section["training_call_s"] = Rounded(training.training_call);
+  default_section["flop_s"] = 0.0;
   const std::string measured = absl::StrFormat(
       "median CPU seconds over %d batches of %.3g s, `ponder calibrate`, on "
       "%s, build %s %s (%s)",
       options.batches, options.batch_seconds, CpuModel(),
       build_info::kGitRevision, build_info::kBuildType,
       build_info::kCompilerFlags);
-  return Json::Object()
-      .Set("name", "native")
-      .Set("description",
-           absl::StrCat(
-               "This build's own costs, so that a modeled run approximates a "
-               "quiet run of the machine it was measured on: ",
-               measured,
-               ". A trace restores its parent's snapshot and takes one step "
-               "(replay_path false), as Ponder's search does; the budget is "
-               "checked at every charge, as Ponder's wall and CPU budgets "
-               "are. Messaging and waiting are not charged."))
-      .Set("budget_check", "charge")
-      .Set("costs", std::move(ordered))
-      .Set(
-          "sources",
-          Json::Object()
-              .Set("default.evaluation_s",
-                   "a network evaluation of one state (batch 1)")
-              .Set("default.search_step_s",
-                   "a model restore + step + save, from the root")
-              .Set("default.trace_s",
-                   absl::StrCat("search CPU seconds at n_mcts ", options.n_mcts,
-                                " on an untrained network, less its "
-                                "evaluations and model steps, per trace"))
-              .Set("default.real_step_s",
-                   "targets, action choice, real step and re-rooting")
-              .Set("default.episode_s",
-                   "reset and search start, less the root evaluation")
-              .Set("default.update_s",
-                   "a minibatch update of 16 less 16 x update_sample_s")
-              .Set("default.update_sample_s",
-                   "(update of 32 - update of 16) / 16")
-              .Set("default.training_call_s",
-                   "a full per-episode training pass (5000-sample buffer "
-                   "and a 200-step episode) less its updates, per call")
-              .Set("default.flop_s", "0: costs are measured per operation"));
+  return Json{
+      {"name", "native"},
+      {"description",
+       absl::StrCat(
+           "This build's own costs, so that a modeled run approximates a "
+           "quiet run of the machine it was measured on: ",
+           measured,
+           ". A trace restores its parent's snapshot and takes one step "
+           "(replay_path false), as Ponder's search does; the budget is "
+           "checked at every charge, as Ponder's wall and CPU budgets "
+           "are. Messaging and waiting are not charged.")},
+      {"budget_check", "charge"},
+      {"costs", std::move(costs)},
+      {"sources",
+       {{"default.evaluation_s", "a network evaluation of one state (batch 1)"},
+        {"default.search_step_s",
+         "a model restore + step + save, from the root"},
+        {"default.trace_s",
+         absl::StrCat("search CPU seconds at n_mcts ", options.n_mcts,
+                      " on an untrained network, less its "
+                      "evaluations and model steps, per trace")},
+        {"default.real_step_s",
+         "targets, action choice, real step and re-rooting"},
+        {"default.episode_s",
+         "reset and search start, less the root evaluation"},
+        {"default.update_s",
+         "a minibatch update of 16 less 16 x update_sample_s"},
+        {"default.update_sample_s", "(update of 32 - update of 16) / 16"},
+        {"default.training_call_s",
+         "a full per-episode training pass (5000-sample buffer "
+         "and a 200-step episode) less its updates, per call"},
+        {"default.flop_s", "0: costs are measured per operation"}}},
+  };
 }
 
 }  // namespace ponder

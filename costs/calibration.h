@@ -11,7 +11,7 @@
 //
 //   CalibrationOptions options;
 //   PONDER_ASSIGN_OR_RETURN(Json profile, CalibrateNativeProfile(options));
-//   WriteFileAtomically("native.json", profile.Dump());
+//   WriteFileAtomically("native.json", DumpJson(profile));
 #ifndef PONDER_COSTS_CALIBRATION_H_
 #define PONDER_COSTS_CALIBRATION_H_
 

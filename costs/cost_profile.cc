@@ -1,7 +1,6 @@
 #include "costs/cost_profile.h"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 #include <utility>
 
@@ -40,7 +39,7 @@ absl::Status Bad(absl::string_view origin, absl::string_view what) {
 absl::Status CheckKeys(const Json& object, absl::string_view where,
                        const std::set<absl::string_view>& allowed,
                        absl::string_view origin) {
-  for (const std::string& key : object.keys()) {
+  for (const auto& [key, value] : object.items()) {
     if (!allowed.contains(key)) {
       return Bad(origin,
                  absl::StrCat("unknown key '", key, "' in ", where,
@@ -56,27 +55,24 @@ absl::StatusOr<std::map<std::string, double>> ParseSection(
     return Bad(origin, absl::StrCat("costs.", name, " must be an object"));
   }
   std::map<std::string, double> values;
-  for (size_t i = 0; i < section.size(); ++i) {
-    const std::string& key = section.keys()[i];
-    const Json& value = section.array()[i];
+  for (const auto& [key, value] : section.items()) {
     const std::string where = absl::StrCat("costs.", name, ".", key);
     if (!IsCostKey(key)) {
       return Bad(origin, absl::StrCat("unknown key '", where, "' (known: ",
                                       absl::StrJoin(kCostKeys, ", "), ")"));
     }
     if (key == kReplayPath) {
-      if (!value.is_bool())
+      if (!value.is_boolean())
         return Bad(origin, where + " must be true or false");
-      values[key] = value.bool_value() ? 1.0 : 0.0;
+      values[key] = value.get<bool>() ? 1.0 : 0.0;
       continue;
     }
-    if (!value.is_number() || !std::isfinite(value.number()) ||
-        value.number() < 0.0) {
+    if (!value.is_number() || value.get<double>() < 0.0) {
       return Bad(origin,
                  absl::StrCat(where, " must be a number of seconds >= 0 (got ",
-                              value.Dump(), ")"));
+                              DumpJson(value), ")"));
     }
-    values[key] = value.number();
+    values[key] = value.get<double>();
   }
   return values;
 }
@@ -135,7 +131,7 @@ absl::StatusOr<CostProfile> CostProfile::Load(absl::string_view name_or_path) {
 
 absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
                                                absl::string_view origin) {
-  absl::StatusOr<Json> parsed = Json::Parse(text);
+  absl::StatusOr<Json> parsed = ParseJson(text);
   if (!parsed.ok()) return Bad(origin, parsed.status().message());
   const Json& json = *parsed;
   if (!json.is_object()) return Bad(origin, "must be a JSON object");
@@ -143,15 +139,15 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
       json, "the profile",
       {"name", "description", "budget_check", "costs", "sources"}, origin));
   CostProfile profile;
-  for (absl::string_view key : {"name", "description", "budget_check"}) {
-    absl::StatusOr<std::string> value = json.GetString(key);
+  for (const char* key : {"name", "description", "budget_check"}) {
+    absl::StatusOr<std::string> value = JsonGet<std::string>(json, key);
     if (!value.ok() || value->empty()) {
       return Bad(origin,
                  absl::StrCat("'", key, "' must be a non-empty string"));
     }
   }
-  profile.name_ = *json.GetString("name");
-  const std::string check = *json.GetString("budget_check");
+  profile.name_ = json["name"].get<std::string>();
+  const std::string check = json["budget_check"].get<std::string>();
   if (check == "charge") {
     profile.check_ = BudgetCheck::kEveryCharge;
   } else if (check == "episode") {
@@ -161,11 +157,10 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
                                     "not '",
                                     check, "'"));
   }
-  absl::StatusOr<const Json*> costs = json.GetObject("costs");
+  absl::StatusOr<const Json*> costs = JsonGetObject(json, "costs");
   if (!costs.ok()) return Bad(origin, "'costs' must be an object");
   std::vector<std::string> environments = EnvironmentNames();
-  for (size_t i = 0; i < (*costs)->size(); ++i) {
-    const std::string& section = (*costs)->keys()[i];
+  for (const auto& [section, costs_of_section] : (*costs)->items()) {
     if (section != kDefaultSection &&
         std::find(environments.begin(), environments.end(), section) ==
             environments.end()) {
@@ -173,9 +168,8 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
                                       ": not an environment (known: default, ",
                                       absl::StrJoin(environments, ", "), ")"));
     }
-    PONDER_ASSIGN_OR_RETURN(
-        profile.sections_[section],
-        ParseSection((*costs)->array()[i], section, origin));
+    PONDER_ASSIGN_OR_RETURN(profile.sections_[section],
+                            ParseSection(costs_of_section, section, origin));
   }
   auto defaults = profile.sections_.find(std::string(kDefaultSection));
   if (defaults == profile.sections_.end()) {
@@ -186,11 +180,10 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
       return Bad(origin, absl::StrCat("costs.default.", key, " is missing"));
     }
   }
-  if (const Json* sources = json.Find("sources"); sources != nullptr) {
-    if (!sources->is_object())
-      return Bad(origin, "'sources' must be an object");
-    for (size_t i = 0; i < sources->size(); ++i) {
-      const std::string& key = sources->keys()[i];
+  if (json.contains("sources")) {
+    const Json& sources = json["sources"];
+    if (!sources.is_object()) return Bad(origin, "'sources' must be an object");
+    for (const auto& [key, source] : sources.items()) {
       const size_t dot = key.find('.');
       const std::string section = key.substr(0, dot);
       auto it = profile.sections_.find(section);
@@ -199,7 +192,7 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
         return Bad(origin, absl::StrCat("sources.", key,
                                         " names no cost of the profile"));
       }
-      if (!sources->array()[i].is_string()) {
+      if (!source.is_string()) {
         return Bad(origin, absl::StrCat("sources.", key, " must be a string"));
       }
     }

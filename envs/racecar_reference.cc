@@ -14,12 +14,11 @@ namespace {
 
 absl::StatusOr<RaceCarReferenceStep> ParseStep(const Json& record) {
   RaceCarReferenceStep step;
-  PONDER_ASSIGN_OR_RETURN(const double action, record.GetNumber("action"));
-  step.action = static_cast<int>(action);
-  PONDER_ASSIGN_OR_RETURN(step.x, record.GetNumber("x"));
-  PONDER_ASSIGN_OR_RETURN(step.y, record.GetNumber("y"));
-  PONDER_ASSIGN_OR_RETURN(step.yaw, record.GetNumber("yaw"));
-  PONDER_ASSIGN_OR_RETURN(step.reward, record.GetNumber("reward"));
+  PONDER_ASSIGN_OR_RETURN(step.action, JsonGet<int>(record, "action"));
+  PONDER_ASSIGN_OR_RETURN(step.x, JsonGet<double>(record, "x"));
+  PONDER_ASSIGN_OR_RETURN(step.y, JsonGet<double>(record, "y"));
+  PONDER_ASSIGN_OR_RETURN(step.yaw, JsonGet<double>(record, "yaw"));
+  PONDER_ASSIGN_OR_RETURN(step.reward, JsonGet<double>(record, "reward"));
   return step;
 }
 
@@ -32,11 +31,11 @@ absl::StatusOr<RaceCarSequence> ParseSequence(const std::string& name,
   RaceCarSequence sequence;
   sequence.name = name;
   PONDER_ASSIGN_OR_RETURN(sequence.ball_x,
-                          records.array()[0].GetNumber("ballx"));
+                          JsonGet<double>(records[0], "ballx"));
   PONDER_ASSIGN_OR_RETURN(sequence.ball_y,
-                          records.array()[0].GetNumber("bally"));
+                          JsonGet<double>(records[0], "bally"));
   for (size_t t = 1; t < records.size(); ++t) {
-    absl::StatusOr<RaceCarReferenceStep> step = ParseStep(records.array()[t]);
+    absl::StatusOr<RaceCarReferenceStep> step = ParseStep(records[t]);
     if (!step.ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("step ", t, ": ", step.status().message()));
@@ -51,17 +50,15 @@ absl::StatusOr<RaceCarSequence> ParseSequence(const std::string& name,
 absl::StatusOr<std::vector<RaceCarSequence>> ReadRaceCarReference(
     const std::string& path) {
   PONDER_ASSIGN_OR_RETURN(const std::string text, ReadFile(path));
-  absl::StatusOr<Json> reference = Json::Parse(text);
+  absl::StatusOr<Json> reference = ParseJson(text);
   if (!reference.ok() || !reference->is_object()) {
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": not a JSON object of sequences ",
                      reference.ok() ? "" : reference.status().message()));
   }
   std::vector<RaceCarSequence> sequences;
-  for (size_t i = 0; i < reference->size(); ++i) {
-    const std::string& name = reference->keys()[i];
-    absl::StatusOr<RaceCarSequence> sequence =
-        ParseSequence(name, reference->array()[i]);
+  for (const auto& [name, records] : reference->items()) {
+    absl::StatusOr<RaceCarSequence> sequence = ParseSequence(name, records);
     if (!sequence.ok()) {
       return absl::InvalidArgumentError(absl::StrCat(
           path, ": sequence ", name, ": ", sequence.status().message()));

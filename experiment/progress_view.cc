@@ -8,36 +8,29 @@
 #include "common/status_macros.h"
 
 namespace ponder {
-namespace {
-
-double NumberOr(const Json& json, absl::string_view key, double fallback) {
-  const Json* value = json.Find(key);
-  return value != nullptr && value->is_number() ? value->number() : fallback;
-}
-
-}  // namespace
 
 absl::StatusOr<RunProgress> ParseRunProgress(const Json& json) {
   RunProgress progress;
-  PONDER_ASSIGN_OR_RETURN(progress.state, json.GetString("state"));
-  PONDER_ASSIGN_OR_RETURN(progress.time_s, json.GetNumber("time_s"));
-  PONDER_ASSIGN_OR_RETURN(progress.budget_s, json.GetNumber("budget_s"));
-  if (const Json* kind = json.Find("budget_kind");
-      kind != nullptr && kind->is_string()) {
-    progress.budget_kind = kind->string_value();
+  PONDER_ASSIGN_OR_RETURN(progress.state, JsonGet<std::string>(json, "state"));
+  PONDER_ASSIGN_OR_RETURN(progress.time_s, JsonGet<double>(json, "time_s"));
+  PONDER_ASSIGN_OR_RETURN(progress.budget_s, JsonGet<double>(json, "budget_s"));
+  // The rest is optional: a missing or mistyped field keeps its default.
+  if (absl::StatusOr<std::string> kind =
+          JsonGet<std::string>(json, "budget_kind");
+      kind.ok()) {
+    progress.budget_kind = *std::move(kind);
   }
-  progress.episodes = static_cast<int64_t>(NumberOr(json, "episodes", 0));
-  if (const Json* mean = json.Find("recent_mean_return");
-      mean != nullptr && mean->is_number()) {
-    progress.recent_mean_return = mean->number();
+  progress.episodes = JsonGet<int64_t>(json, "episodes").value_or(0);
+  if (absl::StatusOr<double> mean = JsonGet<double>(json, "recent_mean_return");
+      mean.ok()) {
+    progress.recent_mean_return = *mean;
   }
-  progress.traces_per_s = NumberOr(json, "traces_per_s", 0);
-  progress.updates_per_s = NumberOr(json, "updates_per_s", 0);
+  progress.traces_per_s = JsonGet<double>(json, "traces_per_s").value_or(0);
+  progress.updates_per_s = JsonGet<double>(json, "updates_per_s").value_or(0);
   progress.weights_version =
-      static_cast<int64_t>(NumberOr(json, "weights_version", 0));
-  progress.actors_joined = static_cast<int>(NumberOr(json, "actors_joined", 0));
-  progress.actors_expected =
-      static_cast<int>(NumberOr(json, "actors_expected", 0));
+      JsonGet<int64_t>(json, "weights_version").value_or(0);
+  progress.actors_joined = JsonGet<int>(json, "actors_joined").value_or(0);
+  progress.actors_expected = JsonGet<int>(json, "actors_expected").value_or(0);
   return progress;
 }
 

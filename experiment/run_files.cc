@@ -12,7 +12,7 @@ namespace {
 
 absl::StatusOr<Json> ReadJsonFile(const std::string& path) {
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  absl::StatusOr<Json> json = Json::Parse(text);
+  absl::StatusOr<Json> json = ParseJson(text);
   if (!json.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": ", json.status().message()));
@@ -25,26 +25,23 @@ absl::Status InFile(const std::string& path, const absl::Status& status) {
                       absl::StrCat(path, ": ", status.message()));
 }
 
-absl::StatusOr<int64_t> GetInt(const Json& json, absl::string_view key) {
-  PONDER_ASSIGN_OR_RETURN(double value, json.GetNumber(key));
-  return static_cast<int64_t>(value);
-}
-
 absl::StatusOr<RunSummary> ParseSummary(const Json& json) {
   RunSummary summary;
-  PONDER_ASSIGN_OR_RETURN(summary.env, json.GetString("env"));
-  PONDER_ASSIGN_OR_RETURN(int64_t n_mcts, GetInt(json, "n_mcts"));
-  summary.n_mcts = static_cast<int>(n_mcts);
-  PONDER_ASSIGN_OR_RETURN(summary.seed, GetInt(json, "seed"));
-  PONDER_ASSIGN_OR_RETURN(summary.schedule, json.GetString("schedule"));
-  PONDER_ASSIGN_OR_RETURN(summary.budget_s, json.GetNumber("budget_s"));
-  PONDER_ASSIGN_OR_RETURN(summary.budget_kind, json.GetString("budget_kind"));
-  const Json* final_performance = json.Find("final_performance");
-  if (final_performance == nullptr) {
-    return absl::NotFoundError("missing key 'final_performance'");
-  }
-  if (final_performance->is_number()) {
-    summary.final_performance = final_performance->number();
+  PONDER_ASSIGN_OR_RETURN(summary.env, JsonGet<std::string>(json, "env"));
+  PONDER_ASSIGN_OR_RETURN(summary.n_mcts, JsonGet<int>(json, "n_mcts"));
+  PONDER_ASSIGN_OR_RETURN(summary.seed, JsonGet<int64_t>(json, "seed"));
+  PONDER_ASSIGN_OR_RETURN(summary.schedule,
+                          JsonGet<std::string>(json, "schedule"));
+  PONDER_ASSIGN_OR_RETURN(summary.budget_s, JsonGet<double>(json, "budget_s"));
+  PONDER_ASSIGN_OR_RETURN(summary.budget_kind,
+                          JsonGet<std::string>(json, "budget_kind"));
+  // A number, or null when no episode finished in the final window.
+  PONDER_ASSIGN_OR_RETURN(const Json* final_performance,
+                          JsonFind(json, "final_performance"));
+  if (!final_performance->is_null()) {
+    PONDER_ASSIGN_OR_RETURN(
+        summary.final_performance,
+        JsonAs<double>(*final_performance, "key 'final_performance'"));
   }
   const std::pair<const char*, int64_t*> counts[] = {
       {"final_window_episodes", &summary.final_window_episodes},
@@ -59,10 +56,11 @@ absl::StatusOr<RunSummary> ParseSummary(const Json& json) {
       {"bad_messages", &summary.bad_messages},
   };
   for (const auto& [key, field] : counts) {
-    PONDER_ASSIGN_OR_RETURN(*field, GetInt(json, key));
+    PONDER_ASSIGN_OR_RETURN(*field, JsonGet<int64_t>(json, key));
   }
-  PONDER_ASSIGN_OR_RETURN(summary.overshoot_s, json.GetNumber("overshoot_s"));
-  PONDER_ASSIGN_OR_RETURN(summary.finished, json.GetBool("finished"));
+  PONDER_ASSIGN_OR_RETURN(summary.overshoot_s,
+                          JsonGet<double>(json, "overshoot_s"));
+  PONDER_ASSIGN_OR_RETURN(summary.finished, JsonGet<bool>(json, "finished"));
   return summary;
 }
 
@@ -80,10 +78,6 @@ absl::StatusOr<TimeSplit> ReadTimeSplit(const std::string& run_dir,
                                         const std::string& clock) {
   const std::string path = run_dir + "/budget.json";
   PONDER_ASSIGN_OR_RETURN(Json json, ReadJsonFile(path));
-  absl::StatusOr<const Json*> total = json.GetObject("total");
-  if (!total.ok()) return InFile(path, total.status());
-  absl::StatusOr<const Json*> ledger = (*total)->GetObject(clock);
-  if (!ledger.ok()) return InFile(path, ledger.status());
   TimeSplit split;
   const std::pair<const char*, double*> fields[] = {
       {"plan", &split.plan},       {"act", &split.act},
@@ -92,7 +86,7 @@ absl::StatusOr<TimeSplit> ReadTimeSplit(const std::string& run_dir,
       {"total", &split.total},
   };
   for (const auto& [key, field] : fields) {
-    absl::StatusOr<double> value = (*ledger)->GetNumber(key);
+    absl::StatusOr<double> value = JsonGet<double>(json, {"total", clock, key});
     if (!value.ok()) return InFile(path, value.status());
     *field = *value;
   }

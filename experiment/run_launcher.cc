@@ -37,7 +37,7 @@ class ProgressDisplay {
   void Update() {
     absl::StatusOr<std::string> text = ReadFile(path_);
     if (!text.ok()) return;  // not written yet
-    absl::StatusOr<Json> json = Json::Parse(*text);
+    absl::StatusOr<Json> json = ParseJson(*text);
     if (!json.ok()) return;
     absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
     if (!progress.ok()) return;

@@ -55,10 +55,10 @@ struct ActiveRun {
 std::string RunPosition(const std::string& dir) {
   absl::StatusOr<std::string> text = ReadFile(dir + "/progress.json");
   if (!text.ok()) return "starting";
-  absl::StatusOr<Json> json = Json::Parse(*text);
+  absl::StatusOr<Json> json = ParseJson(*text);
   if (!json.ok()) return "starting";
-  absl::StatusOr<double> time = json->GetNumber("time_s");
-  absl::StatusOr<double> budget = json->GetNumber("budget_s");
+  absl::StatusOr<double> time = JsonGet<double>(*json, "time_s");
+  absl::StatusOr<double> budget = JsonGet<double>(*json, "budget_s");
   if (!time.ok() || !budget.ok()) return "starting";
   return absl::StrFormat("%.0f/%g s", *time, *budget);
 }

@@ -34,36 +34,27 @@ std::vector<std::string> SweepSpec::SettingArgs() const {
 }
 
 Json SweepSpec::ToJson() const {
-  Json grid = Json::Array();
-  for (int n : n_mcts) grid.Append(n);
-  Json shared = Json::Object();
-  for (const auto& [name, value] : settings) shared.Set(name, value);
-  Json json = Json::Object();
-  json.Set("n_mcts", std::move(grid))
-      .Set("seeds", seeds)
-      .Set("settings", std::move(shared));
-  return json;
+  return {{"n_mcts", n_mcts}, {"seeds", seeds}, {"settings", settings}};
 }
 
 absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
   SweepSpec spec;
-  PONDER_ASSIGN_OR_RETURN(const Json* grid, json.GetArray("n_mcts"));
-  for (const Json& n : grid->array()) {
-    if (!n.is_number() || n.number() < 1) {
+  PONDER_ASSIGN_OR_RETURN(const Json* grid, JsonGetArray(json, "n_mcts"));
+  for (const Json& n : *grid) {
+    const int value = JsonAs<int>(n, "n_mcts").value_or(0);
+    if (value < 1) {
       return absl::InvalidArgumentError("'n_mcts' must hold integers >= 1");
     }
-    spec.n_mcts.push_back(static_cast<int>(n.number()));
+    spec.n_mcts.push_back(value);
   }
-  PONDER_ASSIGN_OR_RETURN(double seeds, json.GetNumber("seeds"));
-  spec.seeds = static_cast<int>(seeds);
-  PONDER_ASSIGN_OR_RETURN(const Json* shared, json.GetObject("settings"));
-  for (size_t i = 0; i < shared->size(); ++i) {
-    const Json& value = shared->array()[i];
+  PONDER_ASSIGN_OR_RETURN(spec.seeds, JsonGet<int>(json, "seeds"));
+  PONDER_ASSIGN_OR_RETURN(const Json* shared, JsonGetObject(json, "settings"));
+  for (const auto& [name, value] : shared->items()) {
     if (!value.is_string()) {
       return absl::InvalidArgumentError(
-          absl::StrCat("setting '", shared->keys()[i], "' is not a string"));
+          absl::StrCat("setting '", name, "' is not a string"));
     }
-    spec.settings[shared->keys()[i]] = value.string_value();
+    spec.settings[name] = value.get<std::string>();
   }
   return spec;
 }
@@ -71,7 +62,7 @@ absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
 absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
   const std::string path = sweep_dir + "/sweep.json";
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  absl::StatusOr<Json> json = Json::Parse(text);
+  absl::StatusOr<Json> json = ParseJson(text);
   absl::StatusOr<SweepSpec> spec =
       json.ok() ? SweepSpec::FromJson(*json) : json.status();
   if (!spec.ok()) {
@@ -84,7 +75,7 @@ absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
 absl::Status WriteSweepSpec(const std::string& sweep_dir,
                             const SweepSpec& spec) {
   return WriteFileAtomically(sweep_dir + "/sweep.json",
-                             spec.ToJson().Dump() + "\n");
+                             DumpJson(spec.ToJson()) + "\n");
 }
 
 absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {

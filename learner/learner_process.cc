@@ -198,34 +198,32 @@ absl::Status LearnerSession::Setup() {
   }
 
   Json settings = config_.ToJson();
-  settings.Set("updates_per_sample", updates_per_sample_);
-  Json config_json = Json::Object();
-  config_json.Set("settings", std::move(settings))
-      .Set("settings_hash",
-           absl::StrCat(absl::Hex(config_.SettingsHash(), absl::kZeroPad16)))
-      .Set("cost_profile", profile_.has_value() ? profile_->json() : Json())
-      .Set("network", shape_.network.ShapeString())
-      .Set("parameter_count", shape_.parameter_count)
-      .Set("build", Json::Object()
-                        .Set("compiler", __VERSION__)
-                        .Set("flags", build_info::kCompilerFlags)
-                        .Set("build_type", build_info::kBuildType)
-                        .Set("git_revision", build_info::kGitRevision)
+  settings["updates_per_sample"] = updates_per_sample_;
 #ifdef NDEBUG
-                        .Set("assertions", false)
+  constexpr bool kAssertions = false;
 #else
-                        .Set("assertions", true)
+  constexpr bool kAssertions = true;
 #endif
-               )
-      .Set("versions",
-           Json::Object()
-               .Set("ponder", build_info::kVersion)
-               .Set("protocol",
-                    static_cast<int>(proto::PROTOCOL_VERSION_CURRENT))
-               .Set("protobuf", GOOGLE_PROTOBUF_VERSION)
-               .Set("zeromq",
-                    absl::StrCat(ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".",
-                                 ZMQ_VERSION_PATCH)));
+  const Json config_json = {
+      {"settings", std::move(settings)},
+      {"settings_hash",
+       absl::StrCat(absl::Hex(config_.SettingsHash(), absl::kZeroPad16))},
+      {"cost_profile", profile_.has_value() ? profile_->json() : Json()},
+      {"network", shape_.network.ShapeString()},
+      {"parameter_count", shape_.parameter_count},
+      {"build",
+       {{"compiler", __VERSION__},
+        {"flags", build_info::kCompilerFlags},
+        {"build_type", build_info::kBuildType},
+        {"git_revision", build_info::kGitRevision},
+        {"assertions", kAssertions}}},
+      {"versions",
+       {{"ponder", build_info::kVersion},
+        {"protocol", static_cast<int>(proto::PROTOCOL_VERSION_CURRENT)},
+        {"protobuf", GOOGLE_PROTOBUF_VERSION},
+        {"zeromq", absl::StrCat(ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".",
+                                ZMQ_VERSION_PATCH)}}},
+  };
   // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(socket_,
                           Socket::Bind(options_.bind, shape_.socket_max_bytes));
@@ -606,38 +604,38 @@ absl::Status LearnerSession::WriteProgress(State state) {
   double recent = 0.0;
   for (double r : recent_returns_) recent += r;
   const double used = std::max(budget_.Used(), 1e-9);
-  Json progress = Json::Object();
-  progress.Set("time_s", budget_.Used())
-      .Set("budget_s", config_.budget_seconds)
-      .Set("budget_kind", BudgetKindName(config_.budget_kind))
-      .Set("episodes", episodes_)
-      .Set("recent_mean_return",
-           recent_returns_.empty()
-               ? Json()
-               : Json(recent / static_cast<double>(recent_returns_.size())))
-      .Set("traces_per_s", budget_.started() ? traces_ / used : 0.0)
-      .Set("updates_per_s", budget_.started() ? updates_ / used : 0.0)
-      .Set("weights_version", weights_version_)
-      .Set("actors_joined", static_cast<int64_t>(actors_.size()))
-      .Set("actors_expected", config_.actors)
-      .Set("state", StateName(state));
+  const Json progress = {
+      {"time_s", budget_.Used()},
+      {"budget_s", config_.budget_seconds},
+      {"budget_kind", BudgetKindName(config_.budget_kind)},
+      {"episodes", episodes_},
+      {"recent_mean_return",
+       recent_returns_.empty()
+           ? Json()
+           : Json(recent / static_cast<double>(recent_returns_.size()))},
+      {"traces_per_s", budget_.started() ? traces_ / used : 0.0},
+      {"updates_per_s", budget_.started() ? updates_ / used : 0.0},
+      {"weights_version", weights_version_},
+      {"actors_joined", actors_.size()},
+      {"actors_expected", config_.actors},
+      {"state", StateName(state)},
+  };
   return recorder_->WriteJson("progress.json", progress);
 }
 
 Json LearnerSession::BudgetJson(double elapsed) const {
-  Json processes = Json::Array();
+  Json processes = Json::array();
   LedgerTotals total;
   CategorySeconds total_modeled;
   OperationCounts total_counts;
   auto add = [&](const std::string& name, const LedgerTotals& ledger,
                  const OperationCounts& counts) {
-    Json process = Json::Object();
-    process.Set("name", name)
-        .Set("wall", ledger.wall.ToJson())
-        .Set("cpu", ledger.cpu.ToJson());
-    if (modeled()) process.Set("modeled", rates_.Charge(counts).ToJson());
-    process.Set("operations", OperationCountsJson(counts));
-    processes.Append(std::move(process));
+    Json process = {{"name", name},
+                    {"wall", ledger.wall.ToJson()},
+                    {"cpu", ledger.cpu.ToJson()}};
+    if (modeled()) process["modeled"] = rates_.Charge(counts).ToJson();
+    process["operations"] = OperationCountsJson(counts);
+    processes.push_back(std::move(process));
     total.wall += ledger.wall;
     total.cpu += ledger.cpu;
     total_modeled += rates_.Charge(counts);
@@ -653,21 +651,20 @@ Json LearnerSession::BudgetJson(double elapsed) const {
   for (const ActorState* actor : ordered) {
     add(actor->name, actor->ledger, actor->counts);
   }
-  Json totals = Json::Object();
-  totals.Set("wall", total.wall.ToJson()).Set("cpu", total.cpu.ToJson());
-  if (modeled()) totals.Set("modeled", total_modeled.ToJson());
-  totals.Set("operations", OperationCountsJson(total_counts));
-  Json budget = Json::Object();
-  budget.Set("kind", BudgetKindName(config_.budget_kind));
+  Json totals = {{"wall", total.wall.ToJson()}, {"cpu", total.cpu.ToJson()}};
+  if (modeled()) totals["modeled"] = total_modeled.ToJson();
+  totals["operations"] = OperationCountsJson(total_counts);
+  Json budget = {{"kind", BudgetKindName(config_.budget_kind)}};
   if (modeled()) {
-    budget.Set("cost_profile", profile_->name())
-        .Set("budget_check", BudgetCheckName(rates_.check));
+    budget["cost_profile"] = profile_->name();
+    budget["budget_check"] = BudgetCheckName(rates_.check);
   }
-  return budget.Set("budget_s", config_.budget_seconds)
-      .Set("elapsed_s", elapsed)
-      .Set("overshoot_s", std::max(0.0, elapsed - config_.budget_seconds))
-      .Set("processes", std::move(processes))
-      .Set("total", std::move(totals));
+  budget["budget_s"] = config_.budget_seconds;
+  budget["elapsed_s"] = elapsed;
+  budget["overshoot_s"] = std::max(0.0, elapsed - config_.budget_seconds);
+  budget["processes"] = std::move(processes);
+  budget["total"] = std::move(totals);
+  return budget;
 }
 
 absl::Status LearnerSession::WriteReport() {
@@ -687,28 +684,29 @@ absl::Status LearnerSession::WriteReport() {
   }
   int64_t bad = bad_messages_;
   for (const auto& [peer, actor] : actors_) bad += actor.bad_messages;
-  Json summary = Json::Object();
-  summary.Set("env", config_.env.Canonical())
-      .Set("n_mcts", config_.n_mcts)
-      .Set("seed", config_.seed)
-      .Set("schedule", ScheduleName(schedule_))
-      .Set("budget_s", config_.budget_seconds)
-      .Set("budget_kind", BudgetKindName(config_.budget_kind))
-      .Set("cost_profile", modeled() ? Json(profile_->name()) : Json())
-      .Set("final_performance",
-           window_count > 0 ? Json(window_sum / window_count) : Json())
-      .Set("final_window_episodes", window_count)
-      .Set("episodes", episodes_)
-      .Set("unfinished_episodes", unfinished_episodes_)
-      .Set("real_steps", real_steps_)
-      .Set("traces", traces_)
-      .Set("updates", updates_)
-      .Set("weights_version", weights_version_)
-      .Set("samples_received", samples_received_)
-      .Set("samples_dropped", samples_dropped_)
-      .Set("bad_messages", bad)
-      .Set("overshoot_s", std::max(0.0, elapsed - config_.budget_seconds))
-      .Set("finished", !interrupted_run_ && budget_.started());
+  const Json summary = {
+      {"env", config_.env.Canonical()},
+      {"n_mcts", config_.n_mcts},
+      {"seed", config_.seed},
+      {"schedule", ScheduleName(schedule_)},
+      {"budget_s", config_.budget_seconds},
+      {"budget_kind", BudgetKindName(config_.budget_kind)},
+      {"cost_profile", modeled() ? Json(profile_->name()) : Json()},
+      {"final_performance",
+       window_count > 0 ? Json(window_sum / window_count) : Json()},
+      {"final_window_episodes", window_count},
+      {"episodes", episodes_},
+      {"unfinished_episodes", unfinished_episodes_},
+      {"real_steps", real_steps_},
+      {"traces", traces_},
+      {"updates", updates_},
+      {"weights_version", weights_version_},
+      {"samples_received", samples_received_},
+      {"samples_dropped", samples_dropped_},
+      {"bad_messages", bad},
+      {"overshoot_s", std::max(0.0, elapsed - config_.budget_seconds)},
+      {"finished", !interrupted_run_ && budget_.started()},
+  };
   PONDER_RETURN_IF_ERROR(recorder_->WriteJson("summary.json", summary));
   return WriteProgress(State::kDone);
 }
@@ -781,8 +779,7 @@ absl::Status LearnerSession::Run() {
     absl::Status status = Step();
     if (!status.ok()) {
       Log(kWho, absl::StrCat("failed: ", status.message()));
-      recorder_
-          ->WriteJson("progress.json", Json::Object().Set("state", "failed"))
+      recorder_->WriteJson("progress.json", {{"state", "failed"}})
           .IgnoreError();
       return status;
     }

@@ -37,7 +37,7 @@ absl::StatusOr<std::unique_ptr<RunRecorder>> RunRecorder::Open(
         "cannot create the run directory --out=", dir, ": ", error.message()));
   }
   PONDER_RETURN_IF_ERROR(
-      WriteFileAtomically(dir + "/config.json", config.Dump() + "\n"));
+      WriteFileAtomically(dir + "/config.json", DumpJson(config) + "\n"));
   PONDER_ASSIGN_OR_RETURN(
       FILE * episodes,
       OpenCsv(dir + "/episodes.csv",
@@ -96,7 +96,7 @@ absl::Status RunRecorder::AppendLearner(const LearnerRow& row) {
 }
 
 absl::Status RunRecorder::WriteJson(const std::string& name, const Json& json) {
-  return WriteFileAtomically(PathOf(name), json.Dump() + "\n");
+  return WriteFileAtomically(PathOf(name), DumpJson(json) + "\n");
 }
 
 absl::Status RunRecorder::WriteStates(const std::string& name,

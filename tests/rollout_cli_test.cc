@@ -68,8 +68,9 @@ void ExpectNumbers(const Json& array, const std::vector<double>& expected) {
   ASSERT_TRUE(array.is_array());
   ASSERT_EQ(array.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {
-    ASSERT_TRUE(SameBits(array.array()[i].number(), expected[i]))
-        << array.array()[i].number() << " vs " << expected[i];
+    ASSERT_TRUE(array[i].is_number());
+    ASSERT_TRUE(SameBits(array[i].get<double>(), expected[i]))
+        << DumpJson(array[i]) << " vs " << expected[i];
   }
 }
 
@@ -77,24 +78,26 @@ void ExpectNumbers(const Json& array, const std::vector<double>& expected) {
 void ExpectLine(const std::string& text, const Environment& env, int t,
                 const int* action, const StepResult* step) {
   SCOPED_TRACE(text);
-  absl::StatusOr<Json> line = Json::Parse(text);
+  absl::StatusOr<Json> line = ParseJson(text);
   ASSERT_TRUE(line.ok()) << line.status();
-  EXPECT_EQ(*line->GetNumber("t"), t);
-  ASSERT_EQ(line->Find("action") != nullptr, action != nullptr);
-  ASSERT_EQ(line->Find("reward") != nullptr, step != nullptr);
+  EXPECT_EQ(JsonGet<int>(*line, "t").value(), t);
+  ASSERT_EQ(line->contains("action"), action != nullptr);
+  ASSERT_EQ(line->contains("reward"), step != nullptr);
   if (action != nullptr) {
-    EXPECT_EQ(*line->GetNumber("action"), *action);
+    EXPECT_EQ(JsonGet<int>(*line, "action").value(), *action);
   }
   if (step != nullptr) {
-    EXPECT_TRUE(SameBits(*line->GetNumber("reward"), step->reward));
+    EXPECT_TRUE(
+        SameBits(JsonGet<double>(*line, "reward").value(), step->reward));
   }
-  EXPECT_EQ(*line->GetBool("terminated"), step != nullptr && step->terminated);
-  EXPECT_EQ(*line->GetBool("truncated"), step != nullptr && step->truncated);
-  const Json* obs = line->Find("obs");
-  ASSERT_NE(obs, nullptr);
-  ExpectNumbers(*obs, env.Observation());
+  EXPECT_EQ(JsonGet<bool>(*line, "terminated").value(),
+            step != nullptr && step->terminated);
+  EXPECT_EQ(JsonGet<bool>(*line, "truncated").value(),
+            step != nullptr && step->truncated);
+  ASSERT_TRUE(line->contains("obs"));
+  ExpectNumbers((*line)["obs"], env.Observation());
   for (const NamedValue& value : env.Diagnostics()) {
-    absl::StatusOr<double> printed = line->GetNumber(value.name);
+    absl::StatusOr<double> printed = JsonGet<double>(*line, value.name);
     ASSERT_TRUE(printed.ok()) << printed.status();
     EXPECT_TRUE(SameBits(*printed, value.value)) << value.name;
   }
@@ -186,9 +189,9 @@ TEST(RolloutCliOptionsTest, CartPoleDefaultsToTheV0TimeLimit) {
   ASSERT_EQ(result.exit_code, 0) << result.error;
   // Pushing right only: the pole falls long before 200 steps.
   ASSERT_GT(result.lines.size(), 1u);
-  absl::StatusOr<Json> last = Json::Parse(result.lines.back());
+  absl::StatusOr<Json> last = ParseJson(result.lines.back());
   ASSERT_TRUE(last.ok());
-  EXPECT_TRUE(*last->GetBool("terminated"));
+  EXPECT_TRUE(JsonGet<bool>(*last, "terminated").value());
 }
 
 struct BadFlags {

@@ -76,10 +76,10 @@ TEST(ExperimentConfigTest, JsonRecordsResolvedSettings) {
   ExperimentConfig config;
   config.env.options["time_limit"] = "500";
   Json json = config.ToJson();
-  EXPECT_EQ(json.Find("schedule")->string_value(), "sync");
-  EXPECT_EQ(json.Find("env_options")->Find("time_limit")->string_value(),
+  EXPECT_EQ(JsonGet<std::string>(json, "schedule").value(), "sync");
+  EXPECT_EQ(JsonGet<std::string>(json, {"env_options", "time_limit"}).value(),
             "500");
-  EXPECT_DOUBLE_EQ(json.Find("n_mcts")->number(), 8);
+  EXPECT_EQ(JsonGet<int>(json, "n_mcts").value(), 8);
 }
 
 }  // namespace

@@ -81,9 +81,9 @@ TEST(TimeLedgerTest, JsonHasEveryCategoryAndTheTotal) {
   Json json = seconds.ToJson();
   for (const char* key :
        {"plan", "act", "learn", "messaging", "waiting", "other", "total"}) {
-    EXPECT_NE(json.Find(key), nullptr) << key;
+    EXPECT_TRUE(json.contains(key)) << key;
   }
-  EXPECT_DOUBLE_EQ(json.Find("total")->number(), 2.0);
+  EXPECT_DOUBLE_EQ(json["total"].get<double>(), 2.0);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ class Cluster {
   Json ReadJson(const std::string& name) const {
     absl::StatusOr<std::string> text = ReadFile(run_dir() + "/" + name);
     EXPECT_TRUE(text.ok()) << text.status();
-    absl::StatusOr<Json> json = Json::Parse(text.value_or("null"));
+    absl::StatusOr<Json> json = ParseJson(text.value_or("null"));
     EXPECT_TRUE(json.ok()) << json.status();
     return json.value_or(Json());
   }

@@ -19,34 +19,39 @@
 namespace ponder {
 namespace {
 
-double Number(const Json& json, const char* key) {
-  const Json* value = json.Find(key);
-  EXPECT_NE(value, nullptr) << key;
-  return value == nullptr ? 0.0 : value->number();
+double Number(const Json& json, const JsonPath& path) {
+  absl::StatusOr<double> value = JsonGet<double>(json, path);
+  EXPECT_TRUE(value.ok()) << value.status();
+  return value.value_or(0.0);
+}
+
+std::string Text(const Json& json, const JsonPath& path) {
+  absl::StatusOr<std::string> value = JsonGet<std::string>(json, path);
+  EXPECT_TRUE(value.ok()) << value.status();
+  return value.value_or("");
 }
 
 // Every process's categories sum to its total, in both clocks; returns the
 // process names.
 std::set<std::string> CheckLedgers(const Json& budget) {
   std::set<std::string> names;
-  const Json* processes = budget.Find("processes");
-  EXPECT_NE(processes, nullptr);
-  if (processes == nullptr) return names;
-  for (const Json& process : processes->array()) {
-    names.insert(process.Find("name")->string_value());
+  absl::StatusOr<const Json*> processes = JsonGetArray(budget, "processes");
+  EXPECT_TRUE(processes.ok()) << processes.status();
+  if (!processes.ok()) return names;
+  for (const Json& process : **processes) {
+    names.insert(Text(process, "name"));
     for (const char* clock : {"wall", "cpu"}) {
-      const Json& ledger = *process.Find(clock);
       double sum = 0.0;
       for (const char* category :
            {"plan", "act", "learn", "messaging", "waiting", "other"}) {
-        EXPECT_GE(Number(ledger, category), 0.0) << category;
-        sum += Number(ledger, category);
+        EXPECT_GE(Number(process, {clock, category}), 0.0) << category;
+        sum += Number(process, {clock, category});
       }
-      EXPECT_NEAR(sum, Number(ledger, "total"), 1e-6)
-          << process.Find("name")->string_value() << " " << clock;
+      EXPECT_NEAR(sum, Number(process, {clock, "total"}), 1e-6)
+          << Text(process, "name") << " " << clock;
     }
     // A process's wall ledger spans the budget it took part in.
-    EXPECT_GT(Number(*process.Find("wall"), "total"), 0.0);
+    EXPECT_GT(Number(process, {"wall", "total"}), 0.0);
   }
   return names;
 }
@@ -73,8 +78,8 @@ void RunTwoActors(const std::string& name, const std::string& schedule) {
   EXPECT_EQ(cluster.WaitActor(1), 0) << cluster.ActorLog(1);
 
   Json summary = cluster.ReadJson("summary.json");
-  EXPECT_TRUE(summary.Find("finished")->bool_value());
-  EXPECT_EQ(summary.Find("schedule")->string_value(), schedule);
+  EXPECT_TRUE(JsonGet<bool>(summary, "finished").value());
+  EXPECT_EQ(Text(summary, "schedule"), schedule);
   EXPECT_GT(Number(summary, "episodes"), 0);
   EXPECT_GT(Number(summary, "updates"), 0);
   EXPECT_GT(Number(summary, "weights_version"), 1);
@@ -95,8 +100,7 @@ void RunTwoActors(const std::string& name, const std::string& schedule) {
       schedule.c_str(), Number(summary, "episodes"), Number(summary, "updates"),
       Number(summary, "weights_version"), overshoot);
   // Progress ends in "done".
-  EXPECT_EQ(cluster.ReadJson("progress.json").Find("state")->string_value(),
-            "done");
+  EXPECT_EQ(Text(cluster.ReadJson("progress.json"), "state"), "done");
   EXPECT_FALSE(cluster.ReadText("checkpoint.bin").empty());
 }
 
@@ -118,10 +122,10 @@ TEST(DistributedTest, CpuBudgetChargesEveryProcess) {
   EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
   Json budget = cluster.ReadJson("budget.json");
   CheckLedgers(budget);
-  EXPECT_EQ(budget.Find("kind")->string_value(), "cpu");
+  EXPECT_EQ(Text(budget, "kind"), "cpu");
   // The budget's use is the CPU of all processes together.
   EXPECT_NEAR(Number(budget, "elapsed_s"),
-              Number(*budget.Find("total")->Find("cpu"), "total"), 0.2);
+              Number(budget, {"total", "cpu", "total"}), 0.2);
   EXPECT_GE(Number(budget, "elapsed_s"), 2.0);
 }
 
@@ -137,7 +141,7 @@ TEST(DistributedTest, MismatchedActorIsRefusedNamingTheSetting) {
   cluster.learner().Signal(SIGTERM);
   EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
   Json summary = cluster.ReadJson("summary.json");
-  EXPECT_FALSE(summary.Find("finished")->bool_value());
+  EXPECT_FALSE(JsonGet<bool>(summary, "finished").value());
 }
 
 TEST(DistributedTest, ActorGivesUpOnASilentLearner) {
@@ -148,9 +152,11 @@ TEST(DistributedTest, ActorGivesUpOnASilentLearner) {
   for (int i = 0; i < 300; ++i) {
     // The learner may be replacing the file: read quietly.
     absl::StatusOr<Json> progress =
-        Json::Parse(cluster.ReadText("progress.json"));
-    const Json* state = progress.ok() ? progress->Find("state") : nullptr;
-    if (state != nullptr && state->string_value() == "running") break;
+        ParseJson(cluster.ReadText("progress.json"));
+    if (progress.ok() &&
+        JsonGet<std::string>(*progress, "state").value_or("") == "running") {
+      break;
+    }
     absl::SleepFor(absl::Milliseconds(100));
   }
   cluster.learner().Signal(SIGKILL);

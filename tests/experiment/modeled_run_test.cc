@@ -37,9 +37,11 @@ RunFiles RunModeled(const std::string& dir, const std::string& name,
   files.episodes = ReadFile(out + "/episodes.csv").value_or("");
   files.learner = ReadFile(out + "/learner.csv").value_or("");
   absl::StatusOr<Json> budget =
-      Json::Parse(ReadFile(out + "/budget.json").value_or(""));
+      ParseJson(ReadFile(out + "/budget.json").value_or(""));
   EXPECT_TRUE(budget.ok()) << budget.status();
-  if (budget.ok()) files.elapsed_s = budget->GetNumber("elapsed_s").value_or(0);
+  if (budget.ok()) {
+    files.elapsed_s = JsonGet<double>(*budget, "elapsed_s").value_or(0);
+  }
   return files;
 }
 

@@ -10,7 +10,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 RunProgress Parse(const std::string& text) {
-  absl::StatusOr<Json> json = Json::Parse(text);
+  absl::StatusOr<Json> json = ParseJson(text);
   EXPECT_TRUE(json.ok());
   absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
   EXPECT_TRUE(progress.ok()) << progress.status();
@@ -45,7 +45,7 @@ TEST(ProgressViewTest, WaitingShowsActorsAndNullReturnIsADash) {
 }
 
 TEST(ProgressViewTest, MissingStateIsAnError) {
-  absl::StatusOr<Json> json = Json::Parse(R"({"time_s": 1, "budget_s": 2})");
+  absl::StatusOr<Json> json = ParseJson(R"({"time_s": 1, "budget_s": 2})");
   ASSERT_TRUE(json.ok());
   absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
   ASSERT_FALSE(progress.ok());

@@ -38,7 +38,7 @@ TEST(SweepSpecTest, JsonRoundTrip) {
   SweepSpec spec{.n_mcts = {1, 4},
                  .seeds = 3,
                  .settings = {{"env", "cartpole"}, {"budget", "20s"}}};
-  absl::StatusOr<Json> parsed = Json::Parse(spec.ToJson().Dump());
+  absl::StatusOr<Json> parsed = ParseJson(DumpJson(spec.ToJson()));
   ASSERT_TRUE(parsed.ok());
   absl::StatusOr<SweepSpec> back = SweepSpec::FromJson(*parsed);
   ASSERT_TRUE(back.ok()) << back.status();
