@@ -29,7 +29,7 @@ absl::StatusOr<RunSummary> ParseSummary(const Json& json) {
   RunSummary summary;
   PONDER_ASSIGN_OR_RETURN(summary.env, JsonGet<std::string>(json, "env"));
   PONDER_ASSIGN_OR_RETURN(summary.n_mcts, JsonGet<int>(json, "n_mcts"));
-  PONDER_ASSIGN_OR_RETURN(summary.seed, JsonGet<int64_t>(json, "seed"));
+  PONDER_ASSIGN_OR_RETURN(summary.seed, JsonGet<uint64_t>(json, "seed"));
   PONDER_ASSIGN_OR_RETURN(summary.schedule,
                           JsonGet<std::string>(json, "schedule"));
   PONDER_ASSIGN_OR_RETURN(summary.budget_s, JsonGet<double>(json, "budget_s"));

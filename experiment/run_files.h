@@ -19,7 +19,7 @@ namespace ponder {
 struct RunSummary {
   std::string env;
   int n_mcts = 0;
-  int64_t seed = 0;
+  uint64_t seed = 0;
   std::string schedule;
   double budget_s = 0.0;
   std::string budget_kind;

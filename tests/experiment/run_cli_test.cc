@@ -68,7 +68,7 @@ TEST(RunCliTest, ARunLeavesEveryFileOfTheRunDirectory) {
   ASSERT_TRUE(summary.ok()) << summary.status();
   EXPECT_TRUE(summary->finished);
   EXPECT_EQ(summary->n_mcts, 4);
-  EXPECT_EQ(summary->seed, 3);
+  EXPECT_EQ(summary->seed, 3u);
   EXPECT_GT(summary->episodes, 0);
   // The progress display read the learner's progress.json.
   EXPECT_THAT(result.output, HasSubstr("episodes"));
