@@ -1,11 +1,15 @@
 #include "common/experiment_config.h"
 
+#include <cstdint>
 #include <string>
 
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
 namespace ponder {
 namespace {
+
+using ::testing::HasSubstr;
 
 bool Mentions(const absl::Status& status, const std::string& text) {
   return std::string(status.message()).find(text) != std::string::npos;
@@ -80,6 +84,17 @@ TEST(ExperimentConfigTest, JsonRecordsResolvedSettings) {
   EXPECT_EQ(JsonGet<std::string>(json, {"env_options", "time_limit"}).value(),
             "500");
   EXPECT_EQ(JsonGet<int>(json, "n_mcts").value(), 8);
+}
+
+// Seeds are 64-bit: one above 2^63 (which a double cannot hold) survives
+// config.json exactly.
+TEST(ExperimentConfigTest, SeedAbove2To63SurvivesJson) {
+  ExperimentConfig config;
+  config.seed = (uint64_t{1} << 63) + 1;
+  absl::StatusOr<Json> parsed = ParseJson(DumpJson(config.ToJson()));
+  ASSERT_TRUE(parsed.ok()) << parsed.status();
+  EXPECT_EQ(JsonGet<uint64_t>(*parsed, "seed").value(), config.seed);
+  EXPECT_THAT(DumpJson(*parsed), HasSubstr("\"seed\":9223372036854775809,"));
 }
 
 }  // namespace
