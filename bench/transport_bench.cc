@@ -15,6 +15,7 @@
 #include "net/network.h"
 #include "transport/convert.h"
 #include "transport/socket.h"
+#include "transport/sample_batch.h"
 #include "transport/validation.h"
 #include "transport/wire_shape.h"
 
@@ -29,24 +30,16 @@ const WireShape& Shape() {
 }
 
 proto::Envelope Episode() {
-  return MakeEnvelope([](proto::Envelope* e) {
-    proto::SampleBatch* batch = e->mutable_sample_batch();
-    batch->set_sequence(1);
-    for (int t = 0; t < kSteps; ++t) {
-      proto::Sample* sample = batch->add_samples();
-      for (float v : {0.01f * t, -0.02f, 0.03f, 0.5f})
-        sample->add_observation(v);
-      sample->add_policy(0.375f);
-      sample->add_policy(0.625f);
-      sample->set_value(200.0f - t);
-      sample->set_step(t);
-      sample->set_traces(8);
-      sample->set_plan_seconds(1e-4);
-    }
-    batch->mutable_result()->set_length(kSteps);
-    batch->mutable_result()->set_finished(true);
-    batch->mutable_result()->set_total_return(kSteps);
-  });
+  SampleBatchBuilder builder({.sequence = 1});
+  for (int t = 0; t < kSteps; ++t) {
+    builder.AddSample({{0.01f * t, -0.02f, 0.03f, 0.5f},
+                       {0.375f, 0.625f},
+                       200.0f - t},
+                      /*traces=*/8);
+  }
+  builder.mutable_result()->set_finished(true);
+  builder.mutable_result()->set_total_return(kSteps);
+  return builder.Finish(OperationCounts());
 }
 
 void BM_LearnerAbsorbsEpisode(benchmark::State& state) {

@@ -2,6 +2,7 @@
 add_library(ponder_transport
   convert.cc
   log.cc
+  sample_batch.cc
   socket.cc
   validation.cc
   wire_shape.cc

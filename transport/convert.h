@@ -40,6 +40,13 @@ OperationCounts FromProto(const proto::OperationCounts& counts);
 void ToProto(const ChargeRates& rates, proto::ChargeRates* out);
 ChargeRates FromProto(const proto::ChargeRates& rates);
 
+proto::Schedule ToProto(Schedule schedule);
+// kSync for anything but SCHEDULE_ASYNC (validation refuses the rest).
+Schedule FromProto(proto::Schedule schedule);
+proto::BudgetKind ToProto(BudgetKind kind);
+// kWall for anything unknown (validation refuses it).
+BudgetKind FromProto(proto::BudgetKind kind);
+
 // The envelope around `body`, stamped with the current protocol version.
 template <typename Fill>
 proto::Envelope MakeEnvelope(Fill fill) {

@@ -13,11 +13,18 @@ absl::Status ZmqError(absl::string_view what, const zmq::error_t& error) {
   return absl::UnavailableError(absl::StrCat(what, ": ", error.what()));
 }
 
+// One context per process, as ZeroMQ advises; it also lets a learner and
+// its peers in one test process talk over inproc:// endpoints. Never
+// destroyed: terminating it at exit would wait for sockets still open.
+zmq::context_t& ProcessContext() {
+  static zmq::context_t* context = new zmq::context_t(1);
+  return *context;
+}
+
 }  // namespace
 
 Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
-    : context_(1),
-      socket_(context_, type),
+    : socket_(ProcessContext(), type),
       router_(type == zmq::socket_type::router) {
   socket_.set(zmq::sockopt::maxmsgsize,
               static_cast<int64_t>(max_message_bytes));

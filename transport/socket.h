@@ -4,7 +4,9 @@
 // The learner binds a single ROUTER endpoint (one port to expose); actors and
 // probes connect DEALERs, each with its own routing id so the learner can
 // address it and a reconnect keeps its identity. Sends never block: the
-// protocol's acknowledgements keep every queue short.
+// protocol's acknowledgements keep every queue short. All sockets of a
+// process share one ZeroMQ context, so "inproc://name" endpoints connect a
+// learner and its peers inside one process (tests do).
 //
 //   PONDER_ASSIGN_OR_RETURN(auto learner, Socket::Bind("tcp://*:5555", max));
 //   PONDER_ASSIGN_OR_RETURN(std::optional<RawMessage> message,
@@ -67,7 +69,6 @@ class Socket {
   absl::Status SendFrames(const std::string* peer,
                           const proto::Envelope& envelope);
 
-  zmq::context_t context_;
   zmq::socket_t socket_;
   bool router_;
   std::string endpoint_;

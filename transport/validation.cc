@@ -72,8 +72,7 @@ bool AllFinite(const Floats& values) {
 }
 
 absl::Status CheckHello(const proto::Hello& hello) {
-  if (hello.actor_name().size() > kMaxNameBytes ||
-      hello.env_name().size() > kMaxNameBytes) {
+  if (hello.actor_name().size() > kMaxNameBytes) {
     return Bad("hello: name too long");
   }
   if (hello.settings_size() > kMaxSettings)
@@ -111,12 +110,8 @@ absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
   if (std::abs(sum - 1.0) > 1e-3) {
     return Bad(absl::StrCat(where, "'s policy sums to ", sum, ", not 1"));
   }
-  if (sample.step() != index) {
-    return Bad(absl::StrCat(where, " claims step ", sample.step()));
-  }
   if (sample.traces() < 0) return Bad(absl::StrCat(where, " has traces < 0"));
-  return CheckSeconds(absl::StrCat(where, " plan_seconds"),
-                      sample.plan_seconds());
+  return absl::OkStatus();
 }
 
 absl::Status CheckSampleBatch(const proto::SampleBatch& batch,
@@ -139,9 +134,6 @@ absl::Status CheckSampleBatch(const proto::SampleBatch& batch,
       !std::isfinite(result.traces_per_step()) ||
       result.traces_per_step() < 0.0) {
     return Bad("sample_batch: result holds a non-finite number");
-  }
-  if (result.weights_version_first() > result.weights_version_last()) {
-    return Bad("sample_batch: weights versions out of order");
   }
   if (!std::isfinite(result.mean_depth()) || result.mean_depth() < 0.0) {
     return Bad("sample_batch: invalid mean depth");
@@ -201,12 +193,20 @@ absl::Status CheckForActor(const Envelope& envelope, const WireShape& shape) {
       if (envelope.welcome().actor_index() < 0) {
         return Bad("welcome: negative actor index");
       }
+      if (envelope.welcome().schedule() != proto::SCHEDULE_SYNC &&
+          envelope.welcome().schedule() != proto::SCHEDULE_ASYNC) {
+        return Bad("welcome: unknown schedule");
+      }
       return absl::OkStatus();
     case Envelope::kWeights:
       return CheckWeights(envelope.weights(), shape);
     case Envelope::kStart:
       if (!std::isfinite(envelope.start().remaining_seconds())) {
         return Bad("start: non-finite remaining seconds");
+      }
+      if (!proto::BudgetKind_IsValid(envelope.start().budget_kind()) ||
+          envelope.start().budget_kind() == proto::BUDGET_KIND_UNSPECIFIED) {
+        return Bad("start: unknown budget kind");
       }
       return CheckRates(envelope.start().rates());
     case Envelope::kSampleAck:

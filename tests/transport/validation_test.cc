@@ -100,7 +100,7 @@ TEST_F(ValidationTest, RefusesNonFiniteAndOutOfRangeNumbers) {
   envelope.mutable_sample_batch()->mutable_samples(0)->set_policy(0, 0.5f);
   EXPECT_FALSE(ForLearner(envelope).ok());  // sums to 1.25
   envelope = Batch();
-  envelope.mutable_sample_batch()->mutable_samples(0)->set_plan_seconds(-1);
+  envelope.mutable_sample_batch()->mutable_samples(0)->set_traces(-1);
   EXPECT_FALSE(ForLearner(envelope).ok());
   proto::Envelope ledger = MakeEnvelope([](proto::Envelope* e) {
     e->mutable_ledger_report()->mutable_wall()->set_plan(
