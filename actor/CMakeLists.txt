@@ -8,6 +8,6 @@ target_link_libraries(ponder_actor PUBLIC ponder_mcts ponder_proto cppzmq
   absl::strings)
 
 # The actor process (`ponder actor`).
-add_library(ponder_actor_process actor_process.cc)
+add_library(ponder_actor_process actor_process.cc learner_link.cc)
 target_link_libraries(ponder_actor_process PUBLIC
   ponder_actor ponder_transport ponder_common absl::status absl::strings)

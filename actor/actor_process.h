@@ -5,15 +5,15 @@
 //   options.connect = "tcp://learner:5555";
 //   absl::Status status = RunActor(config, options, [] { return false; });
 //
-// The actor says Hello (name, environment, protocol version, settings and
-// their hash) and retries until a learner answers or connect_timeout_s
-// passes. Once welcomed it takes the learner's weights, waits for Start, and
-// plays until the deadline (wall budgets: converted from the learner's
-// "seconds remaining" to this process's clock and checked inside the search,
-// between traces), the learner's Stop (CPU budgets, SIGTERM of the learner)
-// or `interrupted()`. The episode cut short is sent marked unfinished. A
-// learner silent for learner_timeout_s, or a refusal, is an error; the
-// refusal's reason names the setting that differs.
+// The actor talks to its learner through a LearnerLink (actor/learner_link.h;
+// the conversation is described in proto/ponder.proto): once welcomed it
+// takes the learner's weights, waits for Start and plays until the deadline
+// (wall budgets: the learner's "seconds remaining" on this process's clock,
+// checked inside the search between traces), its modeled charges use up
+// the budget left, the learner says Stop (CPU budgets, SIGTERM of the
+// learner) or `interrupted()`. The episode cut short is sent marked
+// unfinished. A learner silent for learner_timeout_s, or a refusal, is an
+// error; the refusal's reason names the setting that differs.
 #ifndef PONDER_ACTOR_ACTOR_PROCESS_H_
 #define PONDER_ACTOR_ACTOR_PROCESS_H_
 
