@@ -10,12 +10,12 @@ docs/run_directory.md) against time into the budget, one line per run,
 coloured by LABEL. Prints per run: episodes, goal share overall and in the
 last 15% of the budget, and the value bias of the last 50 episodes.
 """
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sweep import fail, plt, read_csv, save  # noqa: E402
+from plot_sweep import fail, plt, save  # noqa: E402
+import run_files  # noqa: E402
 
 WINDOW = 25
 FINAL_WINDOW = 0.15
@@ -41,9 +41,8 @@ def main():
           "last 50 episodes |\n|---|---|---|---|---|")
     for argument in sys.argv[2:]:
         label, run_dir = argument.split("=", 1)
-        rows = read_csv(os.path.join(run_dir, "episodes.csv"))
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            budget = float(json.load(f)["budget_s"])
+        rows = run_files.read_episodes(run_dir)
+        budget = float(run_files.read_summary(run_dir)["budget_s"])
         times = [float(r["time_s"]) for r in rows]
         goals = [1.0 if r["terminated"] == "1" else 0.0 for r in rows]
         bias = [float(r["value_bias"]) for r in rows]

@@ -13,10 +13,11 @@ grids `ponder plot` computed from the runs' checkpoints
 Exits 3 if matplotlib is missing, 2 on unusable input.
 """
 import csv
-import json
 import math
 import os
 import sys
+
+import run_files
 
 try:
     import matplotlib
@@ -91,8 +92,8 @@ def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
     for i, (n_mcts, rows) in enumerate(groups.items()):
         curves = []
         for row in rows:
-            episodes = read_csv(os.path.join(sweep_dir, row["dir"],
-                                             "episodes.csv"))
+            episodes = run_files.read_episodes(
+                os.path.join(sweep_dir, row["dir"]))
             points = [(float(e["time_s"]), float(e["return"]))
                       for e in episodes]
             curves.append(smoothed_curve(points, budget, grid))
@@ -250,8 +251,8 @@ def policy_entropy(sweep_dir, env, out_dir, written):
 
 def read_env(sweep_dir, row):
     try:
-        with open(os.path.join(sweep_dir, row["dir"], "summary.json")) as f:
-            return json.load(f).get("env", "?").split(":")[0]
+        summary = run_files.read_summary(os.path.join(sweep_dir, row["dir"]))
+        return summary.get("env", "?").split(":")[0]
     except (OSError, ValueError):
         return "?"
 

@@ -16,6 +16,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_sweep import mean_and_error, plt, smoothed_curve  # noqa: E402
+import run_files  # noqa: E402
 
 ORIGINAL_BUDGET_S = 16200.0
 FINAL_WINDOW = 0.15
@@ -45,10 +46,10 @@ def ponder_runs(sweep_dir):
     with open(os.path.join(sweep_dir, "sweep.csv"), newline="") as f:
         for row in csv.DictReader(f):
             key = (int(row["n_mcts"]), row["seed"])
-            with open(os.path.join(sweep_dir, row["dir"], "episodes.csv"),
-                      newline="") as e:
-                runs[key] = [(float(x["time_s"]), float(x["return"]))
-                             for x in csv.DictReader(e)]
+            episodes = run_files.read_episodes(
+                os.path.join(sweep_dir, row["dir"]))
+            runs[key] = [(float(x["time_s"]), float(x["return"]))
+                         for x in episodes]
             budgets[key] = float(row["budget_s"])
     return runs, budgets
 

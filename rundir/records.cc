@@ -1,0 +1,328 @@
+#include "rundir/records.h"
+
+#include <string>
+#include <utility>
+
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+
+namespace ponder {
+namespace {
+
+// Each record's fields, once, in file order. `visit(key, field)` is called
+// for every field, and the same list writes and reads the record.
+
+template <typename Self, typename Visit>
+void ProgressFields(Self& p, Visit&& visit) {
+  visit("time_s", p.time_s);
+  visit("budget_s", p.budget_s);
+  visit("budget_kind", p.budget_kind);
+  visit("episodes", p.episodes);
+  visit("recent_mean_return", p.recent_mean_return);
+  visit("traces_per_s", p.traces_per_s);
+  visit("updates_per_s", p.updates_per_s);
+  visit("weights_version", p.weights_version);
+  visit("actors_joined", p.actors_joined);
+  visit("actors_expected", p.actors_expected);
+  visit("state", p.state);
+}
+
+template <typename Self, typename Visit>
+void SummaryFields(Self& s, Visit&& visit) {
+  visit("env", s.env);
+  visit("n_mcts", s.n_mcts);
+  visit("seed", s.seed);
+  visit("schedule", s.schedule);
+  visit("budget_s", s.budget_s);
+  visit("budget_kind", s.budget_kind);
+  visit("cost_profile", s.cost_profile);
+  visit("final_performance", s.final_performance);
+  visit("final_window_episodes", s.final_window_episodes);
+  visit("episodes", s.episodes);
+  visit("unfinished_episodes", s.unfinished_episodes);
+  visit("real_steps", s.real_steps);
+  visit("traces", s.traces);
+  visit("updates", s.updates);
+  visit("weights_version", s.weights_version);
+  visit("samples_received", s.samples_received);
+  visit("samples_dropped", s.samples_dropped);
+  visit("bad_messages", s.bad_messages);
+  visit("overshoot_s", s.overshoot_s);
+  visit("finished", s.finished);
+}
+
+template <typename Self, typename Visit>
+void BudgetFields(Self& b, Visit&& visit) {
+  visit("kind", b.kind);
+  visit("cost_profile", b.cost_profile);
+  visit("budget_check", b.budget_check);
+  visit("budget_s", b.budget_s);
+  visit("elapsed_s", b.elapsed_s);
+  visit("overshoot_s", b.overshoot_s);
+  visit("processes", b.processes);
+  visit("total", b.total);
+}
+
+template <typename Self, typename Visit>
+void ProcessFields(Self& p, Visit&& visit) {
+  visit("name", p.name);
+  visit("wall", p.wall);
+  visit("cpu", p.cpu);
+  visit("modeled", p.modeled);
+  visit("operations", p.operations);
+}
+
+template <typename Self, typename Visit>
+void CountFields(Self& c, Visit&& visit) {
+  visit("traces", c.traces);
+  visit("path_steps", c.path_steps);
+  visit("model_steps", c.model_steps);
+  visit("evaluations", c.evaluations);
+  visit("real_steps", c.real_steps);
+  visit("episodes", c.episodes);
+  visit("updates", c.updates);
+  visit("update_samples", c.update_samples);
+  visit("training_calls", c.training_calls);
+}
+
+// Writing: each value type's JSON.
+
+Json Encode(double value) { return value; }
+Json Encode(int64_t value) { return value; }
+Json Encode(uint64_t value) { return value; }
+Json Encode(bool value) { return value; }
+Json Encode(const std::string& value) { return value; }
+Json Encode(BudgetKind kind) { return BudgetKindName(kind); }
+Json Encode(Schedule schedule) { return ScheduleName(schedule); }
+Json Encode(proto::RunState state) { return RunStateName(state); }
+Json Encode(const CategorySeconds& seconds);
+Json Encode(const OperationCounts& counts);
+Json Encode(const ProcessBudget& process);
+template <typename T>
+Json Encode(const std::optional<T>& value) {
+  return value.has_value() ? Encode(*value) : Json();
+}
+template <typename T>
+Json Encode(const std::vector<T>& values) {
+  Json array = Json::array();
+  for (const T& value : values) array.push_back(Encode(value));
+  return array;
+}
+
+template <typename Record, typename FieldList>
+Json EncodeRecord(const Record& record, FieldList fields) {
+  Json json = Json::object();
+  fields(record, [&json](const char* key, const auto& field) {
+    json[key] = Encode(field);
+  });
+  return json;
+}
+
+Json Encode(const CategorySeconds& seconds) {
+  Json json = Json::object();
+  for (int i = 0; i < kNumTimeCategories; ++i) {
+    json[TimeCategoryName(static_cast<TimeCategory>(i))] = seconds.seconds[i];
+  }
+  json["total"] = seconds.Total();
+  return json;
+}
+
+Json Encode(const OperationCounts& counts) {
+  return EncodeRecord(counts, [](auto& c, auto&& v) { CountFields(c, v); });
+}
+
+Json Encode(const ProcessBudget& process) {
+  return EncodeRecord(process, [](auto& p, auto&& v) { ProcessFields(p, v); });
+}
+
+// Reading: each value type from the JSON at `key` of an object. Errors name
+// the key path (nested records prefix their own key).
+
+template <typename T>
+absl::Status Decode(const Json& object, const std::string& key, T* out) {
+  PONDER_ASSIGN_OR_RETURN(*out, JsonGet<T>(object, key));
+  return absl::OkStatus();
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    BudgetKind* out) {
+  PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
+  absl::StatusOr<BudgetKind> kind = ParseBudgetKind(name);
+  if (!kind.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("key '", key, "': ", kind.status().message()));
+  }
+  *out = *kind;
+  return absl::OkStatus();
+}
+
+absl::Status Decode(const Json& object, const std::string& key, Schedule* out) {
+  PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
+  absl::StatusOr<Schedule> schedule = ParseSchedule(name);
+  if (!schedule.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("key '", key, "': ", schedule.status().message()));
+  }
+  *out = *schedule;
+  return absl::OkStatus();
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    proto::RunState* out) {
+  PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
+  absl::StatusOr<proto::RunState> state = ParseRunState(name);
+  if (!state.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("key '", key, "': ", state.status().message()));
+  }
+  *out = *state;
+  return absl::OkStatus();
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    CategorySeconds* out);
+absl::Status Decode(const Json& object, const std::string& key,
+                    OperationCounts* out);
+absl::Status Decode(const Json& object, const std::string& key,
+                    ProcessBudget* out);
+
+template <typename T>
+absl::Status Decode(const Json& object, const std::string& key,
+                    std::optional<T>* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* value, JsonFind(object, key));
+  if (value->is_null()) {
+    out->reset();
+    return absl::OkStatus();
+  }
+  T present{};
+  PONDER_RETURN_IF_ERROR(Decode(object, key, &present));
+  *out = std::move(present);
+  return absl::OkStatus();
+}
+
+template <typename T>
+absl::Status Decode(const Json& object, const std::string& key,
+                    std::vector<T>* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* array, JsonGetArray(object, key));
+  out->clear();
+  for (size_t i = 0; i < array->size(); ++i) {
+    // Each element is read as the only member of a one-key object, so that
+    // its errors name it.
+    const std::string element = absl::StrCat(key, "[", i, "]");
+    Json holder = Json::object();
+    holder[element] = (*array)[i];
+    T value{};
+    PONDER_RETURN_IF_ERROR(Decode(holder, element, &value));
+    out->push_back(std::move(value));
+  }
+  return absl::OkStatus();
+}
+
+// Reads every field of a record from `json`; a nested record's errors are
+// prefixed with `where`.
+template <typename Record, typename FieldList>
+absl::Status DecodeRecord(const Json& json, const std::string& where,
+                          FieldList fields, Record* record) {
+  if (!json.is_object()) {
+    return absl::InvalidArgumentError(
+        where.empty() ? "not a JSON object"
+                      : absl::StrCat("key '", where, "' is not an object"));
+  }
+  absl::Status status;
+  fields(*record, [&](const char* key, auto& field) {
+    if (!status.ok()) return;
+    status = Decode(json, key, &field);
+  });
+  if (!status.ok() && !where.empty()) {
+    return absl::Status(status.code(),
+                        absl::StrCat("in '", where, "': ", status.message()));
+  }
+  return status;
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    CategorySeconds* out) {
+  PONDER_RETURN_IF_ERROR(JsonGetObject(object, key).status());
+  for (int i = 0; i < kNumTimeCategories; ++i) {
+    const char* name = TimeCategoryName(static_cast<TimeCategory>(i));
+    PONDER_ASSIGN_OR_RETURN(out->seconds[i],
+                            JsonGet<double>(object, {key, name}));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    OperationCounts* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
+  return DecodeRecord(
+      *json, key, [](auto& c, auto&& v) { CountFields(c, v); }, out);
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    ProcessBudget* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
+  return DecodeRecord(
+      *json, key, [](auto& p, auto&& v) { ProcessFields(p, v); }, out);
+}
+
+constexpr proto::RunState kRunStates[] = {
+    proto::RUN_STATE_WAITING_FOR_ACTORS, proto::RUN_STATE_RUNNING,
+    proto::RUN_STATE_FINISHING, proto::RUN_STATE_DONE, proto::RUN_STATE_FAILED};
+
+}  // namespace
+
+const char* RunStateName(proto::RunState state) {
+  switch (state) {
+    case proto::RUN_STATE_WAITING_FOR_ACTORS:
+      return "waiting_for_actors";
+    case proto::RUN_STATE_RUNNING:
+      return "running";
+    case proto::RUN_STATE_FINISHING:
+      return "finishing";
+    case proto::RUN_STATE_DONE:
+      return "done";
+    case proto::RUN_STATE_FAILED:
+      return "failed";
+    default:
+      return "unknown";
+  }
+}
+
+absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name) {
+  for (proto::RunState state : kRunStates) {
+    if (name == RunStateName(state)) return state;
+  }
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown run state '", name, "'"));
+}
+
+Json ToJson(const RunProgress& progress) {
+  return EncodeRecord(progress,
+                      [](auto& p, auto&& v) { ProgressFields(p, v); });
+}
+
+Json ToJson(const RunSummary& summary) {
+  return EncodeRecord(summary, [](auto& s, auto&& v) { SummaryFields(s, v); });
+}
+
+Json ToJson(const BudgetReport& budget) {
+  return EncodeRecord(budget, [](auto& b, auto&& v) { BudgetFields(b, v); });
+}
+
+absl::Status FromJson(const Json& json, RunProgress* progress) {
+  return DecodeRecord(
+      json, "", [](auto& p, auto&& v) { ProgressFields(p, v); }, progress);
+}
+
+absl::Status FromJson(const Json& json, RunSummary* summary) {
+  return DecodeRecord(
+      json, "", [](auto& s, auto&& v) { SummaryFields(s, v); }, summary);
+}
+
+absl::Status FromJson(const Json& json, BudgetReport* budget) {
+  return DecodeRecord(
+      json, "", [](auto& b, auto&& v) { BudgetFields(b, v); }, budget);
+}
+
+}  // namespace ponder

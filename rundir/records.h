@@ -1,0 +1,135 @@
+// The records of a run directory (docs/run_directory.md), each with the one
+// function that writes it and the one that reads it back: progress.json,
+// summary.json, budget.json, and the rows of episodes.csv and learner.csv.
+//
+//   RunSummary summary;
+//   summary.episodes = 40;
+//   Json json = ToJson(summary);
+//   RunSummary back;
+//   PONDER_RETURN_IF_ERROR(FromJson(json, &back));  // errors name the key
+//
+// Every record lists its fields once (records.cc), in file order, and both
+// directions walk that list. episodes.csv's episode columns are the fields
+// of proto::EpisodeResult (rundir/csv_rows.h).
+#ifndef PONDER_RUNDIR_RECORDS_H_
+#define PONDER_RUNDIR_RECORDS_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+#include "common/deadline.h"
+#include "common/experiment_config.h"
+#include "common/json.h"
+#include "common/operation_counts.h"
+#include "common/time_ledger.h"
+#include "proto/ponder.pb.h"
+
+namespace ponder {
+
+// "waiting_for_actors", "running", "finishing", "done", "failed".
+const char* RunStateName(proto::RunState state);
+absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name);
+
+// progress.json: rewritten about twice a second while the learner runs.
+struct RunProgress {
+  double time_s = 0.0;    // seconds into the budget
+  double budget_s = 0.0;  // the whole budget
+  BudgetKind budget_kind = BudgetKind::kWall;
+  int64_t episodes = 0;
+  std::optional<double> recent_mean_return;  // none before an episode ends
+  double traces_per_s = 0.0;
+  double updates_per_s = 0.0;
+  uint64_t weights_version = 0;
+  int64_t actors_joined = 0;
+  int64_t actors_expected = 0;
+  proto::RunState state = proto::RUN_STATE_WAITING_FOR_ACTORS;
+};
+
+// summary.json: written once, when the run ends.
+struct RunSummary {
+  std::string env;
+  int64_t n_mcts = 0;
+  uint64_t seed = 0;
+  Schedule schedule = Schedule::kSync;
+  double budget_s = 0.0;
+  BudgetKind budget_kind = BudgetKind::kWall;
+  std::optional<std::string> cost_profile;  // modeled budgets
+  // The paper's figure: mean return of the episodes that finished in the
+  // last 15% of the budget; none if no episode did.
+  std::optional<double> final_performance;
+  int64_t final_window_episodes = 0;
+  int64_t episodes = 0;
+  int64_t unfinished_episodes = 0;
+  int64_t real_steps = 0;
+  int64_t traces = 0;
+  int64_t updates = 0;
+  uint64_t weights_version = 0;
+  int64_t samples_received = 0;
+  int64_t samples_dropped = 0;
+  int64_t bad_messages = 0;
+  double overshoot_s = 0.0;
+  bool finished = false;
+};
+
+// One process's share of the budget, or the run's total.
+struct ProcessBudget {
+  std::string name;  // "learner", "actor-0", ...; "total" for the sum
+  CategorySeconds wall;
+  CategorySeconds cpu;
+  std::optional<CategorySeconds> modeled;  // modeled budgets
+  OperationCounts operations;
+};
+
+// budget.json: where every process's time went.
+struct BudgetReport {
+  BudgetKind kind = BudgetKind::kWall;
+  std::optional<std::string> cost_profile;  // modeled budgets
+  std::optional<std::string> budget_check;  // modeled budgets
+  double budget_s = 0.0;
+  double elapsed_s = 0.0;
+  double overshoot_s = 0.0;
+  std::vector<ProcessBudget> processes;
+  ProcessBudget total;
+};
+
+// A row of learner.csv: one per weights publication.
+struct LearnerRow {
+  double time_s = 0.0;
+  int64_t updates = 0;
+  double loss = 0.0;
+  double value_loss = 0.0;
+  double policy_loss = 0.0;
+  int64_t buffer_size = 0;
+  uint64_t weights_version = 0;
+  int64_t samples_received = 0;
+  int64_t samples_dropped = 0;
+};
+
+// A row of episodes.csv: one per finished episode.
+struct EpisodeRow {
+  double time_s = 0.0;
+  std::string actor;
+  int64_t episode = 0;
+  uint64_t weights_version = 0;
+  proto::EpisodeResult result;  // as the actor sent it
+  // Share of the replay buffer's samples from episodes the environment
+  // ended (MountainCar: that reached the goal), after this one was added.
+  double replay_terminated_share = 0.0;
+};
+
+Json ToJson(const RunProgress& progress);
+Json ToJson(const RunSummary& summary);
+Json ToJson(const BudgetReport& budget);
+// InvalidArgument or NotFound naming the key.
+absl::Status FromJson(const Json& json, RunProgress* progress);
+absl::Status FromJson(const Json& json, RunSummary* summary);
+absl::Status FromJson(const Json& json, BudgetReport* budget);
+
+}  // namespace ponder
+
+#endif  // PONDER_RUNDIR_RECORDS_H_

@@ -1,0 +1,59 @@
+// Names every file of a run directory (docs/run_directory.md), so the
+// learner that writes one and the commands that read it never spell a name
+// twice.
+//
+//   RunDirectory run("runs/cartpole-8");
+//   std::string summary = run.summary();             // runs/.../summary.json
+//   std::string at_30s = run.IntermediateCheckpoint(30);
+//   for (const CheckpointFile& c : run.ListCheckpoints()) { ... }
+#ifndef PONDER_RUNDIR_RUN_DIRECTORY_H_
+#define PONDER_RUNDIR_RUN_DIRECTORY_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ponder {
+
+// An intermediate checkpoint and the states file kept beside it.
+struct CheckpointFile {
+  double seconds = 0.0;     // into the budget
+  std::string path;         // checkpoints/t<seconds>.bin
+  std::string states_path;  // checkpoints/t<seconds>.states.csv
+};
+
+class RunDirectory {
+ public:
+  explicit RunDirectory(std::string dir) : dir_(std::move(dir)) {}
+
+  const std::string& dir() const { return dir_; }
+  std::string config() const { return Path("config.json"); }
+  std::string progress() const { return Path("progress.json"); }
+  std::string episodes() const { return Path("episodes.csv"); }
+  std::string learner() const { return Path("learner.csv"); }
+  std::string budget() const { return Path("budget.json"); }
+  std::string summary() const { return Path("summary.json"); }
+  // The endpoint the learner bound, for a launcher that let it pick a port.
+  std::string endpoint() const { return Path("endpoint"); }
+  // The network at the end of the run.
+  std::string final_checkpoint() const { return Path("checkpoint.bin"); }
+  std::string checkpoints() const { return Path("checkpoints"); }
+  std::string logs() const { return Path("logs"); }
+  std::string log(const std::string& process) const {
+    return Path("logs/" + process + ".log");
+  }
+
+  // checkpoints/t<seconds>.bin and the states file beside it.
+  CheckpointFile IntermediateCheckpoint(int64_t seconds) const;
+  // The intermediate checkpoints present, by time into the budget.
+  std::vector<CheckpointFile> ListCheckpoints() const;
+
+ private:
+  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
+
+  std::string dir_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_RUNDIR_RUN_DIRECTORY_H_
