@@ -13,6 +13,7 @@
 #include "cli/subcommand.h"
 #include "common/clock.h"
 #include "proto/ponder.pb.h"
+#include "rundir/records.h"
 #include "transport/convert.h"
 #include "transport/socket.h"
 
@@ -61,7 +62,7 @@ int RunProbeMain(const std::vector<char*>& args) {
     std::printf(
         "learner at %s: %s, %d/%d actors, %.1f/%.0f s, weights version %llu, "
         "%lld episodes\n",
-        endpoint->c_str(), pong.state().c_str(), pong.actors_joined(),
+        endpoint->c_str(), RunStateName(pong.state()), pong.actors_joined(),
         pong.actors_expected(), pong.time_s(), pong.budget_s(),
         static_cast<unsigned long long>(pong.weights_version()),
         static_cast<long long>(pong.episodes()));

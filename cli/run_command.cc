@@ -17,8 +17,9 @@
 #include "cli/subcommand.h"
 #include "common/status_macros.h"
 #include "experiment/interrupt.h"
-#include "experiment/run_files.h"
+#include "experiment/progress_view.h"
 #include "experiment/run_launcher.h"
+#include "rundir/run_reader.h"
 
 namespace ponder::cli {
 namespace {

@@ -23,6 +23,14 @@ const char* ScheduleName(Schedule schedule) {
   return schedule == Schedule::kSync ? "sync" : "async";
 }
 
+absl::StatusOr<Schedule> ParseSchedule(absl::string_view name) {
+  for (Schedule schedule : {Schedule::kSync, Schedule::kAsync}) {
+    if (name == ScheduleName(schedule)) return schedule;
+  }
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown schedule '", name, "' (sync or async)"));
+}
+
 absl::Status ExperimentConfig::Validate() const {
   if (env.name.empty()) return Refuse("env", "an environment name", "''");
   if (n_mcts < 1) return Refuse("n_mcts", ">= 1", absl::StrCat(n_mcts));

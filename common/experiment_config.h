@@ -31,6 +31,8 @@ namespace ponder {
 
 enum class Schedule { kSync, kAsync };
 const char* ScheduleName(Schedule schedule);
+// "sync" or "async"; InvalidArgument naming the text otherwise.
+absl::StatusOr<Schedule> ParseSchedule(absl::string_view name);
 
 // One named setting as text, e.g. {"n_mcts", "8"}.
 using Setting = std::pair<std::string, std::string>;

@@ -18,6 +18,12 @@ inline uint64_t MixSeed(uint64_t seed, uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// The learner's streams, far from the actors' (actor i draws from streams
+// 2i and 2i + 1): network initialisation and replay shuffling must not share
+// one.
+inline constexpr uint64_t kLearnerNetworkStream = uint64_t{1} << 62;
+inline constexpr uint64_t kLearnerReplayStream = kLearnerNetworkStream + 1;
+
 }  // namespace ponder
 
 #endif  // PONDER_COMMON_SEED_MIX_H_

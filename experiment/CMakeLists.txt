@@ -1,11 +1,14 @@
 # Running experiments: child processes, `ponder run`'s launcher and progress
 # display, sweeps over n_mcts and seeds, their tables and figures.
 
-# plot/plot_sweep.py is compiled in, so `ponder plot` needs no source tree.
+# plot/plot_sweep.py and plot/run_files.py are compiled in, so `ponder plot`
+# needs no source tree.
 set(PONDER_PLOT_SCRIPT_SOURCE ${CMAKE_SOURCE_DIR}/plot/plot_sweep.py)
+set(PONDER_RUN_FILES_SOURCE ${CMAKE_SOURCE_DIR}/plot/run_files.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PONDER_PLOT_SCRIPT_SOURCE})
+             ${PONDER_PLOT_SCRIPT_SOURCE} ${PONDER_RUN_FILES_SOURCE})
 file(READ ${PONDER_PLOT_SCRIPT_SOURCE} PONDER_PLOT_SCRIPT)
+file(READ ${PONDER_RUN_FILES_SOURCE} PONDER_RUN_FILES_MODULE)
 configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
                @ONLY)
 
@@ -17,7 +20,6 @@ add_library(ponder_experiment
   policy_entropy.cc
   progress_view.cc
   status_line.cc
-  run_files.cc
   run_launcher.cc
   sweep_report.cc
   sweep_runner.cc
@@ -25,5 +27,5 @@ add_library(ponder_experiment
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 )
 target_link_libraries(ponder_experiment PUBLIC
-  ponder_common ponder_net absl::status absl::statusor absl::strings
+  ponder_common ponder_net ponder_rundir absl::status absl::statusor absl::strings
   absl::str_format)

@@ -14,8 +14,9 @@
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/plot_script.h"
-#include "experiment/run_files.h"
 #include "experiment/sweep_spec.h"
+#include "rundir/run_directory.h"
+#include "rundir/run_reader.h"
 
 namespace ponder {
 namespace {
@@ -23,24 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMatplotlibMissing = 3;  // plot_sweep.py's exit code
-
-// checkpoints/t<SECONDS>.bin of a run, by time into the budget.
-std::vector<std::pair<double, std::string>> ListCheckpoints(
-    const std::string& run_dir) {
-  std::vector<std::pair<double, std::string>> found;
-  std::error_code error;
-  for (const fs::directory_entry& entry :
-       fs::directory_iterator(run_dir + "/checkpoints", error)) {
-    const std::string name = entry.path().filename().string();
-    double seconds = 0;
-    if (name.size() > 5 && name[0] == 't' && name.ends_with(".bin") &&
-        absl::SimpleAtod(name.substr(1, name.size() - 5), &seconds)) {
-      found.push_back({seconds, entry.path().string()});
-    }
-  }
-  std::sort(found.begin(), found.end());
-  return found;
-}
 
 // Up to `count` entries spread evenly, always keeping the first and last.
 template <typename T>
@@ -75,20 +58,22 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
       const std::string run_dir =
           sweep_dir + "/runs/" + SweepRun{n_mcts, seed}.Name();
       if (!RunFinished(run_dir)) continue;
-      for (const auto& [seconds, path] :
-           Spread(ListCheckpoints(run_dir), options.entropy_checkpoints)) {
-        PONDER_ASSIGN_OR_RETURN(EntropyGrid grid,
-                                ComputeEntropyGrid(path, options.grid));
+      for (const CheckpointFile& checkpoint :
+           Spread(RunDirectory(run_dir).ListCheckpoints(),
+                  options.entropy_checkpoints)) {
+        const double seconds = checkpoint.seconds;
+        PONDER_ASSIGN_OR_RETURN(
+            EntropyGrid grid,
+            ComputeEntropyGrid(checkpoint.path, options.grid));
         const std::string file =
             absl::StrFormat("entropy_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
         PONDER_RETURN_IF_ERROR(
             WriteFileAtomically(data_dir + "/" + file, EntropyGridCsv(grid)));
         // The states visited up to this checkpoint, when the learner kept
-        // them (checkpoints/t<S>.states.csv beside t<S>.bin).
+        // them.
         std::string states_file;
-        const std::string states_path =
-            path.substr(0, path.size() - 4) + ".states.csv";
-        if (absl::StatusOr<std::string> states = ReadFile(states_path);
+        if (absl::StatusOr<std::string> states =
+                ReadFile(checkpoint.states_path);
             states.ok()) {
           states_file =
               absl::StrFormat("states_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
@@ -129,6 +114,8 @@ absl::StatusOr<std::vector<std::string>> MakeFigures(
   }
   const std::string script = figures + "/plot_sweep.py";
   PONDER_RETURN_IF_ERROR(WriteFileAtomically(script, kPlotSweepScript));
+  PONDER_RETURN_IF_ERROR(
+      WriteFileAtomically(figures + "/run_files.py", kRunFilesModule));
   const std::string log = sweep_dir + "/logs/plot.log";
   PONDER_ASSIGN_OR_RETURN(
       ChildProcess python,

@@ -1,12 +1,14 @@
-// The figure script plot/plot_sweep.py, compiled into the binary so that
-// `ponder plot` works from any copy of `ponder` (experiment/figures.h writes
-// it next to the figures it makes and runs it).
+// The figure script plot/plot_sweep.py and the module of run-directory names
+// it imports (plot/run_files.py), compiled into the binary so that `ponder
+// plot` works from any copy of `ponder` (experiment/figures.h writes both
+// next to the figures it makes and runs the script).
 #ifndef PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 #define PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 
 namespace ponder {
 
 extern const char kPlotSweepScript[];
+extern const char kRunFilesModule[];
 
 }  // namespace ponder
 

@@ -5,35 +5,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "common/status_macros.h"
 
 namespace ponder {
-
-absl::StatusOr<RunProgress> ParseRunProgress(const Json& json) {
-  RunProgress progress;
-  PONDER_ASSIGN_OR_RETURN(progress.state, JsonGet<std::string>(json, "state"));
-  PONDER_ASSIGN_OR_RETURN(progress.time_s, JsonGet<double>(json, "time_s"));
-  PONDER_ASSIGN_OR_RETURN(progress.budget_s, JsonGet<double>(json, "budget_s"));
-  // The rest is optional: a missing or mistyped field keeps its default.
-  if (absl::StatusOr<std::string> kind =
-          JsonGet<std::string>(json, "budget_kind");
-      kind.ok()) {
-    progress.budget_kind = *std::move(kind);
-  }
-  progress.episodes = JsonGet<int64_t>(json, "episodes").value_or(0);
-  if (absl::StatusOr<double> mean = JsonGet<double>(json, "recent_mean_return");
-      mean.ok()) {
-    progress.recent_mean_return = *mean;
-  }
-  progress.traces_per_s = JsonGet<double>(json, "traces_per_s").value_or(0);
-  progress.updates_per_s = JsonGet<double>(json, "updates_per_s").value_or(0);
-  progress.weights_version =
-      JsonGet<int64_t>(json, "weights_version").value_or(0);
-  progress.actors_joined = JsonGet<int>(json, "actors_joined").value_or(0);
-  progress.actors_expected = JsonGet<int>(json, "actors_expected").value_or(0);
-  return progress;
-}
-
 std::string ProgressBar(double fraction, int width) {
   if (!std::isfinite(fraction)) fraction = 0.0;
   fraction = std::clamp(fraction, 0.0, 1.0);
@@ -52,10 +25,10 @@ std::string HumanRate(double value) {
 std::string FormatProgressLine(const RunProgress& progress, int bar_width) {
   const double fraction =
       progress.budget_s > 0 ? progress.time_s / progress.budget_s : 0.0;
-  std::string line =
-      absl::StrFormat("%s %6.1f/%g s %s", ProgressBar(fraction, bar_width),
-                      progress.time_s, progress.budget_s, progress.budget_kind);
-  if (progress.state == "waiting_for_actors") {
+  std::string line = absl::StrFormat(
+      "%s %6.1f/%g s %s", ProgressBar(fraction, bar_width), progress.time_s,
+      progress.budget_s, BudgetKindName(progress.budget_kind));
+  if (progress.state == proto::RUN_STATE_WAITING_FOR_ACTORS) {
     absl::StrAppend(&line, " | waiting for actors ", progress.actors_joined,
                     "/", progress.actors_expected);
     return line;
@@ -67,9 +40,28 @@ std::string FormatProgressLine(const RunProgress& progress, int bar_width) {
                   " | ", HumanRate(progress.traces_per_s), " traces/s | ",
                   HumanRate(progress.updates_per_s), " updates/s | weights v",
                   progress.weights_version);
-  if (progress.state != "running")
-    absl::StrAppend(&line, " | ", progress.state);
+  if (progress.state != proto::RUN_STATE_RUNNING) {
+    absl::StrAppend(&line, " | ", RunStateName(progress.state));
+  }
   return line;
+}
+
+std::string FormatRunSummary(const RunSummary& s) {
+  return absl::StrFormat(
+      "%s n_mcts=%d seed=%d (%s, %g s %s budget): %s\n"
+      "  final performance %s (mean return of the %d episodes in the last "
+      "15%% of the budget)\n"
+      "  %d episodes (+%d unfinished), %d real steps, %d traces, %d updates, "
+      "weights v%d\n"
+      "  samples received %d, dropped %d; bad messages %d; overshoot %.3f s\n",
+      s.env, s.n_mcts, s.seed, ScheduleName(s.schedule), s.budget_s,
+      BudgetKindName(s.budget_kind), s.finished ? "finished" : "NOT finished",
+      s.final_performance.has_value()
+          ? absl::StrFormat("%.2f", *s.final_performance)
+          : std::string("n/a"),
+      s.final_window_episodes, s.episodes, s.unfinished_episodes, s.real_steps,
+      s.traces, s.updates, s.weights_version, s.samples_received,
+      s.samples_dropped, s.bad_messages, s.overshoot_s);
 }
 
 }  // namespace ponder

@@ -11,13 +11,14 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/file_util.h"
-#include "common/json.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/free_port.h"
 #include "experiment/interrupt.h"
 #include "experiment/progress_view.h"
 #include "experiment/status_line.h"
+#include "rundir/run_directory.h"
+#include "rundir/run_reader.h"
 
 namespace ponder {
 namespace {
@@ -30,17 +31,13 @@ constexpr int kBarWidth = 24;
 class ProgressDisplay {
  public:
   explicit ProgressDisplay(const RunLaunchOptions& options)
-      : path_(options.out_dir + "/progress.json"),
+      : run_dir_(options.out_dir),
         line_(options.display, options.rewrite_line,
               options.plain_line_every_s) {}
 
   void Update() {
-    absl::StatusOr<std::string> text = ReadFile(path_);
-    if (!text.ok()) return;  // not written yet
-    absl::StatusOr<Json> json = ParseJson(*text);
-    if (!json.ok()) return;
-    absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
-    if (!progress.ok()) return;
+    absl::StatusOr<RunProgress> progress = ReadRunProgress(run_dir_);
+    if (!progress.ok()) return;  // not written yet
     line_.Show(FormatProgressLine(*progress, kBarWidth),
                /*force=*/progress->state != last_state_);
     last_state_ = progress->state;
@@ -50,9 +47,9 @@ class ProgressDisplay {
   void Say(const std::string& message) { line_.Say(message); }
 
  private:
-  std::string path_;
+  std::string run_dir_;
   StatusLine line_;
-  std::string last_state_;
+  std::optional<proto::RunState> last_state_;
 };
 
 absl::Status ChildFailed(ChildProcess& child, int code) {
@@ -76,7 +73,8 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     return absl::InvalidArgumentError(
         absl::StrCat("--actors must be at least 1, got ", options.actors));
   }
-  const std::string logs = options.out_dir + "/logs";
+  const RunDirectory run(options.out_dir);
+  const std::string logs = run.logs();
   std::error_code error;
   std::filesystem::create_directories(logs, error);
   if (error) {
@@ -91,11 +89,10 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
       absl::StrCat("--actors=", options.actors), "--out=" + options.out_dir};
   learner_argv.insert(learner_argv.end(), options.experiment_args.begin(),
                       options.experiment_args.end());
-  PONDER_ASSIGN_OR_RETURN(
-      ChildProcess learner,
-      ChildProcess::Spawn({.argv = learner_argv,
-                           .log_path = logs + "/learner.log",
-                           .name = "learner"}));
+  PONDER_ASSIGN_OR_RETURN(ChildProcess learner,
+                          ChildProcess::Spawn({.argv = learner_argv,
+                                               .log_path = run.log("learner"),
+                                               .name = "learner"}));
   std::vector<ChildProcess> actors;
   for (int i = 0; i < options.actors; ++i) {
     const std::string name = absl::StrCat("actor-", i);
@@ -105,7 +102,7 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     argv.insert(argv.end(), options.experiment_args.begin(),
                 options.experiment_args.end());
     absl::StatusOr<ChildProcess> actor = ChildProcess::Spawn(
-        {.argv = argv, .log_path = logs + "/" + name + ".log", .name = name});
+        {.argv = argv, .log_path = run.log(name), .name = name});
     if (!actor.ok()) {
       learner.Stop(options.learner_report_grace_s);
       StopAll(actors, 1.0);

@@ -7,6 +7,7 @@
 #include "absl/strings/str_format.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
+#include "rundir/run_reader.h"
 
 namespace ponder {
 namespace {
@@ -15,14 +16,22 @@ std::string Optional(const std::optional<double>& value, const char* format) {
   return value.has_value() ? absl::StrFormat(format, *value) : std::string("");
 }
 
-void AddSplit(const TimeSplit& from, double weight, TimeSplit* to) {
-  to->plan += weight * from.plan;
-  to->act += weight * from.act;
-  to->learn += weight * from.learn;
-  to->messaging += weight * from.messaging;
-  to->waiting += weight * from.waiting;
-  to->other += weight * from.other;
-  to->total += weight * from.total;
+void AddSplit(const CategorySeconds& from, double weight, CategorySeconds* to) {
+  for (int i = 0; i < kNumTimeCategories; ++i) {
+    to->seconds[i] += weight * from.seconds[i];
+  }
+}
+
+// The run's total ledger in the clock its budget charges.
+CategorySeconds ChargedSplit(const BudgetReport& budget) {
+  switch (budget.kind) {
+    case BudgetKind::kCpu:
+      return budget.total.cpu;
+    case BudgetKind::kModeled:
+      return budget.total.modeled.value_or(CategorySeconds());
+    default:
+      return budget.total.wall;
+  }
 }
 
 std::string Share(double part, double total) {
@@ -43,12 +52,10 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     record.run = run;
     record.dir = dir;
     PONDER_ASSIGN_OR_RETURN(record.summary, ReadRunSummary(path));
-    PONDER_ASSIGN_OR_RETURN(record.split,
-                            ReadTimeSplit(path, record.summary.budget_kind));
-    PONDER_ASSIGN_OR_RETURN(TimeSplit wall, ReadTimeSplit(path, "wall"));
-    PONDER_ASSIGN_OR_RETURN(TimeSplit cpu, ReadTimeSplit(path, "cpu"));
-    record.real_wall_s = wall.total;
-    record.real_cpu_s = cpu.total;
+    PONDER_ASSIGN_OR_RETURN(BudgetReport budget, ReadBudgetReport(path));
+    record.split = ChargedSplit(budget);
+    record.real_wall_s = budget.total.wall.Total();
+    record.real_cpu_s = budget.total.cpu.Total();
     records.push_back(std::move(record));
   }
   return records;
@@ -129,10 +136,13 @@ absl::Status WriteSweepCsv(const std::string& path,
             s.final_window_episodes, s.episodes, s.unfinished_episodes,
             s.real_steps, s.traces, s.updates, s.weights_version,
             s.samples_dropped, s.bad_messages, s.overshoot_s, s.budget_s,
-            s.budget_kind),
-        absl::StrFormat("%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", r.split.plan,
-                        r.split.act, r.split.learn, r.split.messaging,
-                        r.split.waiting, r.split.other, r.split.total, r.dir));
+            BudgetKindName(s.budget_kind)),
+        absl::StrFormat(
+            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n",
+            r.split[TimeCategory::kPlan], r.split[TimeCategory::kAct],
+            r.split[TimeCategory::kLearn], r.split[TimeCategory::kMessaging],
+            r.split[TimeCategory::kWaiting], r.split[TimeCategory::kOther],
+            r.split.Total(), r.dir));
   }
   return WriteFileAtomically(path, text);
 }
@@ -184,14 +194,18 @@ absl::Status WriteResultsMarkdown(const std::string& path,
       "real wall s | real CPU s |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n");
   for (const BudgetRow& row : rows) {
-    const TimeSplit& s = row.mean_split;
-    absl::StrAppend(
-        &text, "| ", row.n_mcts, " | ", Share(s.plan, s.total), " | ",
-        Share(s.act, s.total), " | ", Share(s.learn, s.total), " | ",
-        Share(s.messaging, s.total), " | ", Share(s.waiting, s.total), " | ",
-        Share(s.other, s.total), " | ", absl::StrFormat("%.1f", s.total), " | ",
-        absl::StrFormat("%.1f", row.mean_real_wall_s), " | ",
-        absl::StrFormat("%.1f", row.mean_real_cpu_s), " |\n");
+    const CategorySeconds& split = row.mean_split;
+    const double total = split.Total();
+    absl::StrAppend(&text, "| ", row.n_mcts, " | ",
+                    Share(split[TimeCategory::kPlan], total), " | ",
+                    Share(split[TimeCategory::kAct], total), " | ",
+                    Share(split[TimeCategory::kLearn], total), " | ",
+                    Share(split[TimeCategory::kMessaging], total), " | ",
+                    Share(split[TimeCategory::kWaiting], total), " | ",
+                    Share(split[TimeCategory::kOther], total), " | ",
+                    absl::StrFormat("%.1f", total), " | ",
+                    absl::StrFormat("%.1f", row.mean_real_wall_s), " | ",
+                    absl::StrFormat("%.1f", row.mean_real_cpu_s), " |\n");
   }
   absl::StrAppend(&text,
                   "\n## Runs\n\n| run | n_mcts | seed | final performance | "

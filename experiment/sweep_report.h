@@ -17,8 +17,9 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "experiment/run_files.h"
+#include "common/time_ledger.h"
 #include "experiment/sweep_spec.h"
+#include "rundir/records.h"
 
 namespace ponder {
 
@@ -26,7 +27,9 @@ struct RunRecord {
   SweepRun run;
   std::string dir;  // relative to the sweep directory, e.g. "runs/n8-s1"
   RunSummary summary;
-  TimeSplit split;  // in the clock the budget charges (wall, cpu, modeled)
+  // Seconds per category, over all processes, in the clock the budget
+  // charges (wall, cpu, modeled).
+  CategorySeconds split;
   // What the run cost in reality, over all its processes (results.md only:
   // sweep.csv stays a function of the settings under a modeled budget).
   double real_wall_s = 0.0;
@@ -43,7 +46,7 @@ struct BudgetRow {
   int runs_with_final = 0;
   double mean_episodes = 0.0;
   double mean_real_steps = 0.0;
-  TimeSplit mean_split;  // seconds per run
+  CategorySeconds mean_split;  // seconds per run
   double mean_real_wall_s = 0.0;
   double mean_real_cpu_s = 0.0;
   bool best = false;  // highest mean_final of the table

@@ -16,12 +16,11 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/file_util.h"
-#include "common/json.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/interrupt.h"
-#include "experiment/run_files.h"
 #include "experiment/status_line.h"
+#include "rundir/run_reader.h"
 
 namespace ponder {
 namespace {
@@ -53,14 +52,9 @@ struct ActiveRun {
 
 // "12.3/20 s" from the run's progress.json, or "starting".
 std::string RunPosition(const std::string& dir) {
-  absl::StatusOr<std::string> text = ReadFile(dir + "/progress.json");
-  if (!text.ok()) return "starting";
-  absl::StatusOr<Json> json = ParseJson(*text);
-  if (!json.ok()) return "starting";
-  absl::StatusOr<double> time = JsonGet<double>(*json, "time_s");
-  absl::StatusOr<double> budget = JsonGet<double>(*json, "budget_s");
-  if (!time.ok() || !budget.ok()) return "starting";
-  return absl::StrFormat("%.0f/%g s", *time, *budget);
+  absl::StatusOr<RunProgress> progress = ReadRunProgress(dir);
+  if (!progress.ok()) return "starting";
+  return absl::StrFormat("%.0f/%g s", progress->time_s, progress->budget_s);
 }
 
 }  // namespace

@@ -93,4 +93,17 @@ add_test(NAME container_signal_test
 set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200)
 ponder_test(validation_test transport/validation_test.cc
-  LIBS ponder_transport)
+  transport/sample_batch_test.cc LIBS ponder_transport)
+
+# The run directory's library: records, CSV rows, writer and reader.
+ponder_test(rundir_test rundir/records_test.cc rundir/csv_rows_test.cc
+  rundir/run_writer_test.cc rundir/python_names_test.cc LIBS ponder_rundir)
+target_compile_definitions(rundir_test PRIVATE
+  PONDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The learner's session and its parts, and the actor's link to it, driven
+# over inproc:// sockets with a simulated clock.
+ponder_test(learner_session_test learner/learner_session_test.cc
+  learner/actor_roster_test.cc learner/run_statistics_test.cc
+  LIBS ponder_learner_process)
+ponder_test(learner_link_test actor/learner_link_test.cc
+  LIBS ponder_actor_process)

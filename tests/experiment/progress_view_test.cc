@@ -9,20 +9,19 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-RunProgress Parse(const std::string& text) {
-  absl::StatusOr<Json> json = ParseJson(text);
-  EXPECT_TRUE(json.ok());
-  absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
-  EXPECT_TRUE(progress.ok()) << progress.status();
-  return progress.ok() ? *progress : RunProgress();
-}
-
 TEST(ProgressViewTest, LineShowsEveryField) {
-  RunProgress progress = Parse(
-      R"({"time_s": 30, "budget_s": 60, "budget_kind": "cpu", "episodes": 40,
-          "recent_mean_return": 120.5, "traces_per_s": 51000,
-          "updates_per_s": 900, "weights_version": 41, "actors_joined": 1,
-          "actors_expected": 1, "state": "running"})");
+  RunProgress progress;
+  progress.time_s = 30;
+  progress.budget_s = 60;
+  progress.budget_kind = BudgetKind::kCpu;
+  progress.episodes = 40;
+  progress.recent_mean_return = 120.5;
+  progress.traces_per_s = 51000;
+  progress.updates_per_s = 900;
+  progress.weights_version = 41;
+  progress.actors_joined = 1;
+  progress.actors_expected = 1;
+  progress.state = proto::RUN_STATE_RUNNING;
   const std::string line = FormatProgressLine(progress, 10);
   EXPECT_THAT(line, HasSubstr(ProgressBar(0.5, 10)));
   EXPECT_THAT(line, HasSubstr("cpu"));
@@ -31,25 +30,36 @@ TEST(ProgressViewTest, LineShowsEveryField) {
   EXPECT_THAT(line, HasSubstr(HumanRate(51000) + " traces/s"));
   EXPECT_THAT(line, HasSubstr("900 updates/s"));
   EXPECT_THAT(line, HasSubstr("v41"));
+  EXPECT_THAT(line, Not(HasSubstr("running")));
+  progress.state = proto::RUN_STATE_FINISHING;
+  EXPECT_THAT(FormatProgressLine(progress, 10), HasSubstr("| finishing"));
 }
 
-TEST(ProgressViewTest, WaitingShowsActorsAndNullReturnIsADash) {
-  RunProgress waiting = Parse(
-      R"({"time_s": 0, "budget_s": 60, "recent_mean_return": null,
-          "actors_joined": 1, "actors_expected": 3,
-          "state": "waiting_for_actors"})");
-  EXPECT_FALSE(waiting.recent_mean_return.has_value());
+TEST(ProgressViewTest, WaitingShowsActorsAndNoReturnIsADash) {
+  RunProgress waiting;
+  waiting.budget_s = 60;
+  waiting.actors_joined = 1;
+  waiting.actors_expected = 3;
+  waiting.state = proto::RUN_STATE_WAITING_FOR_ACTORS;
   EXPECT_THAT(FormatProgressLine(waiting, 10), HasSubstr("1/3"));
-  waiting.state = "running";
+  waiting.state = proto::RUN_STATE_RUNNING;
   EXPECT_THAT(FormatProgressLine(waiting, 10), HasSubstr("return -"));
 }
 
-TEST(ProgressViewTest, MissingStateIsAnError) {
-  absl::StatusOr<Json> json = ParseJson(R"({"time_s": 1, "budget_s": 2})");
-  ASSERT_TRUE(json.ok());
-  absl::StatusOr<RunProgress> progress = ParseRunProgress(*json);
-  ASSERT_FALSE(progress.ok());
-  EXPECT_THAT(progress.status().message(), HasSubstr("state"));
+TEST(ProgressViewTest, SummarySaysWhetherTheRunFinished) {
+  RunSummary summary;
+  summary.env = "cartpole";
+  summary.n_mcts = 8;
+  summary.schedule = Schedule::kAsync;
+  summary.final_performance = 99.5;
+  const std::string finished_not = FormatRunSummary(summary);
+  EXPECT_THAT(finished_not, HasSubstr("NOT finished"));
+  EXPECT_THAT(finished_not, HasSubstr("async"));
+  EXPECT_THAT(finished_not, HasSubstr("99.50"));
+  summary.finished = true;
+  summary.final_performance.reset();
+  EXPECT_THAT(FormatRunSummary(summary), Not(HasSubstr("NOT")));
+  EXPECT_THAT(FormatRunSummary(summary), HasSubstr("n/a"));
 }
 
 TEST(ProgressBarTest, FillsInProportionAndClamps) {

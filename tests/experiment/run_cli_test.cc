@@ -7,7 +7,7 @@
 #include "common/file_util.h"
 #include "common/json.h"
 #include "experiment/child_process.h"
-#include "experiment/run_files.h"
+#include "rundir/run_reader.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/experiment/ponder_process.h"

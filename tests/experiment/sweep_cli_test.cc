@@ -10,7 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "common/file_util.h"
-#include "experiment/run_files.h"
+#include "rundir/run_reader.h"
 #include "experiment/sweep_report.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -243,7 +243,7 @@ TEST(SweepPresetTest, ThePresetsModeledBudgetGivesWayToAGivenKind) {
     ASSERT_EQ(result.exit_code, 0) << result.output;
     absl::StatusOr<RunSummary> summary = ReadRunSummary(out + "/runs/n2-s1");
     ASSERT_TRUE(summary.ok()) << summary.status();
-    EXPECT_EQ(summary->budget_kind, kind);
+    EXPECT_EQ(BudgetKindName(summary->budget_kind), kind);
     EXPECT_DOUBLE_EQ(summary->budget_s, 1.0);  // 500 s x 0.002
   }
 }

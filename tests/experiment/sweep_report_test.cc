@@ -15,8 +15,8 @@ RunRecord Record(int n_mcts, int seed, std::optional<double> final_value,
   record.summary.final_performance = final_value;
   record.summary.episodes = episodes;
   record.summary.real_steps = 10 * episodes;
-  record.split.plan = episodes;
-  record.split.total = 2 * episodes;
+  record.split[TimeCategory::kPlan] = episodes;
+  record.split[TimeCategory::kOther] = episodes;
   return record;
 }
 
@@ -42,7 +42,7 @@ TEST(AggregateByBudgetTest, GroupsByNmctsAndMarksTheBest) {
   EXPECT_DOUBLE_EQ(*rows[0].mean_final, 15.0);
   EXPECT_DOUBLE_EQ(rows[0].mean_episodes, 200.0);
   EXPECT_DOUBLE_EQ(rows[0].mean_real_steps, 2000.0);
-  EXPECT_DOUBLE_EQ(rows[0].mean_split.plan, 200.0);
+  EXPECT_DOUBLE_EQ(rows[0].mean_split[TimeCategory::kPlan], 200.0);
   // A run without episodes in the final window is left out of the mean.
   EXPECT_EQ(rows[1].runs, 2);
   EXPECT_EQ(rows[1].runs_with_final, 1);

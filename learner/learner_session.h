@@ -1,0 +1,127 @@
+// The learner's conversation with its actors and the budget loop around it
+// (the protocol is described once, in proto/ponder.proto): it admits actors,
+// hands them weights, starts the budget once config.actors hold weights,
+// takes their batches into training, stops them at the deadline and writes
+// the run directory as it goes.
+//
+//   LearnerSession session(config, options, parts, interrupted);
+//   PONDER_RETURN_IF_ERROR(session.Begin());
+//   while (!session.done()) PONDER_RETURN_IF_ERROR(session.Step());
+//   PONDER_RETURN_IF_ERROR(session.Finish());
+//
+// Everything it touches is passed in (LearnerParts), so a test drives it
+// message by message over an inproc:// socket with a SimulatedClock.
+// Bad messages are logged, counted and dropped.
+#ifndef PONDER_LEARNER_LEARNER_SESSION_H_
+#define PONDER_LEARNER_LEARNER_SESSION_H_
+
+#include <optional>
+#include <string>
+
+#include "absl/functional/function_ref.h"
+#include "absl/status/status.h"
+#include "common/clock.h"
+#include "common/deadline.h"
+#include "common/experiment_config.h"
+#include "common/time_ledger.h"
+#include "costs/cost_profile.h"
+#include "learner/actor_roster.h"
+#include "learner/run_statistics.h"
+#include "learner/training_schedule.h"
+#include "proto/ponder.pb.h"
+#include "rundir/run_writer.h"
+#include "transport/socket.h"
+#include "transport/wire_shape.h"
+
+namespace ponder {
+
+struct LearnerOptions {
+  std::string bind;     // required, e.g. "tcp://127.0.0.1:5555"
+  std::string out_dir;  // required: the run directory
+  double progress_every_s = 0.5;
+  // After Stop, how long actors get to send their final ledgers.
+  double stop_grace_s = 3.0;
+  // Largest number of async updates between two looks at the inbox.
+  int updates_per_poll = 8;
+};
+
+// What a session works with; the pointers must outlive it.
+struct LearnerParts {
+  Clock* clock = nullptr;
+  Socket* socket = nullptr;  // a bound ROUTER
+  RunWriter* writer = nullptr;
+  TrainingSchedule* training = nullptr;
+  WireShape shape;
+  // Modeled budgets: the profile's name and its rates for this run.
+  std::optional<std::string> cost_profile;
+  ChargeRates rates;
+};
+
+class LearnerSession {
+ public:
+  LearnerSession(const ExperimentConfig& config, const LearnerOptions& options,
+                 const LearnerParts& parts,
+                 absl::FunctionRef<bool()> interrupted);
+
+  // Writes the first progress.json.
+  absl::Status Begin();
+  // One turn: the inbox (briefly waiting when idle), the budget, async
+  // training, checkpoints and progress.
+  absl::Status Step();
+  bool done() const { return state_ == proto::RUN_STATE_DONE; }
+  // The final checkpoint, budget.json, summary.json and progress.json.
+  absl::Status Finish();
+  // Marks the run failed in progress.json.
+  void Fail();
+
+  proto::RunState state() const { return state_; }
+  const RunStatistics& statistics() const { return stats_; }
+  uint64_t weights_version() const { return weights_version_; }
+  double overshoot_s() const;
+
+ private:
+  absl::Status Handle(const RawMessage& raw);
+  absl::Status OnHello(const std::string& peer, const proto::Hello& hello);
+  absl::Status OnSamples(const std::string& peer, ActorEntry* actor,
+                         const proto::SampleBatch& batch);
+  void OnLedgerReport(ActorEntry* actor, const proto::LedgerReport& report);
+  // Answers a Hello of another protocol version with a Refusal, so that the
+  // actor learns why instead of timing out.
+  absl::Status RefuseOtherProtocol(const RawMessage& raw);
+  absl::Status SendTo(const std::string& peer, const proto::Envelope& envelope);
+  absl::Status SendWeights(const std::string& peer, ActorEntry* actor);
+  absl::Status Publish();
+  absl::Status TrainAsync();
+  absl::Status TrainOnEpisode();
+  void ChargeTraining();
+  void BeginFinishing(const std::string& reason);
+  absl::Status MaybeStartBudget();
+  absl::Status MaybeCheckpoint();
+  absl::Status WriteProgress(proto::RunState state);
+  proto::Envelope StartMessage() const;
+  proto::Envelope PongMessage(uint64_t nonce) const;
+  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
+  bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
+
+  const ExperimentConfig& config_;
+  const LearnerOptions& options_;
+  LearnerParts parts_;
+  absl::FunctionRef<bool()> interrupted_;
+  TimeLedger ledger_;
+  GlobalBudget budget_;
+  ActorRoster roster_;
+  RunStatistics stats_;
+
+  proto::RunState state_ = proto::RUN_STATE_WAITING_FOR_ACTORS;
+  uint64_t weights_version_ = 0;
+  proto::Envelope weights_message_;  // the newest weights, encoded once
+  double next_checkpoint_ = 0.0;
+  double next_progress_ = 0.0;
+  double finishing_since_ = 0.0;
+  double final_used_ = 0.0;
+  bool interrupted_run_ = false;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_LEARNER_LEARNER_SESSION_H_

@@ -1,0 +1,37 @@
+// The end-of-run records a learner writes: budget.json (where every
+// process's time went) and summary.json (what the run achieved).
+//
+//   RunReportInputs inputs{.config = config, .parts = parts, ...};
+//   PONDER_RETURN_IF_ERROR(writer->WriteBudget(MakeBudgetReport(inputs)));
+//   PONDER_RETURN_IF_ERROR(writer->WriteSummary(MakeRunSummary(inputs)));
+#ifndef PONDER_LEARNER_RUN_REPORT_H_
+#define PONDER_LEARNER_RUN_REPORT_H_
+
+#include <cstdint>
+
+#include "common/experiment_config.h"
+#include "common/time_ledger.h"
+#include "learner/actor_roster.h"
+#include "learner/learner_session.h"
+#include "learner/run_statistics.h"
+#include "rundir/records.h"
+
+namespace ponder {
+
+struct RunReportInputs {
+  const ExperimentConfig& config;
+  const LearnerParts& parts;
+  LedgerTotals ledger;  // the learner's own
+  const ActorRoster& roster;
+  const RunStatistics& stats;
+  uint64_t weights_version = 0;
+  double elapsed_s = 0.0;  // budget used when the run ended
+};
+
+BudgetReport MakeBudgetReport(const RunReportInputs& in);
+// Everything but `finished`, which only the session knows.
+RunSummary MakeRunSummary(const RunReportInputs& in);
+
+}  // namespace ponder
+
+#endif  // PONDER_LEARNER_RUN_REPORT_H_

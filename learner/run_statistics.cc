@@ -1,0 +1,42 @@
+#include "learner/run_statistics.h"
+
+namespace ponder {
+
+void RunStatistics::AddBatch(const proto::SampleBatch& batch, int64_t dropped) {
+  samples_received_ += batch.samples_size();
+  samples_dropped_ += dropped;
+  for (const proto::Sample& sample : batch.samples()) {
+    traces_ += sample.traces();
+  }
+}
+
+void RunStatistics::AddEpisode(double time_s, double total_return) {
+  ++episodes_;
+  recent_returns_.push_back(total_return);
+  if (recent_returns_.size() > kRecentEpisodes) recent_returns_.pop_front();
+  finished_returns_.emplace_back(time_s, total_return);
+}
+
+std::optional<double> RunStatistics::RecentMeanReturn() const {
+  if (recent_returns_.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (double r : recent_returns_) sum += r;
+  return sum / static_cast<double>(recent_returns_.size());
+}
+
+std::pair<std::optional<double>, int64_t> RunStatistics::FinalPerformance(
+    double budget_s) const {
+  const double window_start = (1.0 - kFinalWindow) * budget_s;
+  double sum = 0.0;
+  int64_t count = 0;
+  for (const auto& [time_s, total_return] : finished_returns_) {
+    if (time_s >= window_start) {
+      sum += total_return;
+      ++count;
+    }
+  }
+  if (count == 0) return {std::nullopt, 0};
+  return {sum / static_cast<double>(count), count};
+}
+
+}  // namespace ponder
