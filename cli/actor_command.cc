@@ -12,7 +12,7 @@
 #include "cli/connect_flag.h"
 #include "cli/experiment_flags.h"
 #include "cli/subcommand.h"
-#include "experiment/interrupt.h"
+#include "common/interrupt.h"
 
 ABSL_FLAG(std::string, actor_name, "",
           "A name for logs (default: hostname-pid); the learner assigns the "

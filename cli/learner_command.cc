@@ -10,7 +10,7 @@
 #include "cli/experiment_flags.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
-#include "experiment/interrupt.h"
+#include "common/interrupt.h"
 #include "learner/learner_process.h"
 
 ABSL_FLAG(std::string, bind, "tcp://*:5555",

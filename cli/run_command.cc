@@ -15,8 +15,8 @@
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
+#include "common/interrupt.h"
 #include "common/status_macros.h"
-#include "experiment/interrupt.h"
 #include "experiment/run_files.h"
 #include "experiment/run_launcher.h"
 

@@ -3,9 +3,11 @@ add_library(ponder_common
   deadline.cc
   experiment_config.cc
   file_util.cc
+  interrupt.cc
   json.cc
+  log.cc
   operation_counts.cc
   time_ledger.cc
 )
 target_link_libraries(ponder_common PUBLIC
-  absl::status absl::statusor absl::strings absl::span)
+  absl::status absl::statusor absl::strings absl::span absl::time)

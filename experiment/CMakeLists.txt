@@ -13,7 +13,6 @@ add_library(ponder_experiment
   child_process.cc
   figures.cc
   free_port.cc
-  interrupt.cc
   policy_entropy.cc
   progress_view.cc
   status_line.cc

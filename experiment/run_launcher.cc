@@ -11,11 +11,11 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/file_util.h"
+#include "common/interrupt.h"
 #include "common/json.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/free_port.h"
-#include "experiment/interrupt.h"
 #include "experiment/progress_view.h"
 #include "experiment/status_line.h"
 

@@ -16,10 +16,10 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/file_util.h"
+#include "common/interrupt.h"
 #include "common/json.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
-#include "experiment/interrupt.h"
 #include "experiment/run_files.h"
 #include "experiment/status_line.h"
 

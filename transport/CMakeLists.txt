@@ -1,7 +1,6 @@
 # The actor/learner transport: ZeroMQ sockets carrying validated Envelopes.
 add_library(ponder_transport
   convert.cc
-  log.cc
   socket.cc
   validation.cc
   wire_shape.cc

@@ -7,8 +7,8 @@
 // The handler only records that a signal arrived; the supervisor's poll loop
 // decides what to do. Children started with ChildProcess run in their own
 // process groups, so the terminal's Ctrl-C reaches only the supervisor.
-#ifndef PONDER_EXPERIMENT_INTERRUPT_H_
-#define PONDER_EXPERIMENT_INTERRUPT_H_
+#ifndef PONDER_COMMON_INTERRUPT_H_
+#define PONDER_COMMON_INTERRUPT_H_
 
 namespace ponder {
 
@@ -20,4 +20,4 @@ bool InterruptRequested();
 
 }  // namespace ponder
 
-#endif  // PONDER_EXPERIMENT_INTERRUPT_H_
+#endif  // PONDER_COMMON_INTERRUPT_H_

@@ -4,8 +4,8 @@
 //
 //   Log("learner", absl::StrCat("listening on ", endpoint));
 //   // 2026-12-13T14:55:01.123Z learner: listening on tcp://0.0.0.0:5555
-#ifndef PONDER_TRANSPORT_LOG_H_
-#define PONDER_TRANSPORT_LOG_H_
+#ifndef PONDER_COMMON_LOG_H_
+#define PONDER_COMMON_LOG_H_
 
 #include <string>
 
@@ -17,4 +17,4 @@ void Log(absl::string_view process, absl::string_view message);
 
 }  // namespace ponder
 
-#endif  // PONDER_TRANSPORT_LOG_H_
+#endif  // PONDER_COMMON_LOG_H_

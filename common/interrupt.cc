@@ -1,4 +1,4 @@
-#include "experiment/interrupt.h"
+#include "common/interrupt.h"
 
 #include <signal.h>
 
