@@ -16,7 +16,7 @@
 #include "actor/episode_player.h"
 #include "actor/episode_targets.h"
 #include "common/clock.h"
-#include "common/deadline.h"
+#include "common/global_budget.h"
 #include "common/log.h"
 #include "common/operation_counts.h"
 #include "common/seed_mix.h"

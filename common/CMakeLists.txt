@@ -1,8 +1,8 @@
 add_library(ponder_common
   clock.cc
-  deadline.cc
   experiment_config.cc
   file_util.cc
+  global_budget.cc
   interrupt.cc
   json.cc
   log.cc

@@ -23,8 +23,8 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "common/deadline.h"
 #include "common/env_config.h"
+#include "common/global_budget.h"
 #include "common/json.h"
 
 namespace ponder {

@@ -17,7 +17,7 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
-#include "common/deadline.h"
+#include "common/global_budget.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/operation_counts.h"

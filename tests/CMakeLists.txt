@@ -22,7 +22,7 @@ ponder_test(json_test common/json_test.cc LIBS ponder_common)
 ponder_test(file_util_test common/file_util_test.cc LIBS ponder_common)
 
 ponder_test(time_budget_test common/time_ledger_test.cc
-  common/deadline_test.cc common/experiment_config_test.cc
+  common/global_budget_test.cc common/experiment_config_test.cc
   LIBS ponder_common)
 
 ponder_test(cost_profile_test costs/cost_profile_test.cc

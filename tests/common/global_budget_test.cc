@@ -1,4 +1,4 @@
-#include "common/deadline.h"
+#include "common/global_budget.h"
 
 #include <cmath>
 

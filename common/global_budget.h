@@ -12,8 +12,8 @@
 //   budget.Start();
 //   Deadline deadline = Deadline::In(clock, budget.Remaining());
 //   while (!deadline.Passed()) { ... }
-#ifndef PONDER_COMMON_DEADLINE_H_
-#define PONDER_COMMON_DEADLINE_H_
+#ifndef PONDER_COMMON_GLOBAL_BUDGET_H_
+#define PONDER_COMMON_GLOBAL_BUDGET_H_
 
 #include <map>
 #include <string_view>
@@ -91,4 +91,4 @@ class GlobalBudget {
 
 }  // namespace ponder
 
-#endif  // PONDER_COMMON_DEADLINE_H_
+#endif  // PONDER_COMMON_GLOBAL_BUDGET_H_
