@@ -26,7 +26,6 @@
 //
 //   build/bench/search_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
-#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -37,6 +36,7 @@
 #include "actor/episode_environments.h"
 #include "agent/local_agent.h"
 #include "benchmark/benchmark.h"
+#include "common/clock.h"
 #include "common/status_macros.h"
 #include "costs/cost_profile.h"
 #include "envs/registry.h"
@@ -46,15 +46,6 @@
 
 namespace ponder {
 namespace {
-
-// Thread CPU time: the machine is shared, and wall time would charge other
-// processes' slices to whichever part happened to be running.
-double Now() {
-  timespec now;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) +
-         1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 // Passes evaluations through and keeps their inputs, so that the same
 // evaluations can be timed again on their own afterwards. Timing each call
@@ -77,9 +68,12 @@ class RecordingEvaluator final : public Evaluator {
     batches_.clear();
   }
   // Runs every recorded evaluation again, back to back; returns the seconds.
+  // Every time here is the thread's CPU time: the machine is shared, and wall
+  // time would charge other processes' slices to whichever part happened to
+  // be running.
   double TimeReplay() {
     std::vector<float> priors, values;
-    const double start = Now();
+    const double start = ThreadCpuSeconds();
     size_t offset = 0;
     for (int batch : batches_) {
       const size_t size = static_cast<size_t>(batch) * observation_size();
@@ -89,7 +83,7 @@ class RecordingEvaluator final : public Evaluator {
                        batch, absl::MakeSpan(priors), absl::MakeSpan(values));
       offset += size;
     }
-    return Now() - start;
+    return ThreadCpuSeconds() - start;
   }
 
  private:
@@ -159,7 +153,7 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
   int64_t total_steps = 0;
   size_t peak_nodes = 0, peak_bytes = 0;
   for (auto _ : state) {
-    const double start = Now();
+    const double start = ThreadCpuSeconds();
     absl::StatusOr<int> ran =
         modeled ? search.Search(n_mcts, exploration->At(total_steps),
                                 [&] {
@@ -168,7 +162,7 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
                                 })
                 : search.Search(n_mcts, exploration->At(total_steps),
                                 [] { return false; });
-    search_seconds += Now() - start;
+    search_seconds += ThreadCpuSeconds() - start;
     if (!ran.ok()) {
       state.SkipWithError(std::string(ran.status().message()).c_str());
       return;

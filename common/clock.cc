@@ -14,7 +14,10 @@ double ReadClock(clockid_t id) {
 
 }  // namespace
 
-double RealClock::WallSeconds() const { return ReadClock(CLOCK_MONOTONIC); }
+double MonotonicSeconds() { return ReadClock(CLOCK_MONOTONIC); }
+double ThreadCpuSeconds() { return ReadClock(CLOCK_THREAD_CPUTIME_ID); }
+
+double RealClock::WallSeconds() const { return MonotonicSeconds(); }
 double RealClock::CpuSeconds() const {
   return ReadClock(CLOCK_PROCESS_CPUTIME_ID);
 }

@@ -7,10 +7,25 @@
 //   Deadline deadline(&clock, clock.WallSeconds() + 5.0);
 //   clock.AdvanceWall(6.0);
 //   EXPECT_TRUE(deadline.Passed());
+//
+// Code that only measures real elapsed time (timeouts, progress lines) reads
+// MonotonicSeconds(), the one reading of the monotonic clock the rest of the
+// tree uses:
+//
+//   const double give_up = MonotonicSeconds() + timeout_s;
+//   while (MonotonicSeconds() < give_up) { ... }
 #ifndef PONDER_COMMON_CLOCK_H_
 #define PONDER_COMMON_CLOCK_H_
 
 namespace ponder {
+
+// Seconds on CLOCK_MONOTONIC since an arbitrary origin: never jumps with the
+// time of day, so differences are elapsed real time.
+double MonotonicSeconds();
+
+// CPU time consumed by the calling thread in seconds (benchmarks on a shared
+// machine, where wall time would count other processes' slices).
+double ThreadCpuSeconds();
 
 class Clock {
  public:
@@ -21,7 +36,7 @@ class Clock {
   virtual double CpuSeconds() const = 0;
 };
 
-// The process's real clocks (CLOCK_MONOTONIC, CLOCK_PROCESS_CPUTIME_ID).
+// The process's real clocks: MonotonicSeconds() and CLOCK_PROCESS_CPUTIME_ID.
 class RealClock final : public Clock {
  public:
   double WallSeconds() const override;

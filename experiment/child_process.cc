@@ -16,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/clock.h"
 #include "common/file_util.h"
 
 extern char** environ;
@@ -123,10 +124,9 @@ std::optional<int> ChildProcess::Poll() {
 }
 
 std::optional<int> ChildProcess::WaitFor(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(timeout_s);
+  const double give_up = MonotonicSeconds() + timeout_s;
   while (!Poll().has_value()) {
-    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    if (MonotonicSeconds() >= give_up) return std::nullopt;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return exit_code_;

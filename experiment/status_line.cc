@@ -1,26 +1,17 @@
 #include "experiment/status_line.h"
 
-#include <chrono>
+#include "common/clock.h"
 
 namespace ponder {
-namespace {
-
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-}  // namespace
 
 void StatusLine::Show(const std::string& line, bool force) {
   if (out_ == nullptr) return;
   if (rewrite_) {
     std::fprintf(out_, "\r%s\x1b[K", line.c_str());
     line_open_ = true;
-  } else if (force || Now() - last_plain_ >= plain_every_s_) {
+  } else if (force || MonotonicSeconds() - last_plain_ >= plain_every_s_) {
     std::fprintf(out_, "%s\n", line.c_str());
-    last_plain_ = Now();
+    last_plain_ = MonotonicSeconds();
   }
   std::fflush(out_);
 }

@@ -15,6 +15,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "common/clock.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/json.h"
@@ -27,12 +28,6 @@ namespace ponder {
 namespace {
 
 constexpr int kLogTailLines = 12;
-
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 std::string Duration(double seconds) {
   seconds = std::max(0.0, seconds);
@@ -120,7 +115,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
         ChildProcess child,
         ChildProcess::Spawn(
             {.argv = argv, .log_path = log, .name = run.Name()}));
-    active.push_back({run, dir, std::move(child), Now()});
+    active.push_back({run, dir, std::move(child), MonotonicSeconds()});
     return absl::OkStatus();
   };
 
@@ -146,7 +141,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
       }
       if (*code == 0 && RunFinished(it->dir)) {
         ++report.finished;
-        durations.push_back(Now() - it->started);
+        durations.push_back(MonotonicSeconds() - it->started);
       } else {
         const std::string failure = absl::StrCat(
             it->run.Name(), ": exited with code ", *code,
@@ -165,7 +160,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
     double work_left = expected * pending.size();
     std::vector<std::string> running;
     for (const ActiveRun& a : active) {
-      work_left += std::max(0.0, expected - (Now() - a.started));
+      work_left += std::max(0.0, expected - (MonotonicSeconds() - a.started));
       running.push_back(
           absl::StrCat(a.run.Name(), " (", RunPosition(a.dir), ")"));
     }
