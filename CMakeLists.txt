@@ -30,6 +30,7 @@ find_package(absl CONFIG REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # Where the reference trajectories live; tests read them from here.
 set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"

@@ -1,4 +1,5 @@
 add_library(ponder_common
+  checksum.cc
   clock.cc
   experiment_config.cc
   file_util.cc
@@ -11,3 +12,4 @@ add_library(ponder_common
 )
 target_link_libraries(ponder_common PUBLIC
   absl::status absl::statusor absl::strings absl::span absl::time)
+target_link_libraries(ponder_common PRIVATE PkgConfig::XXHASH)

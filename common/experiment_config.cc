@@ -6,6 +6,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/checksum.h"
 
 namespace ponder {
 namespace {
@@ -151,19 +152,13 @@ uint64_t ExperimentConfig::SettingsHash() const {
 }
 
 uint64_t HashSettings(const std::vector<Setting>& settings) {
-  uint64_t hash = 0xcbf29ce484222325ull;
-  auto mix = [&hash](absl::string_view text) {
-    // The terminating zero separates fields so "ab","c" != "a","bc".
-    for (char c : text) {
-      hash = (hash ^ static_cast<uint8_t>(c)) * 0x100000001b3ull;
-    }
-    hash *= 0x100000001b3ull;
-  };
+  std::string text;
   for (const auto& [name, value] : settings) {
-    mix(name);
-    mix(value);
+    // A terminating zero after each field keeps "ab","c" apart from "a","bc".
+    absl::StrAppend(&text, name, absl::string_view("\0", 1), value,
+                    absl::string_view("\0", 1));
   }
-  return hash;
+  return Checksum64(text);
 }
 
 std::optional<SettingDifference> FirstDifference(

@@ -98,11 +98,12 @@ struct ExperimentConfig {
 
   // What actor and learner must agree on, in a fixed order.
   std::vector<Setting> AgreedSettings() const;
-  // Fnv1a-64 over AgreedSettings().
+  // HashSettings(AgreedSettings()).
   uint64_t SettingsHash() const;
 };
 
-// Fnv1a-64 over the settings' names and values.
+// Checksum64 (common/checksum.h) over the settings' names and values, in
+// order.
 uint64_t HashSettings(const std::vector<Setting>& settings);
 
 struct SettingDifference {

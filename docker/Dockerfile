@@ -23,7 +23,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=OFF \
 FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 \
+      libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 libxxhash0 \
  && rm -rf /var/lib/apt/lists/*
 # A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs belongs to
 # it so that a fresh named volume mounted there is writable.

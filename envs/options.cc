@@ -3,6 +3,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/checksum.h"
 
 namespace ponder {
 
@@ -48,12 +49,7 @@ absl::StatusOr<std::string> ChoiceOption(
 }
 
 uint64_t SnapshotOwner(const EnvConfig& resolved) {
-  uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : resolved.Canonical()) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
+  return Checksum64(resolved.Canonical());
 }
 
 }  // namespace ponder

@@ -43,7 +43,8 @@ absl::StatusOr<std::string> ChoiceOption(
     absl::string_view default_value,
     std::initializer_list<absl::string_view> choices);
 
-// A stable 64-bit tag (FNV-1a of resolved.Canonical()) for Snapshot::owner.
+// A stable 64-bit tag (Checksum64 of resolved.Canonical()) for
+// Snapshot::owner.
 // `resolved` must list every option with its effective value.
 uint64_t SnapshotOwner(const EnvConfig& resolved);
 

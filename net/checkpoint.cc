@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "common/checksum.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
 #include "net/layout.h"
@@ -50,8 +51,7 @@ class Reader {
 };
 
 uint64_t Checksum(const std::string& bytes, size_t length) {
-  return HashBytes(absl::MakeConstSpan(
-      reinterpret_cast<const uint8_t*>(bytes.data()), length));
+  return Checksum64(absl::string_view(bytes.data(), length));
 }
 
 }  // namespace
@@ -105,9 +105,13 @@ absl::StatusOr<Checkpoint> ReadCheckpoint(const std::string& path) {
   reader.Next<uint64_t>();  // the magic, already checked
   const uint32_t format = reader.Next<uint32_t>();
   if (format != kCheckpointFormatVersion) {
-    return absl::DataLossError(
-        absl::StrCat("checkpoint ", path, " has format version ", format,
-                     ", this build reads ", kCheckpointFormatVersion));
+    return absl::DataLossError(absl::StrCat(
+        "checkpoint ", path, " has format version ", format,
+        ", this build reads only version ", kCheckpointFormatVersion,
+        format < kCheckpointFormatVersion
+            ? " (an older Ponder wrote it with a checksum this build no "
+              "longer computes: load it with that build, or rerun the run)"
+            : " (a newer Ponder wrote it)"));
   }
   Checkpoint checkpoint;
   checkpoint.shape.observation_size = reader.Next<int32_t>();

@@ -8,9 +8,10 @@
 //   u64           parameters version
 //   i64           Adam step count
 //   f32 x P       parameters, then f32 x P Adam m, then f32 x P Adam v
-//   u64           HashBytes (net/parameters.h) of every byte before it
+//   u64           Checksum64 (common/checksum.h) of every byte before it
 // Readers check size, magic, format version, checksum and shape and say
-// which one failed.
+// which one failed. Version 2 changed only the checksum (version 1's was a
+// word-wise FNV-1a); version 1 files are refused, saying so.
 //
 //   PONDER_RETURN_IF_ERROR(WriteCheckpoint(path, checkpoint));
 //   PONDER_ASSIGN_OR_RETURN(Checkpoint loaded, ReadCheckpoint(path));
@@ -28,7 +29,7 @@
 
 namespace ponder {
 
-inline constexpr uint32_t kCheckpointFormatVersion = 1;
+inline constexpr uint32_t kCheckpointFormatVersion = 2;
 
 struct Checkpoint {
   NetworkOptions shape;

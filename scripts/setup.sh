@@ -8,6 +8,7 @@ packages=(
   libzmq3-dev cppzmq-dev
   libprotobuf-dev protobuf-compiler
   libeigen3-dev
+  libxxhash-dev
   libbullet-dev
   libabsl-dev
   libgtest-dev libgmock-dev libbenchmark-dev

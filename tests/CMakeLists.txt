@@ -20,6 +20,7 @@ ponder_test(toolchain_test toolchain_test.cc
 
 ponder_test(json_test common/json_test.cc LIBS ponder_common)
 ponder_test(file_util_test common/file_util_test.cc LIBS ponder_common)
+ponder_test(checksum_test common/checksum_test.cc LIBS ponder_common)
 
 ponder_test(time_budget_test common/clock_test.cc common/time_ledger_test.cc
   common/global_budget_test.cc common/experiment_config_test.cc

@@ -164,10 +164,7 @@ absl::Status CheckWeights(const proto::Weights& weights,
                             shape.parameter_count));
   }
   if (!AllFinite(weights.values())) return Bad("weights: non-finite value");
-  const auto* bytes = reinterpret_cast<const uint8_t*>(weights.values().data());
-  if (HashBytes(
-          absl::MakeConstSpan(bytes, weights.values_size() * sizeof(float))) !=
-      weights.content_hash()) {
+  if (ContentHashOf(weights.values()) != weights.content_hash()) {
     return Bad("weights: content hash does not match the values");
   }
   return absl::OkStatus();

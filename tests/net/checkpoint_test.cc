@@ -104,6 +104,17 @@ TEST_F(CheckpointTest, CorruptTruncatedAndForeignFilesAreRejected) {
   ExpectRejected(TempPath("corrupt.ckpt"), absl::StatusCode::kDataLoss,
                  "checksum");
 
+  // Two parameters change sign: the word-wise FNV-1a of format 1 missed
+  // this when both sat at odd positions.
+  std::string flipped = *bytes;
+  constexpr size_t kFirstParameter = 8 + 4 + 4 * 4 + 8 + 8 + 8;
+  for (size_t index : {1, 7}) {
+    flipped[kFirstParameter + 4 * index + 3] ^= static_cast<char>(0x80);
+  }
+  ASSERT_TRUE(WriteFileAtomically(TempPath("flipped.ckpt"), flipped).ok());
+  ExpectRejected(TempPath("flipped.ckpt"), absl::StatusCode::kDataLoss,
+                 "checksum");
+
   for (size_t length : {bytes->size() - 1, size_t{20}}) {
     ASSERT_TRUE(
         WriteFileAtomically(TempPath("short.ckpt"), bytes->substr(0, length))
@@ -117,6 +128,15 @@ TEST_F(CheckpointTest, CorruptTruncatedAndForeignFilesAreRejected) {
   ASSERT_TRUE(WriteFileAtomically(TempPath("foreign.ckpt"), foreign).ok());
   ExpectRejected(TempPath("foreign.ckpt"), absl::StatusCode::kDataLoss,
                  "magic");
+
+  // A file of format 1 (before the checksum was XXH3) says what it is.
+  std::string old = *bytes;
+  old[8] = 1;
+  ASSERT_TRUE(WriteFileAtomically(TempPath("old.ckpt"), old).ok());
+  ExpectRejected(TempPath("old.ckpt"), absl::StatusCode::kDataLoss,
+                 "format version 1, this build reads only version 2");
+  ExpectRejected(TempPath("old.ckpt"), absl::StatusCode::kDataLoss,
+                 "older Ponder");
 
   ExpectRejected(TempPath("missing.ckpt"), absl::StatusCode::kNotFound, "");
 }

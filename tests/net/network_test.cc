@@ -58,6 +58,15 @@ TEST(NetworkTest, SameSeedSameWeightsDifferentSeedDifferent) {
   EXPECT_NE(a.parameters().ContentHash(), c.parameters().ContentHash());
 }
 
+TEST(NetworkTest, ContentHashSeesTwoSignFlipsAtOddPositions) {
+  PolicyValueNetwork network =
+      MakeNetwork({.observation_size = 4, .num_actions = 2}, 1);
+  Parameters flipped = network.parameters();
+  flipped.values[1] = -flipped.values[1];
+  flipped.values[1001] = -flipped.values[1001];
+  EXPECT_NE(flipped.ContentHash(), network.parameters().ContentHash());
+}
+
 // Recomputes the forward pass in double from the documented layout.
 TEST(NetworkTest, ForwardFollowsTheDocumentedLayout) {
   const NetworkOptions options{.observation_size = 3,
