@@ -12,9 +12,10 @@ namespace ponder {
 absl::StatusOr<EpisodeEnvironments> MakeEpisodeEnvironments(
     const EnvConfig& config) {
   EpisodeEnvironments envs;
-  // The configured environment itself resolves the default time limit.
-  PONDER_ASSIGN_OR_RETURN(envs.real, MakeEnvironment(config));
-  envs.time_limit = envs.real->time_limit();
+  // The configured environment's description resolves the default time
+  // limit.
+  PONDER_ASSIGN_OR_RETURN(const EnvSpec spec, DescribeEnvironment(config));
+  envs.time_limit = spec.max_episode_steps;
   EnvConfig unlimited = config;
   unlimited.options["time_limit"] = absl::StrCat(kMaxTimeLimit);
   PONDER_ASSIGN_OR_RETURN(envs.real, MakeEnvironment(unlimited));

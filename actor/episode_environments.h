@@ -28,7 +28,7 @@ struct EpisodeEnvironments {
   int time_limit = 0;                  // the configured episode cap
 };
 
-// Errors are MakeEnvironment's (unknown name, bad option).
+// Errors are the registry's (unknown name, bad option).
 absl::StatusOr<EpisodeEnvironments> MakeEpisodeEnvironments(
     const EnvConfig& config);
 

@@ -118,10 +118,11 @@ absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags() {
   ExperimentConfig config;
   PONDER_ASSIGN_OR_RETURN(config.env, EnvConfigFromFlags());
   // Refuse an unknown environment or option before anything starts.
-  if (absl::Status made = MakeEnvironment(config.env).status(); !made.ok()) {
+  if (absl::Status known = DescribeEnvironment(config.env).status();
+      !known.ok()) {
     return absl::Status(
-        made.code(),
-        absl::StrCat("--env=", config.env.Canonical(), ": ", made.message()));
+        known.code(),
+        absl::StrCat("--env=", config.env.Canonical(), ": ", known.message()));
   }
   config.seed = absl::GetFlag(FLAGS_seed);
 

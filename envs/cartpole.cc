@@ -27,6 +27,15 @@ EnvConfig Resolved(const CartPoleOptions& options) {
   return {"cartpole", {{"time_limit", absl::StrCat(options.time_limit)}}};
 }
 
+absl::StatusOr<CartPoleOptions> OptionsFrom(const EnvConfig& config) {
+  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"time_limit"}));
+  CartPoleOptions options;
+  PONDER_ASSIGN_OR_RETURN(options.time_limit,
+                          IntOption(config, "time_limit", options.time_limit,
+                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  return options;
+}
+
 }  // namespace
 
 CartPole::CartPole(const CartPoleOptions& options)
@@ -68,12 +77,15 @@ StepResult CartPole::Advance(int action, State* state) const {
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeCartPole(
     const EnvConfig& config) {
-  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"time_limit"}));
-  CartPoleOptions options;
-  PONDER_ASSIGN_OR_RETURN(options.time_limit,
-                          IntOption(config, "time_limit", options.time_limit,
-                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  PONDER_ASSIGN_OR_RETURN(const CartPoleOptions options, OptionsFrom(config));
   return std::make_unique<CartPole>(options);
+}
+
+absl::StatusOr<EnvSpec> DescribeCartPole(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(const CartPoleOptions options, OptionsFrom(config));
+  return EnvSpec{.observation_size = CartPole::kObservationSize,
+                 .num_actions = CartPole::kNumActions,
+                 .max_episode_steps = options.time_limit};
 }
 
 }  // namespace ponder

@@ -27,19 +27,22 @@ struct CartPoleOptions {
 
 class CartPole final : public ClassicControlEnvironment<4> {
  public:
+  static constexpr int kNumActions = 2;
+
   explicit CartPole(const CartPoleOptions& options = {});
 
   std::string_view name() const override { return "cartpole"; }
-  int num_actions() const override { return 2; }
+  int num_actions() const override { return kNumActions; }
 
  private:
   State InitialState(std::mt19937_64* rng) const override;
   StepResult Advance(int action, State* state) const override;
 };
 
-// Registry factory; the option is time_limit.
+// Registry factory and description; the option is time_limit.
 absl::StatusOr<std::unique_ptr<Environment>> MakeCartPole(
     const EnvConfig& config);
+absl::StatusOr<EnvSpec> DescribeCartPole(const EnvConfig& config);
 
 }  // namespace ponder
 

@@ -31,6 +31,7 @@ template <int N>
 class ClassicControlEnvironment : public Environment {
  public:
   using State = std::array<double, N>;
+  static constexpr int kObservationSize = N;
 
   int observation_size() const final { return N; }
   int time_limit() const final { return time_limit_; }

@@ -66,6 +66,17 @@ struct NamedValue {
   double value;
 };
 
+// An environment's sizes, as DescribeEnvironment (envs/registry.h) tells them
+// from a configuration without building it: what sizes the network and the
+// messages between actor and learner.
+struct EnvSpec {
+  int observation_size = 0;
+  int num_actions = 0;
+  int max_episode_steps = 0;  // the time_limit() of the environment built
+
+  bool operator==(const EnvSpec&) const = default;
+};
+
 class Environment {
  public:
   virtual ~Environment() = default;

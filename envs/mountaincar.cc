@@ -29,6 +29,21 @@ EnvConfig Resolved(const MountainCarOptions& options) {
            {"time_limit", absl::StrCat(options.time_limit)}}};
 }
 
+absl::StatusOr<MountainCarOptions> OptionsFrom(const EnvConfig& config) {
+  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"reward", "time_limit"}));
+  MountainCarOptions options;
+  PONDER_ASSIGN_OR_RETURN(
+      const std::string reward,
+      ChoiceOption(config, "reward", RewardName(options.reward),
+                   {"paper", "classic"}));
+  options.reward = reward == "paper" ? MountainCarReward::kPaper
+                                     : MountainCarReward::kClassic;
+  PONDER_ASSIGN_OR_RETURN(options.time_limit,
+                          IntOption(config, "time_limit", options.time_limit,
+                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  return options;
+}
+
 }  // namespace
 
 MountainCar::MountainCar(const MountainCarOptions& options)
@@ -61,18 +76,17 @@ StepResult MountainCar::Advance(int action, State* state) const {
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeMountainCar(
     const EnvConfig& config) {
-  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"reward", "time_limit"}));
-  MountainCarOptions options;
-  PONDER_ASSIGN_OR_RETURN(
-      const std::string reward,
-      ChoiceOption(config, "reward", RewardName(options.reward),
-                   {"paper", "classic"}));
-  options.reward = reward == "paper" ? MountainCarReward::kPaper
-                                     : MountainCarReward::kClassic;
-  PONDER_ASSIGN_OR_RETURN(options.time_limit,
-                          IntOption(config, "time_limit", options.time_limit,
-                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  PONDER_ASSIGN_OR_RETURN(const MountainCarOptions options,
+                          OptionsFrom(config));
   return std::make_unique<MountainCar>(options);
+}
+
+absl::StatusOr<EnvSpec> DescribeMountainCar(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(const MountainCarOptions options,
+                          OptionsFrom(config));
+  return EnvSpec{.observation_size = MountainCar::kObservationSize,
+                 .num_actions = MountainCar::kNumActions,
+                 .max_episode_steps = options.time_limit};
 }
 
 }  // namespace ponder

@@ -33,10 +33,12 @@ struct MountainCarOptions {
 
 class MountainCar final : public ClassicControlEnvironment<2> {
  public:
+  static constexpr int kNumActions = 3;
+
   explicit MountainCar(const MountainCarOptions& options = {});
 
   std::string_view name() const override { return "mountaincar"; }
-  int num_actions() const override { return 3; }
+  int num_actions() const override { return kNumActions; }
 
  private:
   State InitialState(std::mt19937_64* rng) const override;
@@ -45,9 +47,11 @@ class MountainCar final : public ClassicControlEnvironment<2> {
   const MountainCarReward reward_;
 };
 
-// Registry factory; the options are reward=paper|classic and time_limit.
+// Registry factory and description; the options are reward=paper|classic and
+// time_limit.
 absl::StatusOr<std::unique_ptr<Environment>> MakeMountainCar(
     const EnvConfig& config);
+absl::StatusOr<EnvSpec> DescribeMountainCar(const EnvConfig& config);
 
 }  // namespace ponder
 

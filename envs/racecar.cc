@@ -39,6 +39,26 @@ bool IsCount(double value, double max) {
   return value >= 0 && value <= max && value == std::trunc(value);
 }
 
+absl::StatusOr<RaceCarOptions> OptionsFrom(const EnvConfig& config) {
+  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"episode", "time_limit"}));
+  RaceCarOptions options;
+  PONDER_ASSIGN_OR_RETURN(
+      const std::string episode,
+      ChoiceOption(config, "episode", "paper", {"paper", "upstream"}));
+  if (episode == "upstream") {
+    if (config.options.count("time_limit") > 0) {
+      return absl::InvalidArgumentError(
+          "racecar option time_limit applies only to episode=paper (the "
+          "upstream rule always runs 21 steps)");
+    }
+    options.episode = RaceCarEpisode::kUpstream;
+  }
+  PONDER_ASSIGN_OR_RETURN(options.time_limit,
+                          IntOption(config, "time_limit", options.time_limit,
+                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  return options;
+}
+
 }  // namespace
 
 RaceCar::RaceCar(const RaceCarOptions& options)
@@ -172,23 +192,15 @@ std::vector<NamedValue> RaceCar::Diagnostics() const {
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeRaceCar(
     const EnvConfig& config) {
-  PONDER_RETURN_IF_ERROR(CheckOptionNames(config, {"episode", "time_limit"}));
-  RaceCarOptions options;
-  PONDER_ASSIGN_OR_RETURN(
-      const std::string episode,
-      ChoiceOption(config, "episode", "paper", {"paper", "upstream"}));
-  if (episode == "upstream") {
-    if (config.options.count("time_limit") > 0) {
-      return absl::InvalidArgumentError(
-          "racecar option time_limit applies only to episode=paper (the "
-          "upstream rule always runs 21 steps)");
-    }
-    options.episode = RaceCarEpisode::kUpstream;
-  }
-  PONDER_ASSIGN_OR_RETURN(options.time_limit,
-                          IntOption(config, "time_limit", options.time_limit,
-                                    /*min=*/1, /*max=*/kMaxTimeLimit));
+  PONDER_ASSIGN_OR_RETURN(const RaceCarOptions options, OptionsFrom(config));
   return std::make_unique<RaceCar>(options);
+}
+
+absl::StatusOr<EnvSpec> DescribeRaceCar(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(const RaceCarOptions options, OptionsFrom(config));
+  return EnvSpec{.observation_size = RaceCar::kObservationSize,
+                 .num_actions = RaceCar::kNumActions,
+                 .max_episode_steps = TimeLimit(options)};
 }
 
 }  // namespace ponder

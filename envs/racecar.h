@@ -48,12 +48,13 @@ struct RaceCarOptions {
 
 class RaceCar final : public Environment {
  public:
+  static constexpr int kObservationSize = 2;
   static constexpr int kNumActions = 9;
 
   explicit RaceCar(const RaceCarOptions& options = {});
 
   std::string_view name() const override { return "racecar"; }
-  int observation_size() const override { return 2; }
+  int observation_size() const override { return kObservationSize; }
   int num_actions() const override { return kNumActions; }
   int time_limit() const override { return time_limit_; }
   int elapsed_steps() const override { return steps_; }
@@ -85,10 +86,11 @@ class RaceCar final : public Environment {
   bool done_ = false;
 };
 
-// Registry factory; options episode=paper|upstream and time_limit (paper
-// only).
+// Registry factory and description; options episode=paper|upstream and
+// time_limit (paper only).
 absl::StatusOr<std::unique_ptr<Environment>> MakeRaceCar(
     const EnvConfig& config);
+absl::StatusOr<EnvSpec> DescribeRaceCar(const EnvConfig& config);
 
 }  // namespace ponder
 

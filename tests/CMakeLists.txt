@@ -37,6 +37,7 @@ ponder_test(net_test net/network_test.cc net/gradients_test.cc
 ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
 ponder_test(env_bad_input_test env_bad_input_test.cc LIBS ponder_envs)
+ponder_test(env_registry_test env_registry_test.cc LIBS ponder_envs)
 ponder_test(racecar_test racecar_test.cc LIBS ponder_envs)
 ponder_test(rollout_cli_test rollout_cli_test.cc LIBS ponder_envs)
 add_dependencies(rollout_cli_test ponder)

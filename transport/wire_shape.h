@@ -25,8 +25,9 @@ struct WireShape {
   // (ZeroMQ drops the connection of a peer that exceeds it).
   size_t socket_max_bytes = 0;
 
-  // Makes the environment once to learn its sizes; an unknown environment
-  // or option is an error naming it.
+  // From the configuration alone (DescribeEnvironment, envs/registry.h:
+  // nothing is built); an unknown environment or option is an error naming
+  // it.
   static absl::StatusOr<WireShape> For(const ExperimentConfig& config);
 };
 
