@@ -15,7 +15,8 @@
 
 ABSL_FLAG(std::string, bind, "tcp://*:5555",
           "The one endpoint the learner binds; actors and probes connect to "
-          "it.");
+          "it. A port of * lets the system pick one; the endpoint bound is "
+          "written to --out's endpoint file.");
 
 namespace ponder::cli {
 namespace {

@@ -12,7 +12,6 @@ configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 add_library(ponder_experiment
   child_process.cc
   figures.cc
-  free_port.cc
   policy_entropy.cc
   progress_view.cc
   status_line.cc

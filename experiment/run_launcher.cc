@@ -10,12 +10,13 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
+#include "common/clock.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/json.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
-#include "experiment/free_port.h"
 #include "experiment/progress_view.h"
 #include "experiment/status_line.h"
 
@@ -24,6 +25,8 @@ namespace {
 
 constexpr int kLogTailLines = 20;
 constexpr int kBarWidth = 24;
+// Reading the endpoint file is cheap and the actors wait on it.
+constexpr double kEndpointPollS = 0.01;
 
 // Shows progress.json as it changes: a rewritten line on a terminal,
 // otherwise a plain line every few seconds and at every change of state.
@@ -66,6 +69,35 @@ void StopAll(std::vector<ChildProcess>& children, double grace_s) {
   for (ChildProcess& child : children) child.Stop(grace_s);
 }
 
+// The endpoint the learner bound, once it has written it to out_dir/endpoint;
+// nullopt if SIGINT or SIGTERM came first. An error quoting the learner's log
+// if it exits or publishes nothing within options.endpoint_timeout_s.
+absl::StatusOr<std::optional<std::string>> AwaitEndpoint(
+    ChildProcess& learner, const RunLaunchOptions& options) {
+  const std::string path = options.out_dir + "/endpoint";
+  const double give_up = MonotonicSeconds() + options.endpoint_timeout_s;
+  while (!InterruptRequested()) {
+    // The learner replaces the file atomically: a line means all of it.
+    absl::StatusOr<std::string> text = ReadFile(path);
+    absl::string_view line =
+        text.ok() ? absl::string_view(*text) : absl::string_view();
+    if (absl::ConsumeSuffix(&line, "\n") && !line.empty()) {
+      return std::string(line);
+    }
+    if (std::optional<int> code = learner.Poll(); code.has_value()) {
+      return ChildFailed(learner, *code);
+    }
+    if (MonotonicSeconds() >= give_up) {
+      return absl::DeadlineExceededError(absl::StrCat(
+          "the learner wrote no endpoint to ", path, " within ",
+          options.endpoint_timeout_s, " s; last lines of ", learner.log_path(),
+          ":\n", TailOfFile(learner.log_path(), kLogTailLines)));
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(kEndpointPollS));
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
@@ -83,11 +115,15 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     return absl::InternalError(
         absl::StrCat("cannot create ", logs, ": ", error.message()));
   }
-  PONDER_ASSIGN_OR_RETURN(int port, FreeLoopbackPort());
-  const std::string endpoint = absl::StrCat("tcp://127.0.0.1:", port);
+  // Only the learner this call starts may say where it listens.
+  std::filesystem::remove(options.out_dir + "/endpoint", error);
+  if (error) {
+    return absl::InternalError(absl::StrCat("cannot remove ", options.out_dir,
+                                            "/endpoint: ", error.message()));
+  }
 
   std::vector<std::string> learner_argv = {
-      options.binary, "learner", "--bind=" + endpoint,
+      options.binary, "learner", "--bind=tcp://127.0.0.1:*",
       absl::StrCat("--actors=", options.actors), "--out=" + options.out_dir};
   learner_argv.insert(learner_argv.end(), options.experiment_args.begin(),
                       options.experiment_args.end());
@@ -96,6 +132,17 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
       ChildProcess::Spawn({.argv = learner_argv,
                            .log_path = logs + "/learner.log",
                            .name = "learner"}));
+  absl::StatusOr<std::optional<std::string>> published =
+      AwaitEndpoint(learner, options);
+  if (!published.ok()) {
+    learner.Stop(options.learner_report_grace_s);
+    return published.status();
+  }
+  if (!published->has_value()) {
+    learner.Stop(options.learner_report_grace_s);
+    return RunOutcome{.interrupted = true};
+  }
+  const std::string endpoint = **std::move(published);
   std::vector<ChildProcess> actors;
   for (int i = 0; i < options.actors; ++i) {
     const std::string name = absl::StrCat("actor-", i);

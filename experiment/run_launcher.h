@@ -8,15 +8,19 @@
 //   PONDER_ASSIGN_OR_RETURN(RunOutcome outcome, LaunchRun(options));
 //
 // The caller validates the settings first and makes sure out_dir does not
-// hold a run; LaunchRun creates out_dir and out_dir/logs, picks a free port,
-// starts `BINARY learner --bind=tcp://127.0.0.1:PORT --actors=N --out=DIR
-// ARGS` and N x `BINARY actor --connect=tcp://127.0.0.1:PORT
-// --actor_name=actor-i ARGS`, each logging to out_dir/logs/<name>.log.
+// hold a run; LaunchRun creates out_dir and out_dir/logs, starts `BINARY
+// learner --bind=tcp://127.0.0.1:* --actors=N --out=DIR ARGS`, waits for the
+// learner to write the endpoint it was given to DIR/endpoint
+// (docs/run_directory.md), then starts N x `BINARY actor --connect=ENDPOINT
+// --actor_name=actor-i ARGS`, each logging to out_dir/logs/<name>.log. The
+// system picks the port as the learner binds it, so runs started together
+// never race for one.
 //
-// If a child fails, the others are stopped (the learner with SIGTERM first,
-// so it writes what it recorded) and the error names the child and quotes
-// the tail of its log. On SIGINT/SIGTERM (see interrupt.h) the learner gets
-// SIGTERM and writes its report, then the actors are stopped.
+// If the learner exits or publishes no endpoint within endpoint_timeout_s,
+// or a child fails later, the others are stopped (the learner with SIGTERM
+// first, so it writes what it recorded) and the error names the child and
+// quotes the tail of its log. On SIGINT/SIGTERM (see interrupt.h) the learner
+// gets SIGTERM and writes its report, then the actors are stopped.
 #ifndef PONDER_EXPERIMENT_RUN_LAUNCHER_H_
 #define PONDER_EXPERIMENT_RUN_LAUNCHER_H_
 
@@ -40,6 +44,8 @@ struct RunLaunchOptions {
   bool rewrite_line = false;
   double plain_line_every_s = 5.0;  // between plain progress lines
   double poll_every_s = 0.2;        // how often children and progress are read
+  // How long the learner may take to bind and publish its endpoint.
+  double endpoint_timeout_s = 60.0;
   // After the learner ends, how long actors get to notice and exit.
   double actor_exit_grace_s = 5.0;
   // How long the learner gets after SIGTERM to write its report.

@@ -17,6 +17,7 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
+#include "common/file_util.h"
 #include "common/global_budget.h"
 #include "common/json.h"
 #include "common/log.h"
@@ -231,6 +232,9 @@ absl::Status LearnerSession::Setup() {
                           Socket::Bind(options_.bind, shape_.socket_max_bytes));
   PONDER_ASSIGN_OR_RETURN(recorder_,
                           RunRecorder::Open(options_.out_dir, config_json));
+  // What a "*" port resolved to, for `ponder run` to start its actors on.
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(recorder_->PathOf("endpoint"),
+                                             socket_->endpoint() + "\n"));
   weights_message_ = MakeEnvelope([&](proto::Envelope* e) {
     *e->mutable_weights() = ToProto(network_->parameters(), weights_version_);
   });

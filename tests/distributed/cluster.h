@@ -1,5 +1,5 @@
-// A learner and actors as real `ponder` processes (PONDER_BINARY) on a free
-// loopback port, for the distributed system's end-to-end tests.
+// A learner and actors as real `ponder` processes (PONDER_BINARY), for the
+// distributed system's end-to-end tests.
 //
 //   Cluster cluster("sync_two");
 //   cluster.StartLearner({"--actors=2", "--budget=3s"});
@@ -7,6 +7,11 @@
 //   cluster.StartActor({});
 //   EXPECT_EQ(cluster.WaitLearner(), 0);
 //   Json summary = cluster.ReadJson("summary.json");
+//
+// As under `ponder run`, the learner binds tcp://127.0.0.1:* and
+// StartLearner waits for the endpoint it publishes in the run directory;
+// actors started later connect there. An actor that must start before its
+// learner needs an endpoint known in advance: UseEndpoint() first.
 #ifndef PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
 #define PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
 
@@ -15,10 +20,10 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/clock.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "experiment/child_process.h"
-#include "experiment/free_port.h"
 #include "gtest/gtest.h"
 
 namespace ponder {
@@ -29,18 +34,26 @@ class Cluster {
       : dir_(::testing::TempDir() + "/ponder_distributed/" + name) {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_ + "/logs");
-    absl::StatusOr<int> port = FreeLoopbackPort();
-    EXPECT_TRUE(port.ok()) << port.status();
-    endpoint_ = absl::StrCat("tcp://127.0.0.1:", port.value_or(0));
   }
 
+  // Empty until StartLearner has read the published endpoint, unless set
+  // with UseEndpoint().
   const std::string& endpoint() const { return endpoint_; }
   std::string run_dir() const { return dir_ + "/run"; }
+  // An ipc:// endpoint in the test's folder: nothing else can take it.
+  std::string IpcEndpoint() const { return "ipc://" + dir_ + "/learner.ipc"; }
+
+  // The learner will bind `endpoint` rather than tcp://127.0.0.1:*.
+  void UseEndpoint(const std::string& endpoint) { endpoint_ = endpoint; }
 
   void StartLearner(std::vector<std::string> args) {
-    args.insert(args.begin(),
-                {"learner", "--bind=" + endpoint_, "--out=" + run_dir()});
+    const bool publishes = endpoint_.empty();
+    args.insert(
+        args.begin(),
+        {"learner", "--bind=" + (publishes ? "tcp://127.0.0.1:*" : endpoint_),
+         "--out=" + run_dir()});
     learner_.push_back(Spawn("learner", std::move(args)));
+    if (publishes) AwaitEndpoint();
   }
   // Returns the actor's position, for WaitActor and ActorLog.
   int StartActor(std::vector<std::string> args) {
@@ -75,6 +88,21 @@ class Cluster {
   }
 
  private:
+  // Reads the endpoint the learner publishes (docs/run_directory.md).
+  void AwaitEndpoint() {
+    const double give_up = MonotonicSeconds() + 60.0;
+    while (MonotonicSeconds() < give_up && !learner().Poll().has_value()) {
+      std::string line = ReadText("endpoint");
+      if (!line.empty() && line.back() == '\n') {
+        line.pop_back();
+        endpoint_ = line;
+        return;
+      }
+      learner().WaitFor(0.01);
+    }
+    ADD_FAILURE() << "the learner published no endpoint:\n" << LearnerLog();
+  }
+
   ChildProcess Spawn(const std::string& name, std::vector<std::string> args) {
     args.insert(args.begin(), PONDER_BINARY);
     absl::StatusOr<ChildProcess> child =

@@ -9,7 +9,9 @@
 #include <vector>
 #include <zmq.hpp>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
 #include "absl/time/clock.h"
 #include "common/experiment_config.h"
 #include "gtest/gtest.h"
@@ -108,9 +110,28 @@ TEST(DistributedTest, AsyncRunWithTwoActorsFinishes) {
   RunTwoActors("async_two", "async");
 }
 
+TEST(DistributedTest, LearnerOnAnyPortPublishesTheEndpointItGot) {
+  Cluster cluster("any_port");
+  cluster.StartLearner({"--actors=1", "--budget=1s", "--n_mcts=4"});
+  // One line naming the port the system picked.
+  const std::string published = cluster.ReadText("endpoint");
+  EXPECT_EQ(published, cluster.endpoint() + "\n");
+  absl::string_view port_text = cluster.endpoint();
+  ASSERT_TRUE(absl::ConsumePrefix(&port_text, "tcp://127.0.0.1:")) << published;
+  int port = 0;
+  EXPECT_TRUE(absl::SimpleAtoi(port_text, &port)) << published;
+  EXPECT_GT(port, 0);
+  cluster.StartActor({"--n_mcts=4"});
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
+  EXPECT_TRUE(cluster.ReadJson("summary.json").Find("finished")->bool_value());
+}
+
 TEST(DistributedTest, CpuBudgetChargesEveryProcess) {
   Cluster cluster("cpu");
-  // An actor that starts before its learner waits for it.
+  // An actor that starts before its learner waits for it (at an endpoint
+  // known in advance, as in compose or Kubernetes).
+  cluster.UseEndpoint(cluster.IpcEndpoint());
   cluster.StartActor({});
   absl::SleepFor(absl::Seconds(1));
   cluster.StartLearner({"--actors=1", "--budget=2s", "--budget_kind=cpu"});

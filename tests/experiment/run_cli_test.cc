@@ -2,7 +2,9 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "common/file_util.h"
 #include "common/json.h"
@@ -17,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 TEST(RunCliTest, BadFlagsAreRefusedBeforeAnythingStarts) {
   const std::string dir = FreshDir("run_bad_flags");
@@ -58,9 +61,9 @@ TEST(RunCliTest, ARunLeavesEveryFileOfTheRunDirectory) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("final performance"));
   for (const char* file :
-       {"config.json", "progress.json", "episodes.csv", "learner.csv",
-        "budget.json", "summary.json", "checkpoint.bin", "logs/learner.log",
-        "logs/actor-0.log"}) {
+       {"config.json", "endpoint", "progress.json", "episodes.csv",
+        "learner.csv", "budget.json", "summary.json", "checkpoint.bin",
+        "logs/learner.log", "logs/actor-0.log"}) {
     EXPECT_TRUE(fs::exists(out + "/" + file)) << file;
   }
   EXPECT_FALSE(fs::is_empty(out + "/checkpoints"));
@@ -72,6 +75,37 @@ TEST(RunCliTest, ARunLeavesEveryFileOfTheRunDirectory) {
   EXPECT_GT(summary->episodes, 0);
   // The progress display read the learner's progress.json.
   EXPECT_THAT(result.output, HasSubstr("episodes"));
+}
+
+// Each learner binds a port the system picks and tells its actors, so runs
+// started together cannot take each other's.
+TEST(RunCliTest, TwoRunsStartedTogetherBothFinish) {
+  const std::string dir = FreshDir("run_together");
+  std::vector<ChildProcess> runs;
+  for (const char* name : {"a", "b"}) {
+    absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
+        {.argv = {PONDER_BINARY, "run", "--env=cartpole", "--n_mcts=2",
+                  "--budget=1s", "--out=" + dir + "/" + name},
+         .log_path = dir + "/" + name + ".log",
+         .name = name});
+    ASSERT_TRUE(run.ok()) << run.status();
+    runs.push_back(*std::move(run));
+  }
+  for (ChildProcess& run : runs) {
+    EXPECT_EQ(run.WaitFor(120.0), 0) << TailOfFile(run.log_path(), 20);
+  }
+  std::set<std::string> endpoints;
+  for (const char* name : {"a", "b"}) {
+    const std::string out = dir + "/" + name;
+    absl::StatusOr<RunSummary> summary = ReadRunSummary(out);
+    ASSERT_TRUE(summary.ok()) << summary.status();
+    EXPECT_TRUE(summary->finished) << name;
+    absl::StatusOr<std::string> endpoint = ReadFile(out + "/endpoint");
+    ASSERT_TRUE(endpoint.ok()) << endpoint.status();
+    EXPECT_THAT(*endpoint, StartsWith("tcp://127.0.0.1:"));
+    endpoints.insert(*endpoint);
+  }
+  EXPECT_EQ(endpoints.size(), 2u);
 }
 
 TEST(RunCliTest, InterruptKeepsWhatWasRecorded) {
