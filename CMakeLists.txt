@@ -31,6 +31,7 @@ find_package(GTest CONFIG REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # Where the reference trajectories live; tests read them from here.
 set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"

@@ -4,9 +4,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/log.h"
 #include "common/status_macros.h"
 #include "transport/convert.h"
-#include "transport/log.h"
 #include "transport/validation.h"
 
 namespace ponder {

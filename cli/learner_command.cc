@@ -10,12 +10,13 @@
 #include "cli/experiment_flags.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
-#include "experiment/interrupt.h"
+#include "common/interrupt.h"
 #include "learner/learner_process.h"
 
 ABSL_FLAG(std::string, bind, "tcp://*:5555",
           "The one endpoint the learner binds; actors and probes connect to "
-          "it.");
+          "it. A port of * lets the system pick one; the endpoint bound is "
+          "written to --out's endpoint file.");
 
 namespace ponder::cli {
 namespace {

@@ -1,14 +1,18 @@
 add_library(ponder_common
+  checksum.cc
   clock.cc
-  deadline.cc
   experiment_config.cc
   file_util.cc
+  global_budget.cc
+  interrupt.cc
   json.cc
+  log.cc
   operation_counts.cc
   shortest_decimal.cc
   time_ledger.cc
 )
 # PUBLIC: common/json.h exposes nlohmann's types.
 target_link_libraries(ponder_common PUBLIC
-  absl::status absl::statusor absl::strings absl::span
+  absl::status absl::statusor absl::strings absl::span absl::time
   nlohmann_json::nlohmann_json)
+target_link_libraries(ponder_common PRIVATE PkgConfig::XXHASH)

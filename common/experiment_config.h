@@ -23,8 +23,8 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "common/deadline.h"
 #include "common/env_config.h"
+#include "common/global_budget.h"
 #include "common/json.h"
 
 namespace ponder {
@@ -100,11 +100,12 @@ struct ExperimentConfig {
 
   // What actor and learner must agree on, in a fixed order.
   std::vector<Setting> AgreedSettings() const;
-  // Fnv1a-64 over AgreedSettings().
+  // HashSettings(AgreedSettings()).
   uint64_t SettingsHash() const;
 };
 
-// Fnv1a-64 over the settings' names and values.
+// Checksum64 (common/checksum.h) over the settings' names and values, in
+// order.
 uint64_t HashSettings(const std::vector<Setting>& settings);
 
 struct SettingDifference {

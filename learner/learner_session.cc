@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/log.h"
 #include "common/status_macros.h"
 #include "learner/run_report.h"
 #include "transport/convert.h"
-#include "transport/log.h"
 #include "transport/validation.h"
 
 namespace ponder {

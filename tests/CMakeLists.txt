@@ -21,9 +21,10 @@ ponder_test(toolchain_test toolchain_test.cc
 ponder_test(json_test common/json_test.cc common/shortest_decimal_test.cc
   LIBS ponder_common)
 ponder_test(file_util_test common/file_util_test.cc LIBS ponder_common)
+ponder_test(checksum_test common/checksum_test.cc LIBS ponder_common)
 
-ponder_test(time_budget_test common/time_ledger_test.cc
-  common/deadline_test.cc common/experiment_config_test.cc
+ponder_test(time_budget_test common/clock_test.cc common/time_ledger_test.cc
+  common/global_budget_test.cc common/experiment_config_test.cc
   LIBS ponder_common)
 
 ponder_test(cost_profile_test costs/cost_profile_test.cc
@@ -37,6 +38,7 @@ ponder_test(net_test net/network_test.cc net/gradients_test.cc
 ponder_test(mcts_test mcts_test.cc LIBS ponder_mcts)
 ponder_test(env_restore_test env_restore_test.cc LIBS ponder_envs)
 ponder_test(env_bad_input_test env_bad_input_test.cc LIBS ponder_envs)
+ponder_test(env_registry_test env_registry_test.cc LIBS ponder_envs)
 ponder_test(racecar_test racecar_test.cc LIBS ponder_envs)
 ponder_test(rollout_cli_test rollout_cli_test.cc LIBS ponder_envs)
 add_dependencies(rollout_cli_test ponder)
