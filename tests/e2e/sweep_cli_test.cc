@@ -14,7 +14,7 @@
 #include "experiment/sweep_report.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/experiment/ponder_process.h"
+#include "tests/testing/ponder_process.h"
 
 namespace ponder {
 namespace {

@@ -14,7 +14,7 @@
 #include "mcts/exploration.h"
 #include "mcts/planning_budget.h"
 #include "net/network.h"
-#include "tests/toy_mdp.h"
+#include "tests/testing/toy_mdp.h"
 
 namespace ponder {
 namespace {

@@ -12,7 +12,7 @@
 #include "absl/strings/str_split.h"
 #include "common/file_util.h"
 #include "gtest/gtest.h"
-#include "tests/experiment/ponder_process.h"
+#include "tests/testing/ponder_process.h"
 
 namespace ponder {
 namespace {

@@ -11,7 +11,7 @@
 # before the learner (it must wait and retry), the other after the learner
 # answers `ponder probe` across the network. A `ponder run` on loopback with
 # the same settings is the reference its results are compared with
-# (tests/deploy/run_shape.py). Every namespace is removed on exit, failed or
+# (tests/e2e/run_shape.py). Every namespace is removed on exit, failed or
 # not. Needs root; otherwise it skips (exit 77).
 set -euo pipefail
 
@@ -38,7 +38,7 @@ declare -A address=([learner]=10.231.0.1 [actor1]=10.231.0.2
 learner_endpoint="tcp://${address[learner]}:5555"
 budget=5s
 work=$(mktemp -d "/tmp/$tag.XXXXXX")
-source "$here/netns_harness.sh"
+source "$here/../testing/netns_harness.sh"
 
 # Topology: one bridge in the switch namespace, one veth pair per host.
 netns_add "$switch"

@@ -27,7 +27,7 @@ fi
 
 box="ponder$$-box"
 work=$(mktemp -d "/tmp/ponder$$.XXXXXX")
-source "$(dirname "$0")/netns_harness.sh"
+source "$(dirname "$0")/../testing/netns_harness.sh"
 
 netns_add "$box"
 

@@ -13,7 +13,7 @@
 #include "experiment/child_process.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/experiment/ponder_process.h"
+#include "tests/testing/ponder_process.h"
 
 namespace ponder {
 namespace {

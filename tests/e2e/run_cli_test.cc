@@ -10,7 +10,7 @@
 #include "experiment/run_files.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/experiment/ponder_process.h"
+#include "tests/testing/ponder_process.h"
 
 namespace ponder {
 namespace {

@@ -14,7 +14,7 @@
 #include "common/experiment_config.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
-#include "tests/distributed/cluster.h"
+#include "tests/e2e/cluster.h"
 
 namespace ponder {
 namespace {
