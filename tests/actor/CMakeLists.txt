@@ -1,0 +1,5 @@
+ponder_test(actor_test
+  episode_player_test.cc
+  episode_targets_test.cc
+  LIBS ponder_actor ponder_mcts ponder_net ponder_envs ponder_common
+  ponder_testing_toy_mdp)

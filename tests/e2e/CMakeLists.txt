@@ -1,0 +1,48 @@
+# End to end: the real `ponder` binary, several processes, real sockets.
+# One executable per suite, named after its file.
+
+# `ponder rollout` as a user runs it.
+ponder_test(rollout_cli_test rollout_cli_test.cc
+  LIBS ponder_envs ponder_common absl::strings
+  RUNS_PONDER)
+
+# `ponder run`, `sweep` and `plot`.
+ponder_test(run_cli_test run_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  RUNS_PONDER)
+ponder_test(sweep_cli_test sweep_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+# A modeled budget makes a run the same under any load.
+ponder_test(modeled_run_test modeled_run_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+# MountainCar must keep learning (a short deterministic modeled run).
+ponder_test(mountaincar_learning_test mountaincar_learning_test.cc
+  LIBS ponder_common ponder_testing_ponder_process absl::strings
+  RUNS_PONDER)
+
+# The learner and actors as real processes over loopback sockets
+# (cluster.h starts them).
+ponder_test(distributed_test distributed_test.cc
+  LIBS ponder_experiment ponder_common ponder_proto cppzmq absl::strings
+  absl::time
+  RUNS_PONDER)
+
+# The learner and two actors on separate network hosts (ip netns), compared
+# with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
+add_test(NAME multihost_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh
+    $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
+set_tests_properties(multihost_test PROPERTIES
+  RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS e2e)
+
+# Learner and actor as PID 1 of their own PID namespaces (as in a container)
+# stop cleanly on SIGTERM. Skips (77) when not root.
+add_test(NAME container_signal_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/container_signal_test.sh
+    $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
+set_tests_properties(container_signal_test PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 200 LABELS e2e)

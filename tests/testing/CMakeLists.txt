@@ -1,0 +1,17 @@
+# Helpers shared by several suites.
+
+# unique_tmpdir.cc, in every test executable (see ponder_test). An OBJECT
+# library, so that its static initialiser is linked although nothing
+# refers to it.
+add_library(ponder_testing_tmpdir OBJECT unique_tmpdir.cc)
+
+# Header-only helpers, with what their headers include.
+add_library(ponder_testing_toy_mdp INTERFACE)  # toy_mdp.h
+target_link_libraries(ponder_testing_toy_mdp INTERFACE
+  ponder_envs absl::status absl::statusor absl::strings)
+add_library(ponder_testing_ponder_process INTERFACE)  # ponder_process.h
+target_link_libraries(ponder_testing_ponder_process INTERFACE
+  ponder_experiment ponder_common GTest::gtest)
+
+# netns_harness.sh is sourced by e2e/'s scripts that run ponder in network
+# namespaces.
