@@ -6,23 +6,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# ponder_base asks for C++20; no GNU extensions (-std=c++20, not gnu++20).
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Portable by default (images ship this build). Local builds may opt in to the
-# host's instruction set; every target gets the same flags because Eigen's
-# fixed-size alignment depends on them.
+# host's instruction set; every target gets the same flags (through
+# ponder_base) because Eigen's fixed-size alignment depends on them.
 option(PONDER_NATIVE "Compile for the host CPU (-march=native)" OFF)
-if(PONDER_NATIVE)
-  add_compile_options(-march=native)
-endif()
-# Never -ffast-math: the classic-control environments must match gym bit for bit.
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,7 +28,18 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"
     CACHE PATH "Folder holding spec/ and reference/")
 
-include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# What every Ponder target builds with; each library links it PUBLIC, so
+# whatever includes a Ponder header gets it too. Sources include each other
+# from the top folder ("net/network.h"), generated files from the build
+# folder ("proto/ponder.pb.h", "common/build_info.h").
+add_library(ponder_base INTERFACE)
+target_include_directories(ponder_base INTERFACE
+  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+target_compile_features(ponder_base INTERFACE cxx_std_20)
+# Never -ffast-math: the classic-control environments must match gym bit for bit.
+target_compile_options(ponder_base INTERFACE
+  -Wall -Wextra -Wno-unused-parameter
+  $<$<BOOL:${PONDER_NATIVE}>:-march=native>)
 
 # Build provenance for config.json (common/build_info.h).
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -3,11 +3,14 @@ add_library(ponder_actor
   episode_environments.cc
   episode_player.cc
 )
-target_link_libraries(ponder_actor PUBLIC ponder_mcts ponder_proto cppzmq
-  ponder_envs ponder_common absl::function_ref absl::status absl::statusor
-  absl::strings)
+target_link_libraries(ponder_actor
+  PUBLIC ponder_base ponder_mcts ponder_envs ponder_net ponder_common
+  absl::function_ref absl::statusor
+  PRIVATE absl::strings)
 
 # The actor process (`ponder actor`).
 add_library(ponder_actor_process actor_process.cc)
-target_link_libraries(ponder_actor_process PUBLIC
-  ponder_actor ponder_transport ponder_common absl::status absl::strings)
+target_link_libraries(ponder_actor_process
+  PUBLIC ponder_base ponder_common absl::function_ref absl::status
+  PRIVATE ponder_actor ponder_transport ponder_costs ponder_mcts ponder_net
+  absl::strings)

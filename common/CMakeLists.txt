@@ -8,4 +8,4 @@ add_library(ponder_common
   time_ledger.cc
 )
 target_link_libraries(ponder_common PUBLIC
-  absl::status absl::statusor absl::strings absl::span)
+  ponder_base absl::status absl::statusor absl::strings)

@@ -18,12 +18,14 @@ add_library(ponder_costs
   cost_profile.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cc
 )
-target_link_libraries(ponder_costs PUBLIC ponder_common
-  PRIVATE ponder_envs absl::status absl::statusor absl::strings)
+target_link_libraries(ponder_costs
+  PUBLIC ponder_base ponder_common absl::statusor absl::strings
+  PRIVATE ponder_envs absl::status)
 
 # `ponder calibrate`: measures this build's costs with its real search,
 # network and training code.
 add_library(ponder_calibration calibration.cc)
-target_link_libraries(ponder_calibration PUBLIC ponder_common
-  PRIVATE ponder_costs ponder_actor ponder_mcts ponder_learner ponder_net ponder_envs
-  absl::status absl::statusor absl::strings absl::str_format)
+target_link_libraries(ponder_calibration
+  PUBLIC ponder_base ponder_common absl::statusor
+  PRIVATE ponder_actor ponder_mcts ponder_learner ponder_net ponder_envs
+  absl::status absl::strings absl::str_format)

@@ -7,9 +7,10 @@ add_library(ponder_envs
   racecar_world.cc
   registry.cc
 )
+# racecar_world.h includes Bullet's headers, so Bullet is PUBLIC.
 target_link_libraries(ponder_envs PUBLIC
-  ponder_common absl::status absl::statusor absl::span absl::strings
-  PkgConfig::BULLET)
+  ponder_base ponder_common absl::status absl::statusor absl::span
+  absl::strings PkgConfig::BULLET)
 # GCC fuses a*b+c into FMA instructions when the target has them
 # (-march=native), which changes the last bits; gym parity needs plain
 # multiply-then-add.

@@ -24,6 +24,7 @@ add_library(ponder_experiment
   sweep_spec.cc
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 )
-target_link_libraries(ponder_experiment PUBLIC
-  ponder_common ponder_net absl::status absl::statusor absl::strings
-  absl::str_format)
+# net/ is an implementation detail: policy_entropy.cc reads checkpoints.
+target_link_libraries(ponder_experiment
+  PUBLIC ponder_base ponder_common absl::status absl::statusor
+  PRIVATE ponder_net absl::strings absl::str_format)

@@ -3,11 +3,14 @@ add_library(ponder_learner
   replay_composition.cc
   training_pass.cc
 )
-target_link_libraries(ponder_learner PUBLIC ponder_net ponder_proto cppzmq
-  ponder_common absl::status absl::statusor absl::strings absl::span)
+target_link_libraries(ponder_learner
+  PUBLIC ponder_base ponder_net ponder_common absl::statusor absl::span
+  PRIVATE absl::strings)
 
 # The learner process (`ponder learner`) and the run directory it writes.
 add_library(ponder_learner_process learner_process.cc run_recorder.cc)
-target_link_libraries(ponder_learner_process PUBLIC
-  ponder_learner ponder_transport ponder_common absl::status absl::strings
+target_link_libraries(ponder_learner_process
+  PUBLIC ponder_base ponder_learner ponder_common absl::function_ref
+  absl::status absl::statusor
+  PRIVATE ponder_transport ponder_costs ponder_net absl::strings
   absl::str_format)

@@ -1,8 +1,7 @@
 # The wire protocol between actors and the learner. Generated code lands in
 # build/proto/ so sources include it as "proto/ponder.pb.h".
 add_library(ponder_proto ponder.proto)
-target_link_libraries(ponder_proto PUBLIC protobuf::libprotobuf)
-target_include_directories(ponder_proto PUBLIC ${CMAKE_BINARY_DIR})
+target_link_libraries(ponder_proto PUBLIC ponder_base protobuf::libprotobuf)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/proto)
 protobuf_generate(TARGET ponder_proto LANGUAGE cpp
                   PROTOC_OUT_DIR ${CMAKE_BINARY_DIR}/proto)

@@ -16,8 +16,8 @@ function(ponder_test name)
   cmake_parse_arguments(ARG "RUNS_PONDER;READS_SHARED" "" "LIBS"
                         ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ponder_testing_tmpdir
-                        GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ponder_base ${ARG_LIBS}
+                        ponder_testing_tmpdir GTest::gtest_main GTest::gmock)
   if(ARG_RUNS_PONDER)
     target_compile_definitions(${name} PRIVATE
       PONDER_BINARY="$<TARGET_FILE:ponder>")

@@ -4,6 +4,7 @@
 # library, so that its static initialiser is linked although nothing
 # refers to it.
 add_library(ponder_testing_tmpdir OBJECT unique_tmpdir.cc)
+target_link_libraries(ponder_testing_tmpdir PRIVATE ponder_base)
 
 # Header-only helpers, with what their headers include.
 add_library(ponder_testing_toy_mdp INTERFACE)  # toy_mdp.h
