@@ -14,19 +14,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # host's instruction set; every target gets the same flags (through
 # ponder_base) because Eigen's fixed-size alignment depends on them.
 option(PONDER_NATIVE "Compile for the host CPU (-march=native)" OFF)
+# OFF builds the libraries and the `ponder` binary only, without looking for
+# GoogleTest or Google Benchmark (the Docker image builds so).
+option(PONDER_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(absl CONFIG REQUIRED)
-find_package(GTest CONFIG REQUIRED)
-find_package(benchmark REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-
-# Where the reference trajectories live; tests read them from here.
-set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"
-    CACHE PATH "Folder holding spec/ and reference/")
+if(PONDER_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+  find_package(benchmark REQUIRED)
+  # Where the reference trajectories live; tests read them from here.
+  set(PONDER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared"
+      CACHE PATH "Folder holding spec/ and reference/")
+endif()
 
 # What every Ponder target builds with; each library links it PUBLIC, so
 # whatever includes a Ponder header gets it too. Sources include each other
@@ -70,7 +74,9 @@ add_subdirectory(learner)
 add_subdirectory(agent)
 add_subdirectory(experiment)
 add_subdirectory(cli)
-add_subdirectory(bench)
 
-enable_testing()
-add_subdirectory(tests)
+if(PONDER_BUILD_TESTS)
+  add_subdirectory(bench)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -5,21 +5,23 @@
 #   docker build -f docker/Dockerfile -t ponder:0.1.0 .
 # (docker-compose.yml and deploy/README.md do this for you.)
 
-# Build stage: the same setup step as the README, then a portable Release
-# build. No -DPONDER_NATIVE: the image must run on any x86-64 host, not only
-# the one that built it. Only the binary is built; the tests read ../shared,
-# which is outside the build context.
+# Build stage: the same setup step as the README, for building only (no
+# GoogleTest, Google Benchmark or test tools), then a portable Release build.
+# No -DPONDER_NATIVE: the image must run on any x86-64 host, not only the one
+# that built it. Only the binary is built (-DPONDER_BUILD_TESTS=OFF): the
+# tests read ../shared, which is outside the build context.
 FROM debian:bookworm AS build
 WORKDIR /src
 # Setup first, alone, so the package layer is reused when only sources change.
 COPY scripts/setup.sh scripts/setup.sh
-RUN ./scripts/setup.sh
+RUN ./scripts/setup.sh --build-only
 COPY . .
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=OFF \
+      -DPONDER_BUILD_TESTS=OFF \
  && cmake --build /build --target ponder -j"$(nproc)"
 
 # Runtime stage: the shared libraries the binary links and nothing else
-# (tests/deploy/manifests_test.py checks this list against the binary).
+# (tests/deploy/dockerfile_test.py checks this list against the binary).
 FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \

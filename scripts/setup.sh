@@ -1,7 +1,23 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Ponder needs to build, test and plot.
 # Idempotent: packages already present are left alone, so it is cheap to rerun.
+#
+#   setup.sh [--build-only] [--list]
+#
+# --build-only: only what building the libraries and the `ponder` binary
+# needs (cmake -DPONDER_BUILD_TESTS=OFF, as docker/Dockerfile builds).
+# --list: print the packages, one a line, and install nothing.
 set -euo pipefail
+
+build_only=false
+list=false
+for arg in "$@"; do
+  case $arg in
+    --build-only) build_only=true ;;
+    --list) list=true ;;
+    *) echo "usage: setup.sh [--build-only] [--list]" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config git
@@ -10,11 +26,22 @@ packages=(
   libeigen3-dev
   libbullet-dev
   libabsl-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib
-  iproute2
-  python3-yaml docker-compose
 )
+# The tests and benchmarks, the plots, and the deployment and multi-host
+# tests' tools.
+if ! $build_only; then
+  packages+=(
+    libgtest-dev libgmock-dev libbenchmark-dev
+    python3-matplotlib
+    iproute2
+    python3-yaml docker-compose
+  )
+fi
+
+if $list; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 """Checks docker/Dockerfile offline, since no Docker engine runs here.
 
-The build stage sets up with scripts/setup.sh and builds `ponder` portably;
-the runtime stage installs Debian packages that exist and that hold every
+The build stage sets up with scripts/setup.sh, without the test-only
+packages (GoogleTest, Google Benchmark), and builds only `ponder`, portably
+and without the tests (-DPONDER_BUILD_TESTS=OFF); the runtime stage installs Debian packages that exist and that hold every
 shared library the binary links, copies the binary from where CMake puts
 it, runs as a non-root user with `ponder` as the entrypoint; compose builds
 from the repository top with this Dockerfile; .dockerignore keeps build
@@ -20,6 +21,8 @@ from deploy_files import DeployFiles, Failures, ToolMissing, arguments, run
 DOCKERFILE = "docker/Dockerfile"
 # In debian:bookworm-slim already (libc6 is essential; apt needs the others).
 BASE_PACKAGES = {"libc6", "libgcc-s1", "libstdc++6"}
+# Only the tests and benchmarks need these; the image builds without them.
+TEST_PACKAGES = {"libgtest-dev", "libgmock-dev", "libbenchmark-dev"}
 
 
 def stages(path):
@@ -80,17 +83,34 @@ def archive_packages(packages):
     return {name for name, candidate in found if candidate != "(none)"}
 
 
-def check_build_stage(failures, stage):
+def setup_packages(source, setup_args):
+    """The packages scripts/setup.sh would install, given setup_args."""
+    out = run([os.path.join(source, "scripts/setup.sh")] + setup_args +
+              ["--list"])
+    return set(out.split())
+
+
+def check_build_stage(failures, stage, source):
     failures.expect(re.match(r"FROM debian:bookworm AS build$", stage[0],
                              re.I), f"first stage is `{stage[0]}`, expected "
                     "`FROM debian:bookworm AS build`")
     runs = " ".join(instructions(stage, "RUN"))
-    failures.expect("scripts/setup.sh" in runs,
-                    "the build stage does not run scripts/setup.sh")
+    setup = re.search(r"scripts/setup\.sh((?: +--[\w-]+)*)", runs)
+    if failures.expect(setup,
+                       "the build stage does not run scripts/setup.sh"):
+        installed = setup_packages(source, setup.group(1).split())
+        for package in sorted(installed & TEST_PACKAGES):
+            failures.expect(False, f"the build stage installs {package}, "
+                            "which only the tests need")
     failures.expect("--target ponder" in runs,
                     "the build stage does not build only the ponder target")
     build_dir = re.search(r"cmake -S \S+ -B (\S+)", runs)
     failures.expect(build_dir, "the build stage runs no `cmake -S . -B DIR`")
+    configure = re.search(r"cmake -S [^&]*", runs)
+    failures.expect(configure and
+                    "-DPONDER_BUILD_TESTS=OFF" in configure.group(0).split(),
+                    "the build stage configures without "
+                    "-DPONDER_BUILD_TESTS=OFF")
     return build_dir.group(1) if build_dir else ""
 
 
@@ -134,7 +154,8 @@ def main():
     try:
         if failures.expect(len(all_stages) >= 2, "the Dockerfile is not "
                            "multi-stage"):
-            build_dir = check_build_stage(failures, all_stages[0])
+            build_dir = check_build_stage(failures, all_stages[0],
+                                          args.source)
             relative = os.path.relpath(args.ponder, args.build)
             check_runtime_stage(failures, all_stages[-1],
                                 f"{build_dir}/{relative}", args.ponder)
