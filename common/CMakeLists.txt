@@ -13,6 +13,6 @@ add_library(ponder_common
 )
 # PUBLIC: common/json.h exposes nlohmann's types.
 target_link_libraries(ponder_common PUBLIC
-  absl::status absl::statusor absl::strings absl::span absl::time
+  ponder_base absl::status absl::statusor absl::strings absl::time
   nlohmann_json::nlohmann_json)
 target_link_libraries(ponder_common PRIVATE PkgConfig::XXHASH)

@@ -3,11 +3,13 @@ add_library(ponder_learner
   replay_composition.cc
   training_pass.cc
 )
-target_link_libraries(ponder_learner PUBLIC ponder_net ponder_proto cppzmq
-  ponder_common absl::status absl::statusor absl::strings absl::span)
+target_link_libraries(ponder_learner
+  PUBLIC ponder_base ponder_net ponder_common absl::statusor absl::span
+  PRIVATE absl::strings)
 
 # The learner process (`ponder learner`): its session with the actors, the
-# training schedule and the records it leaves in the run directory.
+# training schedule and the records it leaves in the run directory. Its
+# headers take a transport Socket, a RunWriter and the network.
 add_library(ponder_learner_process
   actor_roster.cc
   learner_process.cc
@@ -16,6 +18,8 @@ add_library(ponder_learner_process
   run_statistics.cc
   training_schedule.cc
 )
-target_link_libraries(ponder_learner_process PUBLIC
-  ponder_learner ponder_transport ponder_rundir ponder_common absl::status
-  absl::strings absl::str_format)
+target_link_libraries(ponder_learner_process
+  PUBLIC ponder_base ponder_learner ponder_common ponder_rundir
+  ponder_transport ponder_costs ponder_net ponder_proto absl::function_ref
+  absl::status absl::statusor
+  PRIVATE absl::strings absl::str_format)

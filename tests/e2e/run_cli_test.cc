@@ -12,7 +12,7 @@
 #include "rundir/run_reader.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/experiment/ponder_process.h"
+#include "tests/testing/ponder_process.h"
 
 namespace ponder {
 namespace {

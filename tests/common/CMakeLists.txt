@@ -1,0 +1,10 @@
+ponder_test(common_test
+  checksum_test.cc
+  clock_test.cc
+  experiment_config_test.cc
+  file_util_test.cc
+  global_budget_test.cc
+  json_test.cc
+  shortest_decimal_test.cc
+  time_ledger_test.cc
+  LIBS ponder_common absl::strings)

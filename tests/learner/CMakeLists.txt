@@ -1,0 +1,11 @@
+ponder_test(learner_test
+  replay_composition_test.cc
+  training_pass_test.cc
+  LIBS ponder_learner ponder_net)
+# The learner's session and its parts, driven over inproc:// sockets with a
+# simulated clock.
+ponder_test(learner_session_test
+  actor_roster_test.cc
+  learner_session_test.cc
+  run_statistics_test.cc
+  LIBS ponder_learner_process ponder_rundir ponder_transport)

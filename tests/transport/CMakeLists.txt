@@ -1,0 +1,4 @@
+ponder_test(transport_test
+  sample_batch_test.cc
+  validation_test.cc
+  LIBS ponder_transport ponder_net ponder_common)
