@@ -14,11 +14,12 @@ absl::Status ZmqError(absl::string_view what, const zmq::error_t& error) {
 }
 
 // One context per process, as ZeroMQ advises; it also lets a learner and
-// its peers in one test process talk over inproc:// endpoints. Never
-// destroyed: terminating it at exit would wait for sockets still open.
+// its peers in one test process talk over inproc:// endpoints. Destroyed at
+// exit, which waits for closed sockets to send what their linger allows
+// (an actor's last batch and final report).
 zmq::context_t& ProcessContext() {
-  static zmq::context_t* context = new zmq::context_t(1);
-  return *context;
+  static zmq::context_t context(1);
+  return context;
 }
 
 }  // namespace
