@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/log.h"
 #include "common/status_macros.h"
+#include "learner/learner_messages.h"
 #include "learner/run_report.h"
 #include "transport/convert.h"
 #include "transport/validation.h"
@@ -34,10 +35,8 @@ LearnerSession::LearnerSession(const ExperimentConfig& config,
       ledger_(parts.clock),
       budget_(config.budget_kind, config.budget_seconds, parts.clock),
       roster_(config) {
-  weights_message_ = MakeEnvelope([&](proto::Envelope* e) {
-    *e->mutable_weights() =
-        ToProto(parts_.training->parameters(), weights_version_);
-  });
+  weights_message_ =
+      WeightsMessage(parts_.training->parameters(), weights_version_);
 }
 
 absl::Status LearnerSession::Begin() {
@@ -69,26 +68,22 @@ absl::Status LearnerSession::SendTo(const std::string& peer,
   return absl::OkStatus();
 }
 
-proto::Envelope LearnerSession::StartMessage() const {
-  return MakeEnvelope([&](proto::Envelope* e) {
-    e->mutable_start()->set_budget_kind(ToProto(config_.budget_kind));
-    e->mutable_start()->set_remaining_seconds(budget_.Remaining());
-    if (modeled()) ToProto(parts_.rates, e->mutable_start()->mutable_rates());
-  });
+proto::Envelope LearnerSession::Start() const {
+  return StartMessage(config_.budget_kind, budget_.Remaining(),
+                      modeled() ? &parts_.rates : nullptr);
 }
 
-proto::Envelope LearnerSession::PongMessage(uint64_t nonce) const {
-  return MakeEnvelope([&](proto::Envelope* e) {
-    proto::Pong* pong = e->mutable_pong();
-    pong->set_nonce(nonce);
-    pong->set_state(state_);
-    pong->set_actors_joined(roster_.size());
-    pong->set_actors_expected(config_.actors);
-    pong->set_time_s(budget_.Used());
-    pong->set_budget_s(config_.budget_seconds);
-    pong->set_weights_version(weights_version_);
-    pong->set_episodes(stats_.episodes());
-  });
+proto::Envelope LearnerSession::Pong(uint64_t nonce) const {
+  proto::Pong pong;
+  pong.set_nonce(nonce);
+  pong.set_state(state_);
+  pong.set_actors_joined(roster_.size());
+  pong.set_actors_expected(config_.actors);
+  pong.set_time_s(budget_.Used());
+  pong.set_budget_s(config_.budget_seconds);
+  pong.set_weights_version(weights_version_);
+  pong.set_episodes(stats_.episodes());
+  return PongMessage(pong);
 }
 
 absl::Status LearnerSession::SendWeights(const std::string& peer,
@@ -105,62 +100,39 @@ absl::Status LearnerSession::OnHello(const std::string& peer,
   if (admission.refusal.has_value()) {
     Log(kWho, absl::StrCat("refused ", hello.actor_name(), ": ",
                            admission.refusal->reason()));
-    return SendTo(peer, MakeEnvelope([&](proto::Envelope* e) {
-                    *e->mutable_refusal() = *admission.refusal;
-                  }));
+    return SendTo(peer, RefusalMessage(*admission.refusal));
   }
   ActorEntry* actor = admission.actor;
   if (admission.is_new) {
     Log(kWho,
         absl::StrCat("welcomed ", hello.actor_name(), " as ", actor->name));
   }
-  PONDER_RETURN_IF_ERROR(
-      SendTo(peer, MakeEnvelope([&](proto::Envelope* e) {
-               proto::Welcome* w = e->mutable_welcome();
-               w->set_actor_index(actor->index);
-               w->set_schedule(ToProto(parts_.training->schedule()));
-               w->set_observation_size(parts_.shape.network.observation_size);
-               w->set_num_actions(parts_.shape.network.num_actions);
-               w->set_parameter_count(parts_.shape.parameter_count);
-             })));
+  PONDER_RETURN_IF_ERROR(SendTo(
+      peer,
+      WelcomeMessage(actor->index, parts_.training->schedule(), parts_.shape)));
   // A repeated Hello means the first answer may be lost: resend everything.
   roster_.ResendWeights(actor);
   PONDER_RETURN_IF_ERROR(SendWeights(peer, actor));
-  if (running()) PONDER_RETURN_IF_ERROR(SendTo(peer, StartMessage()));
+  if (running()) PONDER_RETURN_IF_ERROR(SendTo(peer, Start()));
   if (state_ == proto::RUN_STATE_FINISHING) {
-    PONDER_RETURN_IF_ERROR(SendTo(peer, MakeEnvelope([](proto::Envelope* e) {
-                                    e->mutable_stop()->set_reason(
-                                        "the run is ending");
-                                  })));
+    PONDER_RETURN_IF_ERROR(SendTo(peer, StopMessage("the run is ending")));
   }
   return absl::OkStatus();
 }
 
 absl::Status LearnerSession::RefuseOtherProtocol(const RawMessage& raw) {
-  proto::Envelope hello;
-  if (!raw.well_formed || !hello.ParseFromString(raw.payload) ||
-      !hello.has_hello() ||
-      hello.protocol_version() == proto::PROTOCOL_VERSION_CURRENT) {
-    return absl::OkStatus();
-  }
-  const std::string reason = absl::StrCat(
-      "protocol version ", hello.protocol_version(), ", the learner speaks ",
-      static_cast<int>(proto::PROTOCOL_VERSION_CURRENT));
-  Log(kWho, absl::StrCat("refused ", hello.hello().actor_name(), ": ", reason));
-  return SendTo(raw.peer, MakeEnvelope([&](proto::Envelope* e) {
-                  e->mutable_refusal()->set_reason(reason);
-                  e->mutable_refusal()->set_setting("protocol_version");
-                }));
+  std::optional<proto::Envelope> refusal = OtherProtocolRefusal(raw);
+  if (!refusal.has_value()) return absl::OkStatus();
+  Log(kWho, absl::StrCat("refused a peer: ", refusal->refusal().reason()));
+  return SendTo(raw.peer, *refusal);
 }
 
 absl::Status LearnerSession::Publish() {
   ++weights_version_;
   {
     LedgerScope scope(&ledger_, TimeCategory::kMessaging);
-    weights_message_ = MakeEnvelope([&](proto::Envelope* e) {
-      *e->mutable_weights() =
-          ToProto(parts_.training->parameters(), weights_version_);
-    });
+    weights_message_ =
+        WeightsMessage(parts_.training->parameters(), weights_version_);
     for (const auto& [peer, actor] : roster_.by_peer()) {
       PONDER_RETURN_IF_ERROR(SendWeights(peer, roster_.Find(peer)));
     }
@@ -238,12 +210,8 @@ absl::Status LearnerSession::OnSamples(const std::string& peer,
       PONDER_RETURN_IF_ERROR(TrainOnEpisode());
     }
   }
-  return SendTo(peer, MakeEnvelope([&](proto::Envelope* e) {
-                  proto::SampleAck* ack = e->mutable_sample_ack();
-                  ack->set_sequence(batch.sequence());
-                  ack->set_weights_version(weights_version_);
-                  ack->set_remaining_seconds(budget_.Remaining());
-                }));
+  return SendTo(peer, SampleAckMessage(batch.sequence(), weights_version_,
+                                       budget_.Remaining()));
 }
 
 void LearnerSession::OnLedgerReport(ActorEntry* actor,
@@ -301,7 +269,7 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
       OnLedgerReport(actor, envelope->ledger_report());
       return absl::OkStatus();
     case proto::Envelope::kPing:
-      return SendTo(raw.peer, PongMessage(envelope->ping().nonce()));
+      return SendTo(raw.peer, Pong(envelope->ping().nonce()));
     default:
       return absl::OkStatus();  // validation admits nothing else
   }
@@ -312,8 +280,7 @@ void LearnerSession::BeginFinishing(const std::string& reason) {
   Log(kWho, absl::StrCat("stopping: ", reason));
   state_ = proto::RUN_STATE_FINISHING;
   finishing_since_ = parts_.clock->WallSeconds();
-  const proto::Envelope stop = MakeEnvelope(
-      [&](proto::Envelope* e) { e->mutable_stop()->set_reason(reason); });
+  const proto::Envelope stop = StopMessage(reason);
   for (const auto& [peer, actor] : roster_.by_peer()) {
     if (!actor.final_report) SendTo(peer, stop).IgnoreError();
   }
@@ -329,7 +296,7 @@ absl::Status LearnerSession::MaybeStartBudget() {
   state_ = proto::RUN_STATE_RUNNING;
   next_checkpoint_ = config_.ResolvedCheckpointEvery();
   Log(kWho, "all actors hold weights: the budget starts");
-  const proto::Envelope start = StartMessage();
+  const proto::Envelope start = Start();
   for (const auto& [peer, actor] : roster_.by_peer()) {
     PONDER_RETURN_IF_ERROR(SendTo(peer, start));
   }

@@ -98,8 +98,8 @@ class LearnerSession {
   absl::Status MaybeStartBudget();
   absl::Status MaybeCheckpoint();
   absl::Status WriteProgress(proto::RunState state);
-  proto::Envelope StartMessage() const;
-  proto::Envelope PongMessage(uint64_t nonce) const;
+  proto::Envelope Start() const;
+  proto::Envelope Pong(uint64_t nonce) const;
   bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 

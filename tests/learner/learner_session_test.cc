@@ -205,6 +205,18 @@ TEST_F(LearnerSessionTest, RefusesDifferentSettingsNamingTheSetting) {
   EXPECT_EQ(session_->statistics().bad_messages(), 0);
 }
 
+TEST_F(LearnerSessionTest, AnOlderProtocolIsRefusedNamingTheVersion) {
+  proto::Envelope hello = Hello(config_);
+  hello.set_protocol_version(static_cast<proto::ProtocolVersion>(2));
+  Send(hello);
+  proto::Envelope refusal = Next();
+  ASSERT_TRUE(refusal.has_refusal());
+  EXPECT_EQ(refusal.refusal().setting(), "protocol_version");
+  EXPECT_NE(refusal.refusal().reason().find("protocol version 2"),
+            std::string::npos);
+  EXPECT_EQ(session_->statistics().bad_messages(), 1);
+}
+
 TEST_F(LearnerSessionTest, DropsMessagesOfPeersThatSaidNoHello) {
   Send(Episode(1, 3, true));
   for (int i = 0; i < 20; ++i) ASSERT_TRUE(session_->Step().ok());

@@ -1,0 +1,42 @@
+// The messages a learner sends (proto/ponder.proto), built in one place so
+// the session reads as the conversation it holds.
+//
+//   PONDER_RETURN_IF_ERROR(socket->SendTo(peer, StopMessage("time is up")));
+//   if (std::optional<proto::Envelope> refusal = OtherProtocolRefusal(raw))
+//     PONDER_RETURN_IF_ERROR(socket->SendTo(raw.peer, *refusal));
+#ifndef PONDER_LEARNER_LEARNER_MESSAGES_H_
+#define PONDER_LEARNER_LEARNER_MESSAGES_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/experiment_config.h"
+#include "common/global_budget.h"
+#include "costs/cost_profile.h"
+#include "net/parameters.h"
+#include "proto/ponder.pb.h"
+#include "transport/socket.h"
+#include "transport/wire_shape.h"
+
+namespace ponder {
+
+proto::Envelope WeightsMessage(const Parameters& parameters, uint64_t version);
+proto::Envelope WelcomeMessage(int actor_index, Schedule schedule,
+                               const WireShape& shape);
+// `rates` only for a modeled budget.
+proto::Envelope StartMessage(BudgetKind kind, double remaining_seconds,
+                             const ChargeRates* rates);
+proto::Envelope SampleAckMessage(uint64_t sequence, uint64_t weights_version,
+                                 double remaining_seconds);
+proto::Envelope StopMessage(const std::string& reason);
+proto::Envelope RefusalMessage(const proto::Refusal& refusal);
+proto::Envelope PongMessage(const proto::Pong& pong);
+
+// For a Hello of another protocol version (which validation drops), the
+// Refusal that tells its actor why instead of letting it time out.
+std::optional<proto::Envelope> OtherProtocolRefusal(const RawMessage& raw);
+
+}  // namespace ponder
+
+#endif  // PONDER_LEARNER_LEARNER_MESSAGES_H_
