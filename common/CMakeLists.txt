@@ -7,7 +7,6 @@ add_library(ponder_common
   interrupt.cc
   json.cc
   log.cc
-  operation_counts.cc
   shortest_decimal.cc
   time_ledger.cc
 )

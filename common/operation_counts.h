@@ -12,7 +12,6 @@
 
 #include <cstdint>
 
-#include "common/json.h"
 
 namespace ponder {
 
@@ -45,8 +44,6 @@ struct OperationCounts {
   bool operator==(const OperationCounts&) const = default;
 };
 
-// {"traces": .., ..., "training_calls": ..}, as budget.json records them.
-Json OperationCountsJson(const OperationCounts& counts);
 
 }  // namespace ponder
 

@@ -33,15 +33,6 @@ CategorySeconds& CategorySeconds::operator+=(const CategorySeconds& other) {
   return *this;
 }
 
-Json CategorySeconds::ToJson() const {
-  Json out = Json::object();
-  for (int i = 0; i < kNumTimeCategories; ++i) {
-    out[TimeCategoryName(static_cast<TimeCategory>(i))] = seconds[i];
-  }
-  out["total"] = Total();
-  return out;
-}
-
 TimeLedger::TimeLedger(Clock* clock) : clock_(clock) { Restart(); }
 
 void TimeLedger::Restart() {

@@ -19,7 +19,6 @@
 #include <string_view>
 
 #include "common/clock.h"
-#include "common/json.h"
 
 namespace ponder {
 
@@ -39,8 +38,6 @@ struct CategorySeconds {
   }
   double Total() const;
   CategorySeconds& operator+=(const CategorySeconds& other);
-  // {"plan": .., ..., "other": .., "total": ..}
-  Json ToJson() const;
 };
 
 struct LedgerTotals {

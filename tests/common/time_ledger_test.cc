@@ -75,16 +75,5 @@ TEST(TimeLedgerTest, RestartForgetsEarlierTime) {
   EXPECT_DOUBLE_EQ(ledger.Totals().wall.Total(), 1.0);
 }
 
-TEST(TimeLedgerTest, JsonHasEveryCategoryAndTheTotal) {
-  CategorySeconds seconds;
-  seconds[TimeCategory::kLearn] = 2.0;
-  Json json = seconds.ToJson();
-  for (const char* key :
-       {"plan", "act", "learn", "messaging", "waiting", "other", "total"}) {
-    EXPECT_TRUE(json.contains(key)) << key;
-  }
-  EXPECT_DOUBLE_EQ(json["total"].get<double>(), 2.0);
-}
-
 }  // namespace
 }  // namespace ponder
