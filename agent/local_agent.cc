@@ -11,6 +11,7 @@
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "envs/registry.h"
+#include "experiment/paper_defaults.h"
 #include "learner/replay_buffer.h"
 #include "mcts/planning_budget.h"
 

@@ -39,7 +39,7 @@ struct LocalAgentOptions {
   TrainerOptions trainer;
   TrainingPassOptions training;
   MctsOptions mcts;
-  // Defaults to PaperExploration(env.name).
+  // Defaults to PaperExploration(env.name) (experiment/paper_defaults.h).
   std::optional<ExplorationSchedule> exploration;
 };
 

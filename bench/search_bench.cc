@@ -40,6 +40,7 @@
 #include "common/status_macros.h"
 #include "costs/cost_profile.h"
 #include "envs/registry.h"
+#include "experiment/paper_defaults.h"
 #include "mcts/exploration.h"
 #include "mcts/mcts.h"
 #include "net/network.h"

@@ -13,7 +13,7 @@
 #include "common/status_macros.h"
 #include "costs/cost_profile.h"
 #include "envs/registry.h"
-#include "mcts/exploration.h"
+#include "experiment/paper_defaults.h"
 
 ABSL_FLAG(std::string, n_mcts, "8",
           "Search traces per real step (one integer >= 1; `ponder sweep` "

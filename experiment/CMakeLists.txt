@@ -12,6 +12,13 @@ file(READ ${PONDER_RUN_FILES_SOURCE} PONDER_RUN_FILES_MODULE)
 configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
                @ONLY)
 
+# The paper's per-environment defaults, on their own: the local agent (agent/)
+# takes its exploration schedule from here too.
+add_library(ponder_paper_defaults paper_defaults.cc)
+target_link_libraries(ponder_paper_defaults
+  PUBLIC ponder_base ponder_mcts absl::statusor
+  PRIVATE absl::status absl::strings)
+
 add_library(ponder_experiment
   child_process.cc
   figures.cc

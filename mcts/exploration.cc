@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 #include "absl/strings/str_cat.h"
 
@@ -24,16 +23,6 @@ absl::Status ExplorationSchedule::Validate() const {
                      start, " end=", end));
   }
   return absl::OkStatus();
-}
-
-absl::StatusOr<ExplorationSchedule> PaperExploration(
-    std::string_view env_name) {
-  if (env_name == "cartpole") return ExplorationSchedule{0.8, 0.05, 500};
-  if (env_name == "mountaincar") return ExplorationSchedule{5.0, 0.5, 5000};
-  if (env_name == "racecar") return ExplorationSchedule{1.0, 0.05, 1500};
-  return absl::InvalidArgumentError(absl::StrCat(
-      "no paper exploration schedule for environment '", std::string(env_name),
-      "' (known: cartpole, mountaincar, racecar)"));
 }
 
 }  // namespace ponder

@@ -2,7 +2,7 @@ ponder_test(actor_test
   episode_player_test.cc
   episode_targets_test.cc
   LIBS ponder_actor ponder_mcts ponder_net ponder_envs ponder_common
-  ponder_testing_toy_mdp)
+  ponder_paper_defaults ponder_testing_toy_mdp)
 # The actor's link to its learner, over inproc:// with a simulated clock.
 ponder_test(learner_link_test
   learner_link_test.cc

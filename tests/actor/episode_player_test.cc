@@ -10,6 +10,7 @@
 #include "actor/episode_environments.h"
 #include "common/clock.h"
 #include "envs/registry.h"
+#include "experiment/paper_defaults.h"
 #include "gtest/gtest.h"
 #include "mcts/exploration.h"
 #include "mcts/planning_budget.h"

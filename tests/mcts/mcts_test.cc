@@ -356,17 +356,14 @@ TEST_F(SearchOn, MemoryIsMeasuredPerNode) {
 }
 
 TEST(ExplorationSchedule, DecaysLinearlyThenHolds) {
-  const ExplorationSchedule schedule = PaperExploration("cartpole").value();
+  const ExplorationSchedule schedule{0.8, 0.05, 500};
   EXPECT_DOUBLE_EQ(schedule.At(0), 0.8);
   EXPECT_DOUBLE_EQ(schedule.At(250), 0.8 + (0.05 - 0.8) * 0.5);
   EXPECT_DOUBLE_EQ(schedule.At(500), 0.05);
   EXPECT_DOUBLE_EQ(schedule.At(100000), 0.05);
   for (int64_t t = 1; t <= 500; ++t)
     EXPECT_LT(schedule.At(t), schedule.At(t - 1));
-  EXPECT_DOUBLE_EQ(PaperExploration("mountaincar")->At(2500), 2.75);
-  EXPECT_DOUBLE_EQ(PaperExploration("racecar")->At(1500), 0.05);
   EXPECT_DOUBLE_EQ((ExplorationSchedule{2.0, 1.0, 0}.At(0)), 1.0);
-  EXPECT_FALSE(PaperExploration("pong").ok());
   EXPECT_FALSE((ExplorationSchedule{-1.0, 1.0, 10}.Validate().ok()));
   EXPECT_FALSE((ExplorationSchedule{NAN, 1.0, 10}.Validate().ok()));
 }
