@@ -256,7 +256,7 @@ absl::Status ActorSession::PlayEpisodes() {
     ledger_.ChargeSplit(known);
     // Diagnosed on the search's own targets, before any replacement.
     const EpisodeDiagnostics diagnostics = DiagnoseEpisode(result->steps);
-    if (config_.return_value_targets && result->finished) {
+    if (config_.value_target == ValueTarget::kReturn && result->finished) {
       UseReturnsAsValueTargets(&result->steps);
     }
     PONDER_RETURN_IF_ERROR(

@@ -5,7 +5,9 @@
 //
 //   EpisodeDiagnostics d = DiagnoseEpisode(result.steps);
 //   // d.value_bias > 0: the search promised more than the episode delivered
-//   if (config.return_value_targets) UseReturnsAsValueTargets(&result.steps);
+//   if (config.value_target == ValueTarget::kReturn) {
+//     UseReturnsAsValueTargets(&result.steps);
+//   }
 #ifndef PONDER_ACTOR_EPISODE_TARGETS_H_
 #define PONDER_ACTOR_EPISODE_TARGETS_H_
 

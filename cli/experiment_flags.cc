@@ -167,7 +167,8 @@ absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags() {
   if (value_target != "search" && value_target != "return") {
     return BadFlag("value_target", "search or return", value_target);
   }
-  config.return_value_targets = value_target == "return";
+  config.value_target =
+      value_target == "return" ? ValueTarget::kReturn : ValueTarget::kSearch;
 
   config.updates_per_sample = absl::GetFlag(FLAGS_updates_per_sample);
   config.publish_every = absl::GetFlag(FLAGS_publish_every);

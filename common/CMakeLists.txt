@@ -2,6 +2,7 @@ add_library(ponder_common
   checksum.cc
   clock.cc
   experiment_config.cc
+  experiment_settings.cc
   file_util.cc
   global_budget.cc
   interrupt.cc
@@ -15,4 +16,7 @@ add_library(ponder_common
 target_link_libraries(ponder_common PUBLIC
   ponder_base absl::status absl::statusor absl::strings absl::time
   nlohmann_json::nlohmann_json)
-target_link_libraries(ponder_common PRIVATE PkgConfig::XXHASH)
+# absl's flag syntax is the text of a setting (experiment_settings.cc); the
+# flags themselves are defined in cli/.
+target_link_libraries(ponder_common PRIVATE PkgConfig::XXHASH
+  absl::flags_marshalling)

@@ -29,6 +29,8 @@ struct EnvConfig {
     }
     return out;
   }
+
+  bool operator==(const EnvConfig&) const = default;
 };
 
 }  // namespace ponder

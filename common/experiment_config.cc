@@ -1,24 +1,15 @@
 #include "common/experiment_config.h"
 
-#include <cmath>
 #include <map>
 #include <string>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/checksum.h"
-#include "common/shortest_decimal.h"
+#include "common/experiment_settings.h"
+#include "common/status_macros.h"
 
 namespace ponder {
-namespace {
-
-absl::Status Refuse(absl::string_view flag, absl::string_view requirement,
-                    absl::string_view value) {
-  return absl::InvalidArgumentError(
-      absl::StrCat("--", flag, " must be ", requirement, " (got ", value, ")"));
-}
-
-}  // namespace
 
 const char* ScheduleName(Schedule schedule) {
   return schedule == Schedule::kSync ? "sync" : "async";
@@ -32,54 +23,70 @@ absl::StatusOr<Schedule> ParseSchedule(absl::string_view name) {
       absl::StrCat("unknown schedule '", name, "' (sync or async)"));
 }
 
+bool AbslParseFlag(absl::string_view text, Schedule* schedule,
+                   std::string* error) {
+  absl::StatusOr<Schedule> parsed = ParseSchedule(text);
+  if (!parsed.ok()) {
+    *error = std::string(parsed.status().message());
+    return false;
+  }
+  *schedule = *parsed;
+  return true;
+}
+
+std::string AbslUnparseFlag(Schedule schedule) {
+  return ScheduleName(schedule);
+}
+
+bool AbslParseFlag(absl::string_view text, std::optional<Schedule>* schedule,
+                   std::string* error) {
+  if (text.empty() || text == "auto") {
+    schedule->reset();
+    return true;
+  }
+  Schedule parsed;
+  if (!AbslParseFlag(text, &parsed, error)) return false;
+  *schedule = parsed;
+  return true;
+}
+
+std::string AbslUnparseFlag(const std::optional<Schedule>& schedule) {
+  return schedule.has_value() ? ScheduleName(*schedule) : "auto";
+}
+
+const char* ValueTargetName(ValueTarget target) {
+  return target == ValueTarget::kSearch ? "search" : "return";
+}
+
+bool AbslParseFlag(absl::string_view text, ValueTarget* target,
+                   std::string* error) {
+  for (ValueTarget known : {ValueTarget::kSearch, ValueTarget::kReturn}) {
+    if (text == ValueTargetName(known)) {
+      *target = known;
+      return true;
+    }
+  }
+  *error = absl::StrCat("unknown value target '", text, "' (search or return)");
+  return false;
+}
+
+std::string AbslUnparseFlag(ValueTarget target) {
+  return ValueTargetName(target);
+}
+
 absl::Status ExperimentConfig::Validate() const {
-  if (env.name.empty()) return Refuse("env", "an environment name", "''");
-  if (n_mcts < 1) return Refuse("n_mcts", ">= 1", absl::StrCat(n_mcts));
-  if (!(budget_seconds > 0.0) || !std::isfinite(budget_seconds)) {
-    return Refuse("budget", "a positive duration",
-                  ShortestDecimal(budget_seconds));
+  // Each setting's own range, then what settings require of each other.
+  for (const ExperimentSetting& setting : ExperimentSettings()) {
+    PONDER_RETURN_IF_ERROR(setting.check(*this));
   }
   if (budget_kind == BudgetKind::kModeled && cost_profile.empty()) {
-    return Refuse("cost_profile", "a profile name or file", "''");
-  }
-  if (actors < 1) return Refuse("actors", ">= 1", absl::StrCat(actors));
-  if (hidden_units < 1 || hidden_layers < 1) {
-    return Refuse("hidden_units", "network sizes >= 1",
-                  absl::StrCat(hidden_units, "x", hidden_layers));
-  }
-  if (!(learning_rate > 0.0) || !(adam_epsilon > 0.0) ||
-      !(max_global_norm > 0.0)) {
     return absl::InvalidArgumentError(
-        "trainer options (learning rate, epsilon, clip norm) must be > 0");
+        "--cost_profile must name a profile or file for a modeled budget");
   }
-  if (batch_size < 1 || replay_capacity < batch_size) {
+  if (replay_capacity < batch_size) {
     return absl::InvalidArgumentError(
-        absl::StrCat("replay capacity (", replay_capacity,
-                     ") must be >= batch size (", batch_size, ") >= 1"));
-  }
-  if (!std::isfinite(c_start) || c_start < 0.0) {
-    return Refuse("c_start", "finite and >= 0", ShortestDecimal(c_start));
-  }
-  if (!std::isfinite(c_end) || c_end < 0.0) {
-    return Refuse("c_end", "finite and >= 0", ShortestDecimal(c_end));
-  }
-  if (c_decay_steps < 0) {
-    return Refuse("c_decay_steps", ">= 0", absl::StrCat(c_decay_steps));
-  }
-  if (!std::isfinite(updates_per_sample) || updates_per_sample < 0.0) {
-    return Refuse("updates_per_sample", "finite and >= 0 (0: automatic)",
-                  ShortestDecimal(updates_per_sample));
-  }
-  if (publish_every < 1) {
-    return Refuse("publish_every", ">= 1", absl::StrCat(publish_every));
-  }
-  if (max_weights_lag < 0) {
-    return Refuse("max_weights_lag", ">= 0", absl::StrCat(max_weights_lag));
-  }
-  if (!std::isfinite(checkpoint_every_seconds) ||
-      checkpoint_every_seconds < 0.0) {
-    return Refuse("checkpoint_every", "a duration >= 0 (0: 10% of budget)",
-                  ShortestDecimal(checkpoint_every_seconds));
+        absl::StrCat("--replay_capacity (", replay_capacity,
+                     ") must be >= --batch_size (", batch_size, ")"));
   }
   return absl::OkStatus();
 }
@@ -102,50 +109,14 @@ double ExperimentConfig::ResolvedUpdatesPerSample(int episode_steps) const {
          (static_cast<double>(batch_size) * episode_steps);
 }
 
-Json ExperimentConfig::ToJson() const {
-  return {
-      {"env", env.name},
-      {"env_options", env.options},
-      {"seed", seed},
-      {"n_mcts", n_mcts},
-      {"budget_s", budget_seconds},
-      {"budget_kind", BudgetKindName(budget_kind)},
-      {"cost_profile",
-       budget_kind == BudgetKind::kModeled ? Json(cost_profile) : Json()},
-      {"schedule", ScheduleName(ResolvedSchedule())},
-      {"actors", actors},
-      {"hidden_units", hidden_units},
-      {"hidden_layers", hidden_layers},
-      {"learning_rate", learning_rate},
-      {"adam_epsilon", adam_epsilon},
-      {"max_global_norm", max_global_norm},
-      {"batch_size", batch_size},
-      {"replay_capacity", replay_capacity},
-      {"c_start", c_start},
-      {"c_end", c_end},
-      {"c_decay_steps", c_decay_steps},
-      {"argmax_actions", argmax_actions},
-      {"value_target", return_value_targets ? "return" : "search"},
-      {"updates_per_sample", updates_per_sample},
-      {"publish_every", publish_every},
-      {"max_weights_lag", max_weights_lag},
-      {"checkpoint_every_s", ResolvedCheckpointEvery()},
-  };
-}
-
 std::vector<Setting> ExperimentConfig::AgreedSettings() const {
-  return {
-      {"env", env.Canonical()},
-      {"seed", absl::StrCat(seed)},
-      {"n_mcts", absl::StrCat(n_mcts)},
-      {"hidden_units", absl::StrCat(hidden_units)},
-      {"hidden_layers", absl::StrCat(hidden_layers)},
-      {"c_start", ShortestDecimal(c_start)},
-      {"c_end", ShortestDecimal(c_end)},
-      {"c_decay_steps", absl::StrCat(c_decay_steps)},
-      {"argmax_actions", argmax_actions ? "true" : "false"},
-      {"value_target", return_value_targets ? "return" : "search"},
-  };
+  std::vector<Setting> agreed;
+  for (const ExperimentSetting& setting : ExperimentSettings()) {
+    if (setting.agreed_text) {
+      agreed.push_back({setting.name, setting.agreed_text(*this)});
+    }
+  }
+  return agreed;
 }
 
 uint64_t ExperimentConfig::SettingsHash() const {

@@ -1,11 +1,12 @@
 // Every setting of one experiment, as plain values.
 //
-// Built from flags by cli/experiment_flags.h and shared by `ponder run`,
-// `ponder sweep`, the learner and the actors. Validate() checks ranges and
-// names the flag at fault; ToJson() is what config.json records.
-// AgreedSettings() lists, in a fixed order, what an actor and its learner
-// must agree on (the learner refuses an actor whose SettingsHash() differs
-// and names the first differing setting with FirstDifference()).
+// Shared by `ponder run`, `ponder sweep`, the learner and the actors. Each
+// field is one row of the table in common/experiment_settings.h, which gives
+// its flag, its text (ToFlagArgs() hands a configuration to a child process)
+// and its value in config.json. Validate() checks ranges and names the flag
+// at fault. AgreedSettings() lists, in table order, what an actor and its
+// learner must agree on (the learner refuses an actor whose SettingsHash()
+// differs and names the first differing setting with FirstDifference()).
 //
 //   ExperimentConfig config;
 //   config.env = {"cartpole", {}};
@@ -23,9 +24,9 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "common/env_config.h"
 #include "common/global_budget.h"
-#include "common/json.h"
 
 namespace ponder {
 
@@ -33,6 +34,23 @@ enum class Schedule { kSync, kAsync };
 const char* ScheduleName(Schedule schedule);
 // "sync" or "async"; InvalidArgument naming the text otherwise.
 absl::StatusOr<Schedule> ParseSchedule(absl::string_view name);
+// Flag syntax (absl/flags/marshalling.h): sync or async; for the optional
+// schedule of --schedule also auto, or empty, which leave it unset.
+bool AbslParseFlag(absl::string_view text, Schedule* schedule,
+                   std::string* error);
+std::string AbslUnparseFlag(Schedule schedule);
+bool AbslParseFlag(absl::string_view text, std::optional<Schedule>* schedule,
+                   std::string* error);
+std::string AbslUnparseFlag(const std::optional<Schedule>& schedule);
+
+// The value target of a step: the search's root value V_hat (the paper's),
+// or the undiscounted return the episode really got from that step on
+// (Monte Carlo).
+enum class ValueTarget { kSearch, kReturn };
+const char* ValueTargetName(ValueTarget target);  // "search" or "return"
+bool AbslParseFlag(absl::string_view text, ValueTarget* target,
+                   std::string* error);
+std::string AbslUnparseFlag(ValueTarget target);
 
 // One named setting as text, e.g. {"n_mcts", "8"}.
 using Setting = std::pair<std::string, std::string>;
@@ -50,10 +68,11 @@ struct ExperimentConfig {
   std::optional<Schedule> schedule;
   int actors = 1;  // --actors: actors the budget waits for, >= 1
 
-  // Network (the paper's).
+  // Network (the paper's): --hidden_units, --hidden_layers.
   int hidden_units = 256;
   int hidden_layers = 2;
-  // Trainer (the paper's).
+  // Trainer (the paper's): --learning_rate, --adam_epsilon,
+  // --max_global_norm, --batch_size, --replay_capacity.
   double learning_rate = 1e-3;
   double adam_epsilon = 1e-5;
   double max_global_norm = 2.0;
@@ -62,15 +81,12 @@ struct ExperimentConfig {
 
   // Exploration constant c: linear from c_start to c_end over c_decay_steps
   // real steps (--c_start, --c_end, --c_decay_steps; the flags default to
-  // the paper's schedule for the environment).
+  // the paper's schedule for the environment, experiment/paper_defaults.h).
   double c_start = 0.8;
   double c_end = 0.05;
   int64_t c_decay_steps = 500;
   bool argmax_actions = false;  // --argmax_actions: act greedily on pi
-  // --value_target=search|return: the value target of a step is the
-  // search's root value V_hat (the paper's), or the undiscounted return the
-  // episode really got from that step on (Monte Carlo).
-  bool return_value_targets = false;
+  ValueTarget value_target = ValueTarget::kSearch;  // --value_target
 
   // Async schedule: training updates per new sample (0: the ratio the sync
   // schedule produces with a full buffer and full-length episodes), a new
@@ -87,6 +103,8 @@ struct ExperimentConfig {
   // Range checks; the error names the flag.
   absl::Status Validate() const;
 
+  bool operator==(const ExperimentConfig&) const = default;
+
   // The schedule in force: `schedule` if set, else by the number of actors.
   Schedule ResolvedSchedule() const;
   // checkpoint_every_seconds, or 10% of the budget when it is 0.
@@ -94,9 +112,6 @@ struct ExperimentConfig {
   // updates_per_sample, or the sync ratio (replay_capacity + T) /
   // (batch_size * T) for episodes of `episode_steps` T when it is 0.
   double ResolvedUpdatesPerSample(int episode_steps) const;
-
-  // Every setting, resolved (config.json's "settings").
-  Json ToJson() const;
 
   // What actor and learner must agree on, in a fixed order.
   std::vector<Setting> AgreedSettings() const;

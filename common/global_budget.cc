@@ -30,6 +30,20 @@ const char* BudgetKindName(BudgetKind kind) {
   return "unknown";
 }
 
+bool AbslParseFlag(absl::string_view text, BudgetKind* kind,
+                   std::string* error) {
+  absl::StatusOr<BudgetKind> parsed =
+      ParseBudgetKind(std::string_view(text.data(), text.size()));
+  if (!parsed.ok()) {
+    *error = std::string(parsed.status().message());
+    return false;
+  }
+  *kind = *parsed;
+  return true;
+}
+
+std::string AbslUnparseFlag(BudgetKind kind) { return BudgetKindName(kind); }
+
 Deadline Deadline::In(Clock* clock, double seconds) {
   return Deadline(clock, clock->WallSeconds() + seconds);
 }

@@ -16,9 +16,11 @@
 #define PONDER_COMMON_GLOBAL_BUDGET_H_
 
 #include <map>
+#include <string>
 #include <string_view>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "common/clock.h"
 
 namespace ponder {
@@ -29,6 +31,10 @@ enum class BudgetKind { kWall, kCpu, kModeled };
 // --budget_kind.
 absl::StatusOr<BudgetKind> ParseBudgetKind(std::string_view text);
 const char* BudgetKindName(BudgetKind kind);
+// Flag syntax (absl/flags/marshalling.h): wall, cpu or modeled.
+bool AbslParseFlag(absl::string_view text, BudgetKind* kind,
+                   std::string* error);
+std::string AbslUnparseFlag(BudgetKind kind);
 
 // A point in time on one process's monotonic wall clock.
 class Deadline {

@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
+#include "common/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -25,14 +26,18 @@ namespace {
 
 constexpr char kWho[] = "learner";
 
-// config.json: every setting, the cost profile, the network and the build.
+// config.json: every setting as in force (the schedule, checkpoint interval
+// and updates per sample resolved, so that the settings read back as the
+// configuration of this run), the cost profile, the network and the build.
 Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
                    const std::optional<CostProfile>& profile,
                    double updates_per_sample) {
-  Json settings = config.ToJson();
-  settings["updates_per_sample"] = updates_per_sample;
+  ExperimentConfig in_force = config;
+  in_force.schedule = config.ResolvedSchedule();
+  in_force.checkpoint_every_seconds = config.ResolvedCheckpointEvery();
+  in_force.updates_per_sample = updates_per_sample;
   Json json = Json::object();
-  json["settings"] = std::move(settings);
+  json["settings"] = SettingsToJson(in_force);
   json["settings_hash"] =
       absl::StrCat(absl::Hex(config.SettingsHash(), absl::kZeroPad16));
   json["cost_profile"] = profile.has_value() ? profile->json() : Json();

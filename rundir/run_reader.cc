@@ -3,6 +3,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
@@ -61,6 +62,18 @@ absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
     const std::string& run_dir) {
   return ReadRows<std::vector<LearnerRow>>(RunDirectory(run_dir).learner(),
                                            ParseLearnerCsv);
+}
+
+absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir) {
+  const std::string path = RunDirectory(run_dir).config();
+  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  absl::StatusOr<Json> json = ParseJson(text);
+  if (!json.ok()) return InFile(path, json.status());
+  absl::StatusOr<const Json*> settings = JsonGetObject(*json, "settings");
+  if (!settings.ok()) return InFile(path, settings.status());
+  absl::StatusOr<ExperimentConfig> config = SettingsFromJson(**settings);
+  if (!config.ok()) return InFile(path, config.status());
+  return config;
 }
 
 absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir) {

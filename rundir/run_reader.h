@@ -5,6 +5,7 @@
 //   PONDER_ASSIGN_OR_RETURN(RunSummary summary, ReadRunSummary(run_dir));
 //   if (summary.finished) ...
 //   PONDER_ASSIGN_OR_RETURN(BudgetReport budget, ReadBudgetReport(run_dir));
+//   PONDER_ASSIGN_OR_RETURN(ExperimentConfig ran, ReadRunConfig(run_dir));
 #ifndef PONDER_RUNDIR_RUN_READER_H_
 #define PONDER_RUNDIR_RUN_READER_H_
 
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/experiment_config.h"
 #include "rundir/records.h"
 
 namespace ponder {
@@ -24,6 +26,9 @@ absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(
     const std::string& run_dir);
 absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
     const std::string& run_dir);
+// config.json's "settings": the configuration the run had, as in force
+// (SettingsFromJson, common/experiment_settings.h).
+absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir);
 // The endpoint the learner published, without the newline.
 absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir);
 

@@ -1,15 +1,16 @@
 #include "common/experiment_config.h"
 
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
 namespace ponder {
 namespace {
-
-using ::testing::HasSubstr;
 
 bool Mentions(const absl::Status& status, const std::string& text) {
   return std::string(status.message()).find(text) != std::string::npos;
@@ -20,18 +21,33 @@ TEST(ExperimentConfigTest, DefaultsAreValid) {
 }
 
 TEST(ExperimentConfigTest, ErrorsNameTheFlag) {
-  ExperimentConfig config;
-  config.n_mcts = 0;
-  EXPECT_TRUE(Mentions(config.Validate(), "--n_mcts"));
-  config = ExperimentConfig();
-  config.budget_seconds = -1;
-  EXPECT_TRUE(Mentions(config.Validate(), "--budget"));
-  config = ExperimentConfig();
-  config.actors = 0;
-  EXPECT_TRUE(Mentions(config.Validate(), "--actors"));
-  config = ExperimentConfig();
-  config.publish_every = 0;
-  EXPECT_TRUE(Mentions(config.Validate(), "--publish_every"));
+  const std::pair<std::function<void(ExperimentConfig&)>, std::string> cases[] =
+      {
+          {[](ExperimentConfig& c) { c.n_mcts = 0; }, "--n_mcts"},
+          {[](ExperimentConfig& c) { c.budget_seconds = -1; }, "--budget"},
+          {[](ExperimentConfig& c) { c.actors = 0; }, "--actors"},
+          {[](ExperimentConfig& c) { c.publish_every = 0; }, "--publish_every"},
+          {[](ExperimentConfig& c) { c.hidden_layers = 0; },
+           "--hidden_layers must be >= 1"},
+          {[](ExperimentConfig& c) { c.learning_rate = 0; }, "--learning_rate"},
+          {[](ExperimentConfig& c) { c.checkpoint_every_seconds = -1; },
+           "--checkpoint_every"},
+          {[](ExperimentConfig& c) { c.c_end = NAN; }, "--c_end"},
+          {[](ExperimentConfig& c) { c.env.name = ""; }, "--env"},
+          // What settings require of each other.
+          {[](ExperimentConfig& c) { c.replay_capacity = c.batch_size - 1; },
+           "--replay_capacity"},
+          {[](ExperimentConfig& c) {
+             c.budget_kind = BudgetKind::kModeled;
+             c.cost_profile = "";
+           },
+           "--cost_profile"},
+      };
+  for (const auto& [change, expected] : cases) {
+    ExperimentConfig config;
+    change(config);
+    EXPECT_TRUE(Mentions(config.Validate(), expected)) << expected;
+  }
 }
 
 TEST(ExperimentConfigTest, ScheduleDependsOnActorsUnlessSet) {
@@ -74,27 +90,6 @@ TEST(ExperimentConfigTest, MissingSettingIsADifference) {
   std::vector<Setting> theirs = {{"b", "2"}};
   EXPECT_EQ(FirstDifference(mine, theirs)->name, "a");
   EXPECT_EQ(FirstDifference(theirs, mine)->name, "a");
-}
-
-TEST(ExperimentConfigTest, JsonRecordsResolvedSettings) {
-  ExperimentConfig config;
-  config.env.options["time_limit"] = "500";
-  Json json = config.ToJson();
-  EXPECT_EQ(JsonGet<std::string>(json, "schedule").value(), "sync");
-  EXPECT_EQ(JsonGet<std::string>(json, {"env_options", "time_limit"}).value(),
-            "500");
-  EXPECT_EQ(JsonGet<int>(json, "n_mcts").value(), 8);
-}
-
-// Seeds are 64-bit: one above 2^63 (which a double cannot hold) survives
-// config.json exactly.
-TEST(ExperimentConfigTest, SeedAbove2To63SurvivesJson) {
-  ExperimentConfig config;
-  config.seed = (uint64_t{1} << 63) + 1;
-  absl::StatusOr<Json> parsed = ParseJson(DumpJson(config.ToJson()));
-  ASSERT_TRUE(parsed.ok()) << parsed.status();
-  EXPECT_EQ(JsonGet<uint64_t>(*parsed, "seed").value(), config.seed);
-  EXPECT_THAT(DumpJson(*parsed), HasSubstr("\"seed\":9223372036854775809,"));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/experiment_settings.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
@@ -20,8 +21,11 @@ std::string FreshDir(const std::string& name) {
 
 TEST(RunWriterTest, EveryRecordReadsBack) {
   const std::string dir = FreshDir("run");
+  ExperimentConfig settings;
+  settings.seed = (uint64_t{1} << 63) + 1;
+  settings.budget_seconds = 0.1;
   Json config = Json::object();
-  config["settings"] = {{"seed", (uint64_t{1} << 63) + 1}};
+  config["settings"] = SettingsToJson(settings);
   absl::StatusOr<std::unique_ptr<RunWriter>> writer =
       RunWriter::Create(dir, config);
   ASSERT_TRUE(writer.ok()) << writer.status();
@@ -72,6 +76,10 @@ TEST(RunWriterTest, EveryRecordReadsBack) {
   ASSERT_TRUE(endpoint.ok());
   EXPECT_EQ(*endpoint, "tcp://127.0.0.1:40001");
 
+  absl::StatusOr<ExperimentConfig> settings_back = ReadRunConfig(dir);
+  ASSERT_TRUE(settings_back.ok()) << settings_back.status();
+  EXPECT_EQ(*settings_back, settings);
+
   // config.json keeps a 64-bit seed exactly.
   std::ifstream in(RunDirectory(dir).config());
   std::string text((std::istreambuf_iterator<char>(in)),
@@ -91,6 +99,12 @@ TEST(RunWriterTest, MissingAndMalformedFilesAreNamed) {
   EXPECT_NE(malformed.status().message().find("summary.json"),
             std::string::npos);
   EXPECT_NE(malformed.status().message().find("env"), std::string::npos);
+  std::ofstream(RunDirectory(dir).config()) << "{\"settings\": {}}";
+  absl::StatusOr<ExperimentConfig> config = ReadRunConfig(dir);
+  ASSERT_FALSE(config.ok());
+  EXPECT_NE(config.status().message().find("config.json: missing key 'env'"),
+            std::string::npos)
+      << config.status();
 }
 
 TEST(RunWriterTest, CheckpointsAreListedByTimeWithTheirStates) {
