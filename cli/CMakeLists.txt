@@ -19,5 +19,6 @@ target_link_libraries(ponder PRIVATE ponder_base
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
   ponder_experiment ponder_paper_defaults
   absl::status absl::statusor absl::strings absl::str_format absl::time
-  absl::flags absl::flags_commandlineflag absl::flags_parse
+  absl::flags absl::flags_commandlineflag absl::flags_marshalling
+  absl::flags_parse
   absl::flags_reflection absl::flags_usage)

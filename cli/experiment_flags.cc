@@ -1,104 +1,99 @@
 #include "cli/experiment_flags.h"
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "absl/flags/flag.h"
+#include "absl/flags/marshalling.h"
 #include "absl/status/status.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
-#include "cli/env_flags.h"
-#include "cli/subcommand.h"
+#include "cli/flag_values.h"
 #include "common/status_macros.h"
 #include "costs/cost_profile.h"
 #include "envs/registry.h"
 #include "experiment/paper_defaults.h"
 
-ABSL_FLAG(std::string, n_mcts, "8",
-          "Search traces per real step (one integer >= 1; `ponder sweep` "
-          "takes a comma-separated list).");
-ABSL_FLAG(std::string, budget, "60s",
-          "The run's global time budget, a duration such as 60s, 500s, 2m.");
-ABSL_FLAG(std::string, budget_kind, "wall",
-          "wall: seconds on the learner's clock; cpu: CPU seconds of all "
-          "processes together; modeled: what every operation costs under "
-          "--cost_profile, summed over all processes (the same on every "
-          "machine).");
-ABSL_FLAG(std::string, cost_profile, "paper2019",
-          "For --budget_kind=modeled: a built-in cost profile (paper2019: the "
-          "original implementation's costs; native: this build's, measured by "
-          "`ponder calibrate`; flops: network FLOPs plus a stated cost per "
-          "environment step) or the path of a profile file.");
-ABSL_FLAG(std::string, schedule, "auto",
-          "sync (the paper's: an actor waits for the training pass after each "
-          "episode), async (actors never wait) or auto (sync with one actor, "
-          "async with more).");
-ABSL_FLAG(int, actors, 1,
-          "Actors the learner waits for before the budget "
-          "starts.");
-ABSL_FLAG(std::string, c_start, "",
-          "Exploration constant at step 0 (default: the paper's for the env).");
-ABSL_FLAG(std::string, c_end, "",
-          "Exploration constant after the decay (default: the paper's).");
-ABSL_FLAG(std::string, c_decay_steps, "",
-          "Real steps over which c decays linearly (default: the paper's).");
-ABSL_FLAG(bool, argmax_actions, false,
-          "Act on the most visited root action instead of sampling from pi.");
-ABSL_FLAG(std::string, value_target, "search",
-          "search: a step's value target is the search's root value (the "
-          "paper's); return: the undiscounted return the episode got from "
-          "that step on.");
-ABSL_FLAG(double, updates_per_sample, 0.0,
-          "Async: training updates per new sample (0: the ratio of the sync "
-          "schedule with a full buffer).");
-ABSL_FLAG(int, publish_every, 100,
-          "Async: publish new weights every this many updates.");
-ABSL_FLAG(int, max_weights_lag, 20,
-          "Async: drop samples planned with weights more than this many "
-          "versions old.");
-ABSL_FLAG(std::string, checkpoint_every, "",
-          "Budget time between intermediate checkpoints, a duration (default: "
-          "10% of the budget).");
-
 namespace ponder::cli {
 namespace {
 
-absl::Status BadFlag(absl::string_view flag, absl::string_view requirement,
-                     absl::string_view value) {
-  return absl::InvalidArgumentError(absl::StrCat(
-      "--", flag, " must be ", requirement, " (got '", value, "')"));
-}
-
-absl::StatusOr<double> ParseSeconds(absl::string_view flag,
-                                    const std::string& text) {
-  absl::Duration duration;
-  if (!absl::ParseDuration(text, &duration)) {
-    return BadFlag(flag, "a duration such as 60s, 500s or 2m", text);
+const ExperimentSetting& RowOf(const char* name) {
+  const ExperimentSetting* setting = FindExperimentSetting(name);
+  if (setting == nullptr) {
+    std::fprintf(
+        stderr, "ponder: flag --%s has no row in ExperimentSettings()\n", name);
+    std::abort();
   }
-  return absl::ToDoubleSeconds(duration);
+  return *setting;
 }
 
-// Overrides `*value` when the flag text is not empty.
-absl::Status OptionalDouble(absl::string_view flag, const std::string& text,
-                            double* value) {
-  if (text.empty()) return absl::OkStatus();
-  if (!absl::SimpleAtod(text, value)) return BadFlag(flag, "a number", text);
-  return absl::OkStatus();
+// The default of the flag `name` of type T: its row's default text.
+template <typename T>
+T SettingFlagDefault(const char* name) {
+  T value{};
+  std::string error;
+  if (!absl::ParseFlag<T>(RowOf(name).flag_default, &value, &error)) {
+    std::fprintf(stderr,
+                 "ponder: flag --%s: its row's default '%s' is not of the "
+                 "flag's type: %s\n",
+                 name, RowOf(name).flag_default.c_str(), error.c_str());
+    std::abort();
+  }
+  return value;
 }
+
+const std::string& SettingHelp(const char* name) { return RowOf(name).help; }
 
 }  // namespace
+}  // namespace ponder::cli
+
+// One flag per row of ExperimentSettings(), in its order, of the type whose
+// syntax the row's text is; the row gives the default and the help, so
+// neither can drift from ExperimentConfig. A flag that does not match its
+// row stops the program at the flag's first use (every command's --help).
+#define PONDER_SETTING_FLAG(Type, name)                               \
+  ABSL_FLAG(Type, name, ponder::cli::SettingFlagDefault<Type>(#name), \
+            ponder::cli::SettingHelp(#name))
+
+PONDER_SETTING_FLAG(std::string, env);
+PONDER_SETTING_FLAG(std::optional<int>, time_limit);
+PONDER_SETTING_FLAG(std::optional<std::string>, reward);
+PONDER_SETTING_FLAG(std::optional<std::string>, episode);
+PONDER_SETTING_FLAG(uint64_t, seed);
+// Text: `ponder sweep` reads it as a list.
+PONDER_SETTING_FLAG(std::string, n_mcts);
+PONDER_SETTING_FLAG(absl::Duration, budget);
+PONDER_SETTING_FLAG(ponder::BudgetKind, budget_kind);
+PONDER_SETTING_FLAG(std::string, cost_profile);
+PONDER_SETTING_FLAG(std::optional<ponder::Schedule>, schedule);
+PONDER_SETTING_FLAG(int, actors);
+PONDER_SETTING_FLAG(int, hidden_units);
+PONDER_SETTING_FLAG(int, hidden_layers);
+PONDER_SETTING_FLAG(double, learning_rate);
+PONDER_SETTING_FLAG(double, adam_epsilon);
+PONDER_SETTING_FLAG(double, max_global_norm);
+PONDER_SETTING_FLAG(int, batch_size);
+PONDER_SETTING_FLAG(int, replay_capacity);
+PONDER_SETTING_FLAG(std::optional<double>, c_start);
+PONDER_SETTING_FLAG(std::optional<double>, c_end);
+PONDER_SETTING_FLAG(std::optional<int64_t>, c_decay_steps);
+PONDER_SETTING_FLAG(bool, argmax_actions);
+PONDER_SETTING_FLAG(ponder::ValueTarget, value_target);
+PONDER_SETTING_FLAG(double, updates_per_sample);
+PONDER_SETTING_FLAG(int, publish_every);
+PONDER_SETTING_FLAG(int, max_weights_lag);
+PONDER_SETTING_FLAG(std::optional<absl::Duration>, checkpoint_every);
+
+namespace ponder::cli {
 
 const std::vector<std::string_view>& ExperimentFlagNames() {
   static const auto* names = [] {
-    auto* out = new std::vector<std::string_view>(std::begin(kEnvFlags),
-                                                  std::end(kEnvFlags));
-    for (std::string_view name :
-         {"seed", "n_mcts", "budget", "budget_kind", "cost_profile", "schedule",
-          "actors", "c_start", "c_end", "c_decay_steps", "argmax_actions",
-          "value_target", "updates_per_sample", "publish_every",
-          "max_weights_lag", "checkpoint_every"}) {
-      out->push_back(name);
+    auto* out = new std::vector<std::string_view>;
+    for (const ExperimentSetting& setting : ExperimentSettings()) {
+      out->push_back(setting.name);
     }
     return out;
   }();
@@ -112,74 +107,39 @@ std::vector<std::string_view> ExperimentFlagNames(
   return names;
 }
 
-std::string NMctsFlagText() { return absl::GetFlag(FLAGS_n_mcts); }
+SettingTexts ExperimentFlagTexts() {
+  SettingTexts texts;
+  for (const ExperimentSetting& setting : ExperimentSettings()) {
+    texts[setting.name] = FlagValue(setting.name);
+  }
+  return texts;
+}
 
-absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags() {
-  ExperimentConfig config;
-  PONDER_ASSIGN_OR_RETURN(config.env, EnvConfigFromFlags());
-  // Refuse an unknown environment or option before anything starts.
-  if (absl::Status known = DescribeEnvironment(config.env).status();
+absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
+    const SettingTexts& texts) {
+  // The environment first, as the registry names what is wrong with it:
+  // the defaults of the exploration settings depend on it.
+  ExperimentConfig named;
+  PONDER_RETURN_IF_ERROR(ApplySettingTexts(texts, &named));
+  if (named.env.name.empty()) {
+    return absl::InvalidArgumentError("--env must name an environment");
+  }
+  if (absl::Status known = DescribeEnvironment(named.env).status();
       !known.ok()) {
     return absl::Status(
         known.code(),
-        absl::StrCat("--env=", config.env.Canonical(), ": ", known.message()));
+        absl::StrCat("--env=", named.env.Canonical(), ": ", known.message()));
   }
-  config.seed = absl::GetFlag(FLAGS_seed);
-
-  const std::string n_mcts = absl::GetFlag(FLAGS_n_mcts);
-  if (!absl::SimpleAtoi(n_mcts, &config.n_mcts) || config.n_mcts < 1) {
-    return BadFlag("n_mcts", "one integer >= 1", n_mcts);
-  }
-  PONDER_ASSIGN_OR_RETURN(config.budget_seconds,
-                          ParseSeconds("budget", absl::GetFlag(FLAGS_budget)));
-  PONDER_ASSIGN_OR_RETURN(config.budget_kind,
-                          ParseBudgetKind(absl::GetFlag(FLAGS_budget_kind)));
-  config.cost_profile = absl::GetFlag(FLAGS_cost_profile);
+  PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
+                          ExperimentConfigFromTexts(texts));
   if (config.budget_kind == BudgetKind::kModeled) {
-    // A bad profile is refused before any process starts.
     PONDER_RETURN_IF_ERROR(CostProfile::Load(config.cost_profile).status());
   }
-  const std::string schedule = absl::GetFlag(FLAGS_schedule);
-  if (schedule == "sync") {
-    config.schedule = Schedule::kSync;
-  } else if (schedule == "async") {
-    config.schedule = Schedule::kAsync;
-  } else if (schedule != "auto" && !schedule.empty()) {
-    return BadFlag("schedule", "sync, async or auto", schedule);
-  }
-  config.actors = absl::GetFlag(FLAGS_actors);
-
-  PONDER_ASSIGN_OR_RETURN(ExplorationSchedule paper,
-                          PaperExploration(config.env.name));
-  config.c_start = paper.start;
-  config.c_end = paper.end;
-  config.c_decay_steps = paper.decay_steps;
-  PONDER_RETURN_IF_ERROR(
-      OptionalDouble("c_start", absl::GetFlag(FLAGS_c_start), &config.c_start));
-  PONDER_RETURN_IF_ERROR(
-      OptionalDouble("c_end", absl::GetFlag(FLAGS_c_end), &config.c_end));
-  const std::string decay = absl::GetFlag(FLAGS_c_decay_steps);
-  if (!decay.empty() && !absl::SimpleAtoi(decay, &config.c_decay_steps)) {
-    return BadFlag("c_decay_steps", "an integer", decay);
-  }
-  config.argmax_actions = absl::GetFlag(FLAGS_argmax_actions);
-  const std::string value_target = absl::GetFlag(FLAGS_value_target);
-  if (value_target != "search" && value_target != "return") {
-    return BadFlag("value_target", "search or return", value_target);
-  }
-  config.value_target =
-      value_target == "return" ? ValueTarget::kReturn : ValueTarget::kSearch;
-
-  config.updates_per_sample = absl::GetFlag(FLAGS_updates_per_sample);
-  config.publish_every = absl::GetFlag(FLAGS_publish_every);
-  config.max_weights_lag = absl::GetFlag(FLAGS_max_weights_lag);
-  const std::string checkpoint_every = absl::GetFlag(FLAGS_checkpoint_every);
-  if (!checkpoint_every.empty()) {
-    PONDER_ASSIGN_OR_RETURN(config.checkpoint_every_seconds,
-                            ParseSeconds("checkpoint_every", checkpoint_every));
-  }
-  PONDER_RETURN_IF_ERROR(config.Validate());
   return config;
+}
+
+absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags() {
+  return CheckedExperimentConfig(ExperimentFlagTexts());
 }
 
 }  // namespace ponder::cli

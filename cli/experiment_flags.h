@@ -1,19 +1,18 @@
-// The experiment flags shared by `ponder run`, `sweep`, `learner` and
-// `actor`, turned into one validated ExperimentConfig.
+// The experiment settings as flags, shared by `ponder run`, `sweep`,
+// `learner` and `actor`: one typed flag per row of the table in
+// common/experiment_settings.h, which gives its name, default and help, read
+// into one validated ExperimentConfig.
 //
 //   Subcommand{..., .flags = ExperimentFlagNames({"bind", "out"}), ...};
 //   PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
 //                           ExperimentConfigFromFlags());
 //
-// Flags: the environment flags and --seed (cli/env_flags.h), --n_mcts (text
-// holding one integer >= 1; `ponder sweep` reads the same flag as a list),
-// --budget (a duration: 60s, 500s, 2m), --budget_kind=wall|cpu|modeled,
-// --cost_profile (a built-in profile or a file; loaded when modeled),
-// --schedule=sync|async|auto (auto: sync with one actor, async with more),
-// --actors, --c_start, --c_end, --c_decay_steps (empty: the paper's schedule
-// for the environment), --argmax_actions, --updates_per_sample,
-// --publish_every, --max_weights_lag, --checkpoint_every (a duration; empty:
-// 10% of the budget).
+// --budget and --checkpoint_every are durations (60s, 500s, 2m); an empty
+// --checkpoint_every is 10% of the budget; empty --c_start, --c_end and
+// --c_decay_steps are the paper's schedule for the environment
+// (experiment/paper_defaults.h); --schedule=auto is sync with one actor and
+// async with more. --n_mcts is a text flag holding one integer, because
+// `ponder sweep` reads the same flag as a comma-separated list.
 #ifndef PONDER_CLI_EXPERIMENT_FLAGS_H_
 #define PONDER_CLI_EXPERIMENT_FLAGS_H_
 
@@ -23,22 +22,28 @@
 
 #include "absl/status/statusor.h"
 #include "common/experiment_config.h"
+#include "common/experiment_settings.h"
 
 namespace ponder::cli {
 
-// Every experiment flag name (environment flags and --seed included).
+// Every experiment flag name, in table order.
 const std::vector<std::string_view>& ExperimentFlagNames();
 // ExperimentFlagNames() followed by `extra`, for a Subcommand's flag list.
 std::vector<std::string_view> ExperimentFlagNames(
     std::initializer_list<std::string_view> extra);
 
-// Reads and validates the flags. Errors name the flag: an unknown
-// environment or option, a --n_mcts that is not one integer >= 1, a --budget
-// that does not parse, and every range check of ExperimentConfig::Validate().
-absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags();
+// Every setting's text as its flag holds it.
+SettingTexts ExperimentFlagTexts();
 
-// The text of --n_mcts as given, for commands that read it as a list.
-std::string NMctsFlagText();
+// The configuration `texts` give (ExperimentConfigFromTexts), refusing an
+// unknown environment or option and, for a modeled budget, a cost profile
+// that does not load, so that nothing starts with them. Errors name the
+// flag.
+absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
+    const SettingTexts& texts);
+
+// CheckedExperimentConfig(ExperimentFlagTexts()).
+absl::StatusOr<ExperimentConfig> ExperimentConfigFromFlags();
 
 }  // namespace ponder::cli
 

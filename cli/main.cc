@@ -12,6 +12,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
+#include "common/experiment_config.h"
+#include "common/experiment_settings.h"
 
 namespace ponder::cli {
 
@@ -104,6 +106,41 @@ std::string_view ForeignFlag(const Subcommand& command, int argc, char** argv) {
   return "";
 }
 
+// The first --name=value on the command line whose flag cannot take the
+// value, as an error saying what the flag takes; "" if there is none. absl
+// would exit with code 1 and, for most types, not say; a usage error exits
+// with 2. (Checking sets the flag, as parsing the command line does next.)
+std::string BadFlagValue(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const absl::string_view arg = argv[i];
+    if (arg == "--") break;
+    const size_t equals = arg.find('=');
+    if (arg.size() < 2 || arg[0] != '-' || equals == absl::string_view::npos) {
+      continue;
+    }
+    const size_t dashes = arg[1] == '-' ? 2 : 1;
+    const std::string name(arg.substr(dashes, equals - dashes));
+    const absl::string_view value = arg.substr(equals + 1);
+    // absl's own (--flagfile reads its file when the command line is
+    // parsed) are left to it.
+    if (IsAbseilFlag(name)) continue;
+    absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
+    std::string error;
+    if (flag == nullptr || flag->ParseFrom(value, &error)) continue;
+    if (const ExperimentSetting* setting = FindExperimentSetting(name);
+        setting != nullptr) {
+      ExperimentConfig scratch;
+      if (absl::Status parsed = setting->parse(value, &scratch); !parsed.ok()) {
+        return std::string(parsed.message());
+      }
+    }
+    // absl's error names the flag and the value.
+    return error.empty() ? absl::StrCat("--", name, " cannot be '", value, "'")
+                         : error;
+  }
+  return "";
+}
+
 }  // namespace
 }  // namespace ponder::cli
 
@@ -145,6 +182,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder %s: unknown flag --%.*s (accepted: --%s)\n",
                  argv[1], static_cast<int>(foreign.size()), foreign.data(),
                  absl::StrJoin(accepted, ", --").c_str());
+    return 2;
+  }
+  if (std::string bad = ponder::cli::BadFlagValue(argc, argv); !bad.empty()) {
+    std::fprintf(stderr, "ponder %s: %s\n", argv[1], bad.c_str());
     return 2;
   }
   // Parse as if the subcommand were the program name.

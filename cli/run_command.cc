@@ -12,12 +12,10 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "cli/experiment_flags.h"
-#include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
-#include "common/interrupt.h"
 #include "experiment/progress_view.h"
 #include "experiment/run_launcher.h"
 #include "rundir/run_reader.h"
@@ -63,8 +61,7 @@ int RunMain(const std::vector<char*>& args) {
   InstallInterruptHandler();
   RunLaunchOptions options;
   options.out_dir = out;
-  options.actors = config->actors;
-  options.experiment_args = FlagArguments(ExperimentFlagNames());
+  options.config = *config;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   absl::StatusOr<RunOutcome> outcome = LaunchRun(options);
   if (!outcome.ok()) {

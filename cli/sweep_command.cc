@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "absl/flags/flag.h"
@@ -15,6 +17,8 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "absl/time/time.h"
 #include "cli/experiment_flags.h"
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
@@ -47,37 +51,14 @@ ABSL_FLAG(bool, plot, true, "Make the figures at the end (ponder plot).");
 namespace ponder::cli {
 namespace {
 
-// Flags a preset fills in when the user did not give them.
-absl::Status ApplyPreset(const std::string& name) {
-  PONDER_ASSIGN_OR_RETURN(SweepPreset preset, FindPreset(name));
-  std::vector<std::pair<std::string, std::string>> values(
-      preset.settings.begin(), preset.settings.end());
-  values.push_back({"budget", absl::StrFormat("%gs", preset.budget_seconds)});
-  std::string grid;
-  for (int n : preset.n_mcts)
-    absl::StrAppend(&grid, grid.empty() ? "" : ",", n);
-  values.push_back({"n_mcts", grid});
-  values.push_back({"seeds", absl::StrCat(preset.seeds)});
-  for (const auto& [flag, value] : values) {
-    if (!FlagGivenOnCommandLine(flag))
-      PONDER_RETURN_IF_ERROR(SetFlagFromText(flag, value));
-  }
-  return absl::OkStatus();
-}
-
-// Every experiment flag but the two the sweep varies.
-std::vector<std::string_view> SharedSettingNames() {
+std::vector<std::string_view> SweepFlagNames() {
   std::vector<std::string_view> names;
   for (std::string_view name : ExperimentFlagNames()) {
-    if (name != "n_mcts" && name != "seed") names.push_back(name);
+    // The sweep sets every run's seed; its --n_mcts is the grid.
+    if (name != "seed") names.push_back(name);
   }
-  return names;
-}
-
-std::vector<std::string_view> SweepFlagNames() {
-  std::vector<std::string_view> names = SharedSettingNames();
-  for (std::string_view name : {"n_mcts", "out", "seeds", "parallel", "preset",
-                                "budget_scale", "plot"}) {
+  for (std::string_view name :
+       {"out", "seeds", "parallel", "preset", "budget_scale", "plot"}) {
     names.push_back(name);
   }
   return names;
@@ -85,43 +66,48 @@ std::vector<std::string_view> SweepFlagNames() {
 
 struct ValidatedSweep {
   SweepSpec spec;
-  ExperimentConfig first_run;  // the settings of the grid's first run
+  ExperimentConfig base;  // every run's configuration but n_mcts and seed
 };
 
-// Applies the preset and the budget scale and validates every setting with
-// the grid's first n_mcts (ParseNmctsList has checked all of them).
-absl::StatusOr<ValidatedSweep> ValidateFlags() {
-  const std::string preset = absl::GetFlag(FLAGS_preset);
-  if (!preset.empty()) PONDER_RETURN_IF_ERROR(ApplyPreset(preset));
-  ValidatedSweep sweep;
-  PONDER_ASSIGN_OR_RETURN(sweep.spec.n_mcts, ParseNmctsList(NMctsFlagText()));
-  sweep.spec.seeds = absl::GetFlag(FLAGS_seeds);
-  if (sweep.spec.seeds < 1) {
+// The flags, read once: a preset fills in what the command line did not
+// give, the budget is scaled, and the base configuration validated.
+absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
+  SettingTexts texts = ExperimentFlagTexts();
+  std::string grid = texts.at("n_mcts");
+  texts.erase("n_mcts");
+  int seeds = absl::GetFlag(FLAGS_seeds);
+  std::optional<double> preset_budget;
+  if (const std::string name = absl::GetFlag(FLAGS_preset); !name.empty()) {
+    PONDER_ASSIGN_OR_RETURN(SweepPreset preset, FindPreset(name));
+    for (const auto& [flag, text] : preset.settings) {
+      if (!FlagGivenOnCommandLine(flag)) texts[flag] = text;
+    }
+    if (!FlagGivenOnCommandLine("budget")) {
+      preset_budget = preset.budget_seconds;
+    }
+    if (!FlagGivenOnCommandLine("n_mcts")) {
+      grid = absl::StrJoin(preset.n_mcts, ",");
+    }
+    if (!FlagGivenOnCommandLine("seeds")) seeds = preset.seeds;
+  }
+  PONDER_ASSIGN_OR_RETURN(std::vector<int> n_mcts, ParseNmctsList(grid));
+  if (seeds < 1) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--seeds must be at least 1, got ", sweep.spec.seeds));
+        absl::StrCat("--seeds must be at least 1, got ", seeds));
   }
   const double scale = absl::GetFlag(FLAGS_budget_scale);
   if (!(scale > 0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--budget_scale must be > 0, got ", scale));
   }
-  const std::string grid = NMctsFlagText();
-  PONDER_RETURN_IF_ERROR(
-      SetFlagFromText("n_mcts", absl::StrCat(sweep.spec.n_mcts.front())));
-  absl::StatusOr<ExperimentConfig> config = ExperimentConfigFromFlags();
-  if (config.ok() && scale != 1.0) {
-    PONDER_RETURN_IF_ERROR(SetFlagFromText(
-        "budget", absl::StrFormat("%.6gs", config->budget_seconds * scale)));
-    config = ExperimentConfigFromFlags();
-  }
-  PONDER_RETURN_IF_ERROR(SetFlagFromText("n_mcts", grid));
-  PONDER_RETURN_IF_ERROR(config.status());
-  sweep.first_run = *config;
-  for (const std::string& arg : FlagArguments(SharedSettingNames())) {
-    const size_t equals = arg.find('=');
-    sweep.spec.settings[arg.substr(2, equals - 2)] = arg.substr(equals + 1);
-  }
-  return sweep;
+  PONDER_ASSIGN_OR_RETURN(ExperimentConfig base,
+                          CheckedExperimentConfig(texts));
+  if (preset_budget.has_value()) base.budget_seconds = *preset_budget;
+  // Scaled as a duration, which is what the runs' --budget holds.
+  base.budget_seconds =
+      absl::ToDoubleSeconds(absl::Seconds(base.budget_seconds) * scale);
+  PONDER_RETURN_IF_ERROR(base.Validate());
+  return ValidatedSweep{SweepSpecFor(base, std::move(n_mcts), seeds), base};
 }
 
 // --parallel as a number of runs at a time.
@@ -236,13 +222,12 @@ int SweepMain(const std::vector<char*>& args) {
     std::fprintf(stderr, "ponder sweep: unexpected argument '%s'\n", args[0]);
     return 2;
   }
-  absl::StatusOr<ValidatedSweep> sweep = ValidateFlags();
+  absl::StatusOr<ValidatedSweep> sweep = ReadSweepFlags();
   if (!sweep.ok()) return Fail(sweep.status(), 2);
   absl::StatusOr<int> parallel =
-      ResolveParallel(absl::GetFlag(FLAGS_parallel), sweep->first_run);
+      ResolveParallel(absl::GetFlag(FLAGS_parallel), sweep->base);
   if (!parallel.ok()) return Fail(parallel.status(), 2);
-  absl::StatusOr<std::string> fairness =
-      FairnessNote(*parallel, sweep->first_run);
+  absl::StatusOr<std::string> fairness = FairnessNote(*parallel, sweep->base);
   if (!fairness.ok()) return Fail(fairness.status(), 2);
   const std::string dir = absl::GetFlag(FLAGS_out);
   if (absl::Status prepared = PrepareSweepDir(dir, sweep->spec);
@@ -254,15 +239,16 @@ int SweepMain(const std::vector<char*>& args) {
   InstallInterruptHandler();
   SweepRunnerOptions options;
   options.out_dir = dir;
+  options.base = sweep->base;
   options.spec = sweep->spec;
   options.parallel = *parallel;
   // A run takes about its budget plus start-up and reporting (a CPU budget
   // too: in the sync schedule one process computes at a time); a modeled
   // run's real length has no such guess. Measured durations replace this
   // as runs finish.
-  options.expected_run_s = sweep->first_run.budget_kind == BudgetKind::kModeled
+  options.expected_run_s = sweep->base.budget_kind == BudgetKind::kModeled
                                ? 30.0
-                               : sweep->first_run.budget_seconds + 3.0;
+                               : sweep->base.budget_seconds + 3.0;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
   if (!report.ok()) return Fail(report.status(), 1);

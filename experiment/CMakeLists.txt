@@ -16,8 +16,8 @@ configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 # takes its exploration schedule from here too.
 add_library(ponder_paper_defaults paper_defaults.cc)
 target_link_libraries(ponder_paper_defaults
-  PUBLIC ponder_base ponder_mcts absl::statusor
-  PRIVATE absl::status absl::strings)
+  PUBLIC ponder_base ponder_common ponder_mcts absl::status absl::statusor
+  PRIVATE absl::strings)
 
 add_library(ponder_experiment
   child_process.cc
@@ -34,4 +34,4 @@ add_library(ponder_experiment
 # net/ is an implementation detail: policy_entropy.cc reads checkpoints.
 target_link_libraries(ponder_experiment
   PUBLIC ponder_base ponder_common ponder_rundir absl::status absl::statusor
-  PRIVATE ponder_net absl::strings absl::str_format)
+  PRIVATE ponder_net ponder_paper_defaults absl::strings absl::str_format)

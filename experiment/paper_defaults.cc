@@ -4,6 +4,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 
 namespace ponder {
 
@@ -15,6 +16,27 @@ absl::StatusOr<ExplorationSchedule> PaperExploration(
   return absl::InvalidArgumentError(absl::StrCat(
       "no paper exploration schedule for environment '", std::string(env_name),
       "' (known: cartpole, mountaincar, racecar)"));
+}
+
+absl::StatusOr<ExperimentConfig> ExperimentConfigFromTexts(
+    const SettingTexts& texts) {
+  ExperimentConfig config;
+  PONDER_RETURN_IF_ERROR(ApplySettingTexts(texts, &config));
+  PONDER_RETURN_IF_ERROR(config.Validate());
+  // The exploration settings not given are the paper's for the environment
+  // (which are in range).
+  auto given = [&texts](const char* name) {
+    auto it = texts.find(name);
+    return it != texts.end() && !it->second.empty();
+  };
+  if (!given("c_start") || !given("c_end") || !given("c_decay_steps")) {
+    PONDER_ASSIGN_OR_RETURN(ExplorationSchedule paper,
+                            PaperExploration(config.env.name));
+    if (!given("c_start")) config.c_start = paper.start;
+    if (!given("c_end")) config.c_end = paper.end;
+    if (!given("c_decay_steps")) config.c_decay_steps = paper.decay_steps;
+  }
+  return config;
 }
 
 }  // namespace ponder

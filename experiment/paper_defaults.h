@@ -1,16 +1,24 @@
-// The paper's settings that depend on the environment.
+// The paper's settings that depend on the environment, and reading an
+// experiment's configuration over them.
 //
-// The paper's code explores with a different schedule of c per environment;
-// the experiment flags --c_start, --c_end and --c_decay_steps default to it.
+// The paper's code explores with a different schedule of c per environment
+// (PaperExploration). A configuration read from setting texts
+// (ExperimentConfigFromTexts: the flags of a command, the settings of a
+// sweep.json) takes it wherever --c_start, --c_end or --c_decay_steps is
+// empty or absent; every other setting defaults to ExperimentConfig's value.
 //
-//   PONDER_ASSIGN_OR_RETURN(ExplorationSchedule schedule,
-//                           PaperExploration("mountaincar"));  // 5 -> 0.5
+//   PONDER_ASSIGN_OR_RETURN(
+//       ExperimentConfig config,
+//       ExperimentConfigFromTexts({{"env", "mountaincar"}, {"n_mcts", "32"}}));
+//   // config.c_start == 5, the paper's for MountainCar
 #ifndef PONDER_EXPERIMENT_PAPER_DEFAULTS_H_
 #define PONDER_EXPERIMENT_PAPER_DEFAULTS_H_
 
 #include <string_view>
 
 #include "absl/status/statusor.h"
+#include "common/experiment_config.h"
+#include "common/experiment_settings.h"
 #include "mcts/exploration.h"
 
 namespace ponder {
@@ -19,6 +27,13 @@ namespace ponder {
 // 500 steps, mountaincar 5 -> 0.5 over 5000, racecar 1.0 -> 0.05 over 1500.
 // Another name is InvalidArgument.
 absl::StatusOr<ExplorationSchedule> PaperExploration(std::string_view env_name);
+
+// The validated configuration `texts` give (ApplySettingTexts over the
+// defaults, the exploration schedule the paper's for the environment named).
+// Errors name the flag. The environment itself is not checked against the
+// registry (envs/registry.h) here.
+absl::StatusOr<ExperimentConfig> ExperimentConfigFromTexts(
+    const SettingTexts& texts);
 
 }  // namespace ponder
 

@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/clock.h"
+#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
@@ -96,9 +97,10 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
   if (options.out_dir.empty()) {
     return absl::InvalidArgumentError("LaunchRun: out_dir is required");
   }
-  if (options.actors < 1) {
+  const int actor_count = options.config.actors;
+  if (actor_count < 1) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--actors must be at least 1, got ", options.actors));
+        absl::StrCat("--actors must be at least 1, got ", actor_count));
   }
   const RunDirectory run(options.out_dir);
   const std::string logs = run.logs();
@@ -115,11 +117,12 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
         absl::StrCat("cannot remove ", run.endpoint(), ": ", error.message()));
   }
 
-  std::vector<std::string> learner_argv = {
-      options.binary, "learner", "--bind=tcp://127.0.0.1:*",
-      absl::StrCat("--actors=", options.actors), "--out=" + options.out_dir};
-  learner_argv.insert(learner_argv.end(), options.experiment_args.begin(),
-                      options.experiment_args.end());
+  const std::vector<std::string> experiment_args = ToFlagArgs(options.config);
+  std::vector<std::string> learner_argv = {options.binary, "learner",
+                                           "--bind=tcp://127.0.0.1:*",
+                                           "--out=" + options.out_dir};
+  learner_argv.insert(learner_argv.end(), experiment_args.begin(),
+                      experiment_args.end());
   PONDER_ASSIGN_OR_RETURN(ChildProcess learner,
                           ChildProcess::Spawn({.argv = learner_argv,
                                                .log_path = run.log("learner"),
@@ -136,13 +139,12 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
   }
   const std::string endpoint = **std::move(published);
   std::vector<ChildProcess> actors;
-  for (int i = 0; i < options.actors; ++i) {
+  for (int i = 0; i < actor_count; ++i) {
     const std::string name = absl::StrCat("actor-", i);
     std::vector<std::string> argv = {options.binary, "actor",
                                      "--connect=" + endpoint,
                                      "--actor_name=" + name};
-    argv.insert(argv.end(), options.experiment_args.begin(),
-                options.experiment_args.end());
+    argv.insert(argv.end(), experiment_args.begin(), experiment_args.end());
     absl::StatusOr<ChildProcess> actor = ChildProcess::Spawn(
         {.argv = argv, .log_path = run.log(name), .name = name});
     if (!actor.ok()) {
@@ -155,7 +157,7 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
 
   ProgressDisplay display(options);
   display.Say(absl::StrCat("run ", options.out_dir, ": learner on ", endpoint,
-                           ", ", options.actors, " actor(s); logs in ", logs));
+                           ", ", actor_count, " actor(s); logs in ", logs));
   const auto poll = std::chrono::duration<double>(options.poll_every_s);
   while (true) {
     display.Update();

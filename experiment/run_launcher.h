@@ -3,15 +3,15 @@
 //
 //   RunLaunchOptions options;
 //   options.out_dir = "runs/cartpole-8";
-//   options.actors = 2;
-//   options.experiment_args = {"--env=cartpole", "--n_mcts=8", ...};
+//   options.config = config;  // validated, e.g. config.actors = 2
 //   PONDER_ASSIGN_OR_RETURN(RunOutcome outcome, LaunchRun(options));
 //
-// The caller validates the settings first and makes sure out_dir does not
-// hold a run; LaunchRun creates out_dir and out_dir/logs, starts `BINARY
-// learner --bind=tcp://127.0.0.1:* --actors=N --out=DIR ARGS`, waits for the
-// learner to write the endpoint it was given to DIR/endpoint
-// (docs/run_directory.md), then starts N x `BINARY actor --connect=ENDPOINT
+// The caller validates the configuration first and makes sure out_dir does
+// not hold a run; LaunchRun creates out_dir and out_dir/logs, starts `BINARY
+// learner --bind=tcp://127.0.0.1:* --out=DIR ARGS` with ARGS =
+// ToFlagArgs(config) (common/experiment_settings.h), waits for the learner to
+// write the endpoint it was given to DIR/endpoint (docs/run_directory.md),
+// then starts config.actors x `BINARY actor --connect=ENDPOINT
 // --actor_name=actor-i ARGS`, each logging to out_dir/logs/<name>.log. The
 // system picks the port as the learner binds it, so runs started together
 // never race for one.
@@ -29,15 +29,15 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/experiment_config.h"
 
 namespace ponder {
 
 struct RunLaunchOptions {
   std::string binary = "/proc/self/exe";  // the `ponder` executable
   std::string out_dir;                    // required
-  int actors = 1;                         // >= 1
-  // Experiment flags ("--name=value") given to the learner and every actor.
-  std::vector<std::string> experiment_args;
+  // The experiment, given to the learner and every actor as flags.
+  ExperimentConfig config;
   // Where progress goes; nullptr shows none.
   FILE* display = stdout;
   // Rewrite one line in place (a terminal) rather than print plain lines.

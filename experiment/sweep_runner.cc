@@ -16,6 +16,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/clock.h"
+#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
@@ -97,10 +98,8 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
       return absl::InternalError(
           absl::StrCat("cannot clear ", dir, ": ", remove_error.message()));
     }
-    std::vector<std::string> argv = {options.binary, "run", "--out=" + dir,
-                                     absl::StrCat("--n_mcts=", run.n_mcts),
-                                     absl::StrCat("--seed=", run.seed)};
-    for (std::string& arg : options.spec.SettingArgs()) {
+    std::vector<std::string> argv = {options.binary, "run", "--out=" + dir};
+    for (std::string& arg : ToFlagArgs(run.ConfigFrom(options.base))) {
       argv.push_back(std::move(arg));
     }
     const std::string log = logs + "/" + run.Name() + ".log";

@@ -4,14 +4,17 @@
 //
 //   SweepRunnerOptions options;
 //   options.out_dir = "sweeps/cartpole";
-//   options.spec = spec;
+//   options.base = base;
+//   options.spec = SweepSpecFor(base, grid, seeds);
 //   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
 //
-// Run r lives in out_dir/runs/<r.Name()> and logs its own output (plain
-// progress lines and its summary) to out_dir/logs/<r.Name()>.log. A run
-// counts as done iff its summary.json says finished; any other folder left
-// by an earlier invocation is cleared and the run redone. A failed run does
-// not stop the sweep: it is reported and redone by the next invocation.
+// Run r is `BINARY run --out=DIR ToFlagArgs(r.ConfigFrom(base))`
+// (common/experiment_settings.h), in DIR = out_dir/runs/<r.Name()>; it logs
+// its own output (plain progress lines and its summary) to
+// out_dir/logs/<r.Name()>.log. A run counts as done iff its summary.json
+// says finished; any other folder left by an earlier invocation is cleared
+// and the run redone. A failed run does not stop the sweep: it is reported
+// and redone by the next invocation.
 // On SIGINT/SIGTERM the running children get SIGINT (they stop cleanly and
 // keep what they recorded) and RunSweep returns with `interrupted` set.
 #ifndef PONDER_EXPERIMENT_SWEEP_RUNNER_H_
@@ -22,6 +25,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/experiment_config.h"
 #include "experiment/sweep_spec.h"
 
 namespace ponder {
@@ -29,8 +33,10 @@ namespace ponder {
 struct SweepRunnerOptions {
   std::string binary = "/proc/self/exe";  // the `ponder` executable
   std::string out_dir;                    // required
-  SweepSpec spec;                         // required
-  int parallel = 1;                       // runs at a time, >= 1
+  // Every run's configuration but its n_mcts and seed: validated.
+  ExperimentConfig base;
+  SweepSpec spec;    // required: the grid and seeds, its settings base's
+  int parallel = 1;  // runs at a time, >= 1
   // Expected seconds of one run before any has been timed here.
   double expected_run_s = 60.0;
   FILE* display = stdout;     // nullptr shows nothing

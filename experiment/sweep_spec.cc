@@ -1,20 +1,51 @@
 #include "experiment/sweep_spec.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
+#include <utility>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
+#include "experiment/paper_defaults.h"
 
 namespace ponder {
 
 std::string SweepRun::Name() const {
   return absl::StrCat("n", n_mcts, "-s", seed);
+}
+
+ExperimentConfig SweepRun::ConfigFrom(const ExperimentConfig& base) const {
+  ExperimentConfig config = base;
+  config.n_mcts = n_mcts;
+  config.seed = static_cast<uint64_t>(seed);
+  return config;
+}
+
+namespace {
+
+// The texts of `config` a sweep's runs share.
+std::map<std::string, std::string> SharedSettings(
+    const ExperimentConfig& config) {
+  std::map<std::string, std::string> settings = ToSettingTexts(config);
+  settings.erase("n_mcts");
+  settings.erase("seed");
+  return settings;
+}
+
+}  // namespace
+
+SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
+                       int seeds) {
+  return {.n_mcts = std::move(n_mcts),
+          .seeds = seeds,
+          .settings = SharedSettings(base)};
 }
 
 std::vector<SweepRun> SweepSpec::Runs() const {
@@ -98,27 +129,25 @@ absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
 
 absl::Status CheckSameSettings(const SweepSpec& stored,
                                const SweepSpec& current) {
-  auto describe = [](const std::map<std::string, std::string>& settings,
-                     const std::string& name) {
-    auto it = settings.find(name);
-    return it == settings.end() ? std::string("(not set)")
-                                : absl::StrCat("--", name, "=", it->second);
-  };
-  std::vector<std::string> names;
-  for (const auto& [name, value] : stored.settings) names.push_back(name);
-  for (const auto& [name, value] : current.settings) names.push_back(name);
-  std::sort(names.begin(), names.end());
-  for (const std::string& name : names) {
-    const std::string before = describe(stored.settings, name);
-    const std::string now = describe(current.settings, name);
-    if (before != now) {
-      return absl::FailedPreconditionError(
-          absl::StrCat("this sweep directory was run with ", before,
-                       " but this command "
-                       "has ",
-                       now,
-                       "; runs under different settings are not mixed: use "
-                       "the same settings or another --out"));
+  absl::StatusOr<ExperimentConfig> before =
+      ExperimentConfigFromTexts(stored.settings);
+  if (!before.ok()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "this sweep directory's settings do not read as a configuration (",
+        before.status().message(), "); use another --out"));
+  }
+  PONDER_ASSIGN_OR_RETURN(ExperimentConfig now,
+                          ExperimentConfigFromTexts(current.settings));
+  // Both have every setting.
+  const std::map<std::string, std::string> now_settings = SharedSettings(now);
+  for (const auto& [name, text] : SharedSettings(*before)) {
+    const std::string& now_text = now_settings.at(name);
+    if (text != now_text) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "this sweep directory was run with --", name, "=", text,
+          " but this command has --", name, "=", now_text,
+          "; runs under different settings are not mixed: use the same "
+          "settings or another --out"));
     }
   }
   return absl::OkStatus();
@@ -129,8 +158,8 @@ absl::StatusOr<SweepPreset> FindPreset(std::string_view name) {
   // so a preset means what the paper's wall clock meant, on any machine.
   // Grids bracket the paper's best budgets (8, 32, 32), CartPole's finely;
   // RaceCar's is the grid of the original's recorded runs plus 8 below it.
-  // The exploration schedule is left to the flags' defaults, which are the
-  // paper's per environment.
+  // The exploration schedule is left to the defaults, which are the paper's
+  // per environment (paper_defaults.h).
   static const auto* presets = [] {
     // What every preset shares: the paper's sequential loop, charged on the
     // modeled clock of the original's costs.

@@ -1,16 +1,17 @@
 // What a planning-budget sweep runs: a grid of n_mcts values times seeds
 // 1..S, every run sharing the same other settings; and the paper's presets.
 //
-//   SweepSpec spec;
-//   PONDER_ASSIGN_OR_RETURN(spec.n_mcts, ParseNmctsList("1,4,16,64"));
-//   spec.seeds = 2;
-//   spec.settings = {{"env", "cartpole"}, {"budget", "20s"}};
-//   for (const SweepRun& run : spec.Runs()) ...  // n_mcts ascending, then seed
+//   PONDER_ASSIGN_OR_RETURN(std::vector<int> grid, ParseNmctsList("1,4,16"));
+//   SweepSpec spec = SweepSpecFor(base, grid, /*seeds=*/2);
+//   for (const SweepRun& run : spec.Runs()) {  // n_mcts ascending, then seed
+//     ExperimentConfig config = run.ConfigFrom(base);
+//   }
 //
-// A sweep directory keeps its spec in sweep.json. Rerunning a sweep compares
-// the settings with CheckSameSettings(), so runs made under different
-// settings are never mixed into one table; the grid and the number of seeds
-// may grow between invocations (each run is its own (n_mcts, seed) pair).
+// A sweep directory keeps its spec in sweep.json, the shared settings as
+// flag texts. Rerunning a sweep compares the settings with
+// CheckSameSettings(), so runs made under different settings are never
+// mixed into one table; the grid and the number of seeds may grow between
+// invocations (each run is its own (n_mcts, seed) pair).
 #ifndef PONDER_EXPERIMENT_SWEEP_SPEC_H_
 #define PONDER_EXPERIMENT_SWEEP_SPEC_H_
 
@@ -21,6 +22,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/experiment_config.h"
 #include "common/json.h"
 
 namespace ponder {
@@ -30,12 +32,15 @@ struct SweepRun {
   int seed = 0;
   // Folder under the sweep's runs/, e.g. "n8-s1".
   std::string Name() const;
+  // The run's configuration in a sweep over `base`: base with this run's
+  // n_mcts and seed.
+  ExperimentConfig ConfigFrom(const ExperimentConfig& base) const;
 };
 
 struct SweepSpec {
   std::vector<int> n_mcts;  // ascending, distinct, each >= 1
   int seeds = 3;            // runs use seeds 1..seeds
-  // Flag name -> value given to every run (everything but n_mcts and seed).
+  // Flag name -> text shared by every run (everything but n_mcts and seed).
   std::map<std::string, std::string> settings;
 
   std::vector<SweepRun> Runs() const;
@@ -46,6 +51,11 @@ struct SweepSpec {
   // Errors name the key of sweep.json at fault.
   static absl::StatusOr<SweepSpec> FromJson(const Json& json);
 };
+
+// The sweep over `base`: its settings are ToFlagArgs(base)'s but n_mcts and
+// seed, which each run sets.
+SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
+                       int seeds);
 
 // `sweep_dir`/sweep.json: NotFound if there is none (not a sweep yet),
 // InvalidArgument naming the file if it does not parse.
@@ -59,6 +69,10 @@ absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text);
 
 // OK if `stored` and `current` give runs the same settings; otherwise
 // FailedPrecondition naming the first setting that differs and both values.
+// Both are read as configurations first (experiment/paper_defaults.h), so a
+// value written another way is the same setting: a budget of 500s or 8m20s,
+// an empty --c_start or the paper's value for the environment, a setting an
+// older sweep.json lacks or its default.
 absl::Status CheckSameSettings(const SweepSpec& stored,
                                const SweepSpec& current);
 

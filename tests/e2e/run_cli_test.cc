@@ -1,17 +1,19 @@
 // `ponder run` end to end: a learner and an actor over real sockets.
 #include <signal.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "experiment/child_process.h"
-#include "rundir/run_reader.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "rundir/run_reader.h"
 #include "tests/testing/ponder_process.h"
 
 namespace ponder {
@@ -31,6 +33,9 @@ TEST(RunCliTest, BadFlagsAreRefusedBeforeAnythingStarts) {
       {{"--n_mcts=many"}, "--n_mcts"},
       {{"--budget=soon"}, "--budget"},
       {{"--budget_kind=moon"}, "--budget_kind"},
+      {{"--schedule=sometimes"}, "--schedule must be sync, async or auto"},
+      {{"--time_limit=long"}, "--time_limit must be an integer"},
+      {{"--hidden_layers=0"}, "--hidden_layers must be >= 1"},
   };
   for (const auto& [flags, expected] : cases) {
     std::vector<std::string> args = {"run", "--out=" + out};
@@ -75,6 +80,62 @@ TEST(RunCliTest, ARunLeavesEveryFileOfTheRunDirectory) {
   EXPECT_GT(summary->episodes, 0);
   // The progress display read the learner's progress.json.
   EXPECT_THAT(result.output, HasSubstr("episodes"));
+
+  // config.json's settings are the configuration the learner ran, with the
+  // schedule, checkpoint interval and updates per sample as in force.
+  absl::StatusOr<ExperimentConfig> ran = ReadRunConfig(out);
+  ASSERT_TRUE(ran.ok()) << ran.status();
+  ExperimentConfig expected;
+  expected.n_mcts = 4;
+  expected.budget_seconds = 2;
+  expected.checkpoint_every_seconds = 0.5;
+  expected.seed = 3;
+  expected.schedule = Schedule::kSync;
+  EXPECT_GT(ran->updates_per_sample, 0);
+  expected.updates_per_sample = ran->updates_per_sample;
+  EXPECT_EQ(*ran, expected);
+}
+
+// Every setting crosses into the learner exactly: ToFlagArgs() of a
+// configuration that changes each one (a seed above 2^63, doubles such as
+// 0.1 and 1e-5, durations below a second, environment options) comes back
+// from config.json unchanged.
+TEST(RunCliTest, TheLearnerRunsTheConfigurationItWasGiven) {
+  ExperimentConfig config;
+  config.env = {"mountaincar", {{"time_limit", "60"}, {"reward", "classic"}}};
+  config.seed = (uint64_t{1} << 63) + 1;
+  config.n_mcts = 2;
+  config.budget_seconds = 0.75;
+  config.budget_kind = BudgetKind::kCpu;
+  config.cost_profile = "native";  // recorded, unused by a CPU budget
+  config.schedule = Schedule::kAsync;
+  config.hidden_units = 16;
+  config.hidden_layers = 1;
+  config.learning_rate = 0.1;
+  config.adam_epsilon = 1e-7;
+  config.max_global_norm = 0.1 + 0.2;
+  config.batch_size = 8;
+  config.replay_capacity = 100;
+  config.c_start = 1e-5;
+  config.c_end = 0.1;
+  config.c_decay_steps = 123;
+  config.argmax_actions = true;
+  config.value_target = ValueTarget::kReturn;
+  config.updates_per_sample = 0.5;
+  config.publish_every = 3;
+  config.max_weights_lag = 2;
+  config.checkpoint_every_seconds = 0.25;
+  ASSERT_TRUE(config.Validate().ok()) << config.Validate();
+  const std::string dir = FreshDir("run_every_setting");
+  const std::string out = dir + "/run";
+  std::vector<std::string> args = {"run", "--out=" + out};
+  for (const std::string& arg : ToFlagArgs(config)) args.push_back(arg);
+  PonderResult result = RunPonder(args, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  absl::StatusOr<ExperimentConfig> ran = ReadRunConfig(out);
+  ASSERT_TRUE(ran.ok()) << ran.status();
+  EXPECT_EQ(ToFlagArgs(*ran), ToFlagArgs(config));
+  EXPECT_EQ(*ran, config);
 }
 
 // Each learner binds a port the system picks and tells its actors, so runs

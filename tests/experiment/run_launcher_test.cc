@@ -26,11 +26,12 @@ std::string WriteScript(const std::string& dir, const std::string& body) {
   return path;
 }
 
-// The learner's arguments are learner --bind=... --actors=N --out=DIR.
+// The learner's arguments are learner --bind=... --out=DIR, then the
+// experiment's flags.
 constexpr char kPublishEndpoint[] =
     "if [ \"$1\" = learner ]; then\n"
     "  echo \"learner asked to $2\"\n"
-    "  echo tcp://127.0.0.1:4321 > \"${4#--out=}/endpoint\"\n"
+    "  echo tcp://127.0.0.1:4321 > \"${3#--out=}/endpoint\"\n"
     "fi\n";
 
 TEST(RunLauncherTest, FailedActorStopsTheRunAndReportsItsLog) {
@@ -46,7 +47,7 @@ TEST(RunLauncherTest, FailedActorStopsTheRunAndReportsItsLog) {
                            "fi\n"
                            "exec sleep 100\n");
   options.out_dir = dir + "/run";
-  options.actors = 2;
+  options.config.actors = 2;
   options.display = nullptr;
   absl::StatusOr<RunOutcome> outcome = LaunchRun(options);
   ASSERT_FALSE(outcome.ok());

@@ -38,6 +38,7 @@ TEST(SweepSpecTest, JsonRoundTrip) {
   SweepSpec spec{.n_mcts = {1, 4},
                  .seeds = 3,
                  .settings = {{"env", "cartpole"}, {"budget", "20s"}}};
+  // SettingArgs() lists them for results.md.
   absl::StatusOr<Json> parsed = ParseJson(DumpJson(spec.ToJson()));
   ASSERT_TRUE(parsed.ok());
   absl::StatusOr<SweepSpec> back = SweepSpec::FromJson(*parsed);
@@ -67,6 +68,56 @@ TEST(CheckSameSettingsTest, NamesTheDifferingSetting) {
   current.settings["reward"] = "classic";
   EXPECT_THAT(CheckSameSettings(stored, current).message(),
               HasSubstr("--reward=classic"));
+}
+
+TEST(SweepSpecTest, RunsShareTheBaseButNmctsAndSeed) {
+  ExperimentConfig base;
+  base.env = {"mountaincar", {}};
+  base.budget_seconds = 20;
+  const SweepSpec spec = SweepSpecFor(base, {2, 8}, 3);
+  EXPECT_THAT(spec.n_mcts, ElementsAre(2, 8));
+  EXPECT_EQ(spec.seeds, 3);
+  EXPECT_EQ(spec.settings.at("env"), "mountaincar");
+  EXPECT_EQ(spec.settings.at("budget"), "20s");
+  EXPECT_FALSE(spec.settings.contains("n_mcts"));
+  EXPECT_FALSE(spec.settings.contains("seed"));
+  const ExperimentConfig run = SweepRun{8, 3}.ConfigFrom(base);
+  EXPECT_EQ(run.n_mcts, 8);
+  EXPECT_EQ(run.seed, 3u);
+  EXPECT_EQ(run.env, base.env);
+}
+
+// A sweep.json written before the settings were one table holds the flags'
+// texts as given: empty exploration settings, budgets in seconds, and none of
+// the network's or trainer's settings. It still compares equal to the same
+// sweep today.
+TEST(CheckSameSettingsTest, OlderTextsOfTheSameSettingsAgree) {
+  SweepSpec stored;
+  stored.settings = {{"env", "cartpole"},
+                     {"budget", "500s"},
+                     {"budget_kind", "modeled"},
+                     {"c_start", ""},
+                     {"c_end", ""},
+                     {"c_decay_steps", ""},
+                     {"checkpoint_every", ""},
+                     {"schedule", "auto"},
+                     {"time_limit", ""},
+                     {"updates_per_sample", "0"}};
+  ExperimentConfig base;
+  base.budget_seconds = 500;
+  base.budget_kind = BudgetKind::kModeled;
+  const SweepSpec current = SweepSpecFor(base, {1}, 1);
+  EXPECT_EQ(current.settings.at("budget"), "8m20s");
+  EXPECT_EQ(current.settings.at("c_start"), "0.8");
+  EXPECT_TRUE(CheckSameSettings(stored, current).ok())
+      << CheckSameSettings(stored, current);
+
+  stored.settings["c_start"] = "1";
+  EXPECT_THAT(CheckSameSettings(stored, current).message(),
+              HasSubstr("--c_start=1 but this command has --c_start=0.8"));
+  stored.settings["c_start"] = "sometimes";
+  EXPECT_THAT(CheckSameSettings(stored, current).message(),
+              HasSubstr("--c_start must be a number"));
 }
 
 TEST(FindPresetTest, KnowsThePapersThreeExperiments) {
