@@ -1,0 +1,42 @@
+#include "experiment/paper_defaults.h"
+
+#include <string>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+
+namespace ponder {
+
+absl::StatusOr<ExplorationSchedule> PaperExploration(
+    std::string_view env_name) {
+  if (env_name == "cartpole") return ExplorationSchedule{0.8, 0.05, 500};
+  if (env_name == "mountaincar") return ExplorationSchedule{5.0, 0.5, 5000};
+  if (env_name == "racecar") return ExplorationSchedule{1.0, 0.05, 1500};
+  return absl::InvalidArgumentError(absl::StrCat(
+      "no paper exploration schedule for environment '", std::string(env_name),
+      "' (known: cartpole, mountaincar, racecar)"));
+}
+
+absl::StatusOr<ExperimentConfig> ExperimentConfigFromTexts(
+    const SettingTexts& texts) {
+  ExperimentConfig config;
+  PONDER_RETURN_IF_ERROR(ApplySettingTexts(texts, &config));
+  PONDER_RETURN_IF_ERROR(config.Validate());
+  // The exploration settings not given are the paper's for the environment
+  // (which are in range).
+  auto given = [&texts](const char* name) {
+    auto it = texts.find(name);
+    return it != texts.end() && !it->second.empty();
+  };
+  if (!given("c_start") || !given("c_end") || !given("c_decay_steps")) {
+    PONDER_ASSIGN_OR_RETURN(ExplorationSchedule paper,
+                            PaperExploration(config.env.name));
+    if (!given("c_start")) config.c_start = paper.start;
+    if (!given("c_end")) config.c_end = paper.end;
+    if (!given("c_decay_steps")) config.c_decay_steps = paper.decay_steps;
+  }
+  return config;
+}
+
+}  // namespace ponder
