@@ -103,12 +103,15 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
         absl::SimpleAtod(mean_text.substr(0, mean_text.find('*')), &mean))
         << row;
     MeanAndError expected = MeanWithError(values);
-    EXPECT_NEAR(mean, expected.mean, 0.005) << row;
+    // results.md rounds to two decimals: half a hundredth, plus the binary
+    // error of a value like 33.375 that rounds up.
+    constexpr double kRounding = 0.005 + 1e-9;
+    EXPECT_NEAR(mean, expected.mean, kRounding) << row;
     if (expected.standard_error.has_value()) {
       ASSERT_TRUE(
           absl::SimpleAtod(absl::StripAsciiWhitespace(cells[4]), &error))
           << row;
-      EXPECT_NEAR(error, *expected.standard_error, 0.005) << row;
+      EXPECT_NEAR(error, *expected.standard_error, kRounding) << row;
     }
   }
   EXPECT_THAT(*results, HasSubstr("(best)"));
