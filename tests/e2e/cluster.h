@@ -12,8 +12,8 @@
 // StartLearner waits for the endpoint it publishes in the run directory;
 // actors started later connect there. An actor that must start before its
 // learner needs an endpoint known in advance: UseEndpoint() first.
-#ifndef PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
-#define PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
+#ifndef PONDER_TESTS_E2E_CLUSTER_H_
+#define PONDER_TESTS_E2E_CLUSTER_H_
 
 #include <filesystem>
 #include <string>
@@ -127,4 +127,4 @@ class Cluster {
 
 }  // namespace ponder
 
-#endif  // PONDER_TESTS_DISTRIBUTED_CLUSTER_H_
+#endif  // PONDER_TESTS_E2E_CLUSTER_H_

@@ -4,8 +4,8 @@
 //
 //   PonderResult result = RunPonder({"run", "--n_mcts=0"}, dir);
 //   EXPECT_EQ(result.exit_code, 2);
-#ifndef PONDER_TESTS_EXPERIMENT_PONDER_PROCESS_H_
-#define PONDER_TESTS_EXPERIMENT_PONDER_PROCESS_H_
+#ifndef PONDER_TESTS_TESTING_PONDER_PROCESS_H_
+#define PONDER_TESTS_TESTING_PONDER_PROCESS_H_
 
 #include <filesystem>
 #include <string>
@@ -49,4 +49,4 @@ inline std::string FreshDir(const std::string& name) {
 
 }  // namespace ponder
 
-#endif  // PONDER_TESTS_EXPERIMENT_PONDER_PROCESS_H_
+#endif  // PONDER_TESTS_TESTING_PONDER_PROCESS_H_

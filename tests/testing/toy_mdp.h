@@ -8,8 +8,8 @@
 // The observation is the state index; Save/Restore capture state and step
 // count. Each state is a row of (next state, reward) per action, and next
 // state -1 means the step terminates.
-#ifndef PONDER_TESTS_TOY_MDP_H_
-#define PONDER_TESTS_TOY_MDP_H_
+#ifndef PONDER_TESTS_TESTING_TOY_MDP_H_
+#define PONDER_TESTS_TESTING_TOY_MDP_H_
 
 #include <string_view>
 #include <vector>
@@ -134,4 +134,4 @@ inline ToyMdp EndlessMdp(int num_actions) {
 
 }  // namespace ponder
 
-#endif  // PONDER_TESTS_TOY_MDP_H_
+#endif  // PONDER_TESTS_TESTING_TOY_MDP_H_
