@@ -269,11 +269,13 @@ absl::Status ActorSession::PlayEpisodes() {
 }
 
 void ActorSession::Finish() {
-  const std::string why = link_->stopped()             ? "the learner's stop"
-                          : interrupted_()             ? "a signal"
-                          : link_->deadline().Passed() ? "the deadline"
-                          : ModeledSpent()             ? "the modeled budget"
-                                                       : "an error";
+  const std::string why =
+      link_->stopped()
+          ? absl::StrCat("the learner's stop (", link_->stop_reason(), ")")
+      : interrupted_()             ? "a signal"
+      : link_->deadline().Passed() ? "the deadline"
+      : ModeledSpent()             ? "the modeled budget"
+                                   : "an error";
   absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true);
   // Give the last batch and report time to leave.
   socket_->SetLinger(2.0);
