@@ -14,8 +14,8 @@
 #include "learner/replay_buffer.h"
 #include "net/network.h"
 #include "transport/convert.h"
-#include "transport/socket.h"
 #include "transport/sample_batch.h"
+#include "transport/socket.h"
 #include "transport/validation.h"
 #include "transport/wire_shape.h"
 
@@ -32,10 +32,9 @@ const WireShape& Shape() {
 proto::Envelope Episode() {
   SampleBatchBuilder builder({.sequence = 1});
   for (int t = 0; t < kSteps; ++t) {
-    builder.AddSample({{0.01f * t, -0.02f, 0.03f, 0.5f},
-                       {0.375f, 0.625f},
-                       200.0f - t},
-                      /*traces=*/8);
+    builder.AddSample(
+        {{0.01f * t, -0.02f, 0.03f, 0.5f}, {0.375f, 0.625f}, 200.0f - t},
+        /*traces=*/8);
   }
   builder.mutable_result()->set_finished(true);
   builder.mutable_result()->set_total_return(kSteps);

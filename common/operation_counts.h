@@ -12,7 +12,6 @@
 
 #include <cstdint>
 
-
 namespace ponder {
 
 struct OperationCounts {
@@ -43,7 +42,6 @@ struct OperationCounts {
   }
   bool operator==(const OperationCounts&) const = default;
 };
-
 
 }  // namespace ponder
 

@@ -145,39 +145,32 @@ absl::Status Decode(const Json& object, const std::string& key, T* out) {
   return absl::OkStatus();
 }
 
-absl::Status Decode(const Json& object, const std::string& key,
-                    BudgetKind* out) {
+// A name at `key`, turned into its enum by `parse` (ParseBudgetKind, ...).
+template <typename Enum, typename Parse>
+absl::Status DecodeName(const Json& object, const std::string& key, Parse parse,
+                        Enum* out) {
   PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
-  absl::StatusOr<BudgetKind> kind = ParseBudgetKind(name);
-  if (!kind.ok()) {
+  absl::StatusOr<Enum> value = parse(name);
+  if (!value.ok()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("key '", key, "': ", kind.status().message()));
+        absl::StrCat("key '", key, "': ", value.status().message()));
   }
-  *out = *kind;
+  *out = *value;
   return absl::OkStatus();
 }
 
+absl::Status Decode(const Json& object, const std::string& key,
+                    BudgetKind* out) {
+  return DecodeName(object, key, ParseBudgetKind, out);
+}
+
 absl::Status Decode(const Json& object, const std::string& key, Schedule* out) {
-  PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
-  absl::StatusOr<Schedule> schedule = ParseSchedule(name);
-  if (!schedule.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("key '", key, "': ", schedule.status().message()));
-  }
-  *out = *schedule;
-  return absl::OkStatus();
+  return DecodeName(object, key, ParseSchedule, out);
 }
 
 absl::Status Decode(const Json& object, const std::string& key,
                     proto::RunState* out) {
-  PONDER_ASSIGN_OR_RETURN(std::string name, JsonGet<std::string>(object, key));
-  absl::StatusOr<proto::RunState> state = ParseRunState(name);
-  if (!state.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("key '", key, "': ", state.status().message()));
-  }
-  *out = *state;
-  return absl::OkStatus();
+  return DecodeName(object, key, ParseRunState, out);
 }
 
 absl::Status Decode(const Json& object, const std::string& key,
@@ -201,23 +194,8 @@ absl::Status Decode(const Json& object, const std::string& key,
   return absl::OkStatus();
 }
 
-template <typename T>
 absl::Status Decode(const Json& object, const std::string& key,
-                    std::vector<T>* out) {
-  PONDER_ASSIGN_OR_RETURN(const Json* array, JsonGetArray(object, key));
-  out->clear();
-  for (size_t i = 0; i < array->size(); ++i) {
-    // Each element is read as the only member of a one-key object, so that
-    // its errors name it.
-    const std::string element = absl::StrCat(key, "[", i, "]");
-    Json holder = Json::object();
-    holder[element] = (*array)[i];
-    T value{};
-    PONDER_RETURN_IF_ERROR(Decode(holder, element, &value));
-    out->push_back(std::move(value));
-  }
-  return absl::OkStatus();
-}
+                    std::vector<ProcessBudget>* out);
 
 // Reads every field of a record from `json`; a nested record's errors are
 // prefixed with `where`.
@@ -264,6 +242,18 @@ absl::Status Decode(const Json& object, const std::string& key,
   PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
   return DecodeRecord(
       *json, key, [](auto& p, auto&& v) { ProcessFields(p, v); }, out);
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    std::vector<ProcessBudget>* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* array, JsonGetArray(object, key));
+  out->assign(array->size(), ProcessBudget());
+  for (size_t i = 0; i < array->size(); ++i) {
+    PONDER_RETURN_IF_ERROR(DecodeRecord(
+        (*array)[i], absl::StrCat(key, "[", i, "]"),
+        [](auto& p, auto&& v) { ProcessFields(p, v); }, &(*out)[i]));
+  }
+  return absl::OkStatus();
 }
 
 constexpr proto::RunState kRunStates[] = {

@@ -10,10 +10,10 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "common/file_util.h"
-#include "rundir/run_reader.h"
 #include "experiment/sweep_report.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "rundir/run_reader.h"
 #include "tests/testing/ponder_process.h"
 
 namespace ponder {
