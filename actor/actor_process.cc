@@ -52,9 +52,12 @@ class ActorSession {
   absl::Status AwaitStart();
   absl::Status PlayEpisodes();
   // The episode's message: its samples, summary and diagnostics.
+  // `total_steps` counts the real steps of every episode up to this one's
+  // end.
   proto::Envelope EncodeEpisode(const EpisodeResult& result,
                                 const EpisodeDiagnostics& diagnostics,
-                                int64_t episode, const OperationCounts& before);
+                                int64_t episode, int64_t total_steps,
+                                const OperationCounts& before);
   void Finish();
 
   absl::Status ApplyNewestWeights();
@@ -193,7 +196,7 @@ bool ActorSession::ShouldStop() {
 
 proto::Envelope ActorSession::EncodeEpisode(
     const EpisodeResult& result, const EpisodeDiagnostics& diagnostics,
-    int64_t episode, const OperationCounts& before) {
+    int64_t episode, int64_t total_steps, const OperationCounts& before) {
   SampleBatchBuilder builder({.sequence = next_sequence_++,
                               .episode = episode,
                               .actor_index = link_->welcome().actor_index(),
@@ -217,6 +220,12 @@ proto::Envelope ActorSession::EncodeEpisode(
         static_cast<double>(after.path_steps - before.path_steps) /
         static_cast<double>(after.traces - before.traces));
   }
+  proto::PlayerResume* resume = builder.mutable_resume_point();
+  resume->set_next_episode(episode + 1);
+  resume->set_total_real_steps(total_steps);
+  resume->set_nu(result.normalization.nu);
+  resume->set_eta(result.normalization.eta);
+  resume->set_sigma(result.normalization.sigma);
   return builder.Finish(after);
 }
 
@@ -259,10 +268,10 @@ absl::Status ActorSession::PlayEpisodes() {
     if (config_.value_target == ValueTarget::kReturn && result->finished) {
       UseReturnsAsValueTargets(&result->steps);
     }
-    PONDER_RETURN_IF_ERROR(
-        link_->SendBatch(EncodeEpisode(*result, diagnostics, episode, before),
-                         ModeledSeconds()));
     total_steps += static_cast<int64_t>(result->steps.size());
+    PONDER_RETURN_IF_ERROR(link_->SendBatch(
+        EncodeEpisode(*result, diagnostics, episode, total_steps, before),
+        ModeledSeconds()));
     if (!result->finished) break;
   }
   return absl::OkStatus();

@@ -7,6 +7,7 @@
 #include "common/log.h"
 #include "common/status_macros.h"
 #include "transport/convert.h"
+#include "transport/protocol_names.h"
 #include "transport/validation.h"
 
 namespace ponder {
@@ -83,6 +84,16 @@ absl::Status LearnerLink::Pump(double timeout_s, bool in_search) {
     wait = 0.0;
   }
   const double now = clock_->WallSeconds();
+  if (socket_->TakeDisconnected() && welcome_.has_value() &&
+      !lost_since_.has_value()) {
+    lost_since_ = now;
+  }
+  if (lost_since_.has_value() && now - *lost_since_ > options_.learner_lost_s) {
+    return absl::UnavailableError(absl::StrCat(
+        "the connection to the learner at ", options_.connect,
+        " dropped and its run has not spoken for ", options_.learner_lost_s,
+        " s: the learner is gone"));
+  }
   if (now - last_heard_ > options_.learner_timeout_s) {
     return absl::UnavailableError(absl::StrCat(
         "the learner at ", options_.connect, " has been silent for ",
@@ -109,12 +120,35 @@ absl::Status LearnerLink::Handle(const RawMessage& raw) {
         absl::StrCat("dropped a bad message: ", envelope.status().message()));
     return absl::OkStatus();
   }
+  if (welcome_.has_value() && envelope->run_id() != welcome_->run_id()) {
+    // Another learner on the same endpoint: not ours to listen to.
+    if (!told_other_run_) {
+      told_other_run_ = true;
+      Log(who_, "ignoring messages of another run (did the learner restart?)");
+    }
+    return absl::OkStatus();
+  }
   last_heard_ = clock_->WallSeconds();
+  lost_since_.reset();
   switch (envelope->body_case()) {
     case proto::Envelope::kWelcome:
-      if (!welcome_.has_value()) welcome_ = envelope->welcome();
+      if (!welcome_.has_value()) {
+        welcome_ = envelope->welcome();
+        socket_->StampRunId(welcome_->run_id());
+      }
       break;
     case proto::Envelope::kRefusal:
+      if (!welcome_.has_value() &&
+          envelope->refusal().setting() == kSlotsTakenSetting) {
+        // The actor it replaces may not be known dead yet: the Hellos go on
+        // until connect_timeout_s.
+        if (!told_slots_taken_) {
+          told_slots_taken_ = true;
+          Log(who_, absl::StrCat("waiting for a free slot: ",
+                                 envelope->refusal().reason()));
+        }
+        break;
+      }
       return absl::FailedPreconditionError(absl::StrCat(
           "the learner refused this actor: ", envelope->refusal().reason()));
     case proto::Envelope::kWeights:
@@ -155,9 +189,13 @@ void LearnerLink::OnStart(const proto::Start& start) {
   if (kind == BudgetKind::kWall) {
     deadline_ = Deadline::In(clock_, start.remaining_seconds());
   } else if (kind == BudgetKind::kModeled) {
-    // Nothing is played before Start, so all that is left is this actor's.
+    // Nothing is played before Start, so all that is left is this actor's,
+    // beyond what its slot's earlier processes charged.
     rates_ = FromProto(start.rates());
     modeled_limit_ = start.remaining_seconds();
+    if (welcome_->has_resume()) {
+      modeled_limit_ += rates_->Seconds(FromProto(welcome_->resume().counts()));
+    }
   }
   Log(who_, absl::StrCat("budget started, ", start.remaining_seconds(),
                          " s remaining (", BudgetKindName(kind), ")"));

@@ -9,7 +9,9 @@
 //
 // The socket and the clock are passed in, so tests drive a link over an
 // inproc socket with a simulated clock. The link only records what the
-// learner said; the actor decides what to do with it.
+// learner said; the actor decides what to do with it. Once welcomed, it
+// stamps the learner's run id on everything it sends and ignores messages
+// of any other run.
 #ifndef PONDER_ACTOR_LEARNER_LINK_H_
 #define PONDER_ACTOR_LEARNER_LINK_H_
 
@@ -36,6 +38,10 @@ struct LearnerLinkOptions {
   std::string connect;               // for messages only
   double connect_timeout_s = 120.0;  // waiting for a learner to answer
   double learner_timeout_s = 30.0;   // silence that counts as a lost learner
+  // How long a dropped connection may stay without word from this run's
+  // learner: a learner that died (or was replaced by another run's) is
+  // noticed in this time, a busy one only after learner_timeout_s.
+  double learner_lost_s = 3.0;
   double hello_every_s = 1.0;        // Hellos until a learner answers
   double ping_after_s = 1.0;         // silence after which the actor pings
 };
@@ -48,14 +54,16 @@ class LearnerLink {
               TimeLedger* ledger);
 
   // Says Hello until a Welcome (OK) or a Refusal (FailedPrecondition naming
-  // the setting) arrives, connect_timeout_s passes or `interrupted()`.
+  // the setting) arrives, connect_timeout_s passes or `interrupted()`. A
+  // refusal for want of a free slot is not final: the Hellos go on.
   absl::Status Handshake(const std::string& actor_name,
                          absl::FunctionRef<bool()> interrupted);
 
   // Handles every message that arrives within `timeout_s` (the first wait
   // may block; the rest are drained). Pings a quiet learner and fails once
-  // it has been silent for learner_timeout_s. `in_search` charges nothing
-  // to the ledger: the search accounts for its own messaging.
+  // it has been silent for learner_timeout_s, or learner_lost_s after the
+  // connection dropped. `in_search` charges nothing to the ledger: the
+  // search accounts for its own messaging.
   absl::Status Pump(double timeout_s, bool in_search = false);
 
   // Newest weights received and not yet taken, if any.
@@ -108,6 +116,9 @@ class LearnerLink {
   int64_t bad_messages_ = 0;
   double last_heard_ = 0.0;
   double last_ping_ = 0.0;
+  std::optional<double> lost_since_;  // the connection dropped at
+  bool told_other_run_ = false;
+  bool told_slots_taken_ = false;
 };
 
 }  // namespace ponder

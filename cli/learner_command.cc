@@ -18,6 +18,12 @@ ABSL_FLAG(std::string, bind, "tcp://*:5555",
           "it. A port of * lets the system pick one; the endpoint bound is "
           "written to --out's endpoint file.");
 
+ABSL_FLAG(bool, resume, false,
+          "Continue the run in --out from its last resume point (written at "
+          "every checkpoint and when the learner is stopped); without a run "
+          "there, start it. Without --resume a directory holding a run is "
+          "refused. The settings must be the run's own.");
+
 namespace ponder::cli {
 namespace {
 
@@ -31,6 +37,7 @@ int RunLearnerMain(const std::vector<char*>& args) {
   LearnerOptions options;
   options.bind = absl::GetFlag(FLAGS_bind);
   options.out_dir = absl::GetFlag(FLAGS_out);
+  options.resume = absl::GetFlag(FLAGS_resume);
   if (valid.ok() && options.out_dir.empty()) {
     valid = absl::InvalidArgumentError(
         "--out must name the run directory, e.g. --out=runs/test");
@@ -46,7 +53,10 @@ int RunLearnerMain(const std::vector<char*>& args) {
   if (!status.ok()) {
     std::fprintf(stderr, "ponder learner: %s\n",
                  std::string(status.message()).c_str());
-    return 1;
+    // A run that cannot start where asked is a usage error, like a bad flag.
+    return absl::IsAlreadyExists(status) || absl::IsFailedPrecondition(status)
+               ? 2
+               : 1;
   }
   return 0;
 }
@@ -57,7 +67,7 @@ extern const Subcommand kLearnerCommand;
 const Subcommand kLearnerCommand = {
     "learner",
     "the learner process: bind --bind, train, write the run directory --out",
-    ExperimentFlagNames({"bind", "out"}),
+    ExperimentFlagNames({"bind", "out", "resume"}),
     &RunLearnerMain,
 };
 

@@ -58,8 +58,9 @@ double Deadline::Remaining() const {
 GlobalBudget::GlobalBudget(BudgetKind kind, double budget_seconds, Clock* clock)
     : kind_(kind), budget_seconds_(budget_seconds), clock_(clock) {}
 
-void GlobalBudget::Start() {
+void GlobalBudget::Start(double spent_before) {
   started_ = true;
+  spent_before_ = kind_ == BudgetKind::kModeled ? 0.0 : spent_before;
   start_wall_ = clock_->WallSeconds();
   start_cpu_ = clock_->CpuSeconds();
   own_modeled_ = 0.0;
@@ -74,9 +75,12 @@ void GlobalBudget::ReportPeer(int peer, double seconds) {
 
 double GlobalBudget::Used() const {
   if (!started_) return 0.0;
-  if (kind_ == BudgetKind::kWall) return clock_->WallSeconds() - start_wall_;
-  double used = kind_ == BudgetKind::kCpu ? clock_->CpuSeconds() - start_cpu_
-                                          : own_modeled_;
+  if (kind_ == BudgetKind::kWall) {
+    return spent_before_ + clock_->WallSeconds() - start_wall_;
+  }
+  double used = kind_ == BudgetKind::kCpu
+                    ? spent_before_ + clock_->CpuSeconds() - start_cpu_
+                    : own_modeled_;
   for (const auto& [peer, seconds] : peer_seconds_) used += seconds;
   return used;
 }

@@ -60,8 +60,12 @@ class GlobalBudget {
   // `clock` is the learner's and must outlive the budget.
   GlobalBudget(BudgetKind kind, double budget_seconds, Clock* clock);
 
-  // Starts counting now. Used() is 0 before.
-  void Start();
+  // Starts counting now. Used() is 0 before. A resumed run starts with
+  // what the learner's earlier processes used: for a wall budget the whole
+  // run's seconds, for a CPU budget the learner's own CPU seconds (its
+  // peers' come with ReportPeer), for a modeled one nothing (its charges
+  // follow from counts).
+  void Start(double spent_before = 0.0);
   bool started() const { return started_; }
 
   // The seconds of the budget's kind (CPU or modeled) process `peer` has
@@ -91,6 +95,7 @@ class GlobalBudget {
   bool started_ = false;
   double start_wall_ = 0.0;
   double start_cpu_ = 0.0;
+  double spent_before_ = 0.0;
   double own_modeled_ = 0.0;
   std::map<int, double> peer_seconds_;
 };

@@ -29,18 +29,26 @@ struct OperationCounts {
   int64_t training_calls = 0;  // calls into training (sync: 2 per episode)
 
   OperationCounts& operator+=(const OperationCounts& other) {
-    traces += other.traces;
-    path_steps += other.path_steps;
-    model_steps += other.model_steps;
-    evaluations += other.evaluations;
-    real_steps += other.real_steps;
-    episodes += other.episodes;
-    updates += other.updates;
-    update_samples += other.update_samples;
-    training_calls += other.training_calls;
-    return *this;
+    return Combine(other, 1);
+  }
+  OperationCounts& operator-=(const OperationCounts& other) {
+    return Combine(other, -1);
   }
   bool operator==(const OperationCounts&) const = default;
+
+ private:
+  OperationCounts& Combine(const OperationCounts& other, int64_t sign) {
+    traces += sign * other.traces;
+    path_steps += sign * other.path_steps;
+    model_steps += sign * other.model_steps;
+    evaluations += sign * other.evaluations;
+    real_steps += sign * other.real_steps;
+    episodes += sign * other.episodes;
+    updates += sign * other.updates;
+    update_samples += sign * other.update_samples;
+    training_calls += sign * other.training_calls;
+    return *this;
+  }
 };
 
 }  // namespace ponder

@@ -12,9 +12,11 @@ target_link_libraries(ponder_learner
 # headers take a transport Socket, a RunWriter and the network.
 add_library(ponder_learner_process
   actor_roster.cc
+  claim_checks.cc
   learner_messages.cc
   learner_process.cc
   learner_session.cc
+  resume_point.cc
   run_report.cc
   run_statistics.cc
   training_schedule.cc

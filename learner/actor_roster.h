@@ -1,14 +1,19 @@
-// The actors a learner knows, by routing id: who was admitted (and why the
-// others were refused), which weights each holds or has in flight, and what
-// each last reported.
+// The actor slots of a run and the processes holding them: who was admitted
+// (and why the others were refused), which weights each holds or has in
+// flight, what each last reported, and who departed.
 //
 //   ActorRoster roster(config);
 //   ActorRoster::Admission admission = roster.Admit(peer, hello);
 //   if (admission.refusal.has_value()) { /* send it */ }
 //   if (roster.TakeWeightsTurn(admission.actor, version)) { /* send */ }
 //
-// The learner sends an actor the next weights only after it acknowledged
-// the previous ones, and always the newest (proto/ponder.proto).
+// A run has config.actors slots. A slot whose process departed (it sent its
+// final report while the run went on, or fell silent) is given to the next
+// newcomer, which continues the slot's play (ActorEntry::resume_point); the
+// slot keeps what its earlier processes spent (`carried`), so the budget and
+// budget.json count every process. The learner sends a process the next
+// weights only after it acknowledged the previous ones, and always the
+// newest (proto/ponder.proto), whatever it says in between.
 #ifndef PONDER_LEARNER_ACTOR_ROSTER_H_
 #define PONDER_LEARNER_ACTOR_ROSTER_H_
 
@@ -18,23 +23,46 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/time_ledger.h"
 #include "proto/ponder.pb.h"
+#include "proto/resume_point.pb.h"
 
 namespace ponder {
 
+// One slot and the process holding it now.
 struct ActorEntry {
   int index = 0;
   std::string name;  // actor-<index>
+  std::string peer;  // routing id of the process holding the slot
+  int processes = 1;  // how many processes have held the slot
+  // The holding process left (final report) or fell silent; the slot waits
+  // for a replacement.
+  bool departed = false;
+  double last_heard_s = 0.0;  // learner wall clock
   std::optional<uint64_t> acked_version;
   bool weights_in_flight = false;
   uint64_t last_sequence = 0;  // of the newest SampleBatch taken
-  LedgerTotals ledger;
-  OperationCounts counts;    // as of the newest batch or report
-  int64_t bad_messages = 0;  // as the actor reported them
+  LedgerTotals ledger;         // the holding process's, since Start
+  LedgerTotals carried;        // the slot's earlier processes', summed
+  // As of the newest batch or report; a replacement continues from the
+  // newest batch's.
+  OperationCounts counts;
+  OperationCounts batch_counts;  // as of the newest batch
+  // What departed processes did after their last batch.
+  OperationCounts carried_counts;
+  int64_t bad_messages = 0;          // as the holding process reported them
+  int64_t carried_bad_messages = 0;  // its earlier processes'
   bool final_report = false;
+  // Where the slot's play continues; empty before its first batch.
+  proto::PlayerResume resume_point;
+
+  // Wall and CPU seconds, and operations, of every process that held the
+  // slot.
+  LedgerTotals TotalLedger() const;
+  OperationCounts TotalCounts() const;
 };
 
 class ActorRoster {
@@ -44,36 +72,62 @@ class ActorRoster {
   struct Admission {
     ActorEntry* actor = nullptr;  // null when refused
     std::optional<proto::Refusal> refusal;
-    bool is_new = false;  // false for a repeated Hello
+    bool is_new = false;       // false for a repeated Hello
+    bool replacement = false;  // took a departed process's slot
   };
-  // A known peer keeps its entry; a new one is admitted when its settings
-  // agree with the learner's, else refused naming the first that differs.
-  Admission Admit(const std::string& peer, const proto::Hello& hello);
+  // A holding peer keeps its slot (a repeated Hello). A new one is refused
+  // when its settings differ (naming the first setting that differs, never
+  // the learner's value) or when every slot is held; otherwise it gets a
+  // free slot, else a departed one.
+  Admission Admit(const std::string& peer, const proto::Hello& hello,
+                  double now_s);
 
-  // Null for a peer that has not been admitted.
+  // The slot held by `peer`; null for anyone else.
   ActorEntry* Find(const std::string& peer);
 
+  // Marks heard-from; a departed slot's process that speaks again (it was
+  // only slow) gets its slot back while nobody replaced it.
+  void Heard(ActorEntry* actor, double now_s);
+  // The holding processes silent for more than `timeout_s`, now departed.
+  std::vector<ActorEntry*> DepartSilent(double now_s, double timeout_s);
+  // The holding process's connection dropped: departed, unless it had
+  // already left; returns whether it departed now.
+  bool Depart(ActorEntry* actor);
+  // The holding process sent its final report.
+  void FinalReport(ActorEntry* actor, bool run_goes_on);
+
   // Whether `actor` should be sent weights `version` now; if so it counts as
-  // in flight until AcknowledgeWeights. A repeated Hello calls
-  // ResendWeights first, since the first answer may have been lost.
+  // in flight until AcknowledgeWeights.
   bool TakeWeightsTurn(ActorEntry* actor, uint64_t version);
   void AcknowledgeWeights(ActorEntry* actor, uint64_t version);
-  void ResendWeights(ActorEntry* actor) { actor->weights_in_flight = false; }
 
-  // Actors holding some weights (the budget waits for config.actors).
+  // Slots whose process holds some weights (the budget waits for
+  // config.actors).
   int ready() const;
+  // Whether no slot's process is still expected to report.
   bool AllFinal() const;
-  int size() const { return static_cast<int>(actors_.size()); }
+  int size() const { return static_cast<int>(slots_.size()); }
+  int64_t departures() const { return departures_; }
   int64_t reported_bad_messages() const;
-  // Routing ids and entries, for broadcasts.
-  const std::map<std::string, ActorEntry>& by_peer() const { return actors_; }
-  // Entries by index, for reports.
-  std::vector<const ActorEntry*> ByIndex() const;
+  // Slots by index, for broadcasts and reports; departed ones included.
+  const std::vector<ActorEntry>& slots() const { return slots_; }
+
+  // For a resume point: each slot as of its newest batch, with what its
+  // processes spent. Restored slots await new processes, which continue
+  // their play as replacements do.
+  void SaveTo(google::protobuf::RepeatedPtrField<proto::SlotState>* slots)
+      const;
+  absl::Status Restore(
+      const google::protobuf::RepeatedPtrField<proto::SlotState>& slots,
+      int64_t departures);
 
  private:
+  int capacity_;
   std::vector<Setting> settings_;
   uint64_t settings_hash_;
-  std::map<std::string, ActorEntry> actors_;
+  std::vector<ActorEntry> slots_;
+  std::map<std::string, int> slot_by_peer_;
+  int64_t departures_ = 0;
 };
 
 }  // namespace ponder

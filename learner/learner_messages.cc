@@ -11,11 +11,15 @@ proto::Envelope WeightsMessage(const Parameters& parameters, uint64_t version) {
   });
 }
 
-proto::Envelope WelcomeMessage(int actor_index, Schedule schedule,
-                               const WireShape& shape) {
+proto::Envelope WelcomeMessage(const ActorEntry& slot, Schedule schedule,
+                               const WireShape& shape, uint64_t run_id) {
   return MakeEnvelope([&](proto::Envelope* e) {
     proto::Welcome* welcome = e->mutable_welcome();
-    welcome->set_actor_index(actor_index);
+    welcome->set_actor_index(slot.index);
+    welcome->set_run_id(run_id);
+    if (slot.resume_point.next_episode() > 0) {
+      *welcome->mutable_resume() = slot.resume_point;
+    }
     welcome->set_schedule(ToProto(schedule));
     welcome->set_observation_size(shape.network.observation_size);
     welcome->set_num_actions(shape.network.num_actions);

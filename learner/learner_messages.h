@@ -14,6 +14,7 @@
 #include "common/experiment_config.h"
 #include "common/global_budget.h"
 #include "costs/cost_profile.h"
+#include "learner/actor_roster.h"
 #include "net/parameters.h"
 #include "proto/ponder.pb.h"
 #include "transport/socket.h"
@@ -22,8 +23,9 @@
 namespace ponder {
 
 proto::Envelope WeightsMessage(const Parameters& parameters, uint64_t version);
-proto::Envelope WelcomeMessage(int actor_index, Schedule schedule,
-                               const WireShape& shape);
+// Says where the slot's play continues if it was played before.
+proto::Envelope WelcomeMessage(const ActorEntry& slot, Schedule schedule,
+                               const WireShape& shape, uint64_t run_id);
 // `rates` only for a modeled budget.
 proto::Envelope StartMessage(BudgetKind kind, double remaining_seconds,
                              const ChargeRates* rates);

@@ -1,5 +1,6 @@
 #include "learner/learner_process.h"
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,14 +10,17 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
+#include "common/file_util.h"
 #include "common/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
 #include "costs/cost_profile.h"
 #include "learner/learner_session.h"
+#include "learner/resume_point.h"
 #include "learner/training_schedule.h"
 #include "net/layout.h"
+#include "rundir/run_reader.h"
 #include "rundir/run_writer.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
@@ -26,18 +30,25 @@ namespace {
 
 constexpr char kWho[] = "learner";
 
-// config.json: every setting as in force (the schedule, checkpoint interval
-// and updates per sample resolved, so that the settings read back as the
-// configuration of this run), the cost profile, the network and the build.
-Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
-                   const std::optional<CostProfile>& profile,
-                   double updates_per_sample) {
+// Every setting as in force: the schedule, checkpoint interval and updates
+// per sample resolved, so that the settings read back as the configuration
+// of this run.
+Json SettingsInForce(const ExperimentConfig& config,
+                     double updates_per_sample) {
   ExperimentConfig in_force = config;
   in_force.schedule = config.ResolvedSchedule();
   in_force.checkpoint_every_seconds = config.ResolvedCheckpointEvery();
   in_force.updates_per_sample = updates_per_sample;
+  return SettingsToJson(in_force);
+}
+
+// config.json: the settings in force, the cost profile, the network and the
+// build.
+Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
+                   const std::optional<CostProfile>& profile,
+                   double updates_per_sample) {
   Json json = Json::object();
-  json["settings"] = SettingsToJson(in_force);
+  json["settings"] = SettingsInForce(config, updates_per_sample);
   json["settings_hash"] =
       absl::StrCat(absl::Hex(config.SettingsHash(), absl::kZeroPad16));
   json["cost_profile"] = profile.has_value() ? profile->json() : Json();
@@ -60,6 +71,67 @@ Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
       {"zeromq", absl::StrCat(ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".",
                               ZMQ_VERSION_PATCH)}};
   return json;
+}
+
+// A resumed run must be the same experiment: its settings agree with those
+// config.json recorded, and it has not finished.
+absl::Status CheckResumable(const RunDirectory& directory, const Json& settings) {
+  if (RunFinished(directory.dir())) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "the run in --out=", directory.dir(),
+        " has finished; there is nothing to resume"));
+  }
+  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(directory.config()));
+  absl::StatusOr<Json> recorded = ParseJson(text);
+  if (!recorded.ok()) {
+    return absl::DataLossError(absl::StrCat(
+        directory.config(), " does not parse: ", recorded.status().message()));
+  }
+  PONDER_ASSIGN_OR_RETURN(const Json* recorded_settings,
+                          JsonGetObject(*recorded, "settings"));
+  for (const auto& [name, value] : settings.items()) {
+    absl::StatusOr<const Json*> found = JsonFind(*recorded_settings, name);
+    const Json* before = found.ok() ? *found : nullptr;
+    if (before == nullptr || *before != value) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "--resume: setting ", name, " is ", DumpJson(value),
+          " but the run in --out=", directory.dir(), " has ",
+          before == nullptr ? "none" : DumpJson(*before),
+          "; resume with the run's own settings (ponder run --resume=",
+          directory.dir(), " reads them)"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+// Opens the run directory: a new run, or with --resume an existing one
+// continued from its resume point (none yet: from the start).
+absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
+    const LearnerOptions& options, const Json& config_json,
+    TrainingSchedule* training, std::optional<proto::SessionState>* resumed) {
+  const RunDirectory directory(options.out_dir);
+  std::error_code error;
+  if (!options.resume || !std::filesystem::exists(directory.config(), error)) {
+    return RunWriter::Create(options.out_dir, config_json);
+  }
+  PONDER_RETURN_IF_ERROR(CheckResumable(directory, config_json["settings"]));
+  absl::StatusOr<proto::SessionState> state =
+      ReadResumePoint(directory.resume_state());
+  if (state.ok()) {
+    PONDER_RETURN_IF_ERROR(
+        training->LoadState(directory.ResumeTraining(state->number())));
+    *resumed = *state;
+  } else if (!absl::IsNotFound(state.status())) {
+    return state.status();
+  } else {
+    Log(kWho, "the run has no resume point yet: it starts again");
+  }
+  // The reports of the earlier process would describe a run that goes on.
+  std::filesystem::remove(directory.summary(), error);
+  std::filesystem::remove(directory.budget(), error);
+  return RunWriter::Reopen(options.out_dir,
+                           state.ok() ? state->episode_rows() : 0,
+                           state.ok() ? state->learner_rows() : 0);
 }
 
 }  // namespace
@@ -87,17 +159,21 @@ absl::Status RunLearner(const ExperimentConfig& config,
       std::unique_ptr<Socket> socket,
       Socket::Bind(options.bind, parts.shape.socket_max_bytes));
   parts.socket = socket.get();
+  std::optional<proto::SessionState> resumed;
   PONDER_ASSIGN_OR_RETURN(
       std::unique_ptr<RunWriter> writer,
-      RunWriter::Create(options.out_dir,
-                        RunConfigJson(config, parts.shape, profile,
-                                      training->updates_per_sample())));
+      OpenRun(options,
+              RunConfigJson(config, parts.shape, profile,
+                            training->updates_per_sample()),
+              training.get(), &resumed));
   parts.writer = writer.get();
   // A launcher that bound "*" learns the port from here.
   PONDER_RETURN_IF_ERROR(writer->WriteEndpoint(socket->endpoint()));
 
   LearnerSession session(config, options, parts, interrupted);
-  absl::Status status = session.Begin();
+  absl::Status status =
+      resumed.has_value() ? session.Restore(*resumed) : absl::OkStatus();
+  if (status.ok()) status = session.Begin();
   while (status.ok() && !session.done()) status = session.Step();
   if (!status.ok()) {
     Log(kWho, absl::StrCat("failed: ", status.message()));

@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <random>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/log.h"
 #include "common/status_macros.h"
+#include "learner/claim_checks.h"
 #include "learner/learner_messages.h"
+#include "learner/resume_point.h"
 #include "learner/run_report.h"
 #include "transport/convert.h"
 #include "transport/validation.h"
@@ -21,6 +26,16 @@ constexpr char kWho[] = "learner";
 constexpr int kMessagesPerStep = 64;
 // How long an idle turn waits for a message.
 constexpr double kIdleWait_s = 0.005;
+// What a ledger report may claim beyond the wall time that has passed: the
+// actor's clock and ours differ a little, and its report travels.
+constexpr double kLedgerSlack_s = 2.0;
+
+uint64_t NewRunId() {
+  std::random_device entropy;
+  uint64_t id = 0;
+  while (id == 0) id = static_cast<uint64_t>(entropy()) << 32 | entropy();
+  return id;
+}
 
 }  // namespace
 
@@ -34,9 +49,39 @@ LearnerSession::LearnerSession(const ExperimentConfig& config,
       interrupted_(interrupted),
       ledger_(parts.clock),
       budget_(config.budget_kind, config.budget_seconds, parts.clock),
-      roster_(config) {
+      roster_(config),
+      run_id_(NewRunId()),
+      began_s_(parts.clock->WallSeconds()) {
+  parts_.socket->StampRunId(run_id_);
   weights_message_ =
       WeightsMessage(parts_.training->parameters(), weights_version_);
+}
+
+absl::Status LearnerSession::Restore(const proto::SessionState& state) {
+  weights_version_ = state.weights_version();
+  weights_message_ =
+      WeightsMessage(parts_.training->parameters(), weights_version_);
+  stats_ = RunStatistics::FromState(state.statistics());
+  PONDER_RETURN_IF_ERROR(roster_.Restore(state.slots(), state.departures()));
+  learner_carried_.wall = FromProto(state.learner_wall());
+  learner_carried_.cpu = FromProto(state.learner_cpu());
+  next_checkpoint_ = state.next_checkpoint_s();
+  checkpoint_failures_ = state.checkpoint_failures();
+  resume_points_ = state.number();
+  resumed_ = state;
+  Log(kWho, absl::StrCat("resuming at ", state.budget_used_s(),
+                         " s into the budget: weights version ",
+                         weights_version_, ", ", stats_.episodes(),
+                         " episodes so far"));
+  return absl::OkStatus();
+}
+
+LedgerTotals LearnerSession::LearnerLedger() const {
+  LedgerTotals total = learner_carried_;
+  const LedgerTotals own = ledger_.Totals();
+  total.wall += own.wall;
+  total.cpu += own.cpu;
+  return total;
 }
 
 absl::Status LearnerSession::Begin() {
@@ -60,7 +105,8 @@ absl::Status LearnerSession::SendTo(const std::string& peer,
   // Actors leave on their own at a wall deadline; only an unexpected loss
   // is worth a line.
   const bool expected = state_ == proto::RUN_STATE_FINISHING ||
-                        (actor != nullptr && actor->final_report);
+                        actor == nullptr || actor->final_report ||
+                        actor->departed;
   if (!status.ok() && !expected) {
     // A vanished actor is not fatal: it may come back with a new Hello.
     Log(kWho, absl::StrCat("could not send to ", peer, ": ", status.message()));
@@ -73,9 +119,11 @@ proto::Envelope LearnerSession::Start() const {
                       modeled() ? &parts_.rates : nullptr);
 }
 
-proto::Envelope LearnerSession::Pong(uint64_t nonce) const {
+proto::Envelope LearnerSession::Pong(uint64_t nonce, bool reveal_state) const {
   proto::Pong pong;
   pong.set_nonce(nonce);
+  // A stranger learns that the learner is alive, nothing more.
+  if (!reveal_state) return PongMessage(pong);
   pong.set_state(state_);
   pong.set_actors_joined(roster_.size());
   pong.set_actors_expected(config_.actors);
@@ -96,22 +144,27 @@ absl::Status LearnerSession::SendWeights(const std::string& peer,
 
 absl::Status LearnerSession::OnHello(const std::string& peer,
                                      const proto::Hello& hello) {
-  ActorRoster::Admission admission = roster_.Admit(peer, hello);
+  ActorRoster::Admission admission =
+      roster_.Admit(peer, hello, parts_.clock->WallSeconds());
   if (admission.refusal.has_value()) {
     Log(kWho, absl::StrCat("refused ", hello.actor_name(), ": ",
                            admission.refusal->reason()));
     return SendTo(peer, RefusalMessage(*admission.refusal));
   }
   ActorEntry* actor = admission.actor;
-  if (admission.is_new) {
-    Log(kWho,
-        absl::StrCat("welcomed ", hello.actor_name(), " as ", actor->name));
-  }
-  PONDER_RETURN_IF_ERROR(SendTo(
-      peer,
-      WelcomeMessage(actor->index, parts_.training->schedule(), parts_.shape)));
-  // A repeated Hello means the first answer may be lost: resend everything.
-  roster_.ResendWeights(actor);
+  const proto::Envelope welcome =
+      WelcomeMessage(*actor, parts_.training->schedule(), parts_.shape, run_id_);
+  // A repeated Hello gets the Welcome again and nothing else: the weights
+  // go only after the previous ones were acknowledged.
+  if (!admission.is_new) return SendTo(peer, welcome);
+  Log(kWho, absl::StrCat(admission.replacement ? "a replacement took "
+                                               : "welcomed ",
+                         hello.actor_name(), " as ", actor->name,
+                         admission.replacement
+                             ? absl::StrCat(" (process ", actor->processes,
+                                            " of the slot)")
+                             : ""));
+  PONDER_RETURN_IF_ERROR(SendTo(peer, welcome));
   PONDER_RETURN_IF_ERROR(SendWeights(peer, actor));
   if (running()) PONDER_RETURN_IF_ERROR(SendTo(peer, Start()));
   if (state_ == proto::RUN_STATE_FINISHING) {
@@ -133,8 +186,8 @@ absl::Status LearnerSession::Publish() {
     LedgerScope scope(&ledger_, TimeCategory::kMessaging);
     weights_message_ =
         WeightsMessage(parts_.training->parameters(), weights_version_);
-    for (const auto& [peer, actor] : roster_.by_peer()) {
-      PONDER_RETURN_IF_ERROR(SendWeights(peer, roster_.Find(peer)));
+    for (const ActorEntry& slot : roster_.slots()) {
+      PONDER_RETURN_IF_ERROR(SendWeights(slot.peer, roster_.Find(slot.peer)));
     }
   }
   const LossMeans losses = parts_.training->TakeLossesSincePublish();
@@ -185,8 +238,14 @@ absl::Status LearnerSession::OnSamples(const std::string& peer,
   if (batch.sequence() > actor->last_sequence) {
     actor->last_sequence = batch.sequence();
     actor->counts = FromProto(batch.counts());
+    actor->batch_counts = actor->counts;
+    // Where the slot's play continues, in the learner's own terms.
+    actor->resume_point = batch.resume_point();
+    actor->resume_point.set_next_episode(batch.episode() + 1);
+    *actor->resume_point.mutable_counts() = batch.counts();
     if (modeled()) {
-      budget_.ReportPeer(actor->index, parts_.rates.Seconds(actor->counts));
+      budget_.ReportPeer(actor->index,
+                         parts_.rates.Seconds(actor->TotalCounts()));
     }
     const int64_t dropped =
         parts_.training->AddEpisode(batch, weights_version_);
@@ -220,19 +279,66 @@ void LearnerSession::OnLedgerReport(ActorEntry* actor,
   actor->ledger.cpu = FromProto(report.cpu());
   actor->bad_messages = report.bad_messages();
   if (config_.budget_kind == BudgetKind::kCpu) {
-    budget_.ReportPeer(actor->index, actor->ledger.cpu.Total());
+    budget_.ReportPeer(actor->index, actor->TotalLedger().cpu.Total());
   }
   // A modeled budget charges an actor at its batches and its final report
   // only: those are deterministic points, so a sync run stops at the same
   // place however its periodic reports are timed.
   actor->counts = FromProto(report.counts());
   if (report.final() && modeled()) {
-    budget_.ReportPeer(actor->index, parts_.rates.Seconds(actor->counts));
+    budget_.ReportPeer(actor->index,
+                       parts_.rates.Seconds(actor->TotalCounts()));
   }
   if (report.final() && !actor->final_report) {
-    actor->final_report = true;
-    Log(kWho, absl::StrCat(actor->name, " has stopped"));
+    used_at_last_final_ = budget_.Used();
+    const bool run_goes_on = state_ != proto::RUN_STATE_FINISHING;
+    roster_.FinalReport(actor, run_goes_on);
+    Log(kWho, absl::StrCat(actor->name, " has stopped",
+                           run_goes_on ? " before the run's end: its slot "
+                                         "awaits a replacement"
+                                       : ""));
   }
+}
+
+absl::Status LearnerSession::CheckInContext(const proto::Envelope& envelope,
+                                            const ActorEntry* actor) const {
+  const bool opening = envelope.has_hello() || envelope.has_ping();
+  if (envelope.run_id() != run_id_ && !(opening && envelope.run_id() == 0)) {
+    return absl::InvalidArgumentError(
+        "a message of another run (an earlier learner's actor?)");
+  }
+  if (actor == nullptr) {
+    if (opening) return absl::OkStatus();
+    return absl::InvalidArgumentError(
+        "a message from a peer that has not been admitted");
+  }
+  if (envelope.has_sample_batch()) {
+    const proto::SampleBatch& batch = envelope.sample_batch();
+    if (batch.actor_index() != actor->index) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("samples claiming to come from actor ",
+                       batch.actor_index(), " sent by ", actor->name));
+    }
+    if (batch.sequence() > actor->last_sequence) {
+      return CheckBatchClaims(*actor, batch, config_);
+    }
+  }
+  if (envelope.has_ledger_report()) {
+    const double passed = parts_.clock->WallSeconds() - began_s_;
+    const proto::LedgerReport& report = envelope.ledger_report();
+    const double wall = FromProto(report.wall()).Total();
+    const double cpu = FromProto(report.cpu()).Total();
+    const double cores = std::max(1u, std::thread::hardware_concurrency());
+    if (wall > passed + kLedgerSlack_s ||
+        cpu > cores * (passed + kLedgerSlack_s)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "a ledger claiming ", wall, " s wall and ", cpu, " s CPU when ",
+          passed, " s have passed since the learner began"));
+    }
+    return CheckCountsGrow(actor->counts, FromProto(report.counts()),
+                           "ledger_report");
+  }
+  return absl::OkStatus();
 }
 
 absl::Status LearnerSession::Handle(const RawMessage& raw) {
@@ -241,15 +347,12 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
           ? DecodeEnvelope(raw.payload, parts_.shape, Receiver::kLearner)
           : absl::InvalidArgumentError("message of several frames");
   ActorEntry* actor = roster_.Find(raw.peer);
-  if (envelope.ok() && actor == nullptr && !envelope->has_hello() &&
-      !envelope->has_ping()) {
-    envelope = absl::InvalidArgumentError(
-        "a message from a peer that has not said Hello");
-  } else if (envelope.ok() && envelope->has_sample_batch() &&
-             envelope->sample_batch().actor_index() != actor->index) {
-    envelope = absl::InvalidArgumentError(absl::StrCat(
-        "samples claiming to come from actor ",
-        envelope->sample_batch().actor_index(), " sent by ", actor->name));
+  if (envelope.ok()) {
+    absl::Status in_context = CheckInContext(*envelope, actor);
+    if (!in_context.ok()) envelope = in_context;
+  }
+  if (envelope.ok() && actor != nullptr) {
+    roster_.Heard(actor, parts_.clock->WallSeconds());
   }
   if (!envelope.ok()) {
     stats_.AddBadMessage();
@@ -269,7 +372,9 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
       OnLedgerReport(actor, envelope->ledger_report());
       return absl::OkStatus();
     case proto::Envelope::kPing:
-      return SendTo(raw.peer, Pong(envelope->ping().nonce()));
+      return SendTo(raw.peer,
+                    Pong(envelope->ping().nonce(),
+                         actor != nullptr || parts_.peers_authenticated));
     default:
       return absl::OkStatus();  // validation admits nothing else
   }
@@ -280,9 +385,28 @@ void LearnerSession::BeginFinishing(const std::string& reason) {
   Log(kWho, absl::StrCat("stopping: ", reason));
   state_ = proto::RUN_STATE_FINISHING;
   finishing_since_ = parts_.clock->WallSeconds();
+  used_at_finishing_ = budget_.Used();
   const proto::Envelope stop = StopMessage(reason);
-  for (const auto& [peer, actor] : roster_.by_peer()) {
-    if (!actor.final_report) SendTo(peer, stop).IgnoreError();
+  for (const ActorEntry& slot : roster_.slots()) {
+    if (!slot.final_report && !slot.departed) {
+      SendTo(slot.peer, stop).IgnoreError();
+    }
+  }
+}
+
+void LearnerSession::DepartLostActors() {
+  for (const std::string& peer : parts_.socket->TakeDisconnectedPeers()) {
+    ActorEntry* actor = roster_.Find(peer);
+    if (actor != nullptr && roster_.Depart(actor)) {
+      Log(kWho, absl::StrCat(actor->name, "'s connection dropped: it departed; "
+                             "its slot awaits a replacement"));
+    }
+  }
+  for (const ActorEntry* actor : roster_.DepartSilent(
+           parts_.clock->WallSeconds(), options_.actor_timeout_s)) {
+    Log(kWho, absl::StrCat(actor->name, " has been silent for ",
+                           options_.actor_timeout_s,
+                           " s: it departed; its slot awaits a replacement"));
   }
 }
 
@@ -291,14 +415,31 @@ absl::Status LearnerSession::MaybeStartBudget() {
       roster_.ready() < config_.actors) {
     return absl::OkStatus();
   }
-  budget_.Start();
+  double spent_before = 0.0;
+  if (resumed_.has_value()) {
+    spent_before = config_.budget_kind == BudgetKind::kWall
+                       ? resumed_->budget_used_s()
+                       : learner_carried_.cpu.Total();
+  }
+  budget_.Start(spent_before);
   ledger_.Restart();
   state_ = proto::RUN_STATE_RUNNING;
-  next_checkpoint_ = config_.ResolvedCheckpointEvery();
-  Log(kWho, "all actors hold weights: the budget starts");
+  if (resumed_.has_value()) {
+    // The slots' earlier processes stay charged.
+    for (const ActorEntry& slot : roster_.slots()) {
+      budget_.ReportPeer(slot.index,
+                         modeled() ? parts_.rates.Seconds(slot.TotalCounts())
+                                   : slot.TotalLedger().cpu.Total());
+    }
+    ChargeTraining();
+  } else {
+    next_checkpoint_ = config_.ResolvedCheckpointEvery();
+  }
+  Log(kWho, absl::StrCat("all actors hold weights: the budget ",
+                         resumed_.has_value() ? "goes on" : "starts"));
   const proto::Envelope start = Start();
-  for (const auto& [peer, actor] : roster_.by_peer()) {
-    PONDER_RETURN_IF_ERROR(SendTo(peer, start));
+  for (const ActorEntry& slot : roster_.slots()) {
+    if (!slot.departed) PONDER_RETURN_IF_ERROR(SendTo(slot.peer, start));
   }
   return absl::OkStatus();
 }
@@ -308,9 +449,25 @@ absl::Status LearnerSession::MaybeCheckpoint() {
     return absl::OkStatus();
   }
   const int64_t seconds = std::llround(next_checkpoint_);
-  next_checkpoint_ += config_.ResolvedCheckpointEvery();
+  const double every = config_.ResolvedCheckpointEvery();
+  next_checkpoint_ += every;
   if (seconds <= 0) return absl::OkStatus();
   LedgerScope scope(&ledger_, TimeCategory::kOther);
+  absl::Status status = WriteCheckpoint(seconds);
+  if (!status.ok()) {
+    // A full disk or a flaky volume must not end a run that can still
+    // finish: the final checkpoint and reports may yet be written.
+    ++checkpoint_failures_;
+    next_checkpoint_ = budget_.Used() + every / 10.0;
+    Log(kWho, absl::StrCat("the checkpoint at ", seconds,
+                           " s failed (trying again at ",
+                           std::llround(next_checkpoint_),
+                           " s): ", status.message()));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status LearnerSession::WriteCheckpoint(int64_t seconds) {
   const CheckpointFile checkpoint =
       parts_.writer->directory().IntermediateCheckpoint(seconds);
   PONDER_RETURN_IF_ERROR(parts_.training->SaveCheckpoint(checkpoint.path));
@@ -318,7 +475,38 @@ absl::Status LearnerSession::MaybeCheckpoint() {
   std::vector<const Sample*> states;
   states.reserve(buffer.size());
   for (size_t i = 0; i < buffer.size(); ++i) states.push_back(&buffer.at(i));
-  return parts_.writer->WriteStates(checkpoint.states_path, states);
+  PONDER_RETURN_IF_ERROR(
+      parts_.writer->WriteStates(checkpoint.states_path, states));
+  return WriteResumePoint();
+}
+
+absl::Status LearnerSession::WriteResumePoint() {
+  const RunDirectory& directory = parts_.writer->directory();
+  const int64_t number = resume_points_ + 1;
+  PONDER_RETURN_IF_ERROR(
+      parts_.training->SaveState(directory.ResumeTraining(number)));
+  proto::SessionState state;
+  state.set_number(number);
+  state.set_weights_version(weights_version_);
+  state.set_budget_used_s(budget_.Used());
+  const LedgerTotals learner = LearnerLedger();
+  ToProto(learner.wall, state.mutable_learner_wall());
+  ToProto(learner.cpu, state.mutable_learner_cpu());
+  roster_.SaveTo(state.mutable_slots());
+  *state.mutable_statistics() = stats_.State();
+  state.set_episode_rows(parts_.writer->episode_rows());
+  state.set_learner_rows(parts_.writer->learner_rows());
+  state.set_next_checkpoint_s(next_checkpoint_);
+  state.set_departures(roster_.departures());
+  state.set_checkpoint_failures(checkpoint_failures_);
+  PONDER_RETURN_IF_ERROR(
+      ponder::WriteResumePoint(directory.resume_state(), state));
+  // The point written names its own training state; the previous one's
+  // is no longer needed.
+  std::error_code ignored;
+  std::filesystem::remove(directory.ResumeTraining(resume_points_), ignored);
+  resume_points_ = number;
+  return absl::OkStatus();
 }
 
 absl::Status LearnerSession::WriteProgress(proto::RunState state) {
@@ -343,6 +531,7 @@ absl::Status LearnerSession::WriteProgress(proto::RunState state) {
 absl::Status LearnerSession::Step() {
   double wait =
       parts_.training->AsyncWorkDue() && running() ? 0.0 : kIdleWait_s;
+  bool drained = false;
   for (int handled = 0; handled < kMessagesPerStep; ++handled) {
     absl::StatusOr<std::optional<RawMessage>> message;
     {
@@ -351,13 +540,19 @@ absl::Status LearnerSession::Step() {
       message = parts_.socket->Receive(wait);
     }
     PONDER_RETURN_IF_ERROR(message.status());
-    if (!message->has_value()) break;
+    if (!message->has_value()) {
+      drained = true;
+      break;
+    }
     {
       LedgerScope scope(&ledger_, TimeCategory::kMessaging);
       PONDER_RETURN_IF_ERROR(Handle(**message));
     }
     wait = 0.0;
   }
+  // Silence means something only once every queued message was heard: a
+  // long training pass leaves the actors' messages waiting, not missing.
+  if (drained) DepartLostActors();
   if (interrupted_() && state_ != proto::RUN_STATE_FINISHING) {
     interrupted_run_ = true;
     BeginFinishing("interrupted by a signal");
@@ -378,7 +573,7 @@ absl::Status LearnerSession::Step() {
     const bool all_final = roster_.AllFinal();
     if (all_final || now - finishing_since_ > options_.stop_grace_s) {
       if (!all_final) Log(kWho, "some actors did not report before the grace");
-      final_used_ = budget_.Used();
+      final_used_ = std::max(used_at_finishing_, used_at_last_final_);
       state_ = proto::RUN_STATE_DONE;
     }
   }
@@ -386,20 +581,37 @@ absl::Status LearnerSession::Step() {
 }
 
 absl::Status LearnerSession::Finish() {
-  PONDER_RETURN_IF_ERROR(parts_.training->SaveCheckpoint(
-      parts_.writer->directory().final_checkpoint()));
+  // The reports are written even when the checkpoint cannot be: they hold
+  // the run's result.
+  const absl::Status checkpoint = parts_.training->SaveCheckpoint(
+      parts_.writer->directory().final_checkpoint());
+  if (!checkpoint.ok()) {
+    ++checkpoint_failures_;
+    Log(kWho, absl::StrCat("the final checkpoint failed: ",
+                           checkpoint.message()));
+  }
+  if (interrupted_run_ && budget_.started()) {
+    // A stopped run (SIGTERM: a preempted pod, Ctrl-C) resumes from here.
+    absl::Status resume = WriteResumePoint();
+    if (!resume.ok()) {
+      ++checkpoint_failures_;
+      Log(kWho, absl::StrCat("the resume point failed: ", resume.message()));
+    }
+  }
   RunReportInputs inputs{.config = config_,
                          .parts = parts_,
-                         .ledger = ledger_.Totals(),
+                         .ledger = LearnerLedger(),
                          .roster = roster_,
                          .stats = stats_,
                          .weights_version = weights_version_,
-                         .elapsed_s = final_used_};
+                         .elapsed_s = final_used_,
+                         .checkpoint_failures = checkpoint_failures_};
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudget(MakeBudgetReport(inputs)));
   RunSummary summary = MakeRunSummary(inputs);
   summary.finished = !interrupted_run_ && budget_.started();
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteSummary(summary));
-  return WriteProgress(proto::RUN_STATE_DONE);
+  PONDER_RETURN_IF_ERROR(WriteProgress(proto::RUN_STATE_DONE));
+  return checkpoint;
 }
 
 void LearnerSession::Fail() {

@@ -11,7 +11,9 @@
 //
 // Everything it touches is passed in (LearnerParts), so a test drives it
 // message by message over an inproc:// socket with a SimulatedClock.
-// Bad messages are logged, counted and dropped.
+// Bad messages are logged, counted and dropped; so are messages that are
+// well formed but cannot be true (another run's, a ledger claiming more time
+// than has passed, counts that go backwards or disagree with the samples).
 #ifndef PONDER_LEARNER_LEARNER_SESSION_H_
 #define PONDER_LEARNER_LEARNER_SESSION_H_
 
@@ -29,6 +31,7 @@
 #include "learner/run_statistics.h"
 #include "learner/training_schedule.h"
 #include "proto/ponder.pb.h"
+#include "proto/resume_point.pb.h"
 #include "rundir/run_writer.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
@@ -38,11 +41,17 @@ namespace ponder {
 struct LearnerOptions {
   std::string bind;     // required, e.g. "tcp://127.0.0.1:5555"
   std::string out_dir;  // required: the run directory
+  // Continue the run in out_dir from its resume point if it holds one
+  // (else start it); without, a directory holding a run is refused.
+  bool resume = false;
   double progress_every_s = 0.5;
   // After Stop, how long actors get to send their final ledgers.
   double stop_grace_s = 3.0;
   // Largest number of async updates between two looks at the inbox.
   int updates_per_poll = 8;
+  // Silence after which an actor counts as departed (its slot then goes to
+  // the next newcomer). Live actors report at least every second.
+  double actor_timeout_s = 10.0;
 };
 
 // What a session works with; the pointers must outlive it.
@@ -55,6 +64,9 @@ struct LearnerParts {
   // Modeled budgets: the profile's name and its rates for this run.
   std::optional<std::string> cost_profile;
   ChargeRates rates;
+  // Whether the socket admits only authenticated peers (CURVE): then any
+  // peer's Ping learns the run's state, not only an admitted actor's.
+  bool peers_authenticated = false;
 };
 
 class LearnerSession {
@@ -63,6 +75,9 @@ class LearnerSession {
                  const LearnerParts& parts,
                  absl::FunctionRef<bool()> interrupted);
 
+  // A resumed run: continues from `state` (learner/resume_point.h), whose
+  // training state parts.training already holds. Before Begin().
+  absl::Status Restore(const proto::SessionState& state);
   // Writes the first progress.json.
   absl::Status Begin();
   // One turn: the inbox (briefly waiting when idle), the budget, async
@@ -78,9 +93,15 @@ class LearnerSession {
   const RunStatistics& statistics() const { return stats_; }
   uint64_t weights_version() const { return weights_version_; }
   double overshoot_s() const;
+  // This learner process's run identity (proto/ponder.proto).
+  uint64_t run_id() const { return run_id_; }
 
  private:
   absl::Status Handle(const RawMessage& raw);
+  // The checks that need the conversation so far; `actor` is the sender's
+  // slot, null for a peer that has not been admitted.
+  absl::Status CheckInContext(const proto::Envelope& envelope,
+                              const ActorEntry* actor) const;
   absl::Status OnHello(const std::string& peer, const proto::Hello& hello);
   absl::Status OnSamples(const std::string& peer, ActorEntry* actor,
                          const proto::SampleBatch& batch);
@@ -95,11 +116,18 @@ class LearnerSession {
   absl::Status TrainOnEpisode();
   void ChargeTraining();
   void BeginFinishing(const std::string& reason);
+  // Marks the actors whose connection dropped or that fell silent.
+  void DepartLostActors();
   absl::Status MaybeStartBudget();
   absl::Status MaybeCheckpoint();
+  absl::Status WriteCheckpoint(int64_t seconds);
+  // The training state and the session's, for `ponder learner --resume`.
+  absl::Status WriteResumePoint();
+  // The learner's own ledger, earlier processes' included.
+  LedgerTotals LearnerLedger() const;
   absl::Status WriteProgress(proto::RunState state);
   proto::Envelope Start() const;
-  proto::Envelope Pong(uint64_t nonce) const;
+  proto::Envelope Pong(uint64_t nonce, bool reveal_state) const;
   bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
@@ -112,13 +140,24 @@ class LearnerSession {
   ActorRoster roster_;
   RunStatistics stats_;
 
+  const uint64_t run_id_;
+  const double began_s_;  // learner wall clock at construction
   proto::RunState state_ = proto::RUN_STATE_WAITING_FOR_ACTORS;
   uint64_t weights_version_ = 0;
   proto::Envelope weights_message_;  // the newest weights, encoded once
   double next_checkpoint_ = 0.0;
   double next_progress_ = 0.0;
   double finishing_since_ = 0.0;
+  // Budget used when finishing began, and at the newest final report: the
+  // run ends at the later of the two, never at a wait for a dead actor.
+  double used_at_finishing_ = 0.0;
+  double used_at_last_final_ = 0.0;
   double final_used_ = 0.0;
+  int64_t checkpoint_failures_ = 0;
+  int64_t resume_points_ = 0;
+  // A resumed run: what its earlier learner processes spent.
+  std::optional<proto::SessionState> resumed_;
+  LedgerTotals learner_carried_;
   bool interrupted_run_ = false;
 };
 

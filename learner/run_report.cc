@@ -27,7 +27,7 @@ BudgetReport MakeBudgetReport(const RunReportInputs& in) {
   report.total.name = "total";
   if (modeled) report.total.modeled.emplace();
   auto add = [&](const std::string& name, const LedgerTotals& ledger,
-                 const OperationCounts& counts) {
+                 const OperationCounts& counts) -> ProcessBudget& {
     ProcessBudget& process = report.processes.emplace_back();
     process.name = name;
     process.wall = ledger.wall;
@@ -40,10 +40,13 @@ BudgetReport MakeBudgetReport(const RunReportInputs& in) {
       process.modeled = in.parts.rates.Charge(counts);
       *report.total.modeled += *process.modeled;
     }
+    return process;
   };
   add("learner", in.ledger, in.parts.training->counts());
-  for (const ActorEntry* actor : in.roster.ByIndex()) {
-    add(actor->name, actor->ledger, actor->counts);
+  for (const ActorEntry& actor : in.roster.slots()) {
+    ProcessBudget& slot =
+        add(actor.name, actor.TotalLedger(), actor.TotalCounts());
+    slot.processes = actor.processes;
   }
   return report;
 }
@@ -72,6 +75,8 @@ RunSummary MakeRunSummary(const RunReportInputs& in) {
   summary.bad_messages =
       in.stats.bad_messages() + in.roster.reported_bad_messages();
   summary.overshoot_s = Overshoot(in);
+  summary.departures = in.roster.departures();
+  summary.checkpoint_failures = in.checkpoint_failures;
   return summary;
 }
 

@@ -26,6 +26,7 @@ struct RunReportInputs {
   const RunStatistics& stats;
   uint64_t weights_version = 0;
   double elapsed_s = 0.0;  // budget used when the run ended
+  int64_t checkpoint_failures = 0;
 };
 
 BudgetReport MakeBudgetReport(const RunReportInputs& in);

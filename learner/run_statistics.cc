@@ -1,5 +1,7 @@
 #include "learner/run_statistics.h"
 
+#include <algorithm>
+
 namespace ponder {
 
 void RunStatistics::AddBatch(const proto::SampleBatch& batch, int64_t dropped) {
@@ -37,6 +39,37 @@ std::pair<std::optional<double>, int64_t> RunStatistics::FinalPerformance(
   }
   if (count == 0) return {std::nullopt, 0};
   return {sum / static_cast<double>(count), count};
+}
+
+proto::StatisticsState RunStatistics::State() const {
+  proto::StatisticsState state;
+  state.set_samples_received(samples_received_);
+  state.set_samples_dropped(samples_dropped_);
+  state.set_episodes(episodes_);
+  state.set_unfinished_episodes(unfinished_episodes_);
+  state.set_traces(traces_);
+  state.set_bad_messages(bad_messages_);
+  for (const auto& [time_s, total_return] : finished_returns_) {
+    state.add_finished_time_s(time_s);
+    state.add_finished_return(total_return);
+  }
+  return state;
+}
+
+RunStatistics RunStatistics::FromState(const proto::StatisticsState& state) {
+  RunStatistics stats;
+  const int finished =
+      std::min(state.finished_time_s_size(), state.finished_return_size());
+  for (int i = 0; i < finished; ++i) {
+    stats.AddEpisode(state.finished_time_s(i), state.finished_return(i));
+  }
+  stats.samples_received_ = state.samples_received();
+  stats.samples_dropped_ = state.samples_dropped();
+  stats.episodes_ = state.episodes();
+  stats.unfinished_episodes_ = state.unfinished_episodes();
+  stats.traces_ = state.traces();
+  stats.bad_messages_ = state.bad_messages();
+  return stats;
 }
 
 }  // namespace ponder

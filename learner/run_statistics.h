@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "proto/ponder.pb.h"
+#include "proto/resume_point.pb.h"
 
 namespace ponder {
 
@@ -48,6 +49,10 @@ class RunStatistics {
   int64_t real_steps() const { return samples_received_; }
   int64_t traces() const { return traces_; }
   int64_t bad_messages() const { return bad_messages_; }
+
+  // For a resume point: everything counted so far, and back.
+  proto::StatisticsState State() const;
+  static RunStatistics FromState(const proto::StatisticsState& state);
 
  private:
   int64_t samples_received_ = 0;

@@ -49,6 +49,8 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("samples_dropped", s.samples_dropped);
   visit("bad_messages", s.bad_messages);
   visit("overshoot_s", s.overshoot_s);
+  visit("departures", s.departures);
+  visit("checkpoint_failures", s.checkpoint_failures);
   visit("finished", s.finished);
 }
 
@@ -67,6 +69,7 @@ void BudgetFields(Self& b, Visit&& visit) {
 template <typename Self, typename Visit>
 void ProcessFields(Self& p, Visit&& visit) {
   visit("name", p.name);
+  visit("processes", p.processes);
   visit("wall", p.wall);
   visit("cpu", p.cpu);
   visit("modeled", p.modeled);

@@ -73,12 +73,18 @@ struct RunSummary {
   int64_t samples_dropped = 0;
   int64_t bad_messages = 0;
   double overshoot_s = 0.0;
+  // Actor processes that left before the run's end (killed, lost, stopped).
+  int64_t departures = 0;
+  // Checkpoints that could not be written (the run went on).
+  int64_t checkpoint_failures = 0;
   bool finished = false;
 };
 
 // One process's share of the budget, or the run's total.
 struct ProcessBudget {
   std::string name;  // "learner", "actor-0", ...; "total" for the sum
+  // Processes that held this actor slot (1 unless replacements took it).
+  int64_t processes = 1;
   CategorySeconds wall;
   CategorySeconds cpu;
   std::optional<CategorySeconds> modeled;  // modeled budgets

@@ -23,6 +23,10 @@ CheckpointFile InCheckpoints(const std::string& checkpoints,
 
 }  // namespace
 
+std::string RunDirectory::ResumeTraining(int64_t number) const {
+  return Path(absl::StrCat("checkpoints/resume-", number, ".training"));
+}
+
 CheckpointFile RunDirectory::IntermediateCheckpoint(int64_t seconds) const {
   return InCheckpoints(checkpoints(), absl::StrCat(seconds),
                        static_cast<double>(seconds));

@@ -43,6 +43,11 @@ class RunDirectory {
     return Path("logs/" + process + ".log");
   }
 
+  // Where a resumed run continues (learner/resume_point.h): the session's
+  // state, naming the training state written with it.
+  std::string resume_state() const { return Path("checkpoints/resume.pb"); }
+  std::string ResumeTraining(int64_t number) const;
+
   // checkpoints/t<seconds>.bin and the states file beside it.
   CheckpointFile IntermediateCheckpoint(int64_t seconds) const;
   // The intermediate checkpoints present, by time into the budget.

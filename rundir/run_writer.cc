@@ -30,12 +30,42 @@ absl::Status WriteJsonFile(const std::string& path, const Json& json) {
   return WriteFileAtomically(path, DumpJson(json) + "\n");
 }
 
+// Keeps the header and the first `rows` rows of the CSV at `path`, then
+// opens it for appending.
+absl::StatusOr<FILE*> TruncateCsv(const std::string& path, int64_t rows) {
+  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  size_t end = 0;
+  for (int64_t line = 0; line <= rows; ++line) {
+    const size_t newline = text.find('\n', end);
+    if (newline == std::string::npos) {
+      return absl::DataLossError(absl::StrCat(
+          path, " holds fewer than the ", rows,
+          " rows its resume point recorded: the run cannot be resumed"));
+    }
+    end = newline + 1;
+  }
+  text.resize(end);
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(path, text));
+  FILE* file = std::fopen(path.c_str(), "a");
+  if (file == nullptr) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot append to ", path, ": ", std::strerror(errno)));
+  }
+  return file;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
     const std::string& dir, const Json& config) {
   const RunDirectory directory(dir);
   std::error_code error;
+  if (std::filesystem::exists(directory.config(), error)) {
+    return absl::AlreadyExistsError(absl::StrCat(
+        "--out=", dir,
+        " already holds a run; a run never overwrites another: give "
+        "--resume to continue it, or choose another --out"));
+  }
   std::filesystem::create_directories(directory.checkpoints(), error);
   if (error) {
     return absl::UnavailableError(absl::StrCat(
@@ -53,6 +83,21 @@ absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
   return std::unique_ptr<RunWriter>(new RunWriter(dir, episodes, *learner));
 }
 
+absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Reopen(
+    const std::string& dir, int64_t episode_rows, int64_t learner_rows) {
+  const RunDirectory directory(dir);
+  PONDER_ASSIGN_OR_RETURN(FILE * episodes,
+                          TruncateCsv(directory.episodes(), episode_rows));
+  absl::StatusOr<FILE*> learner =
+      TruncateCsv(directory.learner(), learner_rows);
+  if (!learner.ok()) {
+    std::fclose(episodes);
+    return learner.status();
+  }
+  return std::unique_ptr<RunWriter>(
+      new RunWriter(dir, episodes, *learner, episode_rows, learner_rows));
+}
+
 RunWriter::~RunWriter() {
   std::fclose(episodes_);
   std::fclose(learner_);
@@ -68,11 +113,15 @@ absl::Status RunWriter::AppendLine(FILE* file, const std::string& line) {
 }
 
 absl::Status RunWriter::AppendEpisode(const EpisodeRow& row) {
-  return AppendLine(episodes_, FormatRow(row));
+  PONDER_RETURN_IF_ERROR(AppendLine(episodes_, FormatRow(row)));
+  ++episode_rows_;
+  return absl::OkStatus();
 }
 
 absl::Status RunWriter::AppendLearner(const LearnerRow& row) {
-  return AppendLine(learner_, FormatRow(row));
+  PONDER_RETURN_IF_ERROR(AppendLine(learner_, FormatRow(row)));
+  ++learner_rows_;
+  return absl::OkStatus();
 }
 
 absl::Status RunWriter::WriteProgress(const RunProgress& progress) {

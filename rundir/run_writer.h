@@ -26,15 +26,24 @@ namespace ponder {
 class RunWriter {
  public:
   // Creates `dir` and its checkpoints folder, writes config.json and starts
-  // both CSVs with their headers.
+  // both CSVs with their headers. A `dir` that already holds a run
+  // (config.json) is refused: runs are resumed (Reopen), never overwritten.
   static absl::StatusOr<std::unique_ptr<RunWriter>> Create(
       const std::string& dir, const Json& config);
+  // Continues the run in `dir` from a resume point: keeps the first
+  // `episode_rows` rows of episodes.csv and `learner_rows` of learner.csv
+  // (those recorded up to it), drops the rest and appends from there.
+  static absl::StatusOr<std::unique_ptr<RunWriter>> Reopen(
+      const std::string& dir, int64_t episode_rows, int64_t learner_rows);
   ~RunWriter();
 
   const RunDirectory& directory() const { return directory_; }
 
   absl::Status AppendEpisode(const EpisodeRow& row);
   absl::Status AppendLearner(const LearnerRow& row);
+  // Rows in episodes.csv and learner.csv, for a resume point.
+  int64_t episode_rows() const { return episode_rows_; }
+  int64_t learner_rows() const { return learner_rows_; }
   absl::Status WriteProgress(const RunProgress& progress);
   absl::Status WriteSummary(const RunSummary& summary);
   absl::Status WriteBudget(const BudgetReport& budget);
@@ -47,13 +56,20 @@ class RunWriter {
                            const std::vector<const Sample*>& states);
 
  private:
-  RunWriter(std::string dir, FILE* episodes, FILE* learner)
-      : directory_(std::move(dir)), episodes_(episodes), learner_(learner) {}
+  RunWriter(std::string dir, FILE* episodes, FILE* learner,
+            int64_t episode_rows = 0, int64_t learner_rows = 0)
+      : directory_(std::move(dir)),
+        episodes_(episodes),
+        learner_(learner),
+        episode_rows_(episode_rows),
+        learner_rows_(learner_rows) {}
   absl::Status AppendLine(FILE* file, const std::string& line);
 
   RunDirectory directory_;
   FILE* episodes_;
   FILE* learner_;
+  int64_t episode_rows_;
+  int64_t learner_rows_;
 };
 
 }  // namespace ponder

@@ -31,6 +31,7 @@ proto::Envelope SampleBatchBuilder::Finish(const OperationCounts& counts) {
   batch_->mutable_result()->set_traces_per_step(
       length > 0 ? static_cast<double>(traces_) / length : 0.0);
   ToProto(counts, batch_->mutable_counts());
+  ToProto(counts, batch_->mutable_resume_point()->mutable_counts());
   return std::move(envelope_);
 }
 

@@ -34,6 +34,11 @@ class SampleBatchBuilder {
   void AddSample(const Sample& sample, int traces);
   // The episode's summary; length and traces_per_step are filled by Finish.
   proto::EpisodeResult* mutable_result() { return batch_->mutable_result(); }
+  // Where the actor's play continues after the episode; Finish fills the
+  // counts.
+  proto::PlayerResume* mutable_resume_point() {
+    return batch_->mutable_resume_point();
+  }
   // The envelope, with the actor's operation counts at the batch's end.
   proto::Envelope Finish(const OperationCounts& counts);
 

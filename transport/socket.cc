@@ -1,7 +1,10 @@
 #include "transport/socket.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -22,6 +25,17 @@ zmq::context_t& ProcessContext() {
   return context;
 }
 
+// Envelope.run_id is field 14, a fixed64: tag (14 << 3) | 1. A field
+// appended to a serialised message overrides an earlier value of it.
+constexpr char kRunIdTag = static_cast<char>((14 << 3) | 1);
+
+void AppendRunId(uint64_t run_id, std::string* payload) {
+  char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>(run_id >> (8 * i));
+  payload->push_back(kRunIdTag);
+  payload->append(bytes, sizeof(bytes));
+}
+
 }  // namespace
 
 Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
@@ -30,6 +44,8 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
   socket_.set(zmq::sockopt::maxmsgsize,
               static_cast<int64_t>(max_message_bytes));
   socket_.set(zmq::sockopt::linger, 0);
+  socket_.set(zmq::sockopt::sndhwm, kQueueMessages);
+  socket_.set(zmq::sockopt::rcvhwm, kQueueMessages);
   if (router_) {
     // Report a send to a vanished peer instead of dropping it silently.
     socket_.set(zmq::sockopt::router_mandatory, 1);
@@ -41,6 +57,7 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::router, max_message_bytes));
   try {
+    socket->Monitor();
     socket->socket_.bind(endpoint);
     socket->endpoint_ = socket->socket_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& error) {
@@ -56,6 +73,7 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
       new Socket(zmq::socket_type::dealer, max_message_bytes));
   try {
     socket->socket_.set(zmq::sockopt::routing_id, identity);
+    socket->Monitor();
     socket->socket_.connect(endpoint);
     socket->endpoint_ = endpoint;
   } catch (const zmq::error_t& error) {
@@ -84,6 +102,10 @@ absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
     if (router_) {
       message.peer = frames[0].to_string();
       data = 1;
+      // Which connection the peer speaks on, so that its drop names it.
+      // (ZMQ_SRCFD is deprecated but the only way to tie the two.)
+      const int connection = frames[0].get(ZMQ_SRCFD);
+      if (connection >= 0) NotePeerConnection(message.peer, connection);
     }
     message.well_formed = frames.size() == data + 1;
     if (frames.size() > data) message.payload = frames[data].to_string();
@@ -101,6 +123,7 @@ absl::Status Socket::SendFrames(const std::string* peer,
   if (!envelope.SerializeToString(&payload)) {
     return absl::InternalError("cannot serialise a message");
   }
+  if (run_id_ != 0) AppendRunId(run_id_, &payload);
   try {
     if (peer != nullptr &&
         !socket_.send(zmq::buffer(*peer),
@@ -126,6 +149,77 @@ absl::Status Socket::SendTo(const std::string& peer,
 }
 
 std::string Socket::endpoint() const { return endpoint_; }
+
+void Socket::Monitor() {
+  // Each monitor needs its own inproc name within the process.
+  static std::atomic<int> monitors{0};
+  const std::string name = absl::StrCat("inproc://monitor-", ++monitors);
+  if (zmq_socket_monitor(socket_.handle(), name.c_str(),
+                         ZMQ_EVENT_DISCONNECTED) != 0) {
+    throw zmq::error_t();
+  }
+  monitor_.emplace(ProcessContext(), zmq::socket_type::pair);
+  monitor_->set(zmq::sockopt::linger, 0);
+  monitor_->connect(name);
+}
+
+std::vector<int> Socket::TakeDroppedConnections() {
+  std::vector<int> dropped;
+  try {
+    // Each event is two frames: the event number and its value (here the
+    // connection's file descriptor), then the endpoint.
+    zmq::message_t frame;
+    while (monitor_->recv(frame, zmq::recv_flags::dontwait)) {
+      uint16_t event = 0;
+      uint32_t value = 0;
+      if (frame.size() >= sizeof(event) + sizeof(value)) {
+        std::memcpy(&event, frame.data(), sizeof(event));
+        std::memcpy(&value, frame.data<char>() + sizeof(event),
+                    sizeof(value));
+        if (event == ZMQ_EVENT_DISCONNECTED) {
+          dropped.push_back(static_cast<int>(value));
+        }
+      }
+      while (monitor_->get(zmq::sockopt::rcvmore)) {
+        if (!monitor_->recv(frame, zmq::recv_flags::dontwait)) break;
+      }
+    }
+  } catch (const zmq::error_t&) {
+    // A monitor that fails says nothing; the silence checks still hold.
+  }
+  return dropped;
+}
+
+bool Socket::TakeDisconnected() { return !TakeDroppedConnections().empty(); }
+
+void Socket::NoteDroppedPeers() {
+  for (int connection : TakeDroppedConnections()) {
+    auto peers = peers_by_connection_.find(connection);
+    if (peers == peers_by_connection_.end()) continue;
+    for (const std::string& peer : peers->second) {
+      disconnected_peers_.push_back(peer);
+      connection_of_peer_.erase(peer);
+    }
+    peers_by_connection_.erase(peers);
+  }
+}
+
+void Socket::NotePeerConnection(const std::string& peer, int connection) {
+  // A drop reported before this message is an older connection's.
+  NoteDroppedPeers();
+  auto known = connection_of_peer_.find(peer);
+  if (known != connection_of_peer_.end()) {
+    if (known->second == connection) return;
+    peers_by_connection_[known->second].erase(peer);
+  }
+  connection_of_peer_[peer] = connection;
+  peers_by_connection_[connection].insert(peer);
+}
+
+std::vector<std::string> Socket::TakeDisconnectedPeers() {
+  NoteDroppedPeers();
+  return std::exchange(disconnected_peers_, {});
+}
 
 void Socket::SetLinger(double seconds) {
   socket_.set(zmq::sockopt::linger, static_cast<int>(seconds * 1000));

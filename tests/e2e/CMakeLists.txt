@@ -31,6 +31,11 @@ ponder_test(distributed_test distributed_test.cc
   absl::time
   RUNS_PONDER)
 
+# Crashes: kill -9 of learners and actors, replacements, resumed runs.
+ponder_test(crash_test crash_test.cc
+  LIBS ponder_experiment ponder_common absl::strings absl::time
+  RUNS_PONDER)
+
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
 add_test(NAME multihost_test

@@ -44,15 +44,27 @@ class Cluster {
   std::string IpcEndpoint() const { return "ipc://" + dir_ + "/learner.ipc"; }
 
   // The learner will bind `endpoint` rather than tcp://127.0.0.1:*.
-  void UseEndpoint(const std::string& endpoint) { endpoint_ = endpoint; }
+  void UseEndpoint(const std::string& endpoint) {
+    endpoint_ = endpoint;
+    fixed_endpoint_ = true;
+  }
 
+  // A later learner (a resumed run) replaces the first: learner(),
+  // WaitLearner() and LearnerLog() then mean it.
   void StartLearner(std::vector<std::string> args) {
-    const bool publishes = endpoint_.empty();
+    const bool publishes = !fixed_endpoint_;
+    if (publishes) {
+      // A dead learner's endpoint file must not be taken for the new one's.
+      std::filesystem::remove(run_dir() + "/endpoint");
+      endpoint_.clear();
+    }
     args.insert(
         args.begin(),
         {"learner", "--bind=" + (publishes ? "tcp://127.0.0.1:*" : endpoint_),
          "--out=" + run_dir()});
-    learner_.push_back(Spawn("learner", std::move(args)));
+    learner_.push_back(Spawn(
+        learner_.empty() ? "learner" : absl::StrCat("learner", learner_.size()),
+        std::move(args)));
     if (publishes) AwaitEndpoint();
   }
   // Returns the actor's position, for WaitActor and ActorLog.
@@ -66,14 +78,15 @@ class Cluster {
 
   // Exit codes (-1 if the process did not end within the timeout).
   int WaitLearner(double timeout_s = 60) {
-    return Wait(&learner_.at(0), timeout_s);
+    return Wait(&learner_.back(), timeout_s);
   }
   int WaitActor(int i, double timeout_s = 30) {
     return Wait(&actors_.at(i), timeout_s);
   }
-  ChildProcess& learner() { return learner_.at(0); }
+  ChildProcess& learner() { return learner_.back(); }
+  ChildProcess& actor(int i) { return actors_.at(i); }
 
-  std::string LearnerLog() const { return Log(learner_.at(0)); }
+  std::string LearnerLog() const { return Log(learner_.back()); }
   std::string ActorLog(int i) const { return Log(actors_.at(i)); }
 
   Json ReadJson(const std::string& name) const {
@@ -121,6 +134,7 @@ class Cluster {
 
   std::string dir_;
   std::string endpoint_;
+  bool fixed_endpoint_ = false;
   std::vector<ChildProcess> learner_;
   std::vector<ChildProcess> actors_;
 };

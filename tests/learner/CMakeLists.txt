@@ -6,6 +6,8 @@ ponder_test(learner_test
 # simulated clock.
 ponder_test(learner_session_test
   actor_roster_test.cc
+  claim_checks_test.cc
   learner_session_test.cc
+  resume_point_test.cc
   run_statistics_test.cc
   LIBS ponder_learner_process ponder_rundir ponder_transport)

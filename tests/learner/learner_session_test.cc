@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -59,9 +60,17 @@ class LearnerSessionTest : public testing::Test {
     parts_.socket = learner_socket_.get();
     parts_.writer = writer_.get();
     parts_.training = training_.get();
-    session_ = std::make_unique<LearnerSession>(config_, options_, parts_,
-                                                interrupted_fn_);
-    ASSERT_TRUE(session_->Begin().ok());
+  }
+
+  // The session, begun on first use so that a test may change config_ and
+  // options_ before.
+  LearnerSession* session() {
+    if (session_ == nullptr) {
+      session_ = std::make_unique<LearnerSession>(config_, options_, parts_,
+                                                  interrupted_fn_);
+      EXPECT_TRUE(session()->Begin().ok());
+    }
+    return session_.get();
   }
 
   // Steps the session until the peer holds a message, and returns it.
@@ -75,7 +84,7 @@ class LearnerSessionTest : public testing::Test {
         EXPECT_TRUE(envelope.ok()) << envelope.status();
         return envelope.ok() ? *envelope : proto::Envelope();
       }
-      EXPECT_TRUE(session_->Step().ok());
+      EXPECT_TRUE(session()->Step().ok());
     }
     ADD_FAILURE() << "the learner sent nothing";
     return proto::Envelope();
@@ -93,6 +102,8 @@ class LearnerSessionTest : public testing::Test {
     });
   }
 
+  // The next episode of an honest actor: its counts and resume point move
+  // on by its samples.
   proto::Envelope Episode(uint64_t sequence, int steps, bool finished) {
     SampleBatchBuilder builder({.sequence = sequence,
                                 .episode = static_cast<int64_t>(sequence - 1),
@@ -104,9 +115,21 @@ class LearnerSessionTest : public testing::Test {
     }
     builder.mutable_result()->set_total_return(steps);
     builder.mutable_result()->set_finished(finished);
-    OperationCounts counts;
-    counts.traces = config_.n_mcts * steps;
-    return builder.Finish(counts);
+    counts_.traces += config_.n_mcts * steps;
+    counts_.real_steps += steps;
+    counts_.episodes += 1;
+    total_steps_ += steps;
+    builder.mutable_resume_point()->set_total_real_steps(total_steps_);
+    builder.mutable_resume_point()->set_sigma(1.0);
+    return builder.Finish(counts_);
+  }
+
+  proto::Envelope Ledger(bool final, double wall_s = 0.0) {
+    return MakeEnvelope([&](proto::Envelope* e) {
+      e->mutable_ledger_report()->set_final(final);
+      e->mutable_ledger_report()->mutable_wall()->set_plan(wall_s);
+      ToProto(counts_, e->mutable_ledger_report()->mutable_counts());
+    });
   }
 
   // Hello, the Welcome and the weights, the acknowledgement and Start.
@@ -115,21 +138,27 @@ class LearnerSessionTest : public testing::Test {
     proto::Envelope welcome = Next();
     ASSERT_TRUE(welcome.has_welcome());
     EXPECT_EQ(welcome.welcome().actor_index(), 0);
+    EXPECT_EQ(welcome.welcome().run_id(), session()->run_id());
+    EXPECT_EQ(welcome.run_id(), session()->run_id());
+    peer_->StampRunId(welcome.welcome().run_id());
     EXPECT_EQ(welcome.welcome().schedule(), proto::SCHEDULE_SYNC);
     proto::Envelope weights = Next();
     ASSERT_TRUE(weights.has_weights());
     EXPECT_EQ(weights.weights().version(), 0u);
-    EXPECT_EQ(session_->state(), proto::RUN_STATE_WAITING_FOR_ACTORS);
+    EXPECT_EQ(session()->state(), proto::RUN_STATE_WAITING_FOR_ACTORS);
     Send(MakeEnvelope(
         [](proto::Envelope* e) { e->mutable_weights_ack()->set_version(0); }));
     proto::Envelope start = Next();
     ASSERT_TRUE(start.has_start());
     EXPECT_EQ(start.start().budget_kind(), proto::BUDGET_KIND_WALL);
-    EXPECT_DOUBLE_EQ(start.start().remaining_seconds(), 10.0);
-    EXPECT_EQ(session_->state(), proto::RUN_STATE_RUNNING);
+    EXPECT_DOUBLE_EQ(start.start().remaining_seconds(),
+                     config_.budget_seconds);
+    EXPECT_EQ(session()->state(), proto::RUN_STATE_RUNNING);
   }
 
   ExperimentConfig config_;
+  OperationCounts counts_;  // the peer's, as an honest actor counts
+  int64_t total_steps_ = 0;
   LearnerOptions options_;
   SimulatedClock clock_;
   LearnerParts parts_;
@@ -162,16 +191,13 @@ TEST_F(LearnerSessionTest, RunsAWholeSyncRunOnTheSimulatedClock) {
   clock_.AdvanceWall(8.0);  // past the budget
   proto::Envelope stop = Next();
   ASSERT_TRUE(stop.has_stop());
-  EXPECT_EQ(session_->state(), proto::RUN_STATE_FINISHING);
-  Send(MakeEnvelope([](proto::Envelope* e) {
-    e->mutable_ledger_report()->set_final(true);
-    e->mutable_ledger_report()->mutable_counts()->set_traces(10);
-  }));
-  for (int i = 0; i < 200 && !session_->done(); ++i) {
-    ASSERT_TRUE(session_->Step().ok());
+  EXPECT_EQ(session()->state(), proto::RUN_STATE_FINISHING);
+  Send(Ledger(/*final=*/true));
+  for (int i = 0; i < 200 && !session()->done(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
   }
-  ASSERT_TRUE(session_->done());
-  ASSERT_TRUE(session_->Finish().ok());
+  ASSERT_TRUE(session()->done());
+  ASSERT_TRUE(session()->Finish().ok());
 
   absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
   ASSERT_TRUE(summary.ok()) << summary.status();
@@ -202,7 +228,7 @@ TEST_F(LearnerSessionTest, RefusesDifferentSettingsNamingTheSetting) {
   proto::Envelope refusal = Next();
   ASSERT_TRUE(refusal.has_refusal());
   EXPECT_EQ(refusal.refusal().setting(), "n_mcts");
-  EXPECT_EQ(session_->statistics().bad_messages(), 0);
+  EXPECT_EQ(session()->statistics().bad_messages(), 0);
 }
 
 TEST_F(LearnerSessionTest, AnOlderProtocolIsRefusedNamingTheVersion) {
@@ -214,14 +240,14 @@ TEST_F(LearnerSessionTest, AnOlderProtocolIsRefusedNamingTheVersion) {
   EXPECT_EQ(refusal.refusal().setting(), "protocol_version");
   EXPECT_NE(refusal.refusal().reason().find("protocol version 2"),
             std::string::npos);
-  EXPECT_EQ(session_->statistics().bad_messages(), 1);
+  EXPECT_EQ(session()->statistics().bad_messages(), 1);
 }
 
 TEST_F(LearnerSessionTest, DropsMessagesOfPeersThatSaidNoHello) {
   Send(Episode(1, 3, true));
-  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session_->Step().ok());
-  EXPECT_EQ(session_->statistics().bad_messages(), 1);
-  EXPECT_EQ(session_->statistics().samples_received(), 0);
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().bad_messages(), 1);
+  EXPECT_EQ(session()->statistics().samples_received(), 0);
 }
 
 TEST_F(LearnerSessionTest, AnInterruptedRunEndsUnfinished) {
@@ -230,23 +256,188 @@ TEST_F(LearnerSessionTest, AnInterruptedRunEndsUnfinished) {
   proto::Envelope stop = Next();
   ASSERT_TRUE(stop.has_stop());
   clock_.AdvanceWall(options_.stop_grace_s + 1.0);  // the actor never reports
-  for (int i = 0; i < 200 && !session_->done(); ++i) {
-    ASSERT_TRUE(session_->Step().ok());
+  for (int i = 0; i < 200 && !session()->done(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
   }
-  ASSERT_TRUE(session_->Finish().ok());
+  ASSERT_TRUE(session()->Finish().ok());
   absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
   ASSERT_TRUE(summary.ok());
   EXPECT_FALSE(summary->finished);
 }
 
-TEST_F(LearnerSessionTest, PingsAreAnsweredWithTheState) {
+TEST_F(LearnerSessionTest, StrangersLearnOnlyThatTheLearnerIsAlive) {
   Send(MakeEnvelope(
       [](proto::Envelope* e) { e->mutable_ping()->set_nonce(7); }));
   proto::Envelope pong = Next();
   ASSERT_TRUE(pong.has_pong());
   EXPECT_EQ(pong.pong().nonce(), 7u);
-  EXPECT_EQ(pong.pong().state(), proto::RUN_STATE_WAITING_FOR_ACTORS);
+  EXPECT_EQ(pong.pong().state(), proto::RUN_STATE_UNSPECIFIED);
+  EXPECT_EQ(pong.pong().actors_expected(), 0);
+  EXPECT_EQ(pong.pong().weights_version(), 0u);
+}
+
+TEST_F(LearnerSessionTest, AdmittedActorsAndAuthenticatedPeersLearnTheState) {
+  Join();
+  Send(MakeEnvelope(
+      [](proto::Envelope* e) { e->mutable_ping()->set_nonce(7); }));
+  proto::Envelope pong = Next();
+  ASSERT_TRUE(pong.has_pong());
+  EXPECT_EQ(pong.pong().state(), proto::RUN_STATE_RUNNING);
   EXPECT_EQ(pong.pong().actors_expected(), 1);
+}
+
+TEST_F(LearnerSessionTest, ARefusalNamesTheSettingButNotTheLearnersValue) {
+  ExperimentConfig other = config_;
+  other.n_mcts = 37;
+  Send(Hello(other));
+  proto::Envelope refusal = Next();
+  ASSERT_TRUE(refusal.has_refusal());
+  EXPECT_EQ(refusal.refusal().setting(), "n_mcts");
+  EXPECT_NE(refusal.refusal().reason().find("'37'"), std::string::npos);
+  EXPECT_EQ(refusal.refusal().reason().find(absl::StrCat(config_.n_mcts)),
+            std::string::npos)
+      << refusal.refusal().reason();
+}
+
+TEST_F(LearnerSessionTest, ARepeatedHelloGetsTheWelcomeButNoMoreWeights) {
+  Join();
+  for (int i = 0; i < 5; ++i) Send(Hello(config_));
+  int welcomes = 0;
+  for (int i = 0; i < 50; ++i) {
+    ASSERT_TRUE(session()->Step().ok());
+    absl::StatusOr<std::optional<RawMessage>> raw = peer_->Receive(0.0);
+    ASSERT_TRUE(raw.ok());
+    if (!raw->has_value()) continue;
+    absl::StatusOr<proto::Envelope> envelope =
+        DecodeEnvelope((*raw)->payload, parts_.shape, Receiver::kActor);
+    ASSERT_TRUE(envelope.ok());
+    EXPECT_TRUE(envelope->has_welcome()) << envelope->DebugString();
+    welcomes += envelope->has_welcome() ? 1 : 0;
+  }
+  EXPECT_EQ(welcomes, 5);
+}
+
+TEST_F(LearnerSessionTest, MessagesOfAnotherRunAreDropped) {
+  Join();
+  peer_->StampRunId(session()->run_id() + 1);
+  Send(Episode(1, 5, /*finished=*/true));
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().bad_messages(), 1);
+  EXPECT_EQ(session()->statistics().samples_received(), 0);
+}
+
+TEST_F(LearnerSessionTest, ClaimsThatCannotBeTrueAreDropped) {
+  Join();
+  clock_.AdvanceWall(1.0);
+  // More seconds than have passed since the learner began.
+  Send(Ledger(/*final=*/false, /*wall_s=*/1e6));
+  // Counts that disagree with the samples: 5 samples, 50 real steps.
+  proto::Envelope lying = Episode(1, 5, /*finished=*/true);
+  lying.mutable_sample_batch()->mutable_counts()->set_real_steps(50);
+  Send(lying);
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().bad_messages(), 2);
+  EXPECT_EQ(session()->statistics().samples_received(), 0);
+}
+
+TEST_F(LearnerSessionTest, ARunHasNoMoreActorsThanItsSlots) {
+  Join();
+  absl::StatusOr<std::unique_ptr<Socket>> stranger = Socket::Connect(
+      learner_socket_->endpoint(), "peer-b", parts_.shape.socket_max_bytes);
+  ASSERT_TRUE(stranger.ok());
+  ASSERT_TRUE((*stranger)->Send(Hello(config_)).ok());
+  std::optional<proto::Envelope> answer;
+  for (int i = 0; i < 200 && !answer.has_value(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
+    absl::StatusOr<std::optional<RawMessage>> raw = (*stranger)->Receive(0.0);
+    ASSERT_TRUE(raw.ok());
+    if (raw->has_value()) {
+      answer = *DecodeEnvelope((*raw)->payload, parts_.shape,
+                               Receiver::kActor);
+    }
+  }
+  ASSERT_TRUE(answer.has_value());
+  ASSERT_TRUE(answer->has_refusal());
+  EXPECT_NE(answer->refusal().reason().find("all its 1 actor"),
+            std::string::npos);
+}
+
+TEST_F(LearnerSessionTest, ASilentActorsSlotGoesToAReplacementThatContinues) {
+  config_.budget_seconds = 100.0;
+  Join();
+  Send(Episode(1, 5, /*finished=*/true));
+  ASSERT_TRUE(Next().has_weights());
+  ASSERT_TRUE(Next().has_sample_ack());
+  clock_.AdvanceWall(options_.actor_timeout_s + 1.0);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(session()->Step().ok());
+  absl::StatusOr<std::unique_ptr<Socket>> replacement = Socket::Connect(
+      learner_socket_->endpoint(), "peer-b", parts_.shape.socket_max_bytes);
+  ASSERT_TRUE(replacement.ok());
+  ASSERT_TRUE((*replacement)->Send(Hello(config_)).ok());
+  std::optional<proto::Envelope> welcome;
+  for (int i = 0; i < 200 && !welcome.has_value(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
+    absl::StatusOr<std::optional<RawMessage>> raw =
+        (*replacement)->Receive(0.0);
+    ASSERT_TRUE(raw.ok());
+    if (raw->has_value()) {
+      welcome = *DecodeEnvelope((*raw)->payload, parts_.shape,
+                                Receiver::kActor);
+    }
+  }
+  ASSERT_TRUE(welcome.has_value());
+  ASSERT_TRUE(welcome->has_welcome()) << welcome->DebugString();
+  EXPECT_EQ(welcome->welcome().actor_index(), 0);
+  ASSERT_TRUE(welcome->welcome().has_resume());
+  EXPECT_EQ(welcome->welcome().resume().next_episode(), 1);
+  EXPECT_EQ(welcome->welcome().resume().total_real_steps(), 5);
+  EXPECT_EQ(welcome->welcome().resume().counts().real_steps(), 5);
+
+  // The departed process's messages no longer count.
+  Send(Episode(2, 5, /*finished=*/true));
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().samples_received(), 5);
+
+  interrupted_ = true;
+  clock_.AdvanceWall(options_.stop_grace_s + 1.0);
+  for (int i = 0; i < 200 && !session()->done(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
+  }
+  ASSERT_TRUE(session()->Finish().ok());
+  absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
+  ASSERT_TRUE(summary.ok());
+  EXPECT_EQ(summary->departures, 1);
+  absl::StatusOr<BudgetReport> budget = ReadBudgetReport(dir_);
+  ASSERT_TRUE(budget.ok());
+  ASSERT_EQ(budget->processes.size(), 2u);
+  EXPECT_EQ(budget->processes[1].processes, 2);
+}
+
+TEST_F(LearnerSessionTest, AFailedCheckpointIsRetriedAndTheRunGoesOn) {
+  config_.checkpoint_every_seconds = 1.0;
+  Join();
+  // A file where the checkpoints folder was: every checkpoint write fails.
+  std::filesystem::remove_all(dir_ + "/checkpoints");
+  { std::ofstream blocker(dir_ + "/checkpoints"); }
+  for (int episode = 1; episode <= 3; ++episode) {
+    clock_.AdvanceWall(1.5);
+    Send(Episode(episode, 5, /*finished=*/true));
+    ASSERT_TRUE(Next().has_weights());
+    ASSERT_TRUE(Next().has_sample_ack());
+  }
+  clock_.AdvanceWall(10.0);
+  ASSERT_TRUE(Next().has_stop());
+  Send(Ledger(/*final=*/true));
+  for (int i = 0; i < 200 && !session()->done(); ++i) {
+    ASSERT_TRUE(session()->Step().ok());
+  }
+  // The final checkpoint fails too, and says so, but the reports are there.
+  EXPECT_FALSE(session()->Finish().ok());
+  absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
+  ASSERT_TRUE(summary.ok());
+  EXPECT_TRUE(summary->finished);
+  EXPECT_EQ(summary->episodes, 3);
+  EXPECT_GE(summary->checkpoint_failures, 3);
 }
 
 }  // namespace

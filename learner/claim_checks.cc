@@ -1,0 +1,106 @@
+#include "learner/claim_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "transport/convert.h"
+
+namespace ponder {
+namespace {
+
+absl::Status Impossible(absl::string_view what, absl::string_view why) {
+  return absl::InvalidArgumentError(absl::StrCat(what, ": ", why));
+}
+
+}  // namespace
+
+int MaxTracesPerStep(const ExperimentConfig& config) {
+  return 4 * std::max(config.n_mcts, 16);
+}
+
+absl::Status CheckCountsGrow(const OperationCounts& before,
+                             const OperationCounts& after,
+                             absl::string_view what) {
+  const struct {
+    const char* name;
+    int64_t before, after;
+  } fields[] = {
+      {"traces", before.traces, after.traces},
+      {"path_steps", before.path_steps, after.path_steps},
+      {"model_steps", before.model_steps, after.model_steps},
+      {"evaluations", before.evaluations, after.evaluations},
+      {"real_steps", before.real_steps, after.real_steps},
+      {"episodes", before.episodes, after.episodes},
+      {"updates", before.updates, after.updates},
+      {"update_samples", before.update_samples, after.update_samples},
+      {"training_calls", before.training_calls, after.training_calls},
+  };
+  for (const auto& field : fields) {
+    if (field.after < field.before) {
+      return Impossible(what, absl::StrCat("counts.", field.name,
+                                           " went back from ", field.before,
+                                           " to ", field.after));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckBatchClaims(const ActorEntry& actor,
+                              const proto::SampleBatch& batch,
+                              const ExperimentConfig& config) {
+  constexpr char kWhat[] = "sample_batch";
+  const OperationCounts counts = FromProto(batch.counts());
+  const OperationCounts& at_last_batch = actor.batch_counts;
+  PONDER_RETURN_IF_ERROR(CheckCountsGrow(actor.counts, counts, kWhat));
+  PONDER_RETURN_IF_ERROR(CheckCountsGrow(at_last_batch, counts, kWhat));
+  const int max_traces = MaxTracesPerStep(config);
+  int64_t traces = 0;
+  for (const proto::Sample& sample : batch.samples()) {
+    if (sample.traces() > max_traces) {
+      return Impossible(kWhat, absl::StrCat("a step with ", sample.traces(),
+                                            " traces, more than ", max_traces));
+    }
+    traces += sample.traces();
+  }
+  const int64_t steps = counts.real_steps - at_last_batch.real_steps;
+  if (steps != batch.samples_size()) {
+    return Impossible(kWhat, absl::StrCat(batch.samples_size(),
+                                          " samples but counts.real_steps "
+                                          "moved by ",
+                                          steps));
+  }
+  const int64_t new_traces = counts.traces - at_last_batch.traces;
+  if (new_traces < traces || new_traces > traces + max_traces) {
+    return Impossible(kWhat, absl::StrCat("the samples hold ", traces,
+                                          " traces but counts.traces moved "
+                                          "by ",
+                                          new_traces));
+  }
+  if (counts.episodes - at_last_batch.episodes > 1) {
+    return Impossible(kWhat, "counts.episodes moved by more than one");
+  }
+  if (counts.updates != at_last_batch.updates ||
+      counts.update_samples != at_last_batch.update_samples ||
+      counts.training_calls != at_last_batch.training_calls) {
+    return Impossible(kWhat, "an actor's counts claim training");
+  }
+  const proto::PlayerResume& resume = batch.resume_point();
+  const int64_t total_steps =
+      actor.resume_point.total_real_steps() + batch.samples_size();
+  if (resume.total_real_steps() != total_steps) {
+    return Impossible(kWhat, absl::StrCat("resume_point.total_real_steps is ",
+                                          resume.total_real_steps(),
+                                          ", the samples make it ",
+                                          total_steps));
+  }
+  if (!std::isfinite(resume.nu()) || !std::isfinite(resume.eta()) ||
+      !std::isfinite(resume.sigma()) || resume.sigma() <= 0.0) {
+    return Impossible(kWhat, "resume_point holds an invalid normalisation");
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace ponder

@@ -1,0 +1,39 @@
+// Checks of what an admitted actor claims against what it claimed before:
+// messages that parse and fit the environment (transport/validation.h) can
+// still be impossible, and the modeled budget charges exactly these counts.
+//
+//   PONDER_RETURN_IF_ERROR(CheckBatchClaims(*actor, batch, config));
+#ifndef PONDER_LEARNER_CLAIM_CHECKS_H_
+#define PONDER_LEARNER_CLAIM_CHECKS_H_
+
+#include "absl/status/status.h"
+#include "absl/strings/string_view.h"
+#include "common/experiment_config.h"
+#include "common/operation_counts.h"
+#include "learner/actor_roster.h"
+#include "proto/ponder.pb.h"
+
+namespace ponder {
+
+// The most traces one real step may report: the planning budget's n_mcts,
+// with room for rules that spend more on some steps than on others.
+int MaxTracesPerStep(const ExperimentConfig& config);
+
+// No count goes backwards from `before` to `after`; `what` names the
+// message in the error.
+absl::Status CheckCountsGrow(const OperationCounts& before,
+                             const OperationCounts& after,
+                             absl::string_view what);
+
+// A batch's counts move on from the slot's previous batch by what its
+// samples say: one real step per sample, at least the samples' traces and
+// at most one cut step's more, at most one episode, nothing learned; they
+// are no lower than the newest report's; and its resume point moves on by
+// its samples with a finite return normalisation.
+absl::Status CheckBatchClaims(const ActorEntry& actor,
+                              const proto::SampleBatch& batch,
+                              const ExperimentConfig& config);
+
+}  // namespace ponder
+
+#endif  // PONDER_LEARNER_CLAIM_CHECKS_H_
