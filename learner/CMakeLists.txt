@@ -18,6 +18,7 @@ add_library(ponder_learner_process
   run_report.cc
   run_statistics.cc
   training_schedule.cc
+  training_state_file.cc
 )
 target_link_libraries(ponder_learner_process
   PUBLIC ponder_base ponder_learner ponder_common ponder_rundir

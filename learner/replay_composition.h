@@ -24,6 +24,12 @@ class ReplayComposition {
   void Add(int64_t samples, bool terminated);
   // Terminated episodes' share of the samples held; 0 when empty.
   double TerminatedShare() const;
+  // The episodes held, oldest first, as (samples left, terminated): adding
+  // them in this order to an empty composition of the same capacity restores
+  // this one (learner/training_schedule.h LoadState).
+  const std::deque<std::pair<int64_t, bool>>& episodes() const {
+    return episodes_;
+  }
 
  private:
   int64_t capacity_;

@@ -1,13 +1,29 @@
 #include "learner/training_schedule.h"
 
+#include <sstream>
 #include <utility>
 
+#include "absl/strings/str_cat.h"
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "learner/training_pass.h"
+#include "learner/training_state_file.h"
+#include "net/checkpoint.h"
+#include "proto/checkpoint.pb.h"
 #include "transport/convert.h"
 
 namespace ponder {
+namespace {
+
+absl::Status CheckSetting(const std::string& path, const char* name,
+                          int64_t saved, int64_t configured) {
+  if (saved == configured) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat("training state ", path, " was saved with ", name, " ",
+                   saved, ", this run has ", configured));
+}
+
+}  // namespace
 
 void LossMeans::Add(double l, double v, double p, int64_t n) {
   loss += l * n;
@@ -103,6 +119,124 @@ bool TrainingSchedule::PublishDue() const {
 LossMeans TrainingSchedule::TakeLossesSincePublish() {
   updates_at_publish_ = counts_.updates;
   return std::exchange(losses_since_publish_, LossMeans());
+}
+
+absl::Status TrainingSchedule::SaveState(const std::string& path) const {
+  proto::TrainingState state;
+  state.set_schedule(ToProto(schedule_));
+  state.set_replay_capacity(config_.replay_capacity);
+  state.set_batch_size(config_.batch_size);
+  PONDER_ASSIGN_OR_RETURN(*state.mutable_network_checkpoint(),
+                          EncodeCheckpoint(trainer_->ToCheckpoint()));
+  // Oldest first: where the ring starts in memory is not observable.
+  for (size_t i = 0; i < buffer_.size(); ++i) {
+    AppendSample(buffer_.at(i), state.mutable_replay());
+  }
+  for (const auto& [samples, terminated] : replay_composition_.episodes()) {
+    proto::ReplayEpisode* episode = state.add_replay_episodes();
+    episode->set_samples(samples);
+    episode->set_terminated(terminated);
+  }
+  std::ostringstream rng;
+  rng << rng_;
+  state.set_replay_rng(rng.str());
+  ToProto(counts_, state.mutable_counts());
+  state.set_samples_accepted(samples_accepted_);
+  state.set_updates_at_publish(updates_at_publish_);
+  proto::LossSums* losses = state.mutable_losses_since_publish();
+  losses->set_updates(losses_since_publish_.updates);
+  losses->set_loss(losses_since_publish_.loss);
+  losses->set_value_loss(losses_since_publish_.value_loss);
+  losses->set_policy_loss(losses_since_publish_.policy_loss);
+  for (const Sample& sample : last_episode_) {
+    AppendSample(sample, state.mutable_last_episode());
+  }
+  return WriteTrainingState(path, state);
+}
+
+absl::Status TrainingSchedule::LoadState(const std::string& path) {
+  PONDER_ASSIGN_OR_RETURN(proto::TrainingState state, ReadTrainingState(path));
+  if (state.schedule() != ToProto(schedule_)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("training state ", path, " was saved with schedule ",
+                     proto::Schedule_Name(state.schedule()), ", this run has ",
+                     proto::Schedule_Name(ToProto(schedule_))));
+  }
+  PONDER_RETURN_IF_ERROR(CheckSetting(path, "replay_capacity",
+                                      state.replay_capacity(),
+                                      config_.replay_capacity));
+  PONDER_RETURN_IF_ERROR(
+      CheckSetting(path, "batch_size", state.batch_size(), config_.batch_size));
+  const std::string where = absl::StrCat("training state ", path);
+  PONDER_ASSIGN_OR_RETURN(Checkpoint checkpoint,
+                          DecodeCheckpoint(state.network_checkpoint(), where));
+  if (!(checkpoint.shape == network_->options())) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(where, " was saved for a network of shape ",
+                     checkpoint.shape.ShapeString(), ", this run's is ",
+                     network_->options().ShapeString()));
+  }
+
+  // Everything is rebuilt aside and swapped in only once all of it checked.
+  const int observation_size = static_cast<int>(network_->observation_size());
+  const int num_actions = static_cast<int>(network_->num_actions());
+  PONDER_ASSIGN_OR_RETURN(
+      std::vector<Sample> replay,
+      SamplesFromBlock(state.replay(), observation_size, num_actions,
+                       absl::StrCat(where, "'s replay buffer")));
+  const size_t capacity = static_cast<size_t>(config_.replay_capacity);
+  if (replay.size() > capacity) {
+    return absl::DataLossError(absl::StrCat(where, " holds ", replay.size(),
+                                            " replay samples, more than its "
+                                            "replay_capacity ",
+                                            capacity));
+  }
+  ReplayBuffer buffer(capacity);
+  for (Sample& sample : replay) buffer.Add(std::move(sample));
+  ReplayComposition composition(config_.replay_capacity);
+  int64_t composed = 0;
+  for (const proto::ReplayEpisode& episode : state.replay_episodes()) {
+    if (episode.samples() <= 0) {
+      return absl::DataLossError(absl::StrCat(
+          where, " has a replay episode of ", episode.samples(), " samples"));
+    }
+    composed += episode.samples();
+    composition.Add(episode.samples(), episode.terminated());
+  }
+  if (composed != static_cast<int64_t>(buffer.size())) {
+    return absl::DataLossError(
+        absl::StrCat(where, "'s replay composition counts ", composed,
+                     " samples, its replay buffer holds ", buffer.size()));
+  }
+  std::mt19937_64 rng;
+  std::istringstream rng_text(state.replay_rng());
+  rng_text >> rng;
+  if (rng_text.fail()) {
+    return absl::DataLossError(
+        absl::StrCat(where, " has an unreadable replay RNG state"));
+  }
+  PONDER_ASSIGN_OR_RETURN(
+      std::vector<Sample> last_episode,
+      SamplesFromBlock(state.last_episode(), observation_size, num_actions,
+                       absl::StrCat(where, "'s last episode")));
+  const proto::LossSums& losses = state.losses_since_publish();
+  if (state.samples_accepted() < 0 || state.updates_at_publish() < 0 ||
+      losses.updates() < 0) {
+    return absl::DataLossError(
+        absl::StrCat(where, " has a negative sample or update count"));
+  }
+  PONDER_RETURN_IF_ERROR(trainer_->RestoreCheckpoint(checkpoint, where));
+
+  buffer_ = std::move(buffer);
+  replay_composition_ = std::move(composition);
+  rng_ = rng;
+  counts_ = FromProto(state.counts());
+  samples_accepted_ = state.samples_accepted();
+  updates_at_publish_ = state.updates_at_publish();
+  losses_since_publish_ = {losses.updates(), losses.loss(), losses.value_loss(),
+                           losses.policy_loss()};
+  last_episode_ = std::move(last_episode);
+  return absl::OkStatus();
 }
 
 }  // namespace ponder

@@ -82,6 +82,20 @@ class TrainingSchedule {
     return trainer_->SaveCheckpoint(path);
   }
 
+  // Everything the schedule needs to go on as if it had never stopped
+  // (proto/checkpoint.proto TrainingState: parameters and Adam state, the
+  // replay buffer and its composition, the shuffle RNG, the counts, the
+  // losses since the last publication and the episode added last), written
+  // atomically to one file. Call it between the calls above.
+  absl::Status SaveState(const std::string& path) const;
+  // Replaces this schedule's state with the one SaveState wrote; the same
+  // calls then give the same parameters, losses and counts, bit for bit.
+  // Errors, with nothing changed: NotFound; DataLoss for a file that is
+  // torn, corrupt, of another format version or inconsistent;
+  // InvalidArgument naming the setting for a state saved with another
+  // schedule, replay_capacity, batch_size or network shape.
+  absl::Status LoadState(const std::string& path);
+
  private:
   TrainingSchedule(const ExperimentConfig& config, PolicyValueNetwork network,
                    int episode_steps);

@@ -56,8 +56,7 @@ uint64_t Checksum(const std::string& bytes, size_t length) {
 
 }  // namespace
 
-absl::Status WriteCheckpoint(const std::string& path,
-                             const Checkpoint& checkpoint) {
+absl::StatusOr<std::string> EncodeCheckpoint(const Checkpoint& checkpoint) {
   if (absl::Status status = checkpoint.shape.Validate(); !status.ok()) {
     return status;
   }
@@ -85,12 +84,22 @@ absl::Status WriteCheckpoint(const std::string& path,
   AppendFloats(bytes, checkpoint.adam_m);
   AppendFloats(bytes, checkpoint.adam_v);
   Append(bytes, Checksum(bytes, bytes.size()));
+  return bytes;
+}
 
+absl::Status WriteCheckpoint(const std::string& path,
+                             const Checkpoint& checkpoint) {
+  PONDER_ASSIGN_OR_RETURN(std::string bytes, EncodeCheckpoint(checkpoint));
   return WriteFileAtomically(path, bytes);
 }
 
 absl::StatusOr<Checkpoint> ReadCheckpoint(const std::string& path) {
   PONDER_ASSIGN_OR_RETURN(std::string bytes, ReadFile(path));
+  return DecodeCheckpoint(bytes, path);
+}
+
+absl::StatusOr<Checkpoint> DecodeCheckpoint(const std::string& bytes,
+                                            const std::string& path) {
   if (bytes.size() < kHeaderSize + kChecksumSize) {
     return absl::DataLossError(
         absl::StrCat("checkpoint ", path, " is truncated: ", bytes.size(),

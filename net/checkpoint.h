@@ -47,6 +47,13 @@ absl::Status WriteCheckpoint(const std::string& path,
 // NotFound if missing; DataLoss if truncated, corrupt or of another format.
 absl::StatusOr<Checkpoint> ReadCheckpoint(const std::string& path);
 
+// The same format in memory, for files that embed a checkpoint
+// (learner/training_schedule.h SaveState). `path` names the bytes' origin in
+// errors.
+absl::StatusOr<std::string> EncodeCheckpoint(const Checkpoint& checkpoint);
+absl::StatusOr<Checkpoint> DecodeCheckpoint(const std::string& bytes,
+                                            const std::string& path);
+
 }  // namespace ponder
 
 #endif  // PONDER_NET_CHECKPOINT_H_

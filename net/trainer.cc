@@ -142,23 +142,40 @@ absl::StatusOr<TrainStepReport> Trainer::Step(
 }
 
 absl::Status Trainer::SaveCheckpoint(const std::string& path) const {
+  return WriteCheckpoint(path, ToCheckpoint());
+}
+
+absl::Status Trainer::LoadCheckpoint(const std::string& path) {
+  PONDER_RETURN_IF_ERROR(options_status_);
+  PONDER_ASSIGN_OR_RETURN(Checkpoint checkpoint, ReadCheckpoint(path));
+  return RestoreCheckpoint(checkpoint, path);
+}
+
+Checkpoint Trainer::ToCheckpoint() const {
   Checkpoint checkpoint;
   checkpoint.shape = network_->options();
   checkpoint.parameters = network_->parameters();
   checkpoint.adam_m.assign(adam_m_.begin(), adam_m_.end());
   checkpoint.adam_v.assign(adam_v_.begin(), adam_v_.end());
   checkpoint.adam_step = steps_;
-  return WriteCheckpoint(path, checkpoint);
+  return checkpoint;
 }
 
-absl::Status Trainer::LoadCheckpoint(const std::string& path) {
+absl::Status Trainer::RestoreCheckpoint(const Checkpoint& checkpoint,
+                                        const std::string& path) {
   PONDER_RETURN_IF_ERROR(options_status_);
-  PONDER_ASSIGN_OR_RETURN(Checkpoint checkpoint, ReadCheckpoint(path));
   if (!(checkpoint.shape == network_->options())) {
     return absl::InvalidArgumentError(
         absl::StrCat("checkpoint ", path, " is for a network of shape ",
                      checkpoint.shape.ShapeString(), ", this network is ",
                      network_->options().ShapeString()));
+  }
+  if (checkpoint.adam_m.size() != network_->parameter_count() ||
+      checkpoint.adam_v.size() != network_->parameter_count()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "checkpoint ", path, " has ", checkpoint.adam_m.size(), " and ",
+        checkpoint.adam_v.size(), " Adam moments, the network has ",
+        network_->parameter_count(), " parameters"));
   }
   if (checkpoint.adam_step < 0 || !AllFinite(checkpoint.adam_m) ||
       !AllFinite(checkpoint.adam_v)) {

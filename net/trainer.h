@@ -26,6 +26,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "common/sample.h"
+#include "net/checkpoint.h"
 #include "net/gradients.h"
 #include "net/network.h"
 
@@ -76,6 +77,12 @@ class Trainer {
   // A checkpoint of another shape, a corrupt or truncated file is an error
   // naming the problem; the network and optimizer are then untouched.
   absl::Status LoadCheckpoint(const std::string& path);
+  // The same state in memory, for files that embed it
+  // (learner/training_schedule.h SaveState); RestoreCheckpoint checks as
+  // LoadCheckpoint does, `path` naming the checkpoint's origin in errors.
+  Checkpoint ToCheckpoint() const;
+  absl::Status RestoreCheckpoint(const Checkpoint& checkpoint,
+                                 const std::string& path);
 
  private:
   absl::Status ValidateBatch(absl::Span<const Sample* const> batch) const;

@@ -1,6 +1,7 @@
-# The wire protocol between actors and the learner. Generated code lands in
+# The wire protocol between actors and the learner (ponder.proto) and the
+# state a run saves to resume (checkpoint.proto). Generated code lands in
 # build/proto/ so sources include it as "proto/ponder.pb.h".
-add_library(ponder_proto ponder.proto)
+add_library(ponder_proto ponder.proto checkpoint.proto)
 target_link_libraries(ponder_proto PUBLIC ponder_base protobuf::libprotobuf)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/proto)
 protobuf_generate(TARGET ponder_proto LANGUAGE cpp

@@ -9,3 +9,7 @@ ponder_test(learner_session_test
   learner_session_test.cc
   run_statistics_test.cc
   LIBS ponder_learner_process ponder_rundir ponder_transport)
+# The training schedule's saved state, for resuming runs.
+ponder_test(training_state_test
+  training_state_test.cc
+  LIBS ponder_learner_process)
