@@ -146,7 +146,9 @@ absl::Status ActorSession::MakePlayer() {
   // resets from stream 2 * index + 1, so no two actors share a stream.
   player_ = std::make_unique<EpisodePlayer>(
       player_options, envs_.real.get(), envs_.model.get(), &*network_,
-      budget_.get(), clock_, MixSeed(config_.seed, 2 * index));
+      budget_.get(), clock_,
+      PlayerSeeds{.search = MixSeed(config_.seed, 2 * index),
+                  .reset = MixSeed(config_.seed, 2 * index + 1)});
   return absl::OkStatus();
 }
 
@@ -221,9 +223,7 @@ proto::Envelope ActorSession::EncodeEpisode(
 }
 
 absl::Status ActorSession::PlayEpisodes() {
-  const uint64_t index = static_cast<uint64_t>(link_->welcome().actor_index());
   const bool sync = link_->welcome().schedule() == proto::SCHEDULE_SYNC;
-  int64_t total_steps = 0;
   for (int64_t episode = 0; !Stopping(); ++episode) {
     PONDER_RETURN_IF_ERROR(ApplyNewestWeights());
     // Sync: play on once the learner has acknowledged our last episode and
@@ -242,8 +242,7 @@ absl::Status ActorSession::PlayEpisodes() {
     poll_seconds_ = 0.0;
     const OperationCounts before = player_->counts();
     absl::StatusOr<EpisodeResult> result =
-        player_->Play(MixSeed(config_.seed, 2 * index + 1) + episode,
-                      total_steps, [this] { return ShouldStop(); });
+        player_->Play([this] { return ShouldStop(); });
     PONDER_RETURN_IF_ERROR(play_error_);
     PONDER_RETURN_IF_ERROR(result.status());
     // The search's interval splits into plan, act and its messaging.
@@ -262,7 +261,6 @@ absl::Status ActorSession::PlayEpisodes() {
     PONDER_RETURN_IF_ERROR(
         link_->SendBatch(EncodeEpisode(*result, diagnostics, episode, before),
                          ModeledSeconds()));
-    total_steps += static_cast<int64_t>(result->steps.size());
     if (!result->finished) break;
   }
   return absl::OkStatus();

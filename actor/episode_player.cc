@@ -1,9 +1,11 @@
 #include "actor/episode_player.h"
 
+#include <cmath>
 #include <string>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/seed_mix.h"
 #include "common/status_macros.h"
 
 namespace ponder {
@@ -11,12 +13,13 @@ namespace ponder {
 EpisodePlayer::EpisodePlayer(const EpisodePlayerOptions& options,
                              Environment* real, Environment* model,
                              Evaluator* evaluator, PlanningBudget* budget,
-                             const Clock* clock, uint64_t seed)
+                             const Clock* clock, const PlayerSeeds& seeds)
     : options_(options),
       real_(real),
       budget_(budget),
       clock_(clock),
-      search_(options.mcts, model, evaluator, seed) {}
+      seeds_(seeds),
+      search_(options.mcts, model, evaluator, seeds.search) {}
 
 absl::Status EpisodePlayer::CheckPrediction(const StepResult& step, int t) {
   real_->Observe(absl::MakeSpan(observation_scratch_));
@@ -34,7 +37,6 @@ absl::Status EpisodePlayer::CheckPrediction(const StepResult& step, int t) {
 }
 
 absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
-    uint64_t episode_seed, int64_t total_real_steps_before,
     absl::FunctionRef<bool()> should_stop) {
   if (real_ == nullptr || budget_ == nullptr || clock_ == nullptr) {
     return absl::InvalidArgumentError(
@@ -49,13 +51,15 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
       options_.time_limit > 0 ? options_.time_limit : real_->time_limit();
   observation_scratch_.resize(real_->observation_size());
 
-  real_->Reset(episode_seed);
+  const uint64_t episode = static_cast<uint64_t>(next_episode_++);
+  real_->Reset(seeds_.reset + episode);
+  search_.Reseed(MixSeed(seeds_.search, episode));
   ++acting_counts_.episodes;
   PONDER_RETURN_IF_ERROR(search_.StartEpisode(real_->Save()));
   EpisodeResult result;
   for (int t = 0;; ++t) {
     const double plan_start = clock_->WallSeconds();
-    const int64_t total_steps = total_real_steps_before + t;
+    const int64_t total_steps = total_real_steps_;
     const int traces = budget_->TracesForStep({total_steps, t});
     if (traces < 1) {
       return absl::InvalidArgumentError(absl::StrCat(
@@ -79,6 +83,7 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
     PONDER_ASSIGN_OR_RETURN(StepResult step, real_->Step(record.action));
     const double act_end = clock_->WallSeconds();
     ++acting_counts_.real_steps;
+    ++total_real_steps_;
     PONDER_RETURN_IF_ERROR(search_.Advance(record.action));
     record.reward = step.reward;
     record.plan_seconds =
@@ -98,9 +103,39 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
 }
 
 OperationCounts EpisodePlayer::counts() const {
-  OperationCounts counts = search_.counts();
+  OperationCounts counts = resumed_counts_;
+  counts += search_.counts();
   counts += acting_counts_;
   return counts;
+}
+
+PlayerResumePoint EpisodePlayer::resume_point() const {
+  return {next_episode_, total_real_steps_, counts(), search_.normalization()};
+}
+
+absl::Status EpisodePlayer::Resume(const PlayerResumePoint& point) {
+  if (acting_counts_.episodes > 0) {
+    return absl::FailedPreconditionError(
+        "episode player: Resume must come before the first episode");
+  }
+  if (point.next_episode < 0 || point.total_real_steps < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "episode player: cannot resume at episode ", point.next_episode,
+        " after ", point.total_real_steps, " real steps"));
+  }
+  const ReturnNormalization& n = point.normalization;
+  if (!std::isfinite(n.nu) || !std::isfinite(n.eta) ||
+      !std::isfinite(n.sigma) || !(n.sigma > 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "episode player: cannot resume with return normalisation nu ", n.nu,
+        ", eta ", n.eta, ", sigma ", n.sigma,
+        " (all must be finite, sigma > 0)"));
+  }
+  next_episode_ = point.next_episode;
+  total_real_steps_ = point.total_real_steps;
+  resumed_counts_ = point.counts;
+  search_.set_normalization(n);
+  return absl::OkStatus();
 }
 
 }  // namespace ponder

@@ -5,13 +5,15 @@
 // total number of real steps so far, records the root targets as a Sample,
 // samples the action from pi, steps the real environment and moves the tree
 // root to the chosen child. The search keeps its return normalisation from
-// one episode to the next, so keep one player per actor.
+// one episode to the next, so keep one player per actor; a new process
+// continues an earlier one's episodes by resuming at its PlayerResumePoint.
 //
 //   EpisodePlayer player(options, real, model, &network, &budget,
-//                        RealClock::Get(), /*seed=*/1);
+//                        RealClock::Get(), {.search = 1, .reset = 2});
+//   PONDER_RETURN_IF_ERROR(player.Resume(point));  // optional, before Play
 //   auto stop = [&] { return deadline.Passed(); };
-//   PONDER_ASSIGN_OR_RETURN(EpisodeResult episode,
-//                           player.Play(/*seed=*/7, total_steps, stop));
+//   PONDER_ASSIGN_OR_RETURN(EpisodeResult episode, player.Play(stop));
+//   PlayerResumePoint next = player.resume_point();
 #ifndef PONDER_ACTOR_EPISODE_PLAYER_H_
 #define PONDER_ACTOR_EPISODE_PLAYER_H_
 
@@ -64,6 +66,23 @@ struct EpisodeResult {
   double exploration_c = 0.0;
 };
 
+// The seeds of episode e: the real environment resets with reset + e and the
+// search's RNG restarts from MixSeed(search, e), so episode e plays the same
+// whatever process played the episodes before it.
+struct PlayerSeeds {
+  uint64_t search = 0;
+  uint64_t reset = 0;
+};
+
+// Where a player stands between episodes: all that carries over from one
+// episode to the next besides the evaluator's weights.
+struct PlayerResumePoint {
+  int64_t next_episode = 0;      // episodes played, finished or cut short
+  int64_t total_real_steps = 0;  // real steps in them; drives the decay of c
+  OperationCounts counts;        // counts() after them
+  ReturnNormalization normalization;  // the search's
+};
+
 class EpisodePlayer {
  public:
   // `real` is the world acted in; `model` a second instance of the same
@@ -71,23 +90,30 @@ class EpisodePlayer {
   // must outlive the player.
   EpisodePlayer(const EpisodePlayerOptions& options, Environment* real,
                 Environment* model, Evaluator* evaluator,
-                PlanningBudget* budget, const Clock* clock, uint64_t seed);
+                PlanningBudget* budget, const Clock* clock,
+                const PlayerSeeds& seeds);
 
-  // Plays one episode from real->Reset(episode_seed) until it terminates or
-  // reaches the time limit. `total_real_steps_before` (all earlier episodes)
-  // drives the decay of c. `should_stop` is checked before every trace, so a
-  // deadline ends the episode within one trace; the result then has
-  // finished = false and the steps completed so far. Errors: invalid options,
-  // a budget below 1 trace, an environment or search failure, or a model
-  // whose prediction differs from the real step (search needs exact
-  // snapshots).
-  absl::StatusOr<EpisodeResult> Play(uint64_t episode_seed,
-                                     int64_t total_real_steps_before,
-                                     absl::FunctionRef<bool()> should_stop);
+  // Plays the next episode until it terminates or reaches the time limit.
+  // `should_stop` is checked before every trace, so a deadline ends the
+  // episode within one trace; the result then has finished = false and the
+  // steps completed so far. Errors: invalid options, a budget below 1 trace,
+  // an environment or search failure, or a model whose prediction differs
+  // from the real step (search needs exact snapshots).
+  absl::StatusOr<EpisodeResult> Play(absl::FunctionRef<bool()> should_stop);
 
-  // Everything planned and acted since construction (the search's counts
-  // plus real steps and episodes started), for the modeled clock.
+  // Everything planned and acted, for the modeled clock: the search's counts
+  // plus real steps and episodes started, since construction or on top of
+  // the point resumed at.
   OperationCounts counts() const;
+
+  // Where the player stands now; between episodes, a player of the same
+  // options, seeds and evaluator weights Resume()d here plays the next
+  // episodes exactly as this one would.
+  PlayerResumePoint resume_point() const;
+  // Continues from `point` instead of episode 0. Only before the first
+  // Play (FailedPrecondition after); InvalidArgument for a negative episode
+  // or step count, or a normalisation that is not finite or has sigma <= 0.
+  absl::Status Resume(const PlayerResumePoint& point);
 
  private:
   // The real step must land where the tree's new root says it would.
@@ -97,8 +123,12 @@ class EpisodePlayer {
   Environment* real_;
   PlanningBudget* budget_;
   const Clock* clock_;
+  PlayerSeeds seeds_;
   Mcts search_;
-  OperationCounts acting_counts_;  // real_steps and episodes only
+  int64_t next_episode_ = 0;
+  int64_t total_real_steps_ = 0;
+  OperationCounts resumed_counts_;  // the point's counts, if resumed
+  OperationCounts acting_counts_;   // real_steps and episodes only
   std::vector<double> observation_scratch_;
 };
 

@@ -75,19 +75,17 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
   FixedBudget budget(options.n_mcts);
   EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
                        network, &budget, RealClock::Get(),
-                       MixSeed(options.seed, kSearch));
+                       {.search = MixSeed(options.seed, kSearch),
+                        .reset = MixSeed(options.seed, kEpisodes)});
   ReplayBuffer buffer(options.replay_capacity);
   std::mt19937_64 shuffle_rng(MixSeed(options.seed, kShuffle));
 
   std::vector<LocalEpisodeSummary> summaries;
   std::vector<Sample> episode_samples;
-  int64_t total_steps = 0;
   for (int e = 0; e < options.episodes; ++e) {
     PONDER_ASSIGN_OR_RETURN(EpisodeResult episode,
-                            player.Play(MixSeed(options.seed, kEpisodes + e),
-                                        total_steps, [] { return false; }));
+                            player.Play([] { return false; }));
     const int length = static_cast<int>(episode.steps.size());
-    total_steps += length;
     summaries.push_back({e, episode.total_return, length});
     episode_samples.clear();
     for (StepRecord& step : episode.steps) {

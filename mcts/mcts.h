@@ -121,6 +121,13 @@ class Mcts {
 
   int episode_step() const { return step_; }
   const ReturnNormalization& normalization() const { return normalization_; }
+  // What a search must carry over to continue another one's run between
+  // episodes (actor/episode_player.h Resume): the tie-break and action RNG
+  // restarts from `seed`, the normalisation is replaced.
+  void Reseed(uint64_t seed) { rng_.seed(seed); }
+  void set_normalization(const ReturnNormalization& normalization) {
+    normalization_ = normalization;
+  }
   int root_visits() const;
   bool root_terminal() const;
   // The observation stored at the root node (the model's view of the state).

@@ -6,9 +6,10 @@ add_library(ponder_transport
   validation.cc
   wire_shape.cc
 )
-# The headers carry protobuf messages, zmq sockets, cost profiles and
-# network shapes.
+# The headers carry protobuf messages, zmq sockets, cost profiles, network
+# shapes and episode players' resume points.
 target_link_libraries(ponder_transport
-  PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_net cppzmq
+  PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_net
+  ponder_actor cppzmq
   absl::status absl::statusor absl::strings
   PRIVATE ponder_envs absl::time)

@@ -11,12 +11,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "actor/episode_player.h"
 #include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/sample.h"
 #include "common/time_ledger.h"
 #include "costs/cost_profile.h"
 #include "net/parameters.h"
+#include "proto/checkpoint.pb.h"
 #include "proto/ponder.pb.h"
 
 namespace ponder {
@@ -39,6 +41,9 @@ void ToProto(const OperationCounts& counts, proto::OperationCounts* out);
 OperationCounts FromProto(const proto::OperationCounts& counts);
 void ToProto(const ChargeRates& rates, proto::ChargeRates* out);
 ChargeRates FromProto(const proto::ChargeRates& rates);
+// EpisodePlayer::Resume checks the point.
+void ToProto(const PlayerResumePoint& point, proto::PlayerResume* out);
+PlayerResumePoint FromProto(const proto::PlayerResume& resume);
 
 proto::Schedule ToProto(Schedule schedule);
 // kSync for anything but SCHEDULE_ASYNC (validation refuses the rest).

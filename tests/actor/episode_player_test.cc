@@ -1,6 +1,7 @@
 // The episode player on toy MDPs and on CartPole with the real network.
 #include "actor/episode_player.h"
 
+#include <cmath>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -51,11 +52,10 @@ struct ToyPlayer {
         model(std::move(model_mdp)),
         evaluator(1, real.num_actions()),
         player(ToyOptions(time_limit), &real, &model, &evaluator, budget,
-               RealClock::Get(), seed) {}
+               RealClock::Get(), {.search = seed, .reset = 0}) {}
   absl::StatusOr<EpisodeResult> Play(
-      uint64_t episode_seed = 0, int64_t steps_before = 0,
       absl::FunctionRef<bool()> should_stop = kNeverStop) {
-    return player.Play(episode_seed, steps_before, should_stop);
+    return player.Play(should_stop);
   }
 
   ToyMdp real;
@@ -113,7 +113,10 @@ TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
 TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
   RecordingBudget budget(3);
   ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 4);
-  ASSERT_TRUE(toy.Play(0, /*steps_before=*/100).ok());
+  PlayerResumePoint point;
+  point.total_real_steps = 100;
+  ASSERT_TRUE(toy.player.Resume(point).ok());
+  ASSERT_TRUE(toy.Play().ok());
   ASSERT_EQ(budget.contexts.size(), 4u);
   for (int t = 0; t < 4; ++t) {
     EXPECT_EQ(budget.contexts[t].episode_step, t);
@@ -126,7 +129,7 @@ TEST(EpisodePlayer, StopsMidSearchWhenTold) {
   ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 50);
   int calls = 0;
   absl::StatusOr<EpisodeResult> episode =
-      toy.Play(0, 0, [&] { return ++calls > 25; });
+      toy.Play([&] { return ++calls > 25; });
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_FALSE(episode->finished);
   EXPECT_EQ(episode->steps.size(), 2u);  // the third step's search was cut
@@ -156,7 +159,7 @@ TEST(EpisodePlayer, SameSeedsSameEpisode) {
     ToyPlayer toy(ChainMdp(6), ChainMdp(6), &budget, /*time_limit=*/30,
                   /*seed=*/5);
     for (int episode = 0; episode < 3; ++episode) {
-      absl::StatusOr<EpisodeResult> result = toy.Play(episode);
+      absl::StatusOr<EpisodeResult> result = toy.Play();
       ASSERT_TRUE(result.ok());
       for (const StepRecord& step : result->steps) {
         actions[run].push_back(step.action);
@@ -179,9 +182,9 @@ TEST(EpisodePlayer, PlaysCartPoleWithTheNetwork) {
   options.exploration = {0.8, 0.05, 500};
   options.time_limit = envs->time_limit;
   EpisodePlayer player(options, envs->real.get(), envs->model.get(), &*network,
-                       &budget, RealClock::Get(), 1);
-  for (uint64_t seed = 0; seed < 3; ++seed) {
-    absl::StatusOr<EpisodeResult> episode = player.Play(seed, 0, kNeverStop);
+                       &budget, RealClock::Get(), {.search = 1, .reset = 0});
+  for (int e = 0; e < 3; ++e) {
+    absl::StatusOr<EpisodeResult> episode = player.Play(kNeverStop);
     ASSERT_TRUE(episode.ok()) << episode.status();
     EXPECT_TRUE(episode->finished);
     EXPECT_LE(episode->steps.size(), 200u);
@@ -205,12 +208,150 @@ TEST(EpisodePlayer, PlaysEveryRegisteredEnvironment) {
     options.exploration = PaperExploration(name).value();
     options.time_limit = envs->time_limit;
     EpisodePlayer player(options, envs->real.get(), envs->model.get(),
-                         &evaluator, &budget, RealClock::Get(), 1);
-    absl::StatusOr<EpisodeResult> episode = player.Play(3, 0, kNeverStop);
+                         &evaluator, &budget, RealClock::Get(),
+                         {.search = 1, .reset = 3});
+    absl::StatusOr<EpisodeResult> episode = player.Play(kNeverStop);
     ASSERT_TRUE(episode.ok()) << episode.status();
     EXPECT_TRUE(episode->finished);
     EXPECT_LE(static_cast<int>(episode->steps.size()), envs->time_limit);
   }
+}
+
+// A CartPole player with a fixed network, as one actor process would make
+// it; each instance has its own environments and network, like a process.
+struct CartPolePlayer {
+  CartPolePlayer()
+      : envs(MakeEpisodeEnvironments({"cartpole", {}}).value()),
+        network(PolicyValueNetwork::Create(
+                    {.observation_size = 4, .num_actions = 2}, 7)
+                    .value()),
+        budget(12),
+        player(Options(), envs.real.get(), envs.model.get(), &network, &budget,
+               RealClock::Get(), {.search = 11, .reset = 23}) {}
+  static EpisodePlayerOptions Options() {
+    EpisodePlayerOptions options;
+    options.exploration = {0.8, 0.05, 300};  // decays over the episodes
+    options.time_limit = 60;
+    return options;
+  }
+
+  EpisodeEnvironments envs;
+  PolicyValueNetwork network;
+  FixedBudget budget;
+  EpisodePlayer player;
+};
+
+// What an episode leaves for the learner, minus the wall times.
+struct Played {
+  std::vector<std::vector<float>> observations, policies;
+  std::vector<float> values;
+  std::vector<int> actions, traces;
+  std::vector<double> rewards;
+  bool finished = false;
+  double nu = 0.0, eta = 0.0, sigma = 0.0, exploration_c = 0.0;
+  OperationCounts counts;
+  bool operator==(const Played&) const = default;
+};
+
+Played Record(const EpisodeResult& result, const EpisodePlayer& player) {
+  Played played;
+  for (const StepRecord& step : result.steps) {
+    played.observations.push_back(step.sample.observation);
+    played.policies.push_back(step.sample.policy);
+    played.values.push_back(step.sample.value);
+    played.actions.push_back(step.action);
+    played.traces.push_back(step.traces);
+    played.rewards.push_back(step.reward);
+  }
+  played.finished = result.finished;
+  played.nu = result.normalization.nu;
+  played.eta = result.normalization.eta;
+  played.sigma = result.normalization.sigma;
+  played.exploration_c = result.exploration_c;
+  played.counts = player.counts();
+  return played;
+}
+
+std::vector<Played> PlayEpisodes(EpisodePlayer& player, int episodes) {
+  std::vector<Played> played;
+  for (int e = 0; e < episodes; ++e) {
+    absl::StatusOr<EpisodeResult> result = player.Play(kNeverStop);
+    EXPECT_TRUE(result.ok()) << result.status();
+    if (!result.ok()) break;
+    played.push_back(Record(*result, player));
+  }
+  return played;
+}
+
+TEST(EpisodePlayer, ResumePointSaysWhereThePlayerStands) {
+  CartPolePlayer cartpole;
+  EpisodePlayer& player = cartpole.player;
+  EXPECT_EQ(player.resume_point().next_episode, 0);
+  int64_t steps = 0;
+  for (int e = 0; e < 2; ++e) {
+    absl::StatusOr<EpisodeResult> result = player.Play(kNeverStop);
+    ASSERT_TRUE(result.ok()) << result.status();
+    steps += static_cast<int64_t>(result->steps.size());
+    const PlayerResumePoint point = player.resume_point();
+    EXPECT_EQ(point.next_episode, e + 1);
+    EXPECT_EQ(point.total_real_steps, steps);
+    EXPECT_EQ(point.counts, player.counts());
+    EXPECT_EQ(point.normalization.nu, result->normalization.nu);
+    EXPECT_EQ(point.normalization.eta, result->normalization.eta);
+    EXPECT_EQ(point.normalization.sigma, result->normalization.sigma);
+  }
+}
+
+// The key property for resuming a run: a new process's player, resumed at
+// the point where another stopped after episode k, plays episodes k.. as the
+// first player did, to the bit, and counts on from its counts.
+TEST(EpisodePlayer, ResumedPlayerPlaysOnExactlyAsTheOriginal) {
+  constexpr int kBefore = 3, kAfter = 3;
+  CartPolePlayer original;
+  ASSERT_EQ(PlayEpisodes(original.player, kBefore).size(), kBefore);
+  const PlayerResumePoint point = original.player.resume_point();
+  const std::vector<Played> expected = PlayEpisodes(original.player, kAfter);
+
+  CartPolePlayer resumed;
+  ASSERT_TRUE(resumed.player.Resume(point).ok());
+  EXPECT_EQ(resumed.player.counts(), point.counts);
+  const std::vector<Played> replayed = PlayEpisodes(resumed.player, kAfter);
+  ASSERT_EQ(replayed.size(), expected.size());
+  for (int e = 0; e < kAfter; ++e) {
+    SCOPED_TRACE(kBefore + e);
+    EXPECT_EQ(replayed[e], expected[e]);
+  }
+  EXPECT_EQ(resumed.player.resume_point().total_real_steps,
+            original.player.resume_point().total_real_steps);
+
+  // Each part of the point matters: without the normalisation, or from
+  // episode 0, the same weights play other episodes.
+  PlayerResumePoint no_normalization = point;
+  no_normalization.normalization = ReturnNormalization();
+  CartPolePlayer forgetful;
+  ASSERT_TRUE(forgetful.player.Resume(no_normalization).ok());
+  EXPECT_NE(PlayEpisodes(forgetful.player, kAfter), expected);
+  CartPolePlayer fresh;
+  EXPECT_NE(PlayEpisodes(fresh.player, kAfter), expected);
+}
+
+TEST(EpisodePlayer, ResumeRefusesBadPointsAndUsedPlayers) {
+  CartPolePlayer cartpole;
+  EpisodePlayer& player = cartpole.player;
+  PlayerResumePoint point;
+  point.next_episode = -1;
+  EXPECT_EQ(player.Resume(point).code(), absl::StatusCode::kInvalidArgument);
+  point.next_episode = 0;
+  point.total_real_steps = -5;
+  EXPECT_EQ(player.Resume(point).code(), absl::StatusCode::kInvalidArgument);
+  point.total_real_steps = 0;
+  point.normalization.sigma = 0.0;
+  EXPECT_EQ(player.Resume(point).code(), absl::StatusCode::kInvalidArgument);
+  point.normalization.sigma = 1.0;
+  point.normalization.nu = std::nan("");
+  EXPECT_EQ(player.Resume(point).code(), absl::StatusCode::kInvalidArgument);
+  ASSERT_TRUE(player.Play(kNeverStop).ok());
+  EXPECT_EQ(player.Resume({}).code(), absl::StatusCode::kFailedPrecondition);
 }
 
 TEST(EpisodeEnvironments, UnknownEnvironmentIsAnError) {

@@ -1,4 +1,5 @@
 ponder_test(transport_test
+  convert_test.cc
   sample_batch_test.cc
   validation_test.cc
   LIBS ponder_transport ponder_net ponder_common)
