@@ -23,6 +23,45 @@ absl::Status CheckSetting(const std::string& path, const char* name,
                    saved, ", this run has ", configured));
 }
 
+struct Replay {
+  ReplayBuffer buffer;
+  ReplayComposition composition;
+};
+
+// The saved replay buffer and its composition, which must agree.
+absl::StatusOr<Replay> RestoreReplay(const proto::TrainingState& state,
+                                     int capacity, int observation_size,
+                                     int num_actions,
+                                     const std::string& where) {
+  PONDER_ASSIGN_OR_RETURN(
+      std::vector<Sample> samples,
+      SamplesFromBlock(state.replay(), observation_size, num_actions,
+                       absl::StrCat(where, "'s replay buffer")));
+  if (samples.size() > static_cast<size_t>(capacity)) {
+    return absl::DataLossError(
+        absl::StrCat(where, " holds ", samples.size(),
+                     " replay samples, more than its replay_capacity"));
+  }
+  Replay replay{ReplayBuffer(static_cast<size_t>(capacity)),
+                ReplayComposition(capacity)};
+  for (Sample& sample : samples) replay.buffer.Add(std::move(sample));
+  int64_t composed = 0;
+  for (const proto::ReplayEpisode& episode : state.replay_episodes()) {
+    if (episode.samples() <= 0) {
+      return absl::DataLossError(absl::StrCat(
+          where, " has a replay episode of ", episode.samples(), " samples"));
+    }
+    composed += episode.samples();
+    replay.composition.Add(episode.samples(), episode.terminated());
+  }
+  if (composed != static_cast<int64_t>(replay.buffer.size())) {
+    return absl::DataLossError(absl::StrCat(
+        where, "'s replay composition counts ", composed,
+        " samples, its replay buffer holds ", replay.buffer.size()));
+  }
+  return replay;
+}
+
 }  // namespace
 
 void LossMeans::Add(double l, double v, double p, int64_t n) {
@@ -180,34 +219,9 @@ absl::Status TrainingSchedule::LoadState(const std::string& path) {
   // Everything is rebuilt aside and swapped in only once all of it checked.
   const int observation_size = static_cast<int>(network_->observation_size());
   const int num_actions = static_cast<int>(network_->num_actions());
-  PONDER_ASSIGN_OR_RETURN(
-      std::vector<Sample> replay,
-      SamplesFromBlock(state.replay(), observation_size, num_actions,
-                       absl::StrCat(where, "'s replay buffer")));
-  const size_t capacity = static_cast<size_t>(config_.replay_capacity);
-  if (replay.size() > capacity) {
-    return absl::DataLossError(absl::StrCat(where, " holds ", replay.size(),
-                                            " replay samples, more than its "
-                                            "replay_capacity ",
-                                            capacity));
-  }
-  ReplayBuffer buffer(capacity);
-  for (Sample& sample : replay) buffer.Add(std::move(sample));
-  ReplayComposition composition(config_.replay_capacity);
-  int64_t composed = 0;
-  for (const proto::ReplayEpisode& episode : state.replay_episodes()) {
-    if (episode.samples() <= 0) {
-      return absl::DataLossError(absl::StrCat(
-          where, " has a replay episode of ", episode.samples(), " samples"));
-    }
-    composed += episode.samples();
-    composition.Add(episode.samples(), episode.terminated());
-  }
-  if (composed != static_cast<int64_t>(buffer.size())) {
-    return absl::DataLossError(
-        absl::StrCat(where, "'s replay composition counts ", composed,
-                     " samples, its replay buffer holds ", buffer.size()));
-  }
+  PONDER_ASSIGN_OR_RETURN(Replay replay,
+                          RestoreReplay(state, config_.replay_capacity,
+                                        observation_size, num_actions, where));
   std::mt19937_64 rng;
   std::istringstream rng_text(state.replay_rng());
   rng_text >> rng;
@@ -227,8 +241,8 @@ absl::Status TrainingSchedule::LoadState(const std::string& path) {
   }
   PONDER_RETURN_IF_ERROR(trainer_->RestoreCheckpoint(checkpoint, where));
 
-  buffer_ = std::move(buffer);
-  replay_composition_ = std::move(composition);
+  buffer_ = std::move(replay.buffer);
+  replay_composition_ = std::move(replay.composition);
   rng_ = rng;
   counts_ = FromProto(state.counts());
   samples_accepted_ = state.samples_accepted();
