@@ -52,11 +52,8 @@ class ActorSession {
   absl::Status AwaitStart();
   absl::Status PlayEpisodes();
   // The episode's message: its samples, summary and diagnostics.
-  // `total_steps` counts the real steps of every episode up to this one's
-  // end.
   proto::Envelope EncodeEpisode(const EpisodeResult& result,
                                 const EpisodeDiagnostics& diagnostics,
-                                int64_t episode, int64_t total_steps,
                                 const OperationCounts& before);
   void Finish();
 
@@ -149,7 +146,18 @@ absl::Status ActorSession::MakePlayer() {
   // resets from stream 2 * index + 1, so no two actors share a stream.
   player_ = std::make_unique<EpisodePlayer>(
       player_options, envs_.real.get(), envs_.model.get(), &*network_,
-      budget_.get(), clock_, MixSeed(config_.seed, 2 * index));
+      budget_.get(), clock_,
+      PlayerSeeds{.search = MixSeed(config_.seed, 2 * index),
+                  .reset = MixSeed(config_.seed, 2 * index + 1)});
+  // A slot played before (this actor replaces one, or the run resumed)
+  // continues where its play stands.
+  if (link_->welcome().has_resume()) {
+    const PlayerResumePoint point = FromProto(link_->welcome().resume());
+    PONDER_RETURN_IF_ERROR(player_->Resume(point));
+    Log(absl::StrCat("actor ", name_),
+        absl::StrCat("continuing the slot's play at episode ",
+                     point.next_episode));
+  }
   return absl::OkStatus();
 }
 
@@ -196,9 +204,11 @@ bool ActorSession::ShouldStop() {
 
 proto::Envelope ActorSession::EncodeEpisode(
     const EpisodeResult& result, const EpisodeDiagnostics& diagnostics,
-    int64_t episode, int64_t total_steps, const OperationCounts& before) {
+    const OperationCounts& before) {
+  // Where the player stands now: after this episode.
+  const PlayerResumePoint next = player_->resume_point();
   SampleBatchBuilder builder({.sequence = next_sequence_++,
-                              .episode = episode,
+                              .episode = next.next_episode - 1,
                               .actor_index = link_->welcome().actor_index(),
                               .weights_version = *held_version_});
   for (const StepRecord& step : result.steps) {
@@ -220,20 +230,13 @@ proto::Envelope ActorSession::EncodeEpisode(
         static_cast<double>(after.path_steps - before.path_steps) /
         static_cast<double>(after.traces - before.traces));
   }
-  proto::PlayerResume* resume = builder.mutable_resume_point();
-  resume->set_next_episode(episode + 1);
-  resume->set_total_real_steps(total_steps);
-  resume->set_nu(result.normalization.nu);
-  resume->set_eta(result.normalization.eta);
-  resume->set_sigma(result.normalization.sigma);
+  ToProto(next, builder.mutable_resume_point());
   return builder.Finish(after);
 }
 
 absl::Status ActorSession::PlayEpisodes() {
-  const uint64_t index = static_cast<uint64_t>(link_->welcome().actor_index());
   const bool sync = link_->welcome().schedule() == proto::SCHEDULE_SYNC;
-  int64_t total_steps = 0;
-  for (int64_t episode = 0; !Stopping(); ++episode) {
+  while (!Stopping()) {
     PONDER_RETURN_IF_ERROR(ApplyNewestWeights());
     // Sync: play on once the learner has acknowledged our last episode and
     // we hold the weights it trained on it. Any schedule: at most
@@ -251,8 +254,7 @@ absl::Status ActorSession::PlayEpisodes() {
     poll_seconds_ = 0.0;
     const OperationCounts before = player_->counts();
     absl::StatusOr<EpisodeResult> result =
-        player_->Play(MixSeed(config_.seed, 2 * index + 1) + episode,
-                      total_steps, [this] { return ShouldStop(); });
+        player_->Play([this] { return ShouldStop(); });
     PONDER_RETURN_IF_ERROR(play_error_);
     PONDER_RETURN_IF_ERROR(result.status());
     // The search's interval splits into plan, act and its messaging.
@@ -268,10 +270,8 @@ absl::Status ActorSession::PlayEpisodes() {
     if (config_.value_target == ValueTarget::kReturn && result->finished) {
       UseReturnsAsValueTargets(&result->steps);
     }
-    total_steps += static_cast<int64_t>(result->steps.size());
     PONDER_RETURN_IF_ERROR(link_->SendBatch(
-        EncodeEpisode(*result, diagnostics, episode, total_steps, before),
-        ModeledSeconds()));
+        EncodeEpisode(*result, diagnostics, before), ModeledSeconds()));
     if (!result->finished) break;
   }
   return absl::OkStatus();

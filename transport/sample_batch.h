@@ -34,8 +34,7 @@ class SampleBatchBuilder {
   void AddSample(const Sample& sample, int traces);
   // The episode's summary; length and traces_per_step are filled by Finish.
   proto::EpisodeResult* mutable_result() { return batch_->mutable_result(); }
-  // Where the actor's play continues after the episode; Finish fills the
-  // counts.
+  // Where the actor's play continues after the episode.
   proto::PlayerResume* mutable_resume_point() {
     return batch_->mutable_resume_point();
   }

@@ -11,3 +11,7 @@ ponder_test(learner_session_test
   resume_point_test.cc
   run_statistics_test.cc
   LIBS ponder_learner_process ponder_rundir ponder_transport)
+# The training schedule's saved state, for resuming runs.
+ponder_test(training_state_test
+  training_state_test.cc
+  LIBS ponder_learner_process)
