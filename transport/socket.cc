@@ -104,7 +104,8 @@ absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
       data = 1;
       // Which connection the peer speaks on, so that its drop names it.
       // (ZMQ_SRCFD is deprecated but the only way to tie the two.)
-      const int connection = frames[0].get(ZMQ_SRCFD);
+      // -1 for a connection without one (inproc://).
+      const int connection = zmq_msg_get(frames[0].handle(), ZMQ_SRCFD);
       if (connection >= 0) NotePeerConnection(message.peer, connection);
     }
     message.well_formed = frames.size() == data + 1;

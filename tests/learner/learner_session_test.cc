@@ -422,8 +422,12 @@ TEST_F(LearnerSessionTest, AFailedCheckpointIsRetriedAndTheRunGoesOn) {
   for (int episode = 1; episode <= 3; ++episode) {
     clock_.AdvanceWall(1.5);
     Send(Episode(episode, 5, /*finished=*/true));
-    ASSERT_TRUE(Next().has_weights());
+    proto::Envelope weights = Next();
+    ASSERT_TRUE(weights.has_weights());
     ASSERT_TRUE(Next().has_sample_ack());
+    Send(MakeEnvelope([&](proto::Envelope* e) {
+      e->mutable_weights_ack()->set_version(weights.weights().version());
+    }));
   }
   clock_.AdvanceWall(10.0);
   ASSERT_TRUE(Next().has_stop());
@@ -431,8 +435,9 @@ TEST_F(LearnerSessionTest, AFailedCheckpointIsRetriedAndTheRunGoesOn) {
   for (int i = 0; i < 200 && !session()->done(); ++i) {
     ASSERT_TRUE(session()->Step().ok());
   }
-  // The final checkpoint fails too, and says so, but the reports are there.
-  EXPECT_FALSE(session()->Finish().ok());
+  // The final checkpoint lies outside checkpoints/ and is written.
+  EXPECT_TRUE(session()->Finish().ok());
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/checkpoint.bin"));
   absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
   ASSERT_TRUE(summary.ok());
   EXPECT_TRUE(summary->finished);
