@@ -104,8 +104,9 @@ absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
       data = 1;
       // Which connection the peer speaks on, so that its drop names it.
       // (ZMQ_SRCFD is deprecated but the only way to tie the two.)
-      // -1 for a connection without one (inproc://).
-      const int connection = zmq_msg_get(frames[0].handle(), ZMQ_SRCFD);
+      // The data frames know it (the routing id frame does not); -1 for a
+      // connection without one (inproc://).
+      const int connection = zmq_msg_get(frames.back().handle(), ZMQ_SRCFD);
       if (connection >= 0) NotePeerConnection(message.peer, connection);
     }
     message.well_formed = frames.size() == data + 1;

@@ -51,7 +51,8 @@ class Cluster {
 
   // A later learner (a resumed run) replaces the first: learner(),
   // WaitLearner() and LearnerLog() then mean it.
-  void StartLearner(std::vector<std::string> args) {
+  // `refused`: the learner is expected to exit at once, publishing nothing.
+  void StartLearner(std::vector<std::string> args, bool refused = false) {
     const bool publishes = !fixed_endpoint_;
     if (publishes) {
       // A dead learner's endpoint file must not be taken for the new one's.
@@ -65,7 +66,7 @@ class Cluster {
     learner_.push_back(Spawn(
         learner_.empty() ? "learner" : absl::StrCat("learner", learner_.size()),
         std::move(args)));
-    if (publishes) AwaitEndpoint();
+    if (publishes && !refused) AwaitEndpoint();
   }
   // Returns the actor's position, for WaitActor and ActorLog.
   int StartActor(std::vector<std::string> args) {
