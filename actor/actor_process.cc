@@ -285,7 +285,10 @@ void ActorSession::Finish() {
       : link_->deadline().Passed() ? "the deadline"
       : ModeledSpent()             ? "the modeled budget"
                                    : "an error";
-  absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true);
+  const bool departing = !link_->stopped() && !link_->deadline().Passed() &&
+                         !ModeledSpent();
+  absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true,
+                                          /*in_search=*/false, departing);
   // Give the last batch and report time to leave.
   socket_->SetLinger(2.0);
   Log(absl::StrCat("actor ", name_),

@@ -221,7 +221,7 @@ absl::Status LearnerLink::SendBatch(const proto::Envelope& batch,
 }
 
 absl::Status LearnerLink::SendLedger(const OperationCounts& counts, bool final,
-                                     bool in_search) {
+                                     bool in_search, bool departing) {
   const LedgerTotals totals = ledger_->Totals();
   return Send(MakeEnvelope([&](proto::Envelope* e) {
                 proto::LedgerReport* report = e->mutable_ledger_report();
@@ -229,6 +229,7 @@ absl::Status LearnerLink::SendLedger(const OperationCounts& counts, bool final,
                 ToProto(totals.cpu, report->mutable_cpu());
                 ToProto(counts, report->mutable_counts());
                 report->set_final(final);
+                report->set_departing(final && departing);
                 report->set_bad_messages(bad_messages_);
               }),
               in_search);

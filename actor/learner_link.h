@@ -72,8 +72,9 @@ class LearnerLink {
   // Sends a batch; `modeled_seconds` is this actor's modeled charge at the
   // batch's end, against which the learner's SampleAck states what is left.
   absl::Status SendBatch(const proto::Envelope& batch, double modeled_seconds);
+  // `departing` (with `final`): the actor leaves before the run's end.
   absl::Status SendLedger(const OperationCounts& counts, bool final,
-                          bool in_search = false);
+                          bool in_search = false, bool departing = false);
 
   const proto::Welcome& welcome() const { return *welcome_; }
   bool started() const { return started_; }

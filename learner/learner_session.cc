@@ -291,7 +291,8 @@ void LearnerSession::OnLedgerReport(ActorEntry* actor,
   }
   if (report.final() && !actor->final_report) {
     used_at_last_final_ = budget_.Used();
-    const bool run_goes_on = state_ != proto::RUN_STATE_FINISHING;
+    const bool run_goes_on =
+        report.departing() && state_ != proto::RUN_STATE_FINISHING;
     roster_.FinalReport(actor, run_goes_on);
     Log(kWho, absl::StrCat(actor->name, " has stopped",
                            run_goes_on ? " before the run's end: its slot "

@@ -130,20 +130,20 @@ std::vector<std::string> With(std::vector<std::string> args,
 TEST(CrashTest, AModeledSyncRunResumedAfterKill9EndsAsIfNeverStopped) {
   Cluster whole("resume_whole");
   whole.StartLearner(ModeledRun());
-  const int actor = whole.StartActor({});
+  const int actor = whole.StartActor(ModeledRun());
   ASSERT_EQ(whole.WaitLearner(120), 0)
       << whole.LearnerLog() << whole.ActorLog(actor);
   ASSERT_EQ(whole.WaitActor(actor), 0) << whole.ActorLog(actor);
 
   Cluster killed("resume_killed");
   killed.StartLearner(ModeledRun());
-  const int first = killed.StartActor({});
+  const int first = killed.StartActor(ModeledRun());
   ASSERT_TRUE(AwaitFile(killed.run_dir() + "/checkpoints/resume.pb"))
       << killed.LearnerLog();
   killed.learner().Signal(SIGKILL);
   killed.WaitActor(first, 60);
   killed.StartLearner(With(ModeledRun(), "--resume"));
-  const int second = killed.StartActor({});
+  const int second = killed.StartActor(ModeledRun());
   ASSERT_EQ(killed.WaitLearner(120), 0) << killed.LearnerLog();
   EXPECT_EQ(killed.WaitActor(second), 0) << killed.ActorLog(second);
   EXPECT_NE(killed.LearnerLog().find("resuming at"), std::string::npos);
