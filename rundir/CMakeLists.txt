@@ -8,4 +8,4 @@ add_library(ponder_rundir
   run_writer.cc
 )
 target_link_libraries(ponder_rundir PUBLIC ponder_base ponder_common ponder_proto
-  absl::status absl::statusor absl::strings absl::str_format)
+  absl::status absl::statusor absl::strings absl::str_format absl::time)

@@ -1,5 +1,7 @@
 #include "rundir/records.h"
 
+#include <unistd.h>
+
 #include <string>
 #include <utility>
 
@@ -15,6 +17,9 @@ namespace {
 
 template <typename Self, typename Visit>
 void ProgressFields(Self& p, Visit&& visit) {
+  visit("heartbeat_unix_s", p.heartbeat_unix_s);
+  visit("pid", p.pid);
+  visit("host", p.host);
   visit("time_s", p.time_s);
   visit("budget_s", p.budget_s);
   visit("budget_kind", p.budget_kind);
@@ -261,6 +266,12 @@ constexpr proto::RunState kRunStates[] = {
     proto::RUN_STATE_FINISHING, proto::RUN_STATE_DONE, proto::RUN_STATE_FAILED};
 
 }  // namespace
+
+std::string ThisHost() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "";
+  return name;
+}
 
 const char* RunStateName(proto::RunState state) {
   switch (state) {

@@ -31,12 +31,21 @@
 
 namespace ponder {
 
+// This machine's host name, as RunProgress.host records it.
+std::string ThisHost();
+
 // "waiting_for_actors", "running", "finishing", "done", "failed".
 const char* RunStateName(proto::RunState state);
 absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name);
 
 // progress.json: rewritten about twice a second while the learner runs.
 struct RunProgress {
+  // Filled by RunWriter::WriteProgress, so that a reader tells a live run
+  // from a dead one (RunLivenessOf, rundir/run_reader.h): the wall-clock
+  // UNIX time of the write, and the learner's pid and host name.
+  double heartbeat_unix_s = 0.0;
+  int64_t pid = 0;
+  std::string host;
   double time_s = 0.0;    // seconds into the budget
   double budget_s = 0.0;  // the whole budget
   BudgetKind budget_kind = BudgetKind::kWall;

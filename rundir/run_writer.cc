@@ -1,11 +1,15 @@
 #include "rundir/run_writer.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
 #include "common/file_util.h"
 #include "common/shortest_decimal.h"
 #include "common/status_macros.h"
@@ -76,7 +80,12 @@ absl::Status RunWriter::AppendLearner(const LearnerRow& row) {
 }
 
 absl::Status RunWriter::WriteProgress(const RunProgress& progress) {
-  return WriteJsonFile(directory_.progress(), ToJson(progress));
+  RunProgress beating = progress;
+  beating.heartbeat_unix_s =
+      absl::ToDoubleSeconds(absl::Now() - absl::UnixEpoch());
+  beating.pid = getpid();
+  beating.host = host_;
+  return WriteJsonFile(directory_.progress(), ToJson(beating));
 }
 
 absl::Status RunWriter::WriteSummary(const RunSummary& summary) {

@@ -35,6 +35,8 @@ class RunWriter {
 
   absl::Status AppendEpisode(const EpisodeRow& row);
   absl::Status AppendLearner(const LearnerRow& row);
+  // With its heartbeat: the time, this process's pid and host name in place
+  // of whatever `progress` holds there.
   absl::Status WriteProgress(const RunProgress& progress);
   absl::Status WriteSummary(const RunSummary& summary);
   absl::Status WriteBudget(const BudgetReport& budget);
@@ -48,12 +50,16 @@ class RunWriter {
 
  private:
   RunWriter(std::string dir, FILE* episodes, FILE* learner)
-      : directory_(std::move(dir)), episodes_(episodes), learner_(learner) {}
+      : directory_(std::move(dir)),
+        episodes_(episodes),
+        learner_(learner),
+        host_(ThisHost()) {}
   absl::Status AppendLine(FILE* file, const std::string& line);
 
   RunDirectory directory_;
   FILE* episodes_;
   FILE* learner_;
+  std::string host_;
 };
 
 }  // namespace ponder

@@ -4,6 +4,7 @@ ponder_test(rundir_test
   csv_rows_test.cc
   python_names_test.cc
   records_test.cc
+  run_liveness_test.cc
   run_writer_test.cc
   LIBS ponder_rundir)
 target_compile_definitions(rundir_test PRIVATE

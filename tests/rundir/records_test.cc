@@ -109,9 +109,15 @@ TEST(RecordsTest, ProgressRoundTripsEveryState) {
     progress.actors_joined = 2;
     progress.actors_expected = 2;
     progress.state = state;
+    progress.heartbeat_unix_s = 1797000000.25;
+    progress.pid = 4242;
+    progress.host = "lab-3";
     RunProgress back;
     ASSERT_TRUE(FromJson(ToJson(progress), &back).ok());
     EXPECT_EQ(back.state, state);
+    EXPECT_EQ(back.heartbeat_unix_s, 1797000000.25);
+    EXPECT_EQ(back.pid, 4242);
+    EXPECT_EQ(back.host, "lab-3");
     EXPECT_EQ(back.budget_kind, BudgetKind::kCpu);
     EXPECT_EQ(back.recent_mean_return, 33.25);
     EXPECT_EQ(back.traces_per_s, 5100.5);

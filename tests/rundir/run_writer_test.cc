@@ -1,10 +1,14 @@
 // The run directory written by RunWriter reads back through run_reader.h.
 #include "rundir/run_writer.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
 #include "common/experiment_settings.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
@@ -45,6 +49,8 @@ TEST(RunWriterTest, EveryRecordReadsBack) {
   RunProgress progress;
   progress.state = proto::RUN_STATE_RUNNING;
   progress.episodes = 2;
+  progress.pid = 1;  // the writer puts its own heartbeat in
+  const double before = absl::ToDoubleSeconds(absl::Now() - absl::UnixEpoch());
   ASSERT_TRUE((*writer)->WriteProgress(progress).ok());
   RunSummary summary;
   summary.episodes = 2;
@@ -68,6 +74,9 @@ TEST(RunWriterTest, EveryRecordReadsBack) {
   absl::StatusOr<RunProgress> progress_back = ReadRunProgress(dir);
   ASSERT_TRUE(progress_back.ok());
   EXPECT_EQ(progress_back->state, proto::RUN_STATE_RUNNING);
+  EXPECT_EQ(progress_back->pid, getpid());
+  EXPECT_EQ(progress_back->host, ThisHost());
+  EXPECT_GE(progress_back->heartbeat_unix_s, before);
   EXPECT_TRUE(RunFinished(dir));
   absl::StatusOr<BudgetReport> budget_back = ReadBudgetReport(dir);
   ASSERT_TRUE(budget_back.ok()) << budget_back.status();
