@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +30,40 @@ int ExitCodeOf(int wait_status) {
   return 1;
 }
 
+// In the forked child: its own process group (the terminal's SIGINT goes to
+// the parent only), default signal handling (the parent may ignore or catch
+// signals), SIGTERM when the parent dies, stdin from /dev/null and both
+// output streams to the log; then the program. Only async-signal-safe calls.
+[[noreturn]] void RunChild(char* const* argv, int log_fd, pid_t parent,
+                           int exec_error_fd) {
+  setpgid(0, 0);
+  struct sigaction default_action = {};
+  default_action.sa_handler = SIG_DFL;
+  for (int defaulted : {SIGINT, SIGTERM, SIGPIPE}) {
+    sigaction(defaulted, &default_action, nullptr);
+  }
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  // A parent killed with SIGKILL cannot stop its children; the kernel then
+  // sends SIGTERM, so a learner still writes its report. A parent that died
+  // before this call would never send it: the child exits instead.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(128 + SIGTERM);
+  const int null_fd = open("/dev/null", O_RDONLY);
+  if (null_fd > STDIN_FILENO) {
+    dup2(null_fd, STDIN_FILENO);
+    close(null_fd);
+  }
+  dup2(log_fd, STDOUT_FILENO);
+  dup2(log_fd, STDERR_FILENO);
+  execve(argv[0], argv, environ);
+  const int error = errno;
+  ssize_t ignored = write(exec_error_fd, &error, sizeof(error));
+  (void)ignored;
+  _exit(127);
+}
+
 }  // namespace
 
 absl::StatusOr<ChildProcess> ChildProcess::Spawn(const SpawnOptions& options) {
@@ -45,45 +79,49 @@ absl::StatusOr<ChildProcess> ChildProcess::Spawn(const SpawnOptions& options) {
                                             options.log_path, " for ", name,
                                             ": ", std::strerror(errno)));
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null",
-                                   O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  // Own process group: the terminal's SIGINT goes to the parent only. The
-  // parent may ignore or catch signals; the child starts with defaults.
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigaddset(&defaults, SIGPIPE);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP |
-                                            POSIX_SPAWN_SETSIGDEF |
-                                            POSIX_SPAWN_SETSIGMASK);
-
+  // The child reports a failed exec through this pipe; a successful exec
+  // closes it (O_CLOEXEC), so the parent reads end-of-file.
+  int exec_error[2];
+  if (pipe2(exec_error, O_CLOEXEC) != 0) {
+    const int error = errno;
+    close(log_fd);
+    return absl::InternalError(
+        absl::StrCat("cannot start ", name, ": pipe: ", std::strerror(error)));
+  }
+  // Everything the child needs is prepared before fork: between fork and
+  // exec it may only make async-signal-safe calls.
   std::vector<char*> argv;
   for (const std::string& arg : options.argv) {
     argv.push_back(const_cast<char*>(arg.c_str()));
   }
   argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int error =
-      posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(exec_error[0]);
+    RunChild(argv.data(), log_fd, parent, exec_error[1]);
+  }
+  const int fork_error = errno;
+  close(exec_error[1]);
   close(log_fd);
-  if (error != 0) {
+  if (pid < 0) {
+    close(exec_error[0]);
+    return absl::InternalError(absl::StrCat(
+        "cannot start ", name, ": fork: ", std::strerror(fork_error)));
+  }
+  int child_errno = 0;
+  ssize_t got = 0;
+  do {
+    got = read(exec_error[0], &child_errno, sizeof(child_errno));
+  } while (got < 0 && errno == EINTR);
+  close(exec_error[0]);
+  if (got == sizeof(child_errno)) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     return absl::InternalError(absl::StrCat("cannot start ", name, " (",
                                             options.argv[0],
-                                            "): ", std::strerror(error)));
+                                            "): ", std::strerror(child_errno)));
   }
   return ChildProcess(pid, name, options.log_path);
 }

@@ -11,7 +11,11 @@
 // Each child gets its own process group, so a Ctrl-C at the terminal reaches
 // only the parent, which then decides in which order its children stop.
 // A ChildProcess that is destroyed while its child still runs kills it
-// (SIGKILL) and reaps it, so no child outlives an early error return.
+// (SIGKILL) and reaps it, so no child outlives an early error return; and a
+// child gets SIGTERM from the kernel when its parent dies, even by SIGKILL
+// (PR_SET_PDEATHSIG), so none outlives a killed `ponder run` or `ponder
+// sweep` either. That signal follows the thread that called Spawn: spawn
+// from a thread that lives as long as the child should (the main thread).
 #ifndef PONDER_EXPERIMENT_CHILD_PROCESS_H_
 #define PONDER_EXPERIMENT_CHILD_PROCESS_H_
 

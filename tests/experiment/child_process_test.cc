@@ -1,6 +1,8 @@
 #include "experiment/child_process.h"
 
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -76,6 +78,48 @@ TEST(ChildProcessTest, UnwritableLogIsAnError) {
                            .name = "test"});
   ASSERT_FALSE(child.ok());
   EXPECT_THAT(child.status().message(), HasSubstr("/nonexistent/dir/x.log"));
+}
+
+// A parent killed with SIGKILL cannot stop its children; the kernel sends
+// them SIGTERM, which a learner answers by writing its report.
+TEST(ChildProcessTest, ChildGetsSigtermWhenItsParentIsKilled) {
+  const std::string log = TempLog("orphan.log");
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t parent = fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    // The parent to be killed: starts the child, says its pid, waits.
+    absl::StatusOr<ChildProcess> child = ChildProcess::Spawn(
+        {.argv = {"/bin/sh", "-c",
+                  "trap 'echo got-term; exit 0' TERM; echo ready; "
+                  "while :; do sleep 0.1; done"},
+         .log_path = log,
+         .name = "orphan"});
+    const pid_t pid = child.ok() ? child->pid() : -1;
+    if (write(pipe_fds[1], &pid, sizeof(pid)) != sizeof(pid)) _exit(1);
+    while (true) pause();
+  }
+  close(pipe_fds[1]);
+  pid_t orphan = -1;
+  ASSERT_EQ(read(pipe_fds[0], &orphan, sizeof(orphan)),
+            static_cast<ssize_t>(sizeof(orphan)));
+  close(pipe_fds[0]);
+  ASSERT_GT(orphan, 0);
+  // Kill the parent once the child's trap is in place.
+  for (int i = 0; i < 6000 && TailOfFile(log, 1) != "ready"; ++i) {
+    usleep(10000);
+  }
+  kill(parent, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(parent, &status, 0), parent);
+  // The orphan is no child of this process: watch its log instead.
+  for (int i = 0; i < 6000 && TailOfFile(log, 1) != "got-term"; ++i) {
+    usleep(10000);
+  }
+  const bool signalled = TailOfFile(log, 1) == "got-term";
+  if (!signalled) kill(orphan, SIGKILL);
+  EXPECT_TRUE(signalled) << TailOfFile(log, 5);
 }
 
 TEST(TailOfFileTest, KeepsTheLastLines) {
