@@ -6,6 +6,7 @@ add_executable(ponder main.cc
   experiment_flags.cc
   learner_command.cc
   out_flag.cc
+  resume_flag.cc
   probe_command.cc
   env_flags.cc
   flag_values.cc

@@ -1,24 +1,36 @@
 // `ponder run`: one experiment, a learner and --actors actors on loopback,
-// with live progress and the summary at the end (experiment/run_launcher.h).
+// with live progress and the summary at the end (experiment/run_launcher.h);
+// --resume continues one that stopped unfinished. Exits 0 only if the run
+// finished, 130 if interrupted, 2 for bad flags, 1 otherwise.
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "cli/experiment_flags.h"
+#include "cli/flag_values.h"
 #include "cli/out_flag.h"
+#include "cli/resume_flag.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/progress_view.h"
 #include "experiment/run_launcher.h"
 #include "rundir/run_reader.h"
+
+ABSL_FLAG(int, restart_actors, 0,
+          "How often each actor's place may get a new actor, with the same "
+          "name and flags, after one failed. A failed actor never stops the "
+          "run; only when every one has failed with no restart left is the "
+          "learner stopped.");
 
 namespace ponder::cli {
 namespace {
@@ -44,15 +56,72 @@ absl::Status CheckFreshRunDir(const std::string& dir) {
   return absl::OkStatus();
 }
 
+// The configuration the run in `dir` had, for --resume: refused if the run
+// finished, still runs, or a flag on the command line disagrees with it.
+absl::StatusOr<ExperimentConfig> ResumedConfig(const std::string& dir) {
+  if (dir.empty()) {
+    return absl::InvalidArgumentError(
+        "--resume needs --out naming the run directory to continue");
+  }
+  absl::StatusOr<ExperimentConfig> ran = ReadRunConfig(dir);
+  if (!ran.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--resume: --out=", dir,
+                     " holds no run to continue: ", ran.status().message()));
+  }
+  const RunLiveness liveness = RunLivenessNow(dir);
+  if (liveness.liveness == Liveness::kFinished) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "--resume: the run in ", dir,
+        " has finished; there is nothing to continue (summary.json)"));
+  }
+  if (liveness.liveness == Liveness::kLive) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("--resume: the run in ", dir, " is still running (",
+                     liveness.reason, "); stop it first"));
+  }
+  // A flag may repeat the run's setting; one that changes it would make the
+  // run's two parts two experiments.
+  const SettingTexts given = ExperimentFlagTexts();
+  std::vector<std::string> conflicts;
+  const SettingTexts ran_texts = ToSettingTexts(*ran);
+  for (std::string_view flag : ExperimentFlagNames()) {
+    const std::string name(flag);
+    if (!FlagGivenOnCommandLine(name)) continue;
+    SettingTexts texts = ran_texts;
+    texts[name] = given.at(name);
+    absl::StatusOr<ExperimentConfig> changed = CheckedExperimentConfig(texts);
+    if (!changed.ok() || !(*changed == *ran)) {
+      conflicts.push_back(absl::StrCat("--", name, "=", given.at(name),
+                                       " (the run has ", ran_texts.at(name),
+                                       ")"));
+    }
+  }
+  if (!conflicts.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--resume continues the run in ", dir,
+        " with the configuration it has; these flags disagree with it: ",
+        absl::StrJoin(conflicts, ", "), ". Drop them"));
+  }
+  return ran;
+}
+
 int RunMain(const std::vector<char*>& args) {
   if (!args.empty()) {
     std::fprintf(stderr, "ponder run: unexpected argument '%s'\n", args[0]);
     return 2;
   }
-  absl::StatusOr<ExperimentConfig> config = ExperimentConfigFromFlags();
-  absl::Status valid = config.status();
   const std::string out = absl::GetFlag(FLAGS_out);
-  if (valid.ok()) valid = CheckFreshRunDir(out);
+  const bool resume = absl::GetFlag(FLAGS_resume);
+  absl::StatusOr<ExperimentConfig> config =
+      resume ? ResumedConfig(out) : ExperimentConfigFromFlags();
+  absl::Status valid = config.status();
+  if (valid.ok() && !resume) valid = CheckFreshRunDir(out);
+  const int restart_actors = absl::GetFlag(FLAGS_restart_actors);
+  if (valid.ok() && restart_actors < 0) {
+    valid = absl::InvalidArgumentError(absl::StrCat(
+        "--restart_actors must be at least 0, got ", restart_actors));
+  }
   if (!valid.ok()) {
     std::fprintf(stderr, "ponder run: %s\n",
                  std::string(valid.message()).c_str());
@@ -63,6 +132,8 @@ int RunMain(const std::vector<char*>& args) {
   options.out_dir = out;
   options.config = *config;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
+  options.restart_actors = restart_actors;
+  options.resume = resume;
   absl::StatusOr<RunOutcome> outcome = LaunchRun(options);
   if (!outcome.ok()) {
     std::fprintf(stderr, "ponder run: %s\n",
@@ -80,7 +151,17 @@ int RunMain(const std::vector<char*>& args) {
       "run directory: %s (episodes.csv, learner.csv, budget.json, "
       "summary.json, logs/)\n",
       out.c_str());
-  return outcome->interrupted ? 130 : 0;
+  if (outcome->interrupted) return 130;
+  if (!summary->finished) {
+    std::fflush(stdout);
+    std::fprintf(stderr,
+                 "ponder run: the run did not finish: the learner was stopped "
+                 "before the budget was spent (see %s/logs/learner.log); "
+                 "`ponder run --resume --out=%s` continues it\n",
+                 out.c_str(), out.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -88,7 +169,7 @@ int RunMain(const std::vector<char*>& args) {
 extern const Subcommand kRunCommand = {
     .name = "run",
     .summary = "run one experiment: a learner and actors on this machine",
-    .flags = ExperimentFlagNames({"out"}),
+    .flags = ExperimentFlagNames({"out", "resume", "restart_actors"}),
     .run = RunMain,
 };
 

@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <system_error>
@@ -55,15 +56,84 @@ class ProgressDisplay {
   std::optional<proto::RunState> last_state_;
 };
 
-absl::Status ChildFailed(ChildProcess& child, int code) {
-  return absl::InternalError(absl::StrCat(
-      child.name(), " exited with code ", code, "; last lines of ",
-      child.log_path(), ":\n", TailOfFile(child.log_path(), kLogTailLines)));
+// "code 3", or "code 137 (killed by signal 9: Killed)".
+std::string ExitDescription(int code) {
+  if (code <= 128) return absl::StrCat("code ", code);
+  return absl::StrCat("code ", code, " (killed by signal ", code - 128, ": ",
+                      strsignal(code - 128), ")");
 }
 
-void StopAll(std::vector<ChildProcess>& children, double grace_s) {
-  for (ChildProcess& child : children) child.Signal(SIGTERM);
-  for (ChildProcess& child : children) child.Stop(grace_s);
+std::string ExitWithLog(const ChildProcess& child, int code) {
+  return absl::StrCat(child.name(), " exited with ", ExitDescription(code),
+                      "; last lines of ", child.log_path(), ":\n",
+                      TailOfFile(child.log_path(), kLogTailLines));
+}
+
+absl::Status ChildFailed(const ChildProcess& child, int code) {
+  return absl::InternalError(ExitWithLog(child, code));
+}
+
+// One of config.actors places for an actor: the process that holds it now,
+// and how often one was started again in it.
+struct ActorSlot {
+  std::string name;  // actor-i, the same for every process in the slot
+  std::vector<std::string> argv;
+  std::optional<ChildProcess> process;
+  int restarts = 0;
+  bool given_up = false;  // failed with no restart left
+};
+
+absl::Status StartActor(ActorSlot& slot, const RunDirectory& run) {
+  PONDER_ASSIGN_OR_RETURN(ChildProcess process,
+                          ChildProcess::Spawn({.argv = slot.argv,
+                                               .log_path = run.log(slot.name),
+                                               .name = slot.name}));
+  slot.process = std::move(process);
+  return absl::OkStatus();
+}
+
+void StopActors(std::vector<ActorSlot>& slots, double grace_s) {
+  for (ActorSlot& slot : slots) {
+    if (slot.process.has_value()) slot.process->Signal(SIGTERM);
+  }
+  for (ActorSlot& slot : slots) {
+    if (slot.process.has_value()) slot.process->Stop(grace_s);
+  }
+}
+
+// An actor that failed is reported with its log, and started again in its
+// slot while restarts are left; the others go on either way. True while some
+// actor still runs or will be restarted.
+bool TendActors(std::vector<ActorSlot>& slots, const RunLaunchOptions& options,
+                const RunDirectory& run, ProgressDisplay& display) {
+  bool any_left = false;
+  for (ActorSlot& slot : slots) {
+    if (slot.given_up) continue;
+    std::optional<int> code = slot.process->Poll();
+    // One that ended cleanly was told to by the learner, which is ending.
+    if (!code.has_value() || *code == 0) {
+      any_left = true;
+      continue;
+    }
+    display.Say(ExitWithLog(*slot.process, *code));
+    if (slot.restarts < options.restart_actors) {
+      ++slot.restarts;
+      display.Say(absl::StrCat("restarting ", slot.name, " (restart ",
+                               slot.restarts, " of ", options.restart_actors,
+                               ")"));
+      const absl::Status started = StartActor(slot, run);
+      if (started.ok()) {
+        any_left = true;
+        continue;
+      }
+      display.Say(std::string(started.message()));
+    }
+    slot.given_up = true;
+    display.Say(absl::StrCat(slot.name, " is not restarted (--restart_actors=",
+                             options.restart_actors,
+                             "); the run goes on without it"));
+  }
+  return any_left;
 }
 
 // The endpoint the learner bound, once it has written it to out_dir/endpoint;
@@ -121,6 +191,7 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
   std::vector<std::string> learner_argv = {options.binary, "learner",
                                            "--bind=tcp://127.0.0.1:*",
                                            "--out=" + options.out_dir};
+  if (options.resume) learner_argv.push_back("--resume");
   learner_argv.insert(learner_argv.end(), experiment_args.begin(),
                       experiment_args.end());
   PONDER_ASSIGN_OR_RETURN(ChildProcess learner,
@@ -138,64 +209,67 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     return RunOutcome{.interrupted = true};
   }
   const std::string endpoint = **std::move(published);
-  std::vector<ChildProcess> actors;
+  std::vector<ActorSlot> actors(actor_count);
   for (int i = 0; i < actor_count; ++i) {
-    const std::string name = absl::StrCat("actor-", i);
-    std::vector<std::string> argv = {options.binary, "actor",
-                                     "--connect=" + endpoint,
-                                     "--actor_name=" + name};
-    argv.insert(argv.end(), experiment_args.begin(), experiment_args.end());
-    absl::StatusOr<ChildProcess> actor = ChildProcess::Spawn(
-        {.argv = argv, .log_path = run.log(name), .name = name});
-    if (!actor.ok()) {
+    ActorSlot& slot = actors[i];
+    slot.name = absl::StrCat("actor-", i);
+    slot.argv = {options.binary, "actor", "--connect=" + endpoint,
+                 "--actor_name=" + slot.name};
+    slot.argv.insert(slot.argv.end(), experiment_args.begin(),
+                     experiment_args.end());
+    if (absl::Status started = StartActor(slot, run); !started.ok()) {
       learner.Stop(options.learner_report_grace_s);
-      StopAll(actors, 1.0);
-      return actor.status();
+      StopActors(actors, 1.0);
+      return started;
     }
-    actors.push_back(*std::move(actor));
   }
 
   ProgressDisplay display(options);
-  display.Say(absl::StrCat("run ", options.out_dir, ": learner on ", endpoint,
-                           ", ", actor_count, " actor(s); logs in ", logs));
+  display.Say(absl::StrCat(options.resume ? "resuming run " : "run ",
+                           options.out_dir, ": learner on ", endpoint, ", ",
+                           actor_count, " actor(s); logs in ", logs));
   const auto poll = std::chrono::duration<double>(options.poll_every_s);
   while (true) {
     display.Update();
     if (InterruptRequested()) {
       display.Say("interrupted: asking the learner to write its report");
       learner.Stop(options.learner_report_grace_s);
-      StopAll(actors, 1.0);
+      StopActors(actors, 1.0);
       return RunOutcome{.interrupted = true};
     }
     if (std::optional<int> code = learner.Poll(); code.has_value()) {
       if (*code != 0) {
-        StopAll(actors, 1.0);
+        StopActors(actors, 1.0);
         display.Close();
         return ChildFailed(learner, *code);
       }
-      for (ChildProcess& actor : actors) {
-        actor.WaitFor(options.actor_exit_grace_s);
+      for (ActorSlot& slot : actors) {
+        if (slot.process.has_value()) {
+          slot.process->WaitFor(options.actor_exit_grace_s);
+        }
       }
-      for (ChildProcess& actor : actors) {
-        const int actor_code = actor.Stop(1.0);
+      for (ActorSlot& slot : actors) {
+        if (slot.given_up) continue;
+        const int actor_code = slot.process->Stop(1.0);
         if (actor_code != 0) {
-          display.Say(absl::StrCat("note: ", actor.name(), " exited with code ",
-                                   actor_code, " after the learner finished (",
-                                   actor.log_path(), ")"));
+          display.Say(absl::StrCat(
+              "note: ", slot.name, " exited with ", ExitDescription(actor_code),
+              " after the learner finished (", slot.process->log_path(), ")"));
         }
       }
       display.Update();
       display.Close();
       return RunOutcome{};
     }
-    for (ChildProcess& actor : actors) {
-      std::optional<int> code = actor.Poll();
-      if (code.has_value() && *code != 0) {
-        learner.Stop(options.learner_report_grace_s);
-        StopAll(actors, 1.0);
-        display.Close();
-        return ChildFailed(actor, *code);
-      }
+    if (!TendActors(actors, options, run, display)) {
+      display.Say(
+          "every actor has failed and none is left to restart: asking the "
+          "learner to write its report");
+      learner.Stop(options.learner_report_grace_s);
+      display.Close();
+      return absl::UnavailableError(absl::StrCat(
+          "every one of the ", actor_count, " actor(s) failed (see above and ",
+          logs, "); the learner was stopped before the budget was spent"));
     }
     std::this_thread::sleep_for(poll);
   }

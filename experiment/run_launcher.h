@@ -17,10 +17,19 @@
 // never race for one.
 //
 // If the learner exits or publishes no endpoint within endpoint_timeout_s,
-// or a child fails later, the others are stopped (the learner with SIGTERM
-// first, so it writes what it recorded) and the error names the child and
-// quotes the tail of its log. On SIGINT/SIGTERM (see interrupt.h) the learner
-// gets SIGTERM and writes its report, then the actors are stopped.
+// or fails later, the actors are stopped and the error names it and quotes
+// the tail of its log. An actor that fails never stops the run: the display
+// says which one and quotes its log, and it is started again, with the same
+// name and arguments (the learner gives it the slot it left), up to
+// restart_actors times per slot. Only when every actor has failed with no
+// restart left is the learner stopped (SIGTERM, so it writes what it
+// recorded) and an error returned. On SIGINT/SIGTERM (see interrupt.h) the
+// learner gets SIGTERM and writes its report, then the actors are stopped.
+//
+// With `resume`, out_dir holds a run that stopped unfinished: the learner
+// gets --resume and continues it from its last checkpoint (the caller checks
+// that the run is neither finished nor live, and passes the configuration
+// it ran with, rundir/run_reader.h), and every log is appended to.
 #ifndef PONDER_EXPERIMENT_RUN_LAUNCHER_H_
 #define PONDER_EXPERIMENT_RUN_LAUNCHER_H_
 
@@ -50,6 +59,10 @@ struct RunLaunchOptions {
   double actor_exit_grace_s = 5.0;
   // How long the learner gets after SIGTERM to write its report.
   double learner_report_grace_s = 10.0;
+  // How often each actor slot may get a new actor after one failed (>= 0).
+  int restart_actors = 0;
+  // Continue the run in out_dir rather than start one.
+  bool resume = false;
 };
 
 struct RunOutcome {

@@ -36,6 +36,7 @@ TEST(RunCliTest, BadFlagsAreRefusedBeforeAnythingStarts) {
       {{"--schedule=sometimes"}, "--schedule must be sync, async or auto"},
       {{"--time_limit=long"}, "--time_limit must be an integer"},
       {{"--hidden_layers=0"}, "--hidden_layers must be >= 1"},
+      {{"--restart_actors=-1"}, "--restart_actors must be at least 0"},
   };
   for (const auto& [flags, expected] : cases) {
     std::vector<std::string> args = {"run", "--out=" + out};
