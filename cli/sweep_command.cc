@@ -26,6 +26,7 @@
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
+#include "experiment/sweep_lock.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
 #include "experiment/sweep_spec.h"
@@ -165,33 +166,48 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
       cores));
 }
 
-// A new sweep directory, or one this sweep's settings have run in before.
-absl::Status PrepareSweepDir(const std::string& dir, const SweepSpec& spec) {
+// Whether `dir` holds nothing but, perhaps, the lock of a sweep that was
+// stopped before it wrote sweep.json.
+bool EmptyButLock(const std::string& dir) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    if (entry.path().filename() != kSweepLockFile) return false;
+  }
+  return !error;
+}
+
+// A new sweep directory, or one this sweep's settings have run in before,
+// locked for this process's lifetime.
+absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
+                                          const SweepSpec& spec) {
   if (dir.empty()) {
     return absl::InvalidArgumentError(
         "--out must name the sweep directory, e.g. --out=sweeps/cartpole");
   }
-  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
-  if (stored.ok()) {
-    PONDER_RETURN_IF_ERROR(CheckSameSettings(*stored, spec));
-  } else if (!absl::IsNotFound(stored.status())) {
-    return stored.status();
-  } else {
-    std::error_code error;
-    if (std::filesystem::exists(dir, error) &&
-        !std::filesystem::is_empty(dir, error)) {
+  std::error_code error;
+  if (std::filesystem::exists(dir, error)) {
+    if (!EmptyButLock(dir) && absl::IsNotFound(ReadSweepSpec(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
           "--out=", dir,
           " exists, is not empty and holds no sweep.json: not a sweep "
           "directory; choose another --out"));
     }
+  } else {
     std::filesystem::create_directories(dir, error);
     if (error) {
       return absl::InternalError(
           absl::StrCat("cannot create ", dir, ": ", error.message()));
     }
   }
-  return WriteSweepSpec(dir, spec);
+  PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
+  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  if (stored.ok()) {
+    PONDER_RETURN_IF_ERROR(CheckSameSettings(*stored, spec));
+  } else if (!absl::IsNotFound(stored.status())) {
+    return stored.status();
+  }
+  PONDER_RETURN_IF_ERROR(WriteSweepSpec(dir, spec));
+  return lock;
 }
 
 absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
@@ -230,10 +246,9 @@ int SweepMain(const std::vector<char*>& args) {
   absl::StatusOr<std::string> fairness = FairnessNote(*parallel, sweep->base);
   if (!fairness.ok()) return Fail(fairness.status(), 2);
   const std::string dir = absl::GetFlag(FLAGS_out);
-  if (absl::Status prepared = PrepareSweepDir(dir, sweep->spec);
-      !prepared.ok()) {
-    return Fail(prepared, 2);
-  }
+  // Held until this process ends: one sweep at a time in a directory.
+  absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep->spec);
+  if (!lock.ok()) return Fail(lock.status(), 2);
   std::printf("%s\n", fairness->c_str());
 
   InstallInterruptHandler();

@@ -26,6 +26,7 @@ add_library(ponder_experiment
   progress_view.cc
   status_line.cc
   run_launcher.cc
+  sweep_lock.cc
   sweep_report.cc
   sweep_runner.cc
   sweep_spec.cc

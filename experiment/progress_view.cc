@@ -46,6 +46,21 @@ std::string FormatProgressLine(const RunProgress& progress, int bar_width) {
   return line;
 }
 
+std::string FormatRunStanding(const RunLiveness& liveness) {
+  switch (liveness.liveness) {
+    case Liveness::kNotStarted:
+      return "starting";
+    case Liveness::kLive:
+      return absl::StrFormat("%.0f/%g s", liveness.progress->time_s,
+                             liveness.progress->budget_s);
+    case Liveness::kFinished:
+      return "finished";
+    case Liveness::kDead:
+      break;
+  }
+  return absl::StrCat("dead: ", liveness.reason);
+}
+
 std::string FormatRunSummary(const RunSummary& s) {
   return absl::StrFormat(
       "%s n_mcts=%d seed=%d (%s, %g s %s budget): %s\n"

@@ -8,6 +8,7 @@
 #include <deque>
 #include <filesystem>
 #include <numeric>
+#include <set>
 #include <system_error>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
+#include "experiment/progress_view.h"
 #include "experiment/status_line.h"
 #include "rundir/run_reader.h"
 
@@ -45,13 +47,6 @@ struct ActiveRun {
   ChildProcess child;
   double started = 0.0;
 };
-
-// "12.3/20 s" from the run's progress.json, or "starting".
-std::string RunPosition(const std::string& dir) {
-  absl::StatusOr<RunProgress> progress = ReadRunProgress(dir);
-  if (!progress.ok()) return "starting";
-  return absl::StrFormat("%.0f/%g s", progress->time_s, progress->budget_s);
-}
 
 }  // namespace
 
@@ -88,10 +83,8 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
 
   std::vector<ActiveRun> active;
   std::vector<double> durations;
-  auto start_next = [&]() -> absl::Status {
-    SweepRun run = pending.front();
-    pending.pop_front();
-    const std::string dir = options.out_dir + "/runs/" + run.Name();
+  auto start = [&](const SweepRun& run,
+                   const std::string& dir) -> absl::Status {
     std::error_code remove_error;
     std::filesystem::remove_all(dir, remove_error);  // an unfinished attempt
     if (remove_error) {
@@ -111,6 +104,33 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
     active.push_back({run, dir, std::move(child), MonotonicSeconds()});
     return absl::OkStatus();
   };
+  // A run whose learner is still live (one of a sweep that was killed,
+  // writing its report) keeps its place in the queue until it ends: two
+  // learners never write one directory.
+  std::set<std::string> said_live;
+  auto start_ready = [&]() -> absl::Status {
+    for (size_t left = pending.size();
+         left > 0 && static_cast<int>(active.size()) < options.parallel;
+         --left) {
+      SweepRun run = pending.front();
+      pending.pop_front();
+      const std::string dir = options.out_dir + "/runs/" + run.Name();
+      const RunLiveness liveness = RunLivenessNow(dir);
+      if (liveness.liveness == Liveness::kFinished) {
+        ++report.skipped;
+      } else if (liveness.liveness == Liveness::kLive) {
+        if (said_live.insert(run.Name()).second) {
+          display.Say(absl::StrCat(run.Name(), ": its run is still live (",
+                                   liveness.reason,
+                                   "); it is redone once that ends"));
+        }
+        pending.push_back(run);
+      } else {
+        PONDER_RETURN_IF_ERROR(start(run, dir));
+      }
+    }
+    return absl::OkStatus();
+  };
 
   while (!pending.empty() || !active.empty()) {
     if (InterruptRequested()) {
@@ -122,10 +142,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
       report.interrupted = true;
       return report;
     }
-    while (!pending.empty() &&
-           static_cast<int>(active.size()) < options.parallel) {
-      PONDER_RETURN_IF_ERROR(start_next());
-    }
+    PONDER_RETURN_IF_ERROR(start_ready());
     for (auto it = active.begin(); it != active.end();) {
       std::optional<int> code = it->child.Poll();
       if (!code.has_value()) {
@@ -154,8 +171,8 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
     std::vector<std::string> running;
     for (const ActiveRun& a : active) {
       work_left += std::max(0.0, expected - (MonotonicSeconds() - a.started));
-      running.push_back(
-          absl::StrCat(a.run.Name(), " (", RunPosition(a.dir), ")"));
+      running.push_back(absl::StrCat(
+          a.run.Name(), " (", FormatRunStanding(RunLivenessNow(a.dir)), ")"));
     }
     const int done = report.skipped + report.finished +
                      static_cast<int>(report.failures.size());

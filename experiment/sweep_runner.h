@@ -13,8 +13,13 @@
 // its own output (plain progress lines and its summary) to
 // out_dir/logs/<r.Name()>.log. A run counts as done iff its summary.json
 // says finished; any other folder left by an earlier invocation is cleared
-// and the run redone. A failed run does not stop the sweep: it is reported
-// and redone by the next invocation.
+// and the run redone from the start (not resumed: a rerun of the same seed
+// is the same run, where a resumed one would join two processes' halves),
+// but only once its learner's heartbeat says it is no longer live
+// (rundir/run_reader.h): the learner of a sweep killed a moment ago may
+// still be writing its report. A failed run does not stop the sweep: it is
+// reported and redone by the next invocation. The caller holds the sweep's
+// lock (sweep_lock.h), so no other sweep works in out_dir meanwhile.
 // On SIGINT/SIGTERM the running children get SIGINT (they stop cleanly and
 // keep what they recorded) and RunSweep returns with `interrupted` set.
 #ifndef PONDER_EXPERIMENT_SWEEP_RUNNER_H_

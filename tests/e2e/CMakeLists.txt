@@ -10,8 +10,12 @@ ponder_test(rollout_cli_test rollout_cli_test.cc
 ponder_test(run_cli_test run_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   RUNS_PONDER)
-# `ponder run` when its parts are killed.
+# `ponder run` and `sweep` when their parts are killed.
 ponder_test(run_crash_test run_crash_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  ponder_testing_processes absl::strings absl::time
+  RUNS_PONDER)
+ponder_test(sweep_crash_test sweep_crash_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   ponder_testing_processes absl::strings absl::time
   RUNS_PONDER)

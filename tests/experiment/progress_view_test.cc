@@ -62,6 +62,22 @@ TEST(ProgressViewTest, SummarySaysWhetherTheRunFinished) {
   EXPECT_THAT(FormatRunSummary(summary), HasSubstr("n/a"));
 }
 
+TEST(ProgressViewTest, ADeadRunReadsAsDeadNotRunning) {
+  RunProgress progress;
+  progress.state = proto::RUN_STATE_RUNNING;
+  progress.time_s = 12.4;
+  progress.budget_s = 20;
+  RunLiveness liveness;
+  liveness.liveness = Liveness::kLive;
+  liveness.progress = progress;
+  EXPECT_EQ(FormatRunStanding(liveness), "12/20 s");
+  liveness.liveness = Liveness::kDead;
+  liveness.reason = "its learner (pid 7) is no longer running";
+  EXPECT_EQ(FormatRunStanding(liveness),
+            "dead: its learner (pid 7) is no longer running");
+  EXPECT_EQ(FormatRunStanding(RunLiveness()), "starting");
+}
+
 TEST(ProgressBarTest, FillsInProportionAndClamps) {
   EXPECT_EQ(ProgressBar(0.0, 4), "[....]");
   EXPECT_EQ(ProgressBar(0.5, 4), "[##..]");

@@ -1,0 +1,68 @@
+// One SweepLock per sweep directory at a time, released when it is
+// destroyed, and never held by a child the holder started.
+#include "experiment/sweep_lock.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "absl/strings/str_cat.h"
+#include "common/file_util.h"
+#include "experiment/child_process.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace ponder {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/sweep_lock_test/" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(SweepLockTest, ASecondLockIsRefusedNamingTheHolder) {
+  const std::string dir = FreshDir("second");
+  absl::StatusOr<SweepLock> first = SweepLock::Acquire(dir);
+  ASSERT_TRUE(first.ok()) << first.status();
+  EXPECT_EQ(ReadFile(dir + "/sweep.lock").value_or(""),
+            absl::StrCat(getpid(), "\n"));
+  // flock locks belong to the open file, so even this process is refused.
+  absl::StatusOr<SweepLock> second = SweepLock::Acquire(dir);
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(second.status().message(),
+              HasSubstr(absl::StrCat("pid ", getpid())));
+  EXPECT_THAT(second.status().message(), HasSubstr(dir));
+}
+
+TEST(SweepLockTest, ReleasedWhenDestroyedEvenWhileItsChildrenRun) {
+  const std::string dir = FreshDir("released");
+  std::optional<ChildProcess> child;
+  {
+    absl::StatusOr<SweepLock> lock = SweepLock::Acquire(dir);
+    ASSERT_TRUE(lock.ok()) << lock.status();
+    absl::StatusOr<ChildProcess> sleeper =
+        ChildProcess::Spawn({.argv = {"/bin/sleep", "100"},
+                             .log_path = dir + "/sleep.log",
+                             .name = "sleeper"});
+    ASSERT_TRUE(sleeper.ok()) << sleeper.status();
+    child = *std::move(sleeper);
+  }
+  absl::StatusOr<SweepLock> again = SweepLock::Acquire(dir);
+  EXPECT_TRUE(again.ok()) << again.status();
+  child->Stop(5.0);
+}
+
+TEST(SweepLockTest, AMissingDirectoryIsAnErrorNamingIt) {
+  absl::StatusOr<SweepLock> lock = SweepLock::Acquire("/nonexistent/sweep");
+  ASSERT_FALSE(lock.ok());
+  EXPECT_THAT(lock.status().message(), HasSubstr("/nonexistent/sweep"));
+}
+
+}  // namespace
+}  // namespace ponder
