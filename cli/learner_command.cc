@@ -9,6 +9,7 @@
 #include "absl/status/status.h"
 #include "cli/experiment_flags.h"
 #include "cli/out_flag.h"
+#include "cli/resume_flag.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
@@ -18,11 +19,6 @@ ABSL_FLAG(std::string, bind, "tcp://*:5555",
           "it. A port of * lets the system pick one; the endpoint bound is "
           "written to --out's endpoint file.");
 
-ABSL_FLAG(bool, resume, false,
-          "Continue the run in --out from its last resume point (written at "
-          "every checkpoint and when the learner is stopped); without a run "
-          "there, start it. Without --resume a directory holding a run is "
-          "refused. The settings must be the run's own.");
 
 namespace ponder::cli {
 namespace {

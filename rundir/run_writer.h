@@ -44,6 +44,8 @@ class RunWriter {
   // Rows in episodes.csv and learner.csv, for a resume point.
   int64_t episode_rows() const { return episode_rows_; }
   int64_t learner_rows() const { return learner_rows_; }
+  // With its heartbeat: the time, this process's pid and host name in place
+  // of whatever `progress` holds there.
   absl::Status WriteProgress(const RunProgress& progress);
   absl::Status WriteSummary(const RunSummary& summary);
   absl::Status WriteBudget(const BudgetReport& budget);
@@ -62,7 +64,8 @@ class RunWriter {
         episodes_(episodes),
         learner_(learner),
         episode_rows_(episode_rows),
-        learner_rows_(learner_rows) {}
+        learner_rows_(learner_rows),
+        host_(ThisHost()) {}
   absl::Status AppendLine(FILE* file, const std::string& line);
 
   RunDirectory directory_;
@@ -70,6 +73,7 @@ class RunWriter {
   FILE* learner_;
   int64_t episode_rows_;
   int64_t learner_rows_;
+  std::string host_;
 };
 
 }  // namespace ponder
