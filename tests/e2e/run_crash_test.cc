@@ -218,10 +218,7 @@ TEST(RunCrashTest, ResumeRefusesWhatItCannotContinue) {
   EXPECT_THAT(agrees.output, Not(HasSubstr("disagree")));
 }
 
-// Enabled by the lead once `ponder learner --resume` exists (the learner
-// side of the contract: it continues DIR from config.json and its last
-// checkpoint). Until then the learner refuses --resume as an unknown flag.
-TEST(RunCrashTest, DISABLED_ResumeContinuesAStoppedRunToTheEnd) {
+TEST(RunCrashTest, ResumeContinuesAStoppedRunToTheEnd) {
   const std::string dir = FreshDir("resume_continue");
   const std::string out = dir + "/run";
   absl::StatusOr<ChildProcess> run =
