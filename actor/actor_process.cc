@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
@@ -52,9 +54,9 @@ class ActorSession {
   absl::Status AwaitStart();
   absl::Status PlayEpisodes();
   // The episode's message: its samples, summary and diagnostics.
-  proto::Envelope EncodeEpisode(const EpisodeResult& result,
-                                const EpisodeDiagnostics& diagnostics,
-                                int64_t episode, const OperationCounts& before);
+  std::vector<proto::Envelope> EncodeEpisode(
+      const EpisodeResult& result, const EpisodeDiagnostics& diagnostics,
+      int64_t episode, const OperationCounts& before);
   void Finish();
 
   absl::Status ApplyNewestWeights();
@@ -191,10 +193,10 @@ bool ActorSession::ShouldStop() {
   return Stopping();
 }
 
-proto::Envelope ActorSession::EncodeEpisode(
+std::vector<proto::Envelope> ActorSession::EncodeEpisode(
     const EpisodeResult& result, const EpisodeDiagnostics& diagnostics,
     int64_t episode, const OperationCounts& before) {
-  SampleBatchBuilder builder({.sequence = next_sequence_++,
+  SampleBatchBuilder builder({.sequence = next_sequence_,
                               .episode = episode,
                               .actor_index = link_->welcome().actor_index(),
                               .weights_version = *held_version_});
@@ -217,7 +219,14 @@ proto::Envelope ActorSession::EncodeEpisode(
         static_cast<double>(after.path_steps - before.path_steps) /
         static_cast<double>(after.traces - before.traces));
   }
-  return builder.Finish(after);
+  const int part_samples =
+      options_.max_part_samples > 0
+          ? std::min(options_.max_part_samples, shape_.max_part_samples)
+          : shape_.max_part_samples;
+  std::vector<proto::Envelope> parts =
+      builder.FinishInParts(after, part_samples);
+  next_sequence_ += parts.size();
+  return parts;
 }
 
 absl::Status ActorSession::PlayEpisodes() {
@@ -259,9 +268,10 @@ absl::Status ActorSession::PlayEpisodes() {
     if (config_.value_target == ValueTarget::kReturn && result->finished) {
       UseReturnsAsValueTargets(&result->steps);
     }
-    PONDER_RETURN_IF_ERROR(
-        link_->SendBatch(EncodeEpisode(*result, diagnostics, episode, before),
-                         ModeledSeconds()));
+    for (const proto::Envelope& part :
+         EncodeEpisode(*result, diagnostics, episode, before)) {
+      PONDER_RETURN_IF_ERROR(link_->SendBatch(part, ModeledSeconds()));
+    }
     total_steps += static_cast<int64_t>(result->steps.size());
     if (!result->finished) break;
   }

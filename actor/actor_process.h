@@ -30,8 +30,12 @@ struct ActorOptions {
   std::string name;                  // empty: hostname-pid
   double connect_timeout_s = 120.0;  // waiting for a learner to answer
   double learner_timeout_s = 30.0;   // silence that counts as a lost learner
-  int max_unacked_batches = 4;       // episodes in flight before waiting
-  double poll_every_s = 0.005;       // inbox checks during the search
+  int max_unacked_batches = 4;       // batches in flight before waiting
+  // Samples per SampleBatch; 0: as many as one message holds
+  // (WireShape::max_part_samples). Not a flag: tests lower it to send an
+  // episode in several parts.
+  int max_part_samples = 0;
+  double poll_every_s = 0.005;  // inbox checks during the search
   // Ledger reports while playing: frequent under a CPU budget, which the
   // learner sums from them.
   double report_every_wall_s = 1.0;

@@ -105,8 +105,8 @@ absl::Status LearnerLink::Handle(const RawMessage& raw) {
                       : absl::InvalidArgumentError("message of several frames");
   if (!envelope.ok()) {
     ++bad_messages_;
-    Log(who_,
-        absl::StrCat("dropped a bad message: ", envelope.status().message()));
+    bad_message_log_.Record(who_, absl::StrCat("dropped a bad message: ",
+                                               envelope.status().message()));
     return absl::OkStatus();
   }
   last_heard_ = clock_->WallSeconds();

@@ -24,6 +24,7 @@
 #include "common/experiment_config.h"
 #include "common/global_budget.h"
 #include "common/operation_counts.h"
+#include "common/rate_limited_log.h"
 #include "common/time_ledger.h"
 #include "costs/cost_profile.h"
 #include "proto/ponder.pb.h"
@@ -106,6 +107,7 @@ class LearnerLink {
   // Unacknowledged batches -> this actor's modeled seconds when sent.
   std::map<uint64_t, double> unacked_;
   int64_t bad_messages_ = 0;
+  RateLimitedLog bad_message_log_{clock_};
   double last_heard_ = 0.0;
   double last_ping_ = 0.0;
 };

@@ -8,6 +8,7 @@ add_library(ponder_common
   interrupt.cc
   json.cc
   log.cc
+  rate_limited_log.cc
   shortest_decimal.cc
   time_ledger.cc
 )

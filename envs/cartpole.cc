@@ -83,9 +83,18 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeCartPole(
 
 absl::StatusOr<EnvSpec> DescribeCartPole(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(const CartPoleOptions options, OptionsFrom(config));
-  return EnvSpec{.observation_size = CartPole::kObservationSize,
-                 .num_actions = CartPole::kNumActions,
-                 .max_episode_steps = options.time_limit};
+  // gym's observation space: twice the termination thresholds for x and
+  // theta (a sample's state is one before termination), free velocities.
+  const Interval free;
+  return EnvSpec{
+      .observation_size = CartPole::kObservationSize,
+      .num_actions = CartPole::kNumActions,
+      .max_episode_steps = options.time_limit,
+      .observation_bounds = {{-2 * kXThreshold, 2 * kXThreshold},
+                             free,
+                             {-2 * kThetaThreshold, 2 * kThetaThreshold},
+                             free},
+      .reward = {1.0, 1.0}};
 }
 
 }  // namespace ponder

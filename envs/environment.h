@@ -17,6 +17,7 @@
 #define PONDER_ENVS_ENVIRONMENT_H_
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -66,13 +67,28 @@ struct NamedValue {
   double value;
 };
 
-// An environment's sizes, as DescribeEnvironment (envs/registry.h) tells them
-// from a configuration without building it: what sizes the network and the
-// messages between actor and learner.
+// A closed range of values; an infinite end means that side is unbounded.
+struct Interval {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+
+  bool Contains(double value) const { return value >= low && value <= high; }
+  bool operator==(const Interval&) const = default;
+};
+
+// An environment's sizes and ranges, as DescribeEnvironment (envs/registry.h)
+// tells them from a configuration without building it: what sizes the
+// network and the messages between actor and learner, and what the learner
+// may believe of an actor's samples (transport/wire_shape.h).
 struct EnvSpec {
   int observation_size = 0;
   int num_actions = 0;
   int max_episode_steps = 0;  // the time_limit() of the environment built
+  // Exact bounds of what honest play observes and earns, without rounding
+  // slack: one interval per observation value (the original's observation
+  // space) and one for a single step's reward.
+  std::vector<Interval> observation_bounds;
+  Interval reward;
 
   bool operator==(const EnvSpec&) const = default;
 };

@@ -18,6 +18,8 @@ constexpr double kGoalPosition = 0.5;
 constexpr double kGoalVelocity = 0.0;
 constexpr double kForce = 0.001;
 constexpr double kGravity = 0.0025;
+constexpr double kPaperGoalReward = 1.0;
+constexpr double kPaperStepReward = -0.005;
 
 const char* RewardName(MountainCarReward reward) {
   return reward == MountainCarReward::kPaper ? "paper" : "classic";
@@ -69,7 +71,7 @@ StepResult MountainCar::Advance(int action, State* state) const {
   if (reward_ == MountainCarReward::kClassic) {
     result.reward = -1.0;
   } else {
-    result.reward = result.terminated ? 1.0 : -0.005;
+    result.reward = result.terminated ? kPaperGoalReward : kPaperStepReward;
   }
   return result;
 }
@@ -84,9 +86,15 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeMountainCar(
 absl::StatusOr<EnvSpec> DescribeMountainCar(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(const MountainCarOptions options,
                           OptionsFrom(config));
+  // Step clips position and speed to these, as gym's observation space.
   return EnvSpec{.observation_size = MountainCar::kObservationSize,
                  .num_actions = MountainCar::kNumActions,
-                 .max_episode_steps = options.time_limit};
+                 .max_episode_steps = options.time_limit,
+                 .observation_bounds = {{kMinPosition, kMaxPosition},
+                                        {-kMaxSpeed, kMaxSpeed}},
+                 .reward = options.reward == MountainCarReward::kClassic
+                               ? Interval{-1.0, -1.0}
+                               : Interval{kPaperStepReward, kPaperGoalReward}};
 }
 
 }  // namespace ponder

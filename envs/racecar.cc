@@ -16,6 +16,13 @@ constexpr int kPhysicsStepsPerStep = 50;
 constexpr int kUpstreamPhysicsLimit = 1000;
 constexpr int kUpstreamSteps = 21;
 constexpr double kMaxBallDistance = 1000.0;
+// A generous bound on how much farther apart car and ball get in one step
+// (0.5 s): twenty times the car's top speed of 1 m/s, which also covers a
+// ball knocked away by it.
+constexpr double kMaxGapGrowthPerStep = 10.0;
+// The reward is positive only while the chassis penetrates the ball, by less
+// than the ball's diameter.
+constexpr double kMaxPenetration = 1.0;
 // racecarGymEnv.py's own approximation of pi.
 constexpr double kBallPi = 3.1415925438;
 constexpr double kSteerTargets[3] = {-0.3, 0.0, 0.3};  // 0.5 * (-0.6, 0, 0.6)
@@ -198,9 +205,16 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeRaceCar(
 
 absl::StatusOr<EnvSpec> DescribeRaceCar(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(const RaceCarOptions options, OptionsFrom(config));
+  // The ball starts at most kMaxBallDistance away and the gap grows by at
+  // most kMaxGapGrowthPerStep a step, which bounds the ball's coordinates in
+  // the car's frame and the distance the reward is minus of.
+  const int time_limit = TimeLimit(options);
+  const double gap = kMaxBallDistance + kMaxGapGrowthPerStep * time_limit;
   return EnvSpec{.observation_size = RaceCar::kObservationSize,
                  .num_actions = RaceCar::kNumActions,
-                 .max_episode_steps = TimeLimit(options)};
+                 .max_episode_steps = time_limit,
+                 .observation_bounds = {{-gap, gap}, {-gap, gap}},
+                 .reward = {-gap, kMaxPenetration}};
 }
 
 }  // namespace ponder

@@ -12,6 +12,7 @@ target_link_libraries(ponder_learner
 # headers take a transport Socket, a RunWriter and the network.
 add_library(ponder_learner_process
   actor_roster.cc
+  episode_assembler.cc
   learner_messages.cc
   learner_process.cc
   learner_session.cc

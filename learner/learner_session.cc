@@ -180,38 +180,52 @@ absl::Status LearnerSession::TrainAsync() {
 
 absl::Status LearnerSession::OnSamples(const std::string& peer,
                                        ActorEntry* actor,
-                                       const proto::SampleBatch& batch) {
+                                       const proto::SampleBatch& part) {
   // A duplicate (never expected from a DEALER) is acknowledged again only.
-  if (batch.sequence() > actor->last_sequence) {
-    actor->last_sequence = batch.sequence();
-    actor->counts = FromProto(batch.counts());
+  if (part.sequence() > actor->last_sequence) {
+    actor->last_sequence = part.sequence();
+    actor->counts = FromProto(part.counts());
     if (modeled()) {
       budget_.ReportPeer(actor->index, parts_.rates.Seconds(actor->counts));
     }
-    const int64_t dropped =
-        parts_.training->AddEpisode(batch, weights_version_);
-    stats_.AddBatch(batch, dropped);
-    const proto::EpisodeResult& result = batch.result();
-    if (result.finished() && state_ != proto::RUN_STATE_WAITING_FOR_ACTORS) {
-      EpisodeRow row;
-      row.time_s = budget_.Used();
-      row.actor = actor->name;
-      row.episode = batch.episode();
-      row.weights_version = batch.weights_version();
-      row.result = result;
-      row.replay_terminated_share = parts_.training->replay_terminated_share();
-      stats_.AddEpisode(row.time_s, result.total_return());
-      PONDER_RETURN_IF_ERROR(parts_.writer->AppendEpisode(row));
-    } else {
-      stats_.AddUnfinishedEpisode();
-    }
-    if (parts_.training->sync() && result.finished() && running() &&
-        !budget_.Exhausted()) {
-      PONDER_RETURN_IF_ERROR(TrainOnEpisode());
+    absl::StatusOr<const proto::SampleBatch*> episode =
+        assembler_.Add(actor->index, part);
+    if (!episode.ok()) {
+      stats_.AddBadMessage();
+      bad_message_log_.Record(
+          kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
+                             " so far): ", episode.status().message()));
+    } else if (*episode != nullptr) {
+      PONDER_RETURN_IF_ERROR(OnEpisode(actor, **episode));
     }
   }
-  return SendTo(peer, SampleAckMessage(batch.sequence(), weights_version_,
+  return SendTo(peer, SampleAckMessage(part.sequence(), weights_version_,
                                        budget_.Remaining()));
+}
+
+absl::Status LearnerSession::OnEpisode(ActorEntry* actor,
+                                       const proto::SampleBatch& batch) {
+  const int64_t dropped = parts_.training->AddEpisode(batch, weights_version_);
+  stats_.AddBatch(batch, dropped);
+  const proto::EpisodeResult& result = batch.result();
+  if (result.finished() && state_ != proto::RUN_STATE_WAITING_FOR_ACTORS) {
+    EpisodeRow row;
+    row.time_s = budget_.Used();
+    row.actor = actor->name;
+    row.episode = batch.episode();
+    row.weights_version = batch.weights_version();
+    row.result = result;
+    row.replay_terminated_share = parts_.training->replay_terminated_share();
+    stats_.AddEpisode(row.time_s, result.total_return());
+    PONDER_RETURN_IF_ERROR(parts_.writer->AppendEpisode(row));
+  } else {
+    stats_.AddUnfinishedEpisode();
+  }
+  if (parts_.training->sync() && result.finished() && running() &&
+      !budget_.Exhausted()) {
+    return TrainOnEpisode();
+  }
+  return absl::OkStatus();
 }
 
 void LearnerSession::OnLedgerReport(ActorEntry* actor,
@@ -253,7 +267,8 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
   }
   if (!envelope.ok()) {
     stats_.AddBadMessage();
-    Log(kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
+    bad_message_log_.Record(
+        kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
                            " so far): ", envelope.status().message()));
     return RefuseOtherProtocol(raw);
   }

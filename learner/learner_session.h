@@ -23,9 +23,11 @@
 #include "common/clock.h"
 #include "common/experiment_config.h"
 #include "common/global_budget.h"
+#include "common/rate_limited_log.h"
 #include "common/time_ledger.h"
 #include "costs/cost_profile.h"
 #include "learner/actor_roster.h"
+#include "learner/episode_assembler.h"
 #include "learner/run_statistics.h"
 #include "learner/training_schedule.h"
 #include "proto/ponder.pb.h"
@@ -82,8 +84,10 @@ class LearnerSession {
  private:
   absl::Status Handle(const RawMessage& raw);
   absl::Status OnHello(const std::string& peer, const proto::Hello& hello);
+  // One SampleBatch part, acknowledged; OnEpisode once an episode is whole.
   absl::Status OnSamples(const std::string& peer, ActorEntry* actor,
-                         const proto::SampleBatch& batch);
+                         const proto::SampleBatch& part);
+  absl::Status OnEpisode(ActorEntry* actor, const proto::SampleBatch& batch);
   void OnLedgerReport(ActorEntry* actor, const proto::LedgerReport& report);
   // Answers a Hello of another protocol version with a Refusal, so that the
   // actor learns why instead of timing out.
@@ -111,6 +115,8 @@ class LearnerSession {
   GlobalBudget budget_;
   ActorRoster roster_;
   RunStatistics stats_;
+  EpisodeAssembler assembler_{parts_.shape};
+  RateLimitedLog bad_message_log_{parts_.clock};
 
   proto::RunState state_ = proto::RUN_STATE_WAITING_FOR_ACTORS;
   uint64_t weights_version_ = 0;

@@ -23,6 +23,10 @@ absl::Status TrainOnePass(int batch_size, std::vector<const Sample*>* samples,
     begin += size;
     ++report->updates;
     report->samples += static_cast<int64_t>(size);
+    if (step.skipped) {
+      ++report->skipped;
+      continue;
+    }
     report->mean_loss += step.loss;
     report->mean_value_loss += step.value_loss;
     report->mean_policy_loss += step.policy_loss;
@@ -60,10 +64,10 @@ absl::StatusOr<TrainingPassReport> RunEpisodeTrainingPass(
   }
   PONDER_RETURN_IF_ERROR(
       TrainOnePass(options.batch_size, &samples, trainer, rng, &report));
-  if (report.updates > 0) {
-    report.mean_loss /= report.updates;
-    report.mean_value_loss /= report.updates;
-    report.mean_policy_loss /= report.updates;
+  if (const int applied = report.updates - report.skipped; applied > 0) {
+    report.mean_loss /= applied;
+    report.mean_value_loss /= applied;
+    report.mean_policy_loss /= applied;
   }
   return report;
 }

@@ -31,10 +31,11 @@ struct TrainingPassOptions {
 };
 
 struct TrainingPassReport {
-  int updates = 0;      // trainer steps taken
+  int updates = 0;      // trainer steps taken, skipped ones included
+  int skipped = 0;      // of those, steps with a non-finite loss or gradient
   int64_t samples = 0;  // samples in those steps' minibatches
   int calls = 0;        // passes that trained (the original's train calls)
-  // Means over the updates of the trainer's per-minibatch losses.
+  // Means over the applied updates of the trainer's per-minibatch losses.
   double mean_loss = 0.0;
   double mean_value_loss = 0.0;
   double mean_policy_loss = 0.0;
@@ -46,8 +47,9 @@ std::vector<size_t> MinibatchSizes(size_t count, int batch_size);
 
 // Runs both passes; an empty buffer or episode contributes no update. The
 // shuffles draw from `rng` (std::shuffle), so the same rng state gives the
-// same minibatches. Errors: batch_size < 1, or the trainer's error for a
-// minibatch (the updates before it stay applied).
+// same minibatches. A step the trainer skips (non-finite loss or gradient)
+// is counted and the pass goes on. Errors: batch_size < 1, or the trainer's
+// error for a minibatch (the updates before it stay applied).
 absl::StatusOr<TrainingPassReport> RunEpisodeTrainingPass(
     const TrainingPassOptions& options, const ReplayBuffer& buffer,
     absl::Span<const Sample> last_episode, Trainer* trainer,

@@ -73,8 +73,10 @@ absl::Status TrainingSchedule::TrainOnEpisode() {
   counts_.updates += report.updates;
   counts_.update_samples += report.samples;
   counts_.training_calls += report.calls;
+  skipped_updates_ += report.skipped;
   losses_since_publish_.Add(report.mean_loss, report.mean_value_loss,
-                            report.mean_policy_loss, report.updates);
+                            report.mean_policy_loss,
+                            report.updates - report.skipped);
   return absl::OkStatus();
 }
 
@@ -91,8 +93,12 @@ absl::Status TrainingSchedule::Step(bool first_of_call) {
   counts_.updates += 1;
   counts_.update_samples += config_.batch_size;
   counts_.training_calls += first_of_call ? 1 : 0;
-  losses_since_publish_.Add(report.loss, report.value_loss, report.policy_loss,
-                            1);
+  if (report.skipped) {
+    ++skipped_updates_;
+  } else {
+    losses_since_publish_.Add(report.loss, report.value_loss,
+                              report.policy_loss, 1);
+  }
   return absl::OkStatus();
 }
 

@@ -74,7 +74,10 @@ class TrainingSchedule {
   double replay_terminated_share() const {
     return replay_composition_.TerminatedShare();
   }
+  // Updates run, and of those the ones the trainer skipped because their
+  // loss or gradient was not finite (parameters and Adam state untouched).
   int64_t updates() const { return counts_.updates; }
+  int64_t skipped_updates() const { return skipped_updates_; }
   int64_t samples_accepted() const { return samples_accepted_; }
   // The learner's own operations, for the modeled clock.
   const OperationCounts& counts() const { return counts_; }
@@ -98,6 +101,7 @@ class TrainingSchedule {
   std::vector<const Sample*> minibatch_;
   OperationCounts counts_;
   int64_t samples_accepted_ = 0;
+  int64_t skipped_updates_ = 0;
   int64_t updates_at_publish_ = 0;
   LossMeans losses_since_publish_;
 };

@@ -115,9 +115,8 @@ absl::StatusOr<TrainStepReport> Trainer::Step(
   ArrayMap gradient(gradient_.data(), count);
   const float norm = std::sqrt(gradient.matrix().squaredNorm());
   if (!std::isfinite(norm) || !std::isfinite(terms.loss)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("non-finite loss (", terms.loss, ") or gradient norm (",
-                     norm, ") on this batch; no update"));
+    return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss,
+                           norm, /*skipped=*/true};
   }
   // TensorFlow's clip_by_global_norm: g * clip / max(norm, clip).
   if (norm > options_.max_global_norm) {

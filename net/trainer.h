@@ -47,6 +47,9 @@ struct TrainStepReport {
   float value_loss = 0.0f;     // mean((V - V_hat)^2), unweighted
   float policy_loss = 0.0f;    // mean cross-entropy
   float gradient_norm = 0.0f;  // global norm before clipping
+  // The loss or gradient was not finite (a sample too large for float
+  // arithmetic): the step left parameters and Adam state untouched.
+  bool skipped = false;
 };
 
 class Trainer {
@@ -60,7 +63,9 @@ class Trainer {
   // step. Each sample needs observation_size() observations, num_actions()
   // policy entries (non-negative) and everything finite; otherwise
   // InvalidArgument naming the sample and nothing changes. Empty batch is
-  // InvalidArgument too.
+  // InvalidArgument too. Finite samples can still overflow the loss or its
+  // gradient; that step is skipped (report.skipped), not an error, so one
+  // bad minibatch never stops training.
   absl::StatusOr<TrainStepReport> Step(absl::Span<const Sample* const> batch);
 
   // The loss on a minibatch without training (same validation).

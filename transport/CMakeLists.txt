@@ -9,6 +9,6 @@ add_library(ponder_transport
 # The headers carry protobuf messages, zmq sockets, cost profiles and
 # network shapes.
 target_link_libraries(ponder_transport
-  PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_net cppzmq
-  absl::status absl::statusor absl::strings
-  PRIVATE ponder_envs absl::time)
+  PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_envs
+  ponder_net cppzmq absl::status absl::statusor absl::strings
+  PRIVATE absl::time)

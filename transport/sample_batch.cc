@@ -1,5 +1,7 @@
 #include "transport/sample_batch.h"
 
+#include <algorithm>
+#include <limits>
 #include <utility>
 
 #include "transport/convert.h"
@@ -25,13 +27,45 @@ void SampleBatchBuilder::AddSample(const Sample& sample, int traces) {
   traces_ += traces;
 }
 
-proto::Envelope SampleBatchBuilder::Finish(const OperationCounts& counts) {
+std::vector<proto::Envelope> SampleBatchBuilder::FinishInParts(
+    const OperationCounts& counts, int max_samples_per_part) {
   const int length = batch_->samples_size();
   batch_->mutable_result()->set_length(length);
   batch_->mutable_result()->set_traces_per_step(
       length > 0 ? static_cast<double>(traces_) / length : 0.0);
   ToProto(counts, batch_->mutable_counts());
-  return std::move(envelope_);
+  const int size = std::max(1, max_samples_per_part);
+  const int parts = length == 0 ? 1 : 1 + (length - 1) / size;
+  std::vector<proto::Envelope> envelopes(parts);
+  if (parts == 1) {
+    batch_->set_last_part(true);
+    envelopes[0] = std::move(envelope_);
+    return envelopes;
+  }
+  for (int part = 0; part < parts; ++part) {
+    proto::Envelope& envelope = envelopes[part];
+    envelope.set_protocol_version(envelope_.protocol_version());
+    proto::SampleBatch* out = envelope.mutable_sample_batch();
+    out->set_sequence(batch_->sequence() + part);
+    out->set_episode(batch_->episode());
+    out->set_actor_index(batch_->actor_index());
+    out->set_weights_version(batch_->weights_version());
+    *out->mutable_counts() = batch_->counts();
+    out->set_part(part);
+    out->set_last_part(part + 1 == parts);
+    if (out->last_part()) *out->mutable_result() = batch_->result();
+    const int end = std::min(length, (part + 1) * size);
+    out->mutable_samples()->Reserve(end - part * size);
+    for (int i = part * size; i < end; ++i) {
+      out->mutable_samples()->Add(std::move(*batch_->mutable_samples(i)));
+    }
+  }
+  return envelopes;
+}
+
+proto::Envelope SampleBatchBuilder::Finish(const OperationCounts& counts) {
+  return std::move(
+      FinishInParts(counts, std::numeric_limits<int>::max()).front());
 }
 
 }  // namespace ponder

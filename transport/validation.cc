@@ -85,6 +85,18 @@ absl::Status CheckHello(const proto::Hello& hello) {
   return absl::OkStatus();
 }
 
+std::string Describe(const Interval& interval) {
+  return absl::StrCat("[", interval.low, ", ", interval.high, "]");
+}
+
+// "<what> = <value> outside [low, high] (<why>)", or OK.
+absl::Status CheckWithin(absl::string_view what, double value,
+                         const Interval& bounds, absl::string_view why) {
+  if (bounds.Contains(value)) return absl::OkStatus();
+  return Bad(absl::StrCat(what, " = ", value, " outside ", Describe(bounds),
+                          " (", why, ")"));
+}
+
 absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
                          int index) {
   const std::string where = absl::StrCat("sample_batch: sample ", index);
@@ -102,6 +114,15 @@ absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
       !std::isfinite(sample.value())) {
     return Bad(absl::StrCat(where, " holds a non-finite number"));
   }
+  for (int i = 0; i < sample.observation_size(); ++i) {
+    PONDER_RETURN_IF_ERROR(CheckWithin(
+        absl::StrCat(where, " observation[", i, "]"), sample.observation(i),
+        shape.observation_bounds[i], "the environment's observation space"));
+  }
+  PONDER_RETURN_IF_ERROR(
+      CheckWithin(absl::StrCat(where, " value"), sample.value(), shape.value,
+                  "the returns an episode can earn, with the search's "
+                  "headroom"));
   double sum = 0.0;
   for (float p : sample.policy()) {
     if (p < 0.0f) return Bad(absl::StrCat(where, " has a negative policy"));
@@ -114,38 +135,34 @@ absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
   return absl::OkStatus();
 }
 
+// The checks of one message; those of the whole episode follow in
+// ValidateEpisode once all its parts are there.
 absl::Status CheckSampleBatch(const proto::SampleBatch& batch,
                               const WireShape& shape) {
   if (batch.sequence() == 0) return Bad("sample_batch: sequence 0");
   if (batch.episode() < 0) return Bad("sample_batch: negative episode");
-  if (batch.samples_size() > shape.max_episode_steps) {
+  if (batch.part() < 0 || batch.part() > shape.max_episode_steps) {
+    return Bad(absl::StrCat("sample_batch: part ", batch.part(),
+                            " outside [0, ", shape.max_episode_steps,
+                            "] (the time limit)"));
+  }
+  if (batch.samples_size() > shape.max_part_samples) {
     return Bad(absl::StrCat("sample_batch: ", batch.samples_size(),
-                            " samples, more than the time limit ",
-                            shape.max_episode_steps));
+                            " samples, more than the ", shape.max_part_samples,
+                            " one message may carry"));
+  }
+  if (!batch.last_part() && batch.has_result()) {
+    return Bad(absl::StrCat("sample_batch: part ", batch.part(),
+                            " carries a result but is not the last part"));
   }
   for (int i = 0; i < batch.samples_size(); ++i) {
     PONDER_RETURN_IF_ERROR(CheckSample(batch.samples(i), shape, i));
   }
-  const proto::EpisodeResult& result = batch.result();
-  if (result.length() != batch.samples_size()) {
-    return Bad("sample_batch: result length differs from the samples");
+  PONDER_RETURN_IF_ERROR(CheckCounts("sample_batch.counts", batch.counts()));
+  if (batch.part() == 0 && batch.last_part()) {
+    return ValidateEpisode(batch, shape);
   }
-  if (!std::isfinite(result.total_return()) ||
-      !std::isfinite(result.traces_per_step()) ||
-      result.traces_per_step() < 0.0) {
-    return Bad("sample_batch: result holds a non-finite number");
-  }
-  if (!std::isfinite(result.mean_depth()) || result.mean_depth() < 0.0) {
-    return Bad("sample_batch: invalid mean depth");
-  }
-  for (double value :
-       {result.value_bias(), result.value_abs_error(), result.policy_entropy(),
-        result.sigma(), result.nu(), result.exploration_c()}) {
-    if (!std::isfinite(value)) {
-      return Bad("sample_batch: a non-finite episode diagnostic");
-    }
-  }
-  return CheckCounts("sample_batch.counts", batch.counts());
+  return absl::OkStatus();
 }
 
 absl::Status CheckWeights(const proto::Weights& weights,
@@ -222,6 +239,80 @@ absl::Status CheckForActor(const Envelope& envelope, const WireShape& shape) {
 }
 
 }  // namespace
+
+absl::Status ValidateEpisode(const proto::SampleBatch& episode,
+                             const WireShape& shape) {
+  const int length = episode.samples_size();
+  const int limit = shape.max_episode_steps;
+  if (length > limit) {
+    return Bad(absl::StrCat("sample_batch: ", length,
+                            " samples, more than the time limit ", limit));
+  }
+  const proto::EpisodeResult& result = episode.result();
+  if (result.length() != length) {
+    return Bad(absl::StrCat("sample_batch: result.length ", result.length(),
+                            " differs from the ", length, " samples"));
+  }
+  if (!std::isfinite(result.total_return()) ||
+      !std::isfinite(result.traces_per_step())) {
+    return Bad("sample_batch: result holds a non-finite number");
+  }
+  int64_t traces = 0;
+  for (const proto::Sample& sample : episode.samples()) {
+    traces += sample.traces();
+  }
+  const double mean_traces =
+      length > 0 ? static_cast<double>(traces) / length : 0.0;
+  if (std::abs(result.traces_per_step() - mean_traces) >
+      1e-9 * std::max(1.0, mean_traces)) {
+    return Bad(absl::StrCat("sample_batch: result.traces_per_step ",
+                            result.traces_per_step(),
+                            " is not the samples' mean of ", mean_traces));
+  }
+  if (result.terminated() && !result.finished()) {
+    return Bad("sample_batch: result.terminated but not finished");
+  }
+  if (result.finished() && length == 0) {
+    return Bad("sample_batch: result.finished with no samples");
+  }
+  if (result.finished() && !result.terminated() && length != limit) {
+    return Bad(absl::StrCat(
+        "sample_batch: result.finished by the time limit at length ", length,
+        ", the time limit is ", limit));
+  }
+  if (!result.finished() && length >= limit) {
+    return Bad(absl::StrCat("sample_batch: result.finished is false at length ",
+                            length, ", the time limit"));
+  }
+  // shape.reward carries the rounding slack, proportionally for sums.
+  const Interval returns = {shape.reward.low * length,
+                            shape.reward.high * length};
+  PONDER_RETURN_IF_ERROR(CheckWithin(
+      "sample_batch: result.total_return", result.total_return(), returns,
+      absl::StrCat("the reward range ", Describe(shape.reward), " times ",
+                   length, " steps")));
+  if (shape.value_target == ValueTarget::kReturn && result.finished()) {
+    for (int i = 0; i < length; ++i) {
+      const int left = length - i;
+      PONDER_RETURN_IF_ERROR(CheckWithin(
+          absl::StrCat("sample_batch: sample ", i, " return target"),
+          episode.samples(i).value(),
+          Interval{shape.reward.low * left, shape.reward.high * left},
+          absl::StrCat("the reward range times the ", left, " steps left")));
+    }
+  }
+  if (!std::isfinite(result.mean_depth()) || result.mean_depth() < 0.0) {
+    return Bad("sample_batch: invalid mean depth");
+  }
+  for (double value :
+       {result.value_bias(), result.value_abs_error(), result.policy_entropy(),
+        result.sigma(), result.nu(), result.exploration_c()}) {
+    if (!std::isfinite(value)) {
+      return Bad("sample_batch: a non-finite episode diagnostic");
+    }
+  }
+  return absl::OkStatus();
+}
 
 absl::Status ValidateEnvelope(const Envelope& envelope, const WireShape& shape,
                               Receiver receiver) {

@@ -27,6 +27,20 @@ absl::StatusOr<proto::Envelope> DecodeEnvelope(absl::string_view bytes,
                                                const WireShape& shape,
                                                Receiver receiver);
 
+// A SampleBatch is checked per message (sizes, each sample's numbers against
+// the environment's ranges, at most max_part_samples samples); a whole
+// episode, whether one message (part 0 and last_part) or the parts put
+// together by learner/episode_assembler.h, by ValidateEpisode below. Each
+// refusal names the field and the bound it breaks.
+
+// The checks of a whole episode: its result against the samples it
+// summarises (length, traces_per_step, finished and terminated against the
+// time limit), total_return within the reward range times the length, and
+// with return value targets each finished episode's targets within the
+// reward range times the steps left.
+absl::Status ValidateEpisode(const proto::SampleBatch& episode,
+                             const WireShape& shape);
+
 // The checks after parsing, for messages built in memory.
 absl::Status ValidateEnvelope(const proto::Envelope& envelope,
                               const WireShape& shape, Receiver receiver);

@@ -31,6 +31,11 @@ ponder_test(distributed_test distributed_test.cc
   absl::time
   RUNS_PONDER)
 
+# The checks of meaning on real episodes, and episodes sent in parts.
+ponder_test(episode_meaning_test episode_meaning_test.cc
+  LIBS ponder_actor_process ponder_common absl::strings
+  RUNS_PONDER)
+
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
 add_test(NAME multihost_test

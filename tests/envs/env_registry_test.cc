@@ -3,6 +3,7 @@
 // environment, and the same error for options it refuses.
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -60,12 +61,66 @@ TEST(DescribeEnvironmentTest, MatchesTheBuiltEnvironmentForEveryOption) {
   }
 }
 
+// observation_size, num_actions, max_episode_steps.
+std::vector<int> Sizes(const EnvConfig& config) {
+  const EnvSpec spec = *DescribeEnvironment(config);
+  return {spec.observation_size, spec.num_actions, spec.max_episode_steps};
+}
+
 TEST(DescribeEnvironmentTest, KnowsTheDocumentedDefaults) {
-  EXPECT_EQ(*DescribeEnvironment({"cartpole", {}}), (EnvSpec{4, 2, 200}));
-  EXPECT_EQ(*DescribeEnvironment({"mountaincar", {}}), (EnvSpec{2, 3, 200}));
-  EXPECT_EQ(*DescribeEnvironment({"racecar", {}}), (EnvSpec{2, 9, 20}));
-  EXPECT_EQ(*DescribeEnvironment({"racecar", {{"episode", "upstream"}}}),
-            (EnvSpec{2, 9, 21}));
+  EXPECT_EQ(Sizes({"cartpole", {}}), (std::vector<int>{4, 2, 200}));
+  EXPECT_EQ(Sizes({"mountaincar", {}}), (std::vector<int>{2, 3, 200}));
+  EXPECT_EQ(Sizes({"racecar", {}}), (std::vector<int>{2, 9, 20}));
+  EXPECT_EQ(Sizes({"racecar", {{"episode", "upstream"}}}),
+            (std::vector<int>{2, 9, 21}));
+}
+
+TEST(DescribeEnvironmentTest, KnowsTheOriginalsRanges) {
+  const EnvSpec cartpole = *DescribeEnvironment({"cartpole", {}});
+  ASSERT_EQ(cartpole.observation_bounds.size(), 4u);
+  EXPECT_EQ(cartpole.observation_bounds[0], (Interval{-4.8, 4.8}));
+  EXPECT_EQ(cartpole.observation_bounds[1], Interval());  // unbounded
+  EXPECT_NEAR(cartpole.observation_bounds[2].high, 0.418879, 1e-6);
+  EXPECT_EQ(cartpole.reward, (Interval{1.0, 1.0}));
+  const EnvSpec mountaincar = *DescribeEnvironment({"mountaincar", {}});
+  EXPECT_EQ(mountaincar.observation_bounds,
+            (std::vector<Interval>{{-1.2, 0.6}, {-0.07, 0.07}}));
+  EXPECT_EQ(mountaincar.reward, (Interval{-0.005, 1.0}));
+  EXPECT_EQ(
+      DescribeEnvironment({"mountaincar", {{"reward", "classic"}}})->reward,
+      (Interval{-1.0, -1.0}));
+  const EnvSpec racecar = *DescribeEnvironment({"racecar", {}});
+  ASSERT_EQ(racecar.observation_bounds.size(), 2u);
+  EXPECT_LT(racecar.reward.low, -1000.0);
+  EXPECT_EQ(racecar.observation_bounds[0].high, -racecar.reward.low);
+}
+
+// Honest play stays inside the described ranges: random actions from several
+// seeds, every observation before a step and every reward.
+TEST(DescribeEnvironmentTest, PlayStaysInsideTheRanges) {
+  for (const std::string& name : EnvironmentNames()) {
+    SCOPED_TRACE(name);
+    const EnvConfig config{name, {}};
+    const EnvSpec spec = *DescribeEnvironment(config);
+    std::unique_ptr<Environment> env = *MakeEnvironment(config);
+    std::mt19937_64 rng(5);
+    const int episodes = name == "racecar" ? 2 : 20;
+    for (int episode = 0; episode < episodes; ++episode) {
+      env->Reset(episode);
+      for (bool done = false; !done;) {
+        const std::vector<double> observation = env->Observation();
+        for (int i = 0; i < spec.observation_size; ++i) {
+          ASSERT_TRUE(spec.observation_bounds[i].Contains(observation[i]))
+              << "observation " << i << " = " << observation[i];
+        }
+        absl::StatusOr<StepResult> step =
+            env->Step(static_cast<int>(rng() % spec.num_actions));
+        ASSERT_TRUE(step.ok()) << step.status();
+        ASSERT_TRUE(spec.reward.Contains(step->reward)) << step->reward;
+        done = step->terminated || step->truncated;
+      }
+    }
+  }
 }
 
 TEST(DescribeEnvironmentTest, UnknownNameIsTheRegistrysError) {

@@ -6,6 +6,8 @@ ponder_test(learner_test
 # simulated clock.
 ponder_test(learner_session_test
   actor_roster_test.cc
+  episode_assembler_test.cc
   learner_session_test.cc
   run_statistics_test.cc
+  training_schedule_test.cc
   LIBS ponder_learner_process ponder_rundir ponder_transport)

@@ -104,6 +104,7 @@ class LearnerSessionTest : public testing::Test {
     }
     builder.mutable_result()->set_total_return(steps);
     builder.mutable_result()->set_finished(finished);
+    builder.mutable_result()->set_terminated(finished);  // before the limit
     OperationCounts counts;
     counts.traces = config_.n_mcts * steps;
     return builder.Finish(counts);

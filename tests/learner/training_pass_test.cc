@@ -1,6 +1,7 @@
 // The replay buffer and the end-of-episode training pass.
 #include "learner/training_pass.h"
 
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -65,6 +66,24 @@ class TrainingPass : public ::testing::Test {
   ReplayBuffer buffer_{5000};
   std::vector<Sample> episode_;
 };
+
+// A crafted sample that overflows the loss (finite, so it passed the wire's
+// checks before they knew the environment's ranges) costs its minibatch's
+// update only: the pass counts the skip and trains on.
+TEST_F(TrainingPass, SkipsTheMinibatchAHugeSampleSpoilsAndGoesOn) {
+  PolicyValueNetwork network = Network();
+  Trainer trainer({}, &network);
+  std::mt19937_64 rng(3);
+  episode_[4].value = 3e38f;
+  absl::StatusOr<TrainingPassReport> report =
+      RunEpisodeTrainingPass({}, buffer_, episode_, &trainer, &rng);
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_EQ(report->updates, 3);
+  EXPECT_EQ(report->skipped, 1);  // the episode's one minibatch
+  EXPECT_EQ(trainer.steps(), 2);
+  EXPECT_TRUE(std::isfinite(report->mean_loss));
+  EXPECT_GT(report->mean_loss, 0.0);
+}
 
 TEST_F(TrainingPass, OnePassOverTheBufferThenOneOverTheEpisode) {
   PolicyValueNetwork network = Network();

@@ -139,6 +139,43 @@ std::vector<double> ReferenceFirstStep(const PolicyValueNetwork& network,
 
 // With a large epsilon Adam's update is proportional to the gradient, so the
 // clipping factor shows directly in the parameters.
+// A finite sample can still overflow float arithmetic (a value target of
+// 3e38 squares to infinity): that step is skipped, not an error, and leaves
+// parameters and Adam state exactly as they were.
+TEST(TrainerTest, SkipsAStepWhoseLossIsNotFinite) {
+  PolicyValueNetwork network = MakeNetwork(kSmall, 4);
+  PolicyValueNetwork twin = MakeNetwork(kSmall, 4);
+  Trainer trainer(TrainerOptions(), &network);
+  Trainer fresh(TrainerOptions(), &twin);
+  const uint64_t hash = network.parameters().ContentHash();
+  std::vector<Sample> huge = RandomSamples(kSmall, 8, 2);
+  huge[3].value = 3e38f;
+  for (const std::vector<float>& observation :
+       {std::vector<float>{3e38f, -3e38f, 3e38f}}) {
+    std::vector<Sample> wide = RandomSamples(kSmall, 8, 2);
+    wide[5].observation = observation;
+    absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(wide));
+    ASSERT_TRUE(report.ok()) << report.status();
+    EXPECT_TRUE(report->skipped);
+  }
+  absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(huge));
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_TRUE(report->skipped);
+  EXPECT_FALSE(std::isfinite(report->loss));
+  EXPECT_EQ(network.parameters().ContentHash(), hash);
+  EXPECT_EQ(network.parameters().version, 0u);
+  EXPECT_EQ(trainer.steps(), 0);
+  // The next good step is the one a fresh trainer takes: Adam's moments and
+  // step count were not touched either.
+  const std::vector<Sample> good = RandomSamples(kSmall, 8, 3);
+  absl::StatusOr<TrainStepReport> after = trainer.Step(Pointers(good));
+  ASSERT_TRUE(after.ok());
+  EXPECT_FALSE(after->skipped);
+  ASSERT_TRUE(fresh.Step(Pointers(good)).ok());
+  EXPECT_EQ(network.parameters().ContentHash(),
+            twin.parameters().ContentHash());
+}
+
 TEST(TrainerTest, ClipsTheGlobalNormOnlyAboveTheThreshold) {
   TrainerOptions options;
   options.adam_epsilon = 1.0f;
