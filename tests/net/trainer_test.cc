@@ -137,8 +137,6 @@ std::vector<double> ReferenceFirstStep(const PolicyValueNetwork& network,
   return theta;
 }
 
-// With a large epsilon Adam's update is proportional to the gradient, so the
-// clipping factor shows directly in the parameters.
 // A finite sample can still overflow float arithmetic (a value target of
 // 3e38 squares to infinity): that step is skipped, not an error, and leaves
 // parameters and Adam state exactly as they were.
@@ -176,6 +174,8 @@ TEST(TrainerTest, SkipsAStepWhoseLossIsNotFinite) {
             twin.parameters().ContentHash());
 }
 
+// With a large epsilon Adam's update is proportional to the gradient, so the
+// clipping factor shows directly in the parameters.
 TEST(TrainerTest, ClipsTheGlobalNormOnlyAboveTheThreshold) {
   TrainerOptions options;
   options.adam_epsilon = 1.0f;
