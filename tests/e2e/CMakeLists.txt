@@ -33,7 +33,8 @@ ponder_test(distributed_test distributed_test.cc
 
 # The checks of meaning on real episodes, and episodes sent in parts.
 ponder_test(episode_meaning_test episode_meaning_test.cc
-  LIBS ponder_actor_process ponder_experiment ponder_common absl::strings
+  LIBS ponder_actor_process ponder_experiment ponder_common ponder_proto
+  cppzmq absl::strings
   RUNS_PONDER)
 
 # The learner and two actors on separate network hosts (ip netns), compared

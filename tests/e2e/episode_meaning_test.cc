@@ -4,6 +4,7 @@
 // episode longer than one message travels in parts and counts once.
 #include <string>
 #include <vector>
+#include <zmq.hpp>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -12,15 +13,15 @@
 #include "common/experiment_config.h"
 #include "common/experiment_settings.h"
 #include "gtest/gtest.h"
+#include "proto/ponder.pb.h"
 #include "tests/e2e/cluster.h"
 
 namespace ponder {
 namespace {
 
-double Number(const Json& json, const JsonPath& path) {
-  absl::StatusOr<double> value = JsonGet<double>(json, path);
-  EXPECT_TRUE(value.ok()) << value.status();
-  return value.value_or(0.0);
+// A number of summary.json, -1 if missing.
+double Number(const Json& summary, const char* name) {
+  return JsonGet<double>(summary, name).value_or(-1.0);
 }
 
 // episodes.csv's "length" column.
@@ -95,6 +96,41 @@ TEST(EpisodeMeaningTest, ALongEpisodeTravelsInPartsAndCountsOnce) {
   ASSERT_FALSE(lengths.empty());
   EXPECT_EQ(lengths.front(), 300);
   for (int length : lengths) EXPECT_GT(length, 64);
+}
+
+// A flood of bad messages is counted in full but logged in a few lines
+// (common/rate_limited_log.h), and the run goes on.
+TEST(EpisodeMeaningTest, AFloodOfBadMessagesIsCountedNotLogged) {
+  Cluster cluster("flood");
+  cluster.StartLearner({"--actors=1", "--budget=2s"});
+  zmq::context_t context;
+  zmq::socket_t raw(context, zmq::socket_type::dealer);
+  raw.set(zmq::sockopt::linger, 0);
+  raw.connect(cluster.endpoint());
+  constexpr int kFlood = 2000;
+  for (int i = 0; i < kFlood; ++i) {
+    raw.send(zmq::str_buffer("\x07 not a protocol buffer"));
+  }
+  // A ping answered after the flood: the learner has read all of it.
+  proto::Envelope ping;
+  ping.set_protocol_version(proto::PROTOCOL_VERSION_CURRENT);
+  ping.mutable_ping()->set_nonce(7);
+  raw.send(zmq::buffer(ping.SerializeAsString()));
+  raw.set(zmq::sockopt::rcvtimeo, 20000);
+  zmq::message_t reply;
+  ASSERT_TRUE(raw.recv(reply));
+  cluster.StartActor({});
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(0), 0) << cluster.ActorLog(0);
+  EXPECT_EQ(Number(cluster.ReadJson("summary.json"), "bad_messages"), kFlood);
+  const std::string log = cluster.LearnerLog();
+  int lines = 0;
+  for (size_t at = log.find("dropped a bad message"); at != std::string::npos;
+       at = log.find("dropped a bad message", at + 1)) {
+    ++lines;
+  }
+  EXPECT_GE(lines, 1);
+  EXPECT_LE(lines, 10) << log;
 }
 
 }  // namespace

@@ -8,10 +8,15 @@
 namespace ponder {
 namespace {
 
+// The default experiment's: cartpole, time limit 200.
+WireShape DefaultShape() {
+  absl::StatusOr<WireShape> shape = WireShape::For(ExperimentConfig());
+  EXPECT_TRUE(shape.ok()) << shape.status();
+  return shape.value_or(WireShape());
+}
+
 TEST(SampleBatchTest, BuildsAValidBatchWithItsTotals) {
-  ExperimentConfig config;
-  absl::StatusOr<WireShape> shape = WireShape::For(config);
-  ASSERT_TRUE(shape.ok());
+  const WireShape shape = DefaultShape();
   SampleBatchBuilder builder(
       {.sequence = 4, .episode = 3, .actor_index = 1, .weights_version = 9});
   builder.AddSample({{0.1f, 0.2f, 0.3f, 0.4f}, {0.25f, 0.75f}, 0.5f}, 8);
@@ -22,7 +27,7 @@ TEST(SampleBatchTest, BuildsAValidBatchWithItsTotals) {
   OperationCounts counts;
   counts.traces = 12;
   const proto::Envelope envelope = builder.Finish(counts);
-  EXPECT_TRUE(ValidateEnvelope(envelope, *shape, Receiver::kLearner).ok());
+  EXPECT_TRUE(ValidateEnvelope(envelope, shape, Receiver::kLearner).ok());
   const proto::SampleBatch& batch = envelope.sample_batch();
   EXPECT_EQ(batch.sequence(), 4u);
   EXPECT_EQ(batch.actor_index(), 1);
@@ -35,9 +40,7 @@ TEST(SampleBatchTest, BuildsAValidBatchWithItsTotals) {
 }
 
 TEST(SampleBatchTest, SplitsALongEpisodeIntoConsecutiveParts) {
-  ExperimentConfig config;
-  absl::StatusOr<WireShape> shape = WireShape::For(config);
-  ASSERT_TRUE(shape.ok());
+  const WireShape shape = DefaultShape();
   SampleBatchBuilder builder(
       {.sequence = 7, .episode = 2, .actor_index = 1, .weights_version = 4});
   for (int i = 0; i < 7; ++i) {
@@ -52,7 +55,7 @@ TEST(SampleBatchTest, SplitsALongEpisodeIntoConsecutiveParts) {
   ASSERT_EQ(parts.size(), 3u);  // 3 + 3 + 1
   for (int part = 0; part < 3; ++part) {
     const proto::SampleBatch& batch = parts[part].sample_batch();
-    EXPECT_TRUE(ValidateEnvelope(parts[part], *shape, Receiver::kLearner).ok())
+    EXPECT_TRUE(ValidateEnvelope(parts[part], shape, Receiver::kLearner).ok())
         << part;
     EXPECT_EQ(batch.sequence(), 7u + part);
     EXPECT_EQ(batch.part(), part);
