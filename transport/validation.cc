@@ -89,49 +89,52 @@ std::string Describe(const Interval& interval) {
   return absl::StrCat("[", interval.low, ", ", interval.high, "]");
 }
 
-// "<what> = <value> outside [low, high] (<why>)", or OK.
-absl::Status CheckWithin(absl::string_view what, double value,
-                         const Interval& bounds, absl::string_view why) {
-  if (bounds.Contains(value)) return absl::OkStatus();
+// "<what> = <value> outside [low, high] (<why>)".
+absl::Status Outside(absl::string_view what, double value,
+                     const Interval& bounds, absl::string_view why) {
   return Bad(absl::StrCat(what, " = ", value, " outside ", Describe(bounds),
                           " (", why, ")"));
 }
 
 absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
                          int index) {
-  const std::string where = absl::StrCat("sample_batch: sample ", index);
+  // Names the sample; built only for a refusal, so that checking stays cheap.
+  auto where = [index] { return absl::StrCat("sample_batch: sample ", index); };
   if (sample.observation_size() != shape.network.observation_size) {
-    return Bad(absl::StrCat(where, " has ", sample.observation_size(),
+    return Bad(absl::StrCat(where(), " has ", sample.observation_size(),
                             " observation values, expected ",
                             shape.network.observation_size));
   }
   if (sample.policy_size() != shape.network.num_actions) {
-    return Bad(absl::StrCat(where, " has ", sample.policy_size(),
+    return Bad(absl::StrCat(where(), " has ", sample.policy_size(),
                             " policy values, expected ",
                             shape.network.num_actions));
   }
   if (!AllFinite(sample.observation()) || !AllFinite(sample.policy()) ||
       !std::isfinite(sample.value())) {
-    return Bad(absl::StrCat(where, " holds a non-finite number"));
+    return Bad(absl::StrCat(where(), " holds a non-finite number"));
   }
   for (int i = 0; i < sample.observation_size(); ++i) {
-    PONDER_RETURN_IF_ERROR(CheckWithin(
-        absl::StrCat(where, " observation[", i, "]"), sample.observation(i),
-        shape.observation_bounds[i], "the environment's observation space"));
+    if (!shape.observation_bounds[i].Contains(sample.observation(i))) {
+      return Outside(absl::StrCat(where(), " observation[", i, "]"),
+                     sample.observation(i), shape.observation_bounds[i],
+                     "the environment's observation space");
+    }
   }
-  PONDER_RETURN_IF_ERROR(
-      CheckWithin(absl::StrCat(where, " value"), sample.value(), shape.value,
-                  "the returns an episode can earn, with the search's "
-                  "headroom"));
+  if (!shape.value.Contains(sample.value())) {
+    return Outside(absl::StrCat(where(), " value"), sample.value(), shape.value,
+                   "the returns an episode can earn, with the search's "
+                   "headroom");
+  }
   double sum = 0.0;
   for (float p : sample.policy()) {
-    if (p < 0.0f) return Bad(absl::StrCat(where, " has a negative policy"));
+    if (p < 0.0f) return Bad(absl::StrCat(where(), " has a negative policy"));
     sum += p;
   }
   if (std::abs(sum - 1.0) > 1e-3) {
-    return Bad(absl::StrCat(where, "'s policy sums to ", sum, ", not 1"));
+    return Bad(absl::StrCat(where(), "'s policy sums to ", sum, ", not 1"));
   }
-  if (sample.traces() < 0) return Bad(absl::StrCat(where, " has traces < 0"));
+  if (sample.traces() < 0) return Bad(absl::StrCat(where(), " has traces < 0"));
   return absl::OkStatus();
 }
 
@@ -287,18 +290,23 @@ absl::Status ValidateEpisode(const proto::SampleBatch& episode,
   // shape.reward carries the rounding slack, proportionally for sums.
   const Interval returns = {shape.reward.low * length,
                             shape.reward.high * length};
-  PONDER_RETURN_IF_ERROR(CheckWithin(
-      "sample_batch: result.total_return", result.total_return(), returns,
-      absl::StrCat("the reward range ", Describe(shape.reward), " times ",
-                   length, " steps")));
+  if (!returns.Contains(result.total_return())) {
+    return Outside("sample_batch: result.total_return", result.total_return(),
+                   returns,
+                   absl::StrCat("the reward range ", Describe(shape.reward),
+                                " times ", length, " steps"));
+  }
   if (shape.value_target == ValueTarget::kReturn && result.finished()) {
     for (int i = 0; i < length; ++i) {
       const int left = length - i;
-      PONDER_RETURN_IF_ERROR(CheckWithin(
-          absl::StrCat("sample_batch: sample ", i, " return target"),
-          episode.samples(i).value(),
-          Interval{shape.reward.low * left, shape.reward.high * left},
-          absl::StrCat("the reward range times the ", left, " steps left")));
+      const Interval rewards_left = {shape.reward.low * left,
+                                     shape.reward.high * left};
+      if (!rewards_left.Contains(episode.samples(i).value())) {
+        return Outside(
+            absl::StrCat("sample_batch: sample ", i, " return target"),
+            episode.samples(i).value(), rewards_left,
+            absl::StrCat("the reward range times the ", left, " steps left"));
+      }
     }
   }
   if (!std::isfinite(result.mean_depth()) || result.mean_depth() < 0.0) {
