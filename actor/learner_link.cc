@@ -116,8 +116,8 @@ absl::Status LearnerLink::Handle(const RawMessage& raw) {
                       : absl::InvalidArgumentError("message of several frames");
   if (!envelope.ok()) {
     ++bad_messages_;
-    Log(who_,
-        absl::StrCat("dropped a bad message: ", envelope.status().message()));
+    bad_message_log_.Record(who_, absl::StrCat("dropped a bad message: ",
+                                               envelope.status().message()));
     return absl::OkStatus();
   }
   if (welcome_.has_value() && envelope->run_id() != welcome_->run_id()) {

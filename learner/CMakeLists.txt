@@ -13,6 +13,7 @@ target_link_libraries(ponder_learner
 add_library(ponder_learner_process
   actor_roster.cc
   claim_checks.cc
+  episode_assembler.cc
   learner_messages.cc
   learner_process.cc
   learner_session.cc

@@ -15,6 +15,25 @@ absl::Status Impossible(absl::string_view what, absl::string_view why) {
   return absl::InvalidArgumentError(absl::StrCat(what, ": ", why));
 }
 
+// A trace walks at most as deep as the tree (which gains one node per
+// trace) or the time limit `depth`, evaluates at most one state per action,
+// and each real step evaluates its root once. Loose, but finite: charges
+// cannot be made up without bound.
+absl::Status CheckSearchCounts(absl::string_view what,
+                               const OperationCounts& base,
+                               const OperationCounts& counts, int64_t depth) {
+  const int64_t traces = counts.traces - base.traces;
+  const int64_t steps = counts.real_steps - base.real_steps;
+  const int64_t most = traces * (traces + depth) + steps;
+  if (counts.path_steps - base.path_steps > most ||
+      counts.model_steps - base.model_steps > most ||
+      counts.evaluations - base.evaluations > most + traces) {
+    return Impossible(what, "more search steps or evaluations than its "
+                            "traces can make");
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 int MaxTracesPerStep(const ExperimentConfig& config) {
@@ -48,9 +67,32 @@ absl::Status CheckCountsGrow(const OperationCounts& before,
   return absl::OkStatus();
 }
 
+absl::Status CheckReportClaims(const ActorEntry& actor,
+                               const OperationCounts& counts,
+                               const ExperimentConfig& config,
+                               int episode_steps) {
+  constexpr char kWhat[] = "ledger_report";
+  PONDER_RETURN_IF_ERROR(CheckCountsGrow(actor.counts, counts, kWhat));
+  const OperationCounts& base = actor.batch_counts;
+  const int64_t steps = episode_steps;
+  if (counts.real_steps - base.real_steps > steps ||
+      counts.traces - base.traces > steps * MaxTracesPerStep(config) ||
+      counts.episodes - base.episodes > 1) {
+    return Impossible(kWhat, "counts beyond one episode after the newest");
+  }
+  PONDER_RETURN_IF_ERROR(CheckSearchCounts(kWhat, base, counts, steps));
+  if (counts.updates != base.updates ||
+      counts.update_samples != base.update_samples ||
+      counts.training_calls != base.training_calls) {
+    return Impossible(kWhat, "an actor's counts claim training");
+  }
+  return absl::OkStatus();
+}
+
 absl::Status CheckBatchClaims(const ActorEntry& actor,
                               const proto::SampleBatch& batch,
-                              const ExperimentConfig& config) {
+                              const ExperimentConfig& config,
+                              int episode_steps) {
   constexpr char kWhat[] = "sample_batch";
   const OperationCounts counts = FromProto(batch.counts());
   const OperationCounts& at_last_batch = actor.batch_counts;
@@ -82,6 +124,8 @@ absl::Status CheckBatchClaims(const ActorEntry& actor,
   if (counts.episodes - at_last_batch.episodes > 1) {
     return Impossible(kWhat, "counts.episodes moved by more than one");
   }
+  PONDER_RETURN_IF_ERROR(
+      CheckSearchCounts(kWhat, at_last_batch, counts, episode_steps));
   if (counts.updates != at_last_batch.updates ||
       counts.update_samples != at_last_batch.update_samples ||
       counts.training_calls != at_last_batch.training_calls) {

@@ -2,7 +2,7 @@
 // messages that parse and fit the environment (transport/validation.h) can
 // still be impossible, and the modeled budget charges exactly these counts.
 //
-//   PONDER_RETURN_IF_ERROR(CheckBatchClaims(*actor, batch, config));
+//   PONDER_RETURN_IF_ERROR(CheckBatchClaims(*actor, episode, config, steps));
 #ifndef PONDER_LEARNER_CLAIM_CHECKS_H_
 #define PONDER_LEARNER_CLAIM_CHECKS_H_
 
@@ -25,14 +25,23 @@ absl::Status CheckCountsGrow(const OperationCounts& before,
                              const OperationCounts& after,
                              absl::string_view what);
 
-// A batch's counts move on from the slot's previous batch by what its
-// samples say: one real step per sample, at least the samples' traces and
+// A ledger report's counts: no lower than the newest ones, and at most one
+// episode of `episode_steps` steps beyond the slot's newest episode.
+absl::Status CheckReportClaims(const ActorEntry& actor,
+                               const OperationCounts& counts,
+                               const ExperimentConfig& config,
+                               int episode_steps);
+
+// A whole episode's (all its parts') counts move on from the slot's
+// previous episode by what its samples say: one real step per sample, at least the samples' traces and
 // at most one cut step's more, at most one episode, nothing learned; they
 // are no lower than the newest report's; and its resume point moves on by
-// its samples with a finite return normalisation.
+// its samples with a finite return normalisation. No trace goes deeper than
+// `episode_steps` (the environment's time limit).
 absl::Status CheckBatchClaims(const ActorEntry& actor,
                               const proto::SampleBatch& batch,
-                              const ExperimentConfig& config);
+                              const ExperimentConfig& config,
+                              int episode_steps);
 
 }  // namespace ponder
 

@@ -233,44 +233,65 @@ absl::Status LearnerSession::TrainAsync() {
 
 absl::Status LearnerSession::OnSamples(const std::string& peer,
                                        ActorEntry* actor,
-                                       const proto::SampleBatch& batch) {
+                                       const proto::SampleBatch& part) {
   // A duplicate (never expected from a DEALER) is acknowledged again only.
-  if (batch.sequence() > actor->last_sequence) {
-    actor->last_sequence = batch.sequence();
-    actor->counts = FromProto(batch.counts());
-    actor->batch_counts = actor->counts;
-    // Where the slot's play continues, in the learner's own terms.
-    actor->resume_point = batch.resume_point();
-    actor->resume_point.set_next_episode(batch.episode() + 1);
-    *actor->resume_point.mutable_counts() = batch.counts();
-    if (modeled()) {
-      budget_.ReportPeer(actor->index,
-                         parts_.rates.Seconds(actor->TotalCounts()));
+  if (part.sequence() > actor->last_sequence) {
+    actor->last_sequence = part.sequence();
+    actor->counts = FromProto(part.counts());
+    absl::StatusOr<const proto::SampleBatch*> episode =
+        assembler_.Add(actor->index, part);
+    if (episode.ok() && *episode != nullptr) {
+      // The whole episode's claims, against the slot's previous episode.
+      absl::Status claims = CheckBatchClaims(*actor, **episode, config_,
+                                             parts_.shape.max_episode_steps);
+      if (!claims.ok()) episode = claims;
     }
-    const int64_t dropped =
-        parts_.training->AddEpisode(batch, weights_version_);
-    stats_.AddBatch(batch, dropped);
-    const proto::EpisodeResult& result = batch.result();
-    if (result.finished() && state_ != proto::RUN_STATE_WAITING_FOR_ACTORS) {
-      EpisodeRow row;
-      row.time_s = budget_.Used();
-      row.actor = actor->name;
-      row.episode = batch.episode();
-      row.weights_version = batch.weights_version();
-      row.result = result;
-      row.replay_terminated_share = parts_.training->replay_terminated_share();
-      stats_.AddEpisode(row.time_s, result.total_return());
-      PONDER_RETURN_IF_ERROR(parts_.writer->AppendEpisode(row));
-    } else {
-      stats_.AddUnfinishedEpisode();
-    }
-    if (parts_.training->sync() && result.finished() && running() &&
-        !budget_.Exhausted()) {
-      PONDER_RETURN_IF_ERROR(TrainOnEpisode());
+    if (!episode.ok()) {
+      stats_.AddBadMessage();
+      bad_message_log_.Record(
+          kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
+                             " so far): ", episode.status().message()));
+    } else if (*episode != nullptr) {
+      const proto::SampleBatch& whole = **episode;
+      actor->batch_counts = FromProto(whole.counts());
+      // Where the slot's play continues, in the learner's own terms.
+      actor->resume_point = whole.resume_point();
+      actor->resume_point.set_next_episode(whole.episode() + 1);
+      *actor->resume_point.mutable_counts() = whole.counts();
+      if (modeled()) {
+        budget_.ReportPeer(actor->index,
+                           parts_.rates.Seconds(actor->TotalCounts()));
+      }
+      PONDER_RETURN_IF_ERROR(OnEpisode(actor, whole));
     }
   }
-  return SendTo(peer, SampleAckMessage(batch.sequence(), weights_version_,
+  return SendTo(peer, SampleAckMessage(part.sequence(), weights_version_,
                                        budget_.Remaining()));
+}
+
+absl::Status LearnerSession::OnEpisode(ActorEntry* actor,
+                                       const proto::SampleBatch& batch) {
+  const int64_t dropped = parts_.training->AddEpisode(batch, weights_version_);
+  stats_.AddBatch(batch, dropped);
+  const proto::EpisodeResult& result = batch.result();
+  if (result.finished() && state_ != proto::RUN_STATE_WAITING_FOR_ACTORS) {
+    EpisodeRow row;
+    row.time_s = budget_.Used();
+    row.actor = actor->name;
+    row.episode = batch.episode();
+    row.weights_version = batch.weights_version();
+    row.result = result;
+    row.replay_terminated_share = parts_.training->replay_terminated_share();
+    stats_.AddEpisode(row.time_s, result.total_return());
+    PONDER_RETURN_IF_ERROR(parts_.writer->AppendEpisode(row));
+  } else {
+    stats_.AddUnfinishedEpisode();
+  }
+  if (parts_.training->sync() && result.finished() && running() &&
+      !budget_.Exhausted()) {
+    return TrainOnEpisode();
+  }
+  return absl::OkStatus();
 }
 
 void LearnerSession::OnLedgerReport(ActorEntry* actor,
@@ -320,9 +341,9 @@ absl::Status LearnerSession::CheckInContext(const proto::Envelope& envelope,
           absl::StrCat("samples claiming to come from actor ",
                        batch.actor_index(), " sent by ", actor->name));
     }
-    if (batch.sequence() > actor->last_sequence) {
-      return CheckBatchClaims(*actor, batch, config_);
-    }
+    // The episode's claims are checked once all its parts are in.
+    return CheckCountsGrow(actor->counts, FromProto(batch.counts()),
+                           "sample_batch");
   }
   if (envelope.has_ledger_report()) {
     const double passed = parts_.clock->WallSeconds() - began_s_;
@@ -336,8 +357,8 @@ absl::Status LearnerSession::CheckInContext(const proto::Envelope& envelope,
           "a ledger claiming ", wall, " s wall and ", cpu, " s CPU when ",
           passed, " s have passed since the learner began"));
     }
-    return CheckCountsGrow(actor->counts, FromProto(report.counts()),
-                           "ledger_report");
+    return CheckReportClaims(*actor, FromProto(report.counts()), config_,
+                             parts_.shape.max_episode_steps);
   }
   return absl::OkStatus();
 }
@@ -357,7 +378,8 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
   }
   if (!envelope.ok()) {
     stats_.AddBadMessage();
-    Log(kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
+    bad_message_log_.Record(
+        kWho, absl::StrCat("dropped a bad message (", stats_.bad_messages(),
                            " so far): ", envelope.status().message()));
     return RefuseOtherProtocol(raw);
   }

@@ -25,9 +25,11 @@
 #include "common/clock.h"
 #include "common/experiment_config.h"
 #include "common/global_budget.h"
+#include "common/rate_limited_log.h"
 #include "common/time_ledger.h"
 #include "costs/cost_profile.h"
 #include "learner/actor_roster.h"
+#include "learner/episode_assembler.h"
 #include "learner/run_statistics.h"
 #include "learner/training_schedule.h"
 #include "proto/ponder.pb.h"
@@ -103,8 +105,10 @@ class LearnerSession {
   absl::Status CheckInContext(const proto::Envelope& envelope,
                               const ActorEntry* actor) const;
   absl::Status OnHello(const std::string& peer, const proto::Hello& hello);
+  // One SampleBatch part, acknowledged; OnEpisode once an episode is whole.
   absl::Status OnSamples(const std::string& peer, ActorEntry* actor,
-                         const proto::SampleBatch& batch);
+                         const proto::SampleBatch& part);
+  absl::Status OnEpisode(ActorEntry* actor, const proto::SampleBatch& batch);
   void OnLedgerReport(ActorEntry* actor, const proto::LedgerReport& report);
   // Answers a Hello of another protocol version with a Refusal, so that the
   // actor learns why instead of timing out.
@@ -139,6 +143,8 @@ class LearnerSession {
   GlobalBudget budget_;
   ActorRoster roster_;
   RunStatistics stats_;
+  EpisodeAssembler assembler_{parts_.shape};
+  RateLimitedLog bad_message_log_{parts_.clock};
 
   const uint64_t run_id_;
   const double began_s_;  // learner wall clock at construction

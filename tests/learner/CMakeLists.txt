@@ -7,9 +7,11 @@ ponder_test(learner_test
 ponder_test(learner_session_test
   actor_roster_test.cc
   claim_checks_test.cc
+  episode_assembler_test.cc
   learner_session_test.cc
   resume_point_test.cc
   run_statistics_test.cc
+  training_schedule_test.cc
   LIBS ponder_learner_process ponder_rundir ponder_transport)
 # The training schedule's saved state, for resuming runs.
 ponder_test(training_state_test

@@ -7,6 +7,8 @@
 namespace ponder {
 namespace {
 
+constexpr int kSteps = 200;  // the time limit
+
 // An honest actor's batch of `steps` steps of `traces` traces each, after
 // `slot`'s newest batch.
 proto::SampleBatch Honest(const ActorEntry& slot, int steps, int traces) {
@@ -39,13 +41,13 @@ class ClaimChecksTest : public testing::Test {
 };
 
 TEST_F(ClaimChecksTest, AnHonestBatchPasses) {
-  EXPECT_TRUE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_).ok());
+  EXPECT_TRUE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
 }
 
 TEST_F(ClaimChecksTest, ABatchCutInASearchMayCountOneUnrecordedStep) {
   proto::SampleBatch batch = Honest(slot_, 5, 8);
   batch.mutable_counts()->set_traces(batch.counts().traces() + 3);
-  EXPECT_TRUE(CheckBatchClaims(slot_, batch, config_).ok());
+  EXPECT_TRUE(CheckBatchClaims(slot_, batch, config_, kSteps).ok());
 }
 
 TEST_F(ClaimChecksTest, EachImpossibleClaimIsNamed) {
@@ -71,11 +73,15 @@ TEST_F(ClaimChecksTest, EachImpossibleClaimIsNamed) {
        }},
       {"normalisation",
        [](proto::SampleBatch* b) { b->mutable_resume_point()->set_sigma(0); }},
+      {"evaluations",
+       [](proto::SampleBatch* b) {
+         b->mutable_counts()->set_evaluations(int64_t{1} << 40);
+       }},
   };
   for (const Case& c : cases) {
     proto::SampleBatch batch = Honest(slot_, 5, 8);
     c.lie(&batch);
-    absl::Status status = CheckBatchClaims(slot_, batch, config_);
+    absl::Status status = CheckBatchClaims(slot_, batch, config_, kSteps);
     ASSERT_FALSE(status.ok()) << c.expected;
     EXPECT_NE(status.message().find(c.expected), std::string::npos)
         << status.message();
@@ -84,7 +90,20 @@ TEST_F(ClaimChecksTest, EachImpossibleClaimIsNamed) {
 
 TEST_F(ClaimChecksTest, ABatchMayNotFallBehindTheNewestReport) {
   slot_.counts.traces = 200;  // a report during the next episode
-  EXPECT_FALSE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_).ok());
+  EXPECT_FALSE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
+}
+
+TEST_F(ClaimChecksTest, ReportsMayClaimAtMostOneEpisodeMore) {
+  OperationCounts counts = slot_.batch_counts;
+  counts.real_steps += kSteps;
+  counts.traces += kSteps * 8;
+  counts.episodes += 1;
+  EXPECT_TRUE(CheckReportClaims(slot_, counts, config_, kSteps).ok());
+  counts.real_steps += 1;
+  EXPECT_FALSE(CheckReportClaims(slot_, counts, config_, kSteps).ok());
+  OperationCounts training = slot_.batch_counts;
+  training.updates = 1;
+  EXPECT_FALSE(CheckReportClaims(slot_, training, config_, kSteps).ok());
 }
 
 TEST(CountsGrowTest, NamesTheCountThatWentBack) {

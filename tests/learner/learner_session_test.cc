@@ -115,6 +115,7 @@ class LearnerSessionTest : public testing::Test {
     }
     builder.mutable_result()->set_total_return(steps);
     builder.mutable_result()->set_finished(finished);
+    builder.mutable_result()->set_terminated(finished);  // before the limit
     counts_.traces += config_.n_mcts * steps;
     counts_.real_steps += steps;
     counts_.episodes += 1;
