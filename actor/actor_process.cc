@@ -122,8 +122,9 @@ absl::Status ActorSession::Setup() {
   const std::string identity = absl::StrCat(
       name_, "/",
       absl::Hex(static_cast<uint64_t>(entropy()) << 32 | entropy()));
-  PONDER_ASSIGN_OR_RETURN(socket_, Socket::Connect(options_.connect, identity,
-                                                   shape_.socket_max_bytes));
+  PONDER_ASSIGN_OR_RETURN(
+      socket_, Socket::Connect(options_.connect, identity,
+                               shape_.socket_max_bytes, options_.security));
   LearnerLinkOptions link;
   link.connect = options_.connect;
   link.connect_timeout_s = options_.connect_timeout_s;

@@ -22,12 +22,14 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
+#include "transport/socket.h"
 
 namespace ponder {
 
 struct ActorOptions {
   std::string connect;               // required, e.g. "tcp://host:5555"
   std::string name;                  // empty: hostname-pid
+  SocketSecurity security;           // CURVE keys, or none
   double connect_timeout_s = 120.0;  // waiting for a learner to answer
   double learner_timeout_s = 30.0;   // silence that counts as a lost learner
   int max_unacked_batches = 4;       // episodes in flight before waiting

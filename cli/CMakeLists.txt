@@ -4,6 +4,8 @@ add_executable(ponder main.cc
   calibrate_command.cc
   connect_flag.cc
   experiment_flags.cc
+  key_flags.cc
+  keygen_command.cc
   learner_command.cc
   out_flag.cc
   probe_command.cc

@@ -1,6 +1,7 @@
 // `ponder actor`: one actor process (see actor/actor_process.h). Connects to
 // the learner at --connect, retrying for --connect_timeout, and plays until
-// the learner stops it, the budget ends or SIGTERM/SIGINT arrives.
+// the learner stops it, the budget ends or SIGTERM/SIGINT arrives. A learner
+// with CURVE keys needs --curve_key and --learner_key (cli/key_flags.h).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "actor/actor_process.h"
 #include "cli/connect_flag.h"
 #include "cli/experiment_flags.h"
+#include "cli/key_flags.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 
@@ -44,6 +46,11 @@ int RunActorMain(const std::vector<char*>& args) {
     valid = absl::InvalidArgumentError(
         "--connect_timeout and --learner_timeout must be positive durations");
   }
+  if (valid.ok()) {
+    absl::StatusOr<SocketSecurity> security = PeerSecurityFromFlags();
+    valid = security.status();
+    if (valid.ok()) options.security = *std::move(security);
+  }
   if (!valid.ok()) {
     std::fprintf(stderr, "ponder actor: %s\n",
                  std::string(valid.message()).c_str());
@@ -54,8 +61,11 @@ int RunActorMain(const std::vector<char*>& args) {
   absl::Status status =
       RunActor(*config, options, [] { return InterruptRequested(); });
   if (!status.ok()) {
-    std::fprintf(stderr, "ponder actor: %s\n",
-                 std::string(status.message()).c_str());
+    std::fprintf(stderr, "ponder actor: %s%s\n",
+                 std::string(status.message()).c_str(),
+                 absl::IsDeadlineExceeded(status)
+                     ? UnansweredHint(options.security).c_str()
+                     : "");
     return 1;
   }
   return 0;
@@ -67,8 +77,8 @@ extern const Subcommand kActorCommand;
 const Subcommand kActorCommand = {
     "actor",
     "an actor process: connect to the learner at --connect and play",
-    ExperimentFlagNames(
-        {"connect", "actor_name", "connect_timeout", "learner_timeout"}),
+    ExperimentFlagNames({"connect", "actor_name", "connect_timeout",
+                         "learner_timeout", "curve_key", "learner_key"}),
     &RunActorMain,
 };
 

@@ -1,6 +1,8 @@
 // `ponder learner`: the learner process of one experiment (see
 // learner/learner_process.h). Binds --bind, waits for --actors actors and
-// writes the run directory --out. SIGTERM/SIGINT end the run cleanly.
+// writes the run directory --out. SIGTERM/SIGINT end the run cleanly. An
+// address other hosts reach needs CURVE keys (cli/key_flags.h) or
+// --insecure.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -8,15 +10,18 @@
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "cli/experiment_flags.h"
+#include "cli/key_flags.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
 
-ABSL_FLAG(std::string, bind, "tcp://*:5555",
+ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "The one endpoint the learner binds; actors and probes connect to "
           "it. A port of * lets the system pick one; the endpoint bound is "
-          "written to --out's endpoint file.");
+          "written to --out's endpoint file. An address other hosts reach "
+          "(tcp://*:5555, 0.0.0.0, a host's address) needs --curve_key and "
+          "--authorized_keys (see `ponder keygen`), or --insecure.");
 
 namespace ponder::cli {
 namespace {
@@ -34,6 +39,12 @@ int RunLearnerMain(const std::vector<char*>& args) {
   if (valid.ok() && options.out_dir.empty()) {
     valid = absl::InvalidArgumentError(
         "--out must name the run directory, e.g. --out=runs/test");
+  }
+  if (valid.ok()) {
+    absl::StatusOr<SocketSecurity> security =
+        LearnerSecurityFromFlags(options.bind);
+    valid = security.status();
+    if (valid.ok()) options.security = *std::move(security);
   }
   if (!valid.ok()) {
     std::fprintf(stderr, "ponder learner: %s\n",
@@ -57,7 +68,8 @@ extern const Subcommand kLearnerCommand;
 const Subcommand kLearnerCommand = {
     "learner",
     "the learner process: bind --bind, train, write the run directory --out",
-    ExperimentFlagNames({"bind", "out"}),
+    ExperimentFlagNames(
+        {"bind", "out", "curve_key", "authorized_keys", "insecure"}),
     &RunLearnerMain,
 };
 

@@ -20,6 +20,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
@@ -30,8 +31,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,   &kSweepCommand, &kPlotCommand,
-    &kLearnerCommand, &kActorCommand, &kProbeCommand, &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,     &kSweepCommand,
+    &kPlotCommand,    &kLearnerCommand, &kActorCommand,
+    &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
 };
 
 std::string Usage() {

@@ -1,6 +1,7 @@
 // `ponder probe`: asks a learner for its state (health checks in compose and
 // Kubernetes). Exits 0 and prints the state if the learner at --connect
-// answers a ping within --timeout, 1 otherwise.
+// answers a ping within --timeout, 1 otherwise. A learner with CURVE keys
+// answers only a probe with --curve_key and --learner_key.
 #include <cstdio>
 #include <random>
 #include <string>
@@ -10,6 +11,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "cli/connect_flag.h"
+#include "cli/key_flags.h"
 #include "cli/subcommand.h"
 #include "common/clock.h"
 #include "proto/ponder.pb.h"
@@ -28,18 +30,21 @@ constexpr size_t kMaxAnswerBytes = 64 * 1024;
 
 int RunProbeMain(const std::vector<char*>& args) {
   absl::StatusOr<std::string> endpoint = ConnectEndpointFromFlag();
-  if (!endpoint.ok() || !args.empty()) {
+  absl::StatusOr<SocketSecurity> security = PeerSecurityFromFlags();
+  const absl::Status valid =
+      !args.empty()    ? absl::InvalidArgumentError("takes no arguments")
+      : !endpoint.ok() ? endpoint.status()
+                       : security.status();
+  if (!valid.ok()) {
     std::fprintf(stderr, "ponder probe: %s\n",
-                 endpoint.ok()
-                     ? "takes no arguments"
-                     : std::string(endpoint.status().message()).c_str());
+                 std::string(valid.message()).c_str());
     return 2;
   }
   const double timeout = absl::ToDoubleSeconds(absl::GetFlag(FLAGS_timeout));
   std::random_device entropy;
   const uint64_t nonce = static_cast<uint64_t>(entropy()) << 32 | entropy();
   absl::StatusOr<std::unique_ptr<Socket>> socket = Socket::Connect(
-      *endpoint, absl::StrCat("probe/", nonce), kMaxAnswerBytes);
+      *endpoint, absl::StrCat("probe/", nonce), kMaxAnswerBytes, *security);
   absl::Status status = socket.status();
   if (status.ok()) {
     status = (*socket)->Send(MakeEnvelope(
@@ -68,10 +73,12 @@ int RunProbeMain(const std::vector<char*>& args) {
         static_cast<long long>(pong.episodes()));
     return 0;
   }
-  std::fprintf(
-      stderr, "ponder probe: no learner answered at %s within %g s%s\n",
-      endpoint->c_str(), timeout,
-      status.ok() ? "" : absl::StrCat(" (", status.message(), ")").c_str());
+  if (status.ok() && socket.ok()) status = (*socket)->Refusal();
+  std::fprintf(stderr,
+               "ponder probe: no learner answered at %s within %g s%s\n",
+               endpoint->c_str(), timeout,
+               status.ok() ? UnansweredHint(*security).c_str()
+                           : absl::StrCat(" (", status.message(), ")").c_str());
   return 1;
 }
 
@@ -81,7 +88,7 @@ extern const Subcommand kProbeCommand;
 const Subcommand kProbeCommand = {
     "probe",
     "exit 0 if the learner at --connect answers a ping (health checks)",
-    {"connect", "timeout"},
+    {"connect", "timeout", "curve_key", "learner_key"},
     &RunProbeMain,
 };
 

@@ -85,7 +85,8 @@ absl::Status RunLearner(const ExperimentConfig& config,
   // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(
       std::unique_ptr<Socket> socket,
-      Socket::Bind(options.bind, parts.shape.socket_max_bytes));
+      Socket::Bind(options.bind, parts.shape.socket_max_bytes,
+                   options.security));
   parts.socket = socket.get();
   PONDER_ASSIGN_OR_RETURN(
       std::unique_ptr<RunWriter> writer,

@@ -1,10 +1,13 @@
 # The actor/learner transport: ZeroMQ sockets carrying validated Envelopes.
 add_library(ponder_transport
   convert.cc
+  curve_keys.cc
+  handshake_monitor.cc
   sample_batch.cc
   socket.cc
   validation.cc
   wire_shape.cc
+  zap_handler.cc
 )
 # The headers carry protobuf messages, zmq sockets, cost profiles and
 # network shapes.

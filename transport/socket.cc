@@ -1,10 +1,16 @@
 #include "transport/socket.h"
 
+#include <arpa/inet.h>
+
 #include <cerrno>
 #include <cmath>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
+#include "common/status_macros.h"
+#include "transport/handshake_monitor.h"
 
 namespace ponder {
 namespace {
@@ -22,7 +28,40 @@ zmq::context_t& ProcessContext() {
   return context;
 }
 
+absl::Status CheckKey(absl::string_view key, absl::string_view what) {
+  if (IsCurveKey(key)) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat(what, " is not a Z85 CURVE key"));
+}
+
+absl::Status CheckKeyPair(const CurveKeyPair& pair) {
+  PONDER_RETURN_IF_ERROR(CheckCurveAvailable());
+  PONDER_RETURN_IF_ERROR(CheckKey(pair.public_key, "the own public key"));
+  return CheckKey(pair.secret_key, "the own secret key");
+}
+
 }  // namespace
+
+bool IsLocalEndpoint(absl::string_view endpoint) {
+  if (absl::StartsWith(endpoint, "ipc://") ||
+      absl::StartsWith(endpoint, "inproc://")) {
+    return true;
+  }
+  if (!absl::ConsumePrefix(&endpoint, "tcp://")) return false;
+  const size_t colon = endpoint.rfind(':');
+  if (colon == absl::string_view::npos) return false;
+  std::string host(endpoint.substr(0, colon));
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  in_addr v4;
+  in6_addr v6;
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) {
+    return (ntohl(v4.s_addr) >> 24) == 127;
+  }
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 &&
+         IN6_IS_ADDR_LOOPBACK(&v6);
+}
 
 Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
     : socket_(ProcessContext(), type),
@@ -37,9 +76,27 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
 }
 
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
-    const std::string& endpoint, size_t max_message_bytes) {
+    const std::string& endpoint, size_t max_message_bytes,
+    const SocketSecurity& security) {
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::router, max_message_bytes));
+  if (security.curve) {
+    PONDER_RETURN_IF_ERROR(CheckKeyPair(security.own));
+    if (security.authorized_keys.empty()) {
+      return absl::InvalidArgumentError(
+          "a CURVE learner needs at least one authorized client key");
+    }
+    for (const std::string& key : security.authorized_keys) {
+      PONDER_RETURN_IF_ERROR(CheckKey(key, "an authorized key"));
+    }
+    socket->socket_.set(zmq::sockopt::curve_server, 1);
+    socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
+    // Before the bind: no client may arrive while nobody guards the door.
+    PONDER_ASSIGN_OR_RETURN(
+        socket->zap_,
+        ZapHandler::Start(ProcessContext(), security.authorized_keys,
+                          &socket->socket_));
+  }
   try {
     socket->socket_.bind(endpoint);
     socket->endpoint_ = socket->socket_.get(zmq::sockopt::last_endpoint);
@@ -51,9 +108,21 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
 
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
     const std::string& endpoint, const std::string& identity,
-    size_t max_message_bytes) {
+    size_t max_message_bytes, const SocketSecurity& security) {
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::dealer, max_message_bytes));
+  if (security.curve) {
+    PONDER_RETURN_IF_ERROR(CheckKeyPair(security.own));
+    PONDER_RETURN_IF_ERROR(
+        CheckKey(security.learner_public_key, "the learner's public key"));
+    socket->socket_.set(zmq::sockopt::curve_serverkey,
+                        security.learner_public_key);
+    socket->socket_.set(zmq::sockopt::curve_publickey, security.own.public_key);
+    socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
+  }
+  PONDER_ASSIGN_OR_RETURN(
+      socket->handshakes_,
+      MonitorHandshakes(ProcessContext(), &socket->socket_));
   try {
     socket->socket_.set(zmq::sockopt::routing_id, identity);
     socket->socket_.connect(endpoint);
@@ -108,6 +177,7 @@ absl::Status Socket::SendFrames(const std::string* peer,
       return absl::UnavailableError("send queue full");
     }
     if (!socket_.send(zmq::buffer(payload), zmq::send_flags::dontwait)) {
+      PONDER_RETURN_IF_ERROR(Refusal());
       return absl::UnavailableError("send queue full");
     }
   } catch (const zmq::error_t& error) {
@@ -126,6 +196,33 @@ absl::Status Socket::SendTo(const std::string& peer,
 }
 
 std::string Socket::endpoint() const { return endpoint_; }
+
+absl::Status Socket::Refusal() {
+  if (!handshakes_) return refusal_;
+  while (std::optional<HandshakeFailure> failure =
+             ReadHandshakeFailure(handshakes_)) {
+    const std::string learner = absl::StrCat("the learner at ", endpoint_);
+    if (failure->mechanism_mismatch()) {
+      refusal_ = absl::PermissionDeniedError(absl::StrCat(
+          learner,
+          " and this peer disagree on CURVE: a learner with keys needs "
+          "--curve_key and --learner_key, one without keys takes neither"));
+    } else if (failure->event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+      refusal_ = absl::PermissionDeniedError(absl::StrCat(
+          learner, " refused this peer's key (ZAP status ", failure->value,
+          "): the public key of --curve_key is not in its "
+          "--authorized_keys"));
+    } else if (refusal_.ok()) {
+      refusal_ = absl::PermissionDeniedError(absl::StrCat(
+          learner, " broke off the CURVE handshake; check --learner_key"));
+    }
+  }
+  return refusal_;
+}
+
+int64_t Socket::refused_connections() const {
+  return zap_ == nullptr ? 0 : zap_->denied() + zap_->failed_handshakes();
+}
 
 void Socket::SetLinger(double seconds) {
   socket_.set(zmq::sockopt::linger, static_cast<int>(seconds * 1000));

@@ -8,7 +8,15 @@
 // process share one ZeroMQ context, so "inproc://name" endpoints connect a
 // learner and its peers inside one process (tests do).
 //
-//   PONDER_ASSIGN_OR_RETURN(auto learner, Socket::Bind("tcp://*:5555", max));
+// With a SocketSecurity that has `curve` set, the connection is CURVE
+// (encrypted, and authenticated both ways): the learner's ROUTER admits only
+// the authorized client keys (transport/zap_handler.h), and a peer only
+// talks to the learner holding the server key it was given. Without it,
+// anyone who reaches the endpoint can join; IsLocalEndpoint tells the
+// endpoints only this host reaches.
+//
+//   PONDER_ASSIGN_OR_RETURN(auto learner,
+//                           Socket::Bind("tcp://*:5555", max, security));
 //   PONDER_ASSIGN_OR_RETURN(std::optional<RawMessage> message,
 //                           learner->Receive(/*timeout_s=*/0.01));
 //   if (message) PONDER_RETURN_IF_ERROR(learner->SendTo(message->peer, reply));
@@ -16,14 +24,19 @@
 #define PONDER_TRANSPORT_SOCKET_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 #include <zmq.hpp>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "proto/ponder.pb.h"
+#include "transport/curve_keys.h"
+#include "transport/zap_handler.h"
 
 namespace ponder {
 
@@ -35,18 +48,36 @@ struct RawMessage {
   bool well_formed = true;
 };
 
+// How a socket authenticates its peers; the default is not at all.
+struct SocketSecurity {
+  bool curve = false;
+  CurveKeyPair own;  // this socket's key pair
+  // Connect: the learner's public key; a server with another key is not
+  // spoken to.
+  std::string learner_public_key;
+  // Bind: the public keys of the clients admitted.
+  std::vector<std::string> authorized_keys;
+};
+
+// True for endpoints no other host can reach: ipc://, inproc:// and tcp://
+// on a loopback address (127.0.0.0/8, ::1). "*", 0.0.0.0, host names and
+// interface names are not.
+bool IsLocalEndpoint(absl::string_view endpoint);
+
 class Socket {
  public:
   // A ROUTER bound to `endpoint` (e.g. "tcp://*:5555"). ZMQ_MAXMSGSIZE is
-  // `max_message_bytes`.
+  // `max_message_bytes`. A CURVE server runs a ZAP handler while it lives,
+  // so only one can exist in a process at a time.
   static absl::StatusOr<std::unique_ptr<Socket>> Bind(
-      const std::string& endpoint, size_t max_message_bytes);
+      const std::string& endpoint, size_t max_message_bytes,
+      const SocketSecurity& security = {});
   // A DEALER connecting to `endpoint` with routing id `identity`. ZeroMQ
   // connects (and reconnects) in the background, so this succeeds before a
-  // learner exists.
+  // learner exists; a peer the learner refuses just never hears from it.
   static absl::StatusOr<std::unique_ptr<Socket>> Connect(
       const std::string& endpoint, const std::string& identity,
-      size_t max_message_bytes);
+      size_t max_message_bytes, const SocketSecurity& security = {});
 
   // Waits up to `timeout_s` for one message; nullopt if none came or a
   // signal interrupted the wait.
@@ -61,6 +92,16 @@ class Socket {
   // The endpoint actually bound (resolves a "*" port), or the one connected.
   std::string endpoint() const;
 
+  // DEALER: PermissionDenied, saying why, once the learner has refused this
+  // peer's handshake (ZeroMQ then stops trying and sends fail); OK
+  // otherwise. A learner holding another key than --learner_key just drops
+  // the connection, which looks like no learner at all.
+  absl::Status Refusal();
+
+  // Connections a CURVE learner refused so far: unauthorized keys and
+  // failed handshakes (0 without CURVE).
+  int64_t refused_connections() const;
+
   // How long queued messages may still be sent after the socket closes.
   void SetLinger(double seconds);
 
@@ -69,9 +110,14 @@ class Socket {
   absl::Status SendFrames(const std::string* peer,
                           const proto::Envelope& envelope);
 
+  // Declared first so that it outlives socket_: with no handler bound,
+  // libzmq would admit any CURVE client.
+  std::unique_ptr<ZapHandler> zap_;
   zmq::socket_t socket_;
   bool router_;
   std::string endpoint_;
+  zmq::socket_t handshakes_;  // DEALER: its failed handshakes
+  absl::Status refusal_;
 };
 
 }  // namespace ponder

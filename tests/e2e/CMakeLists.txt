@@ -31,6 +31,13 @@ ponder_test(distributed_test distributed_test.cc
   absl::time
   RUNS_PONDER)
 
+# CURVE keys: keygen, a keyed run that refuses peers without the right
+# keys, an exposed bind refused without keys, bad key files.
+ponder_test(curve_auth_test curve_auth_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+
 # The learner and two actors on separate network hosts (ip netns), compared
 # with a loopback `ponder run`. Skips (77) when not root; CI runs as root.
 add_test(NAME multihost_test

@@ -9,7 +9,9 @@
 # namespace, so no traffic can leave them). The experiment uses the
 # deployment's own flagfile with a budget of a few seconds. One actor starts
 # before the learner (it must wait and retry), the other after the learner
-# answers `ponder probe` across the network. A `ponder run` on loopback with
+# answers `ponder probe` across the network. The learner binds all
+# interfaces, so it runs with CURVE keys (`ponder keygen`), and a probe
+# without keys gets no answer. A `ponder run` on loopback with
 # the same settings is the reference its results are compared with
 # (tests/e2e/run_shape.py). Every namespace is removed on exit, failed or
 # not. Needs root; otherwise it skips (exit 77).
@@ -68,14 +70,18 @@ spawn() {  # spawn HOST COMMAND...: starts it in the background, logging
 }
 
 flags=(--flagfile="$source_dir/deploy/experiment.flags" --budget="$budget")
+"$ponder" keygen --out="$work/keys" --name=learner >/dev/null
+"$ponder" keygen --out="$work/keys/clients" --name=actor >/dev/null
+peer_keys=(--curve_key="$work/keys/clients/actor.key"
+           --learner_key="$work/keys/learner.pub")
 start_actor() {
-  spawn "$1" "$ponder" actor "${flags[@]}" --connect="$learner_endpoint" \
-    --actor_name="$1" --connect_timeout=60s
+  spawn "$1" "$ponder" actor "${flags[@]}" "${peer_keys[@]}" \
+    --connect="$learner_endpoint" --actor_name="$1" --connect_timeout=60s
 }
 
 # Nothing answers yet: the probe must say so.
-if on actor1 "$ponder" probe --connect="$learner_endpoint" --timeout=1s \
-  >/dev/null 2>&1; then
+if on actor1 "$ponder" probe "${peer_keys[@]}" \
+  --connect="$learner_endpoint" --timeout=1s >/dev/null 2>&1; then
   fail "ponder probe succeeded with no learner running"
 fi
 
@@ -86,14 +92,15 @@ sleep 1
 kill -0 "$actor1" 2>/dev/null ||
   fail "actor1 gave up instead of waiting for the learner"
 spawn learner "$ponder" learner "${flags[@]}" --bind="tcp://*:5555" \
+  --curve_key="$work/keys/learner.key" --authorized_keys="$work/keys/clients" \
   --actors=2 --out="$work/multihost"
 learner=${pids[-1]}
 
 # The health check across hosts: wait until the learner answers.
 answered=0
 for _ in $(seq 60); do
-  if on actor2 "$ponder" probe --connect="$learner_endpoint" --timeout=1s \
-    >"$work/probe.log" 2>&1; then
+  if on actor2 "$ponder" probe "${peer_keys[@]}" \
+    --connect="$learner_endpoint" --timeout=1s >"$work/probe.log" 2>&1; then
     answered=1
     break
   fi
@@ -102,6 +109,10 @@ for _ in $(seq 60); do
 done
 ((answered)) || fail "the learner never answered ponder probe from actor2"
 echo "probe from actor2: $(cat "$work/probe.log")"
+if on actor2 "$ponder" probe --connect="$learner_endpoint" --timeout=1s \
+  >/dev/null 2>&1; then
+  fail "the learner answered a probe without keys"
+fi
 start_actor actor2
 actor2=${pids[-1]}
 

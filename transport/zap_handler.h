@@ -1,0 +1,77 @@
+// The learner's gatekeeper for CURVE: a ZAP handler (ZeroMQ RFC 27) that
+// admits only clients whose public key is authorized, on a thread of its
+// own.
+//
+// libzmq asks the handler bound at inproc://zeromq.zap.01 of the socket's
+// context about every CURVE client that completes the key exchange; with no
+// handler bound it would admit anyone who knows the server's public key, so
+// Socket::Bind starts one before binding and keeps it until the socket is
+// closed. The handler also watches the server socket's failed handshakes
+// (a peer without keys, or one holding the wrong learner public key, never
+// reaches ZAP). Denials are logged, at most one line per kLogEvery, and
+// counted; the counts are logged when the handler stops.
+//
+//   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<ZapHandler> zap,
+//                           ZapHandler::Start(context, keys, &router));
+//   ... router.bind(...) ...
+//   zap->denied();  // clients refused so far
+#ifndef PONDER_TRANSPORT_ZAP_HANDLER_H_
+#define PONDER_TRANSPORT_ZAP_HANDLER_H_
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+#include <zmq.hpp>
+
+#include "absl/status/statusor.h"
+
+namespace ponder {
+
+class ZapHandler {
+ public:
+  static constexpr std::chrono::seconds kLogEvery{10};
+
+  // Binds the ZAP endpoint of `context` (one handler per context) and
+  // starts answering. `watched`, if not null, is the CURVE server socket
+  // whose failed handshakes are counted; it must outlive the handler.
+  static absl::StatusOr<std::unique_ptr<ZapHandler>> Start(
+      zmq::context_t& context, const std::vector<std::string>& authorized_keys,
+      zmq::socket_t* watched);
+  // Stops the thread and closes its sockets, so the context can terminate.
+  ~ZapHandler();
+
+  int64_t accepted() const { return accepted_; }
+  // ZAP requests refused: an unknown client key or another mechanism.
+  int64_t denied() const { return denied_; }
+  // Handshakes that failed before ZAP: no CURVE, a wrong server key.
+  int64_t failed_handshakes() const { return failed_handshakes_; }
+
+ private:
+  ZapHandler(zmq::socket_t handler, zmq::socket_t monitor,
+             std::set<std::string> authorized);
+  void Run();
+  void Answer();
+  void CountFailedHandshake();
+  // Logs `what` unless a denial was logged less than kLogEvery ago.
+  void LogDenial(const std::string& what);
+
+  zmq::socket_t handler_;  // REP at inproc://zeromq.zap.01
+  zmq::socket_t monitor_;  // PAIR receiving the watched socket's events
+  const std::set<std::string> authorized_;  // Z85 public keys
+  std::atomic<bool> stop_{false};
+  std::atomic<int64_t> accepted_{0};
+  std::atomic<int64_t> denied_{0};
+  std::atomic<int64_t> failed_handshakes_{0};
+  std::chrono::steady_clock::time_point last_log_{};
+  int64_t unlogged_ = 0;  // denials since the last line
+  std::thread thread_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_TRANSPORT_ZAP_HANDLER_H_
