@@ -36,9 +36,10 @@
 namespace ponder {
 
 struct LearnerOptions {
-  std::string bind;         // required, e.g. "tcp://127.0.0.1:5555"
-  std::string out_dir;      // required: the run directory
-  SocketSecurity security;  // CURVE keys for --bind, or none
+  std::string bind;     // required, e.g. "tcp://127.0.0.1:5555"
+  std::string out_dir;  // required: the run directory
+  // CURVE keys for the socket bound at `bind`, or none.
+  SocketSecurity security;
   double progress_every_s = 0.5;
   // After Stop, how long actors get to send their final ledgers.
   double stop_grace_s = 3.0;
