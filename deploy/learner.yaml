@@ -1,6 +1,8 @@
 # The learner: one pod (a Job, so a learner that finished is not restarted
 # into its own run directory), the Service actors reach it by, and the volume
-# holding the run directory.
+# holding the run directory. Its CURVE keys come from the Secret ponder-keys
+# (deploy/README.md makes it with `ponder keygen`): its own secret key, and
+# the actors' public key as the one client it admits.
 apiVersion: v1
 kind: PersistentVolumeClaim
 metadata:
@@ -55,19 +57,24 @@ spec:
             - --actors=2  # set from the actors' replicas by kustomization.yaml
             - --flagfile=/config/experiment.flags
             - --bind=tcp://*:5555
+            - --curve_key=/keys/learner.key
+            - --authorized_keys=/keys/clients
             - --out=/runs/experiment
           ports:
             - name: ponder
               containerPort: 5555
+          # The probes hold the actors' key: only admitted clients get an answer.
           readinessProbe:
             exec:
-              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s]
+              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s,
+                        --curve_key=/keys/actor.key, --learner_key=/keys/learner.pub]
             periodSeconds: 5
             timeoutSeconds: 5
           # Lenient: a learner killed mid-run loses the run.
           livenessProbe:
             exec:
-              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s]
+              command: [ponder, probe, --connect=tcp://127.0.0.1:5555, --timeout=2s,
+                        --curve_key=/keys/actor.key, --learner_key=/keys/learner.pub]
             initialDelaySeconds: 10
             periodSeconds: 20
             timeoutSeconds: 5
@@ -79,6 +86,7 @@ spec:
             allowPrivilegeEscalation: false
           volumeMounts:
             - {name: config, mountPath: /config, readOnly: true}
+            - {name: keys, mountPath: /keys, readOnly: true}
             - {name: runs, mountPath: /runs}
         # Keeps the pod, and so the run directory, reachable by `kubectl cp`
         # after the learner has exited.
@@ -96,5 +104,16 @@ spec:
       volumes:
         - name: config
           configMap: {name: experiment}
+        # 0400, made 0440 for fsGroup: ponder refuses a secret key file that
+        # other users can read.
+        - name: keys
+          secret:
+            secretName: ponder-keys
+            defaultMode: 0400
+            items:
+              - {key: learner.key, path: learner.key}
+              - {key: learner.pub, path: learner.pub}
+              - {key: actor.key, path: actor.key}
+              - {key: actor.pub, path: clients/actor.pub}
         - name: runs
           persistentVolumeClaim: {claimName: runs}

@@ -27,11 +27,12 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 libxxhash0 \
  && rm -rf /var/lib/apt/lists/*
-# A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs belongs to
-# it so that a fresh named volume mounted there is writable.
+# A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs and /keys
+# belong to it so that a fresh named volume mounted there is writable (the
+# compose file's run directories and CURVE keys).
 RUN groupadd --system --gid 10001 ponder \
  && useradd --system --uid 10001 --gid 10001 --create-home ponder \
- && mkdir /runs && chown ponder:ponder /runs
+ && mkdir /runs /keys && chown ponder:ponder /runs /keys
 COPY --from=build /build/cli/ponder /usr/local/bin/ponder
 USER 10001:10001
 WORKDIR /runs

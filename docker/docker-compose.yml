@@ -2,7 +2,19 @@
 #
 #   export ACTORS=4   # the one setting for the number of actors (default 2)
 #   docker-compose -f docker/docker-compose.yml build
-#   docker-compose -f docker/docker-compose.yml up --exit-code-from learner
+#   docker-compose -f docker/docker-compose.yml up --exit-code-from learner \
+#     learner actor
+#
+# (Name the services: --exit-code-from stops everything when any attached
+# container exits, and the one-shot `keys` service exits first. `up -d`
+# needs no names.)
+#
+# Every connection is CURVE-authenticated (docs/security.md). The `keys`
+# service runs `ponder keygen` once into the `keys` volume: the learner's
+# pair in /keys and the actors' pair in /keys/clients, the directory of
+# client public keys the learner admits. To use keys made elsewhere, fill
+# the volume with the same layout (e.g. `docker cp`) before the first `up`;
+# `docker-compose down -v` deletes them with the runs.
 #
 # ACTORS sets both the learner's --actors and the actor service's scale; if
 # you pass `--scale actor=N` as well, use the same N. The experiment's
@@ -22,19 +34,39 @@ x-ponder: &ponder
     - ../deploy/experiment.flags:/config/experiment.flags:ro
 
 services:
+  # One-shot: makes the key pairs the first time (keygen never replaces one).
+  keys:
+    <<: *ponder
+    entrypoint: ["sh", "-ec"]
+    command:
+      - >-
+        [ -f /keys/learner.key ] || ponder keygen --out=/keys --name=learner;
+        [ -f /keys/clients/actor.key ] ||
+        ponder keygen --out=/keys/clients --name=actor
+    volumes:
+      - keys:/keys
+
   learner:
     <<: *ponder
     command:
       - learner
       - --flagfile=/config/experiment.flags
       - --bind=tcp://*:5555
+      - --curve_key=/keys/learner.key
+      - --authorized_keys=/keys/clients
       - --actors=${ACTORS:-2}
       - --out=/runs/${RUN_NAME:-experiment}
     volumes:
       - ../deploy/experiment.flags:/config/experiment.flags:ro
+      - keys:/keys:ro
       - runs:/runs
+    depends_on:
+      keys:
+        condition: service_completed_successfully
     healthcheck:
-      test: ["CMD", "ponder", "probe", "--connect=tcp://127.0.0.1:5555", "--timeout=2s"]
+      # The probe needs a client key the learner admits, like an actor.
+      test: ["CMD", "ponder", "probe", "--connect=tcp://127.0.0.1:5555", "--timeout=2s",
+             "--curve_key=/keys/clients/actor.key", "--learner_key=/keys/learner.pub"]
       interval: 5s
       timeout: 5s
       retries: 3
@@ -51,13 +83,22 @@ services:
       - actor
       - --flagfile=/config/experiment.flags
       - --connect=tcp://learner:5555
+      - --curve_key=/keys/clients/actor.key
+      - --learner_key=/keys/learner.pub
+    volumes:
+      - ../deploy/experiment.flags:/config/experiment.flags:ro
+      - keys:/keys:ro
     scale: ${ACTORS:-2}
     # Start order only: an actor that comes up first waits for the learner.
     depends_on:
-      - learner
+      keys:
+        condition: service_completed_successfully
+      learner:
+        condition: service_started
     restart: on-failure
     healthcheck:
-      test: ["CMD", "ponder", "probe", "--connect=tcp://learner:5555", "--timeout=2s"]
+      test: ["CMD", "ponder", "probe", "--connect=tcp://learner:5555", "--timeout=2s",
+             "--curve_key=/keys/clients/actor.key", "--learner_key=/keys/learner.pub"]
       interval: 10s
       timeout: 5s
       retries: 3
@@ -66,4 +107,5 @@ services:
     mem_limit: 1g
 
 volumes:
+  keys:
   runs:

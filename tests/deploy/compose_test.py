@@ -4,15 +4,24 @@
 checked: every ponder command and health check uses only flags the binary
 accepts (the shared flagfile included), actors reach the learner by its
 service name on the port it binds, ACTORS sets both the learner's --actors
-and the actor scale, and the run directory is on a named volume.
+and the actor scale, and the run directory is on a named volume. The
+one-shot `keys` service's script is run, with the real binary, into a
+temporary folder standing for its volume (twice: a second `up` must keep the
+keys); every learner, actor and health check command must then use the key
+files it made, with the learner admitting the actors' key, and no --insecure.
 
     compose_test.py --source=REPO --ponder=BUILD/cli/ponder --build=BUILD
 """
 
+import glob
 import os
+import subprocess
+import tempfile
 
 from deploy_files import (FLAGFILE, DeployFiles, Failures, ToolMissing,
-                          arguments, flag_value, parse_endpoint)
+                          arguments, check_keys, flag_value, parse_endpoint)
+
+PONDER_SERVICES = ("learner", "actor")
 
 
 def volumes(service):
@@ -43,7 +52,8 @@ def health_command(service):
 
 
 def check_services(failures, files, services):
-    for name, service in services.items():
+    for name in PONDER_SERVICES:
+        service = services[name]
         where = f"compose service {name}"
         command = service.get("command", [])
         failures.expect(isinstance(command, list) and command,
@@ -108,6 +118,73 @@ def check_actor_count(failures, compose, expected):
                         f"compose: ACTORS={expected} gives --actors={actors}")
 
 
+def run_keys_service(failures, files, keys, folder):
+    """Runs the keys service's script with /keys standing for `folder`."""
+    mounts = [target for source, target in volumes(keys) if source == "keys"]
+    if not failures.expect(mounts, "compose service keys: does not mount "
+                           "the keys volume"):
+        return None
+    entrypoint, command = keys.get("entrypoint", []), keys.get("command", [])
+    if not failures.expect(entrypoint[:1] == ["sh"] and len(command) == 1,
+                           "compose service keys: expected `sh -ec SCRIPT`"):
+        return None
+    script = command[0].replace(mounts[0], folder)
+    ponder_dir = os.path.dirname(os.path.abspath(files.ponder))
+    env = dict(os.environ, PATH=ponder_dir + os.pathsep + os.environ["PATH"])
+    for attempt in ("first", "second"):
+        result = subprocess.run(entrypoint + [script], env=env,
+                                capture_output=True, text=True)
+        failures.expect(result.returncode == 0, f"compose service keys: the "
+                        f"{attempt} run failed: {result.stderr.strip()}")
+    return mounts[0]
+
+
+def check_compose_keys(failures, files, compose):
+    services = compose["services"]
+    with tempfile.TemporaryDirectory() as folder:
+        mount = run_keys_service(failures, files, services["keys"], folder)
+        if mount is None:
+            return
+        for name in PONDER_SERVICES:
+            failures.expect(("keys", mount) in volumes(services[name]),
+                            f"compose service {name}: does not mount the "
+                            f"keys volume at {mount}")
+        prefix = mount.rstrip("/") + "/"
+
+        def local(path):
+            """A container path as the file keys made in folder, or None."""
+            if not path or not path.startswith(prefix):
+                return None
+            made = os.path.join(folder, path[len(prefix):])
+            return made if os.path.exists(made) else None
+
+        def read(path):
+            with open(path) as f:
+                return f.read().strip()
+
+        def key_of(path):
+            """A pair is named by its public key, beside its secret one."""
+            made = local(path)
+            if made is None:
+                return None
+            return read(os.path.splitext(made)[0] + ".pub")
+
+        def keys_in(directory):
+            made = local(directory)
+            if made is None or not os.path.isdir(made):
+                return set()
+            return {read(p) for p in glob.glob(os.path.join(made, "*.pub"))}
+
+        learner = services["learner"]["command"]
+        peers = [("compose service actor command",
+                  services["actor"]["command"])]
+        peers += [(f"compose service {name} healthcheck",
+                   health_command(services[name]) or [])
+                  for name in PONDER_SERVICES]
+        check_keys(failures, ("compose service learner command", learner),
+                   peers, key_of, keys_in)
+
+
 def main():
     args = arguments()
     files = DeployFiles(args.source, args.ponder)
@@ -115,10 +192,12 @@ def main():
     try:
         compose = files.compose()
         scaled = files.compose(ACTORS="3")
-        failures.expect(set(compose["services"]) == {"learner", "actor"},
+        failures.expect(set(compose["services"]) ==
+                        {"keys", "learner", "actor"},
                         f"compose: services are {sorted(compose['services'])}"
-                        ", expected learner and actor")
+                        ", expected keys, learner and actor")
         check_services(failures, files, compose["services"])
+        check_compose_keys(failures, files, compose)
         check_learner_and_actor(failures, compose)
         check_actor_count(failures, compose, None)
         check_actor_count(failures, scaled, 3)

@@ -190,3 +190,39 @@ class DeployFiles:
         failures.expect(not unknown, f"{where}: {FLAGFILE} sets flag(s) "
                         f"{', '.join('--' + u for u in unknown)} that "
                         f"`ponder {subcommand}` does not accept")
+
+
+def check_keys(failures, learner, peers, key_of, keys_in):
+    """Checks the CURVE keys of one deployment's ponder commands.
+
+    learner is (where, args) of the learner, peers the same for every actor
+    and probe. key_of(path) names the key pair a file mounted at path
+    belongs to (None if there is none), keys_in(directory) the pairs whose
+    public keys that directory holds. The learner must use its own secret
+    key and admit every peer's key; every peer must hold such a key and the
+    learner's public key; nobody may say --insecure.
+    """
+    where, args = learner
+    key = flag_value(args, "curve_key") or ""
+    authorized = flag_value(args, "authorized_keys")
+    pair = key_of(key) if key.endswith(".key") else None
+    failures.expect(pair, f"{where}: --curve_key={key or '(none)'} is not a "
+                    "mounted secret key")
+    admitted = keys_in(authorized) if authorized else set()
+    failures.expect(admitted, f"{where}: --authorized_keys="
+                    f"{authorized or '(none)'} holds no mounted public key")
+    for where, args in [learner] + list(peers):
+        failures.expect(flag_value(args, "insecure") is None and
+                        "--insecure" not in args and
+                        "--noinsecure" not in args,
+                        f"{where}: says --insecure")
+    for where, args in peers:
+        own = flag_value(args, "curve_key") or ""
+        theirs = flag_value(args, "learner_key") or ""
+        failures.expect(own.endswith(".key") and key_of(own) in admitted,
+                        f"{where}: --curve_key={own or '(none)'} is not a key "
+                        "the learner admits")
+        failures.expect(theirs.endswith(".pub") and pair is not None and
+                        key_of(theirs) == pair,
+                        f"{where}: --learner_key={theirs or '(none)'} is not "
+                        "the learner's public key")

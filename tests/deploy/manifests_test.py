@@ -5,22 +5,26 @@ objects form one experiment (a single learner pod behind a Service, its run
 directory on a claimed volume, an actors Deployment whose replica count is
 the learner's --actors, the shared flagfile as a ConfigMap, resources, probes
 and a grace period everywhere); every ponder command and probe uses only
-flags the binary accepts; and image, port, flagfile and run directory agree
-with docker/docker-compose.yml.
+flags the binary accepts; every learner, actor and probe command uses CURVE
+keys mounted from the Secret deploy/README.md makes with `ponder keygen`
+(the learner admitting the actors' key, never readable by other users, no
+--insecure); and image, port, flagfile and run directory agree with
+docker/docker-compose.yml.
 
     manifests_test.py --source=REPO --ponder=BUILD/cli/ponder --build=BUILD
 """
 
 import glob
 import os
+import re
 import shutil
 import tempfile
 
 import yaml
 
 from deploy_files import (COMPOSE_FILE, FLAGFILE, KUSTOMIZE_DIR, DeployFiles,
-                          Failures, ToolMissing, arguments, flag_value,
-                          parse_endpoint)
+                          Failures, ToolMissing, arguments, check_keys,
+                          flag_value, parse_endpoint)
 
 LEARNER_KINDS = ("Job", "Deployment", "StatefulSet")
 
@@ -195,6 +199,77 @@ def check_experiment(failures, objects):
             "out": out, "workloads": (learner, actors)}
 
 
+def documented_keys(failures, files):
+    """The Secret's name and entries as deploy/README.md makes them."""
+    with open(files.path("deploy/README.md")) as f:
+        readme = f.read()
+    secrets = re.findall(r"kubectl create secret generic (\S+)", readme)
+    names = re.findall(r"ponder keygen --out=keys --name=(\S+)", readme)
+    failures.expect(secrets and names, "deploy/README.md does not make the "
+                    "keys Secret with `ponder keygen` and `kubectl create "
+                    "secret generic`")
+    return (secrets[0] if secrets else None,
+            {name + suffix for name in names for suffix in (".key", ".pub")})
+
+
+def secret_files(failures, workload, container, secret, entries):
+    """{path in the container: Secret entry} for the keys Secret."""
+    where = f"{workload['metadata']['name']} container {container['name']}"
+    volumes = {}
+    for volume in pod_spec(workload).get("volumes", []):
+        source = volume.get("secret")
+        if not source or source.get("secretName") != secret:
+            continue
+        mode = source.get("defaultMode", 0o644)
+        failures.expect(mode & 0o007 == 0, f"{where}: Secret {secret} is "
+                        f"mounted with mode {mode:o}, readable by others")
+        items = source.get("items", [])
+        failures.expect(items, f"{where}: mounts all of Secret {secret}; "
+                        "list the entries it needs")
+        for item in items:
+            failures.expect(item["key"] in entries, f"{where}: Secret "
+                            f"{secret} has no entry {item['key']} (made: "
+                            f"{', '.join(sorted(entries))})")
+        volumes[volume["name"]] = items
+    files = {}
+    for mount in container.get("volumeMounts", []):
+        for item in volumes.get(mount["name"], []):
+            files[os.path.join(mount["mountPath"], item["path"])] = item["key"]
+    return files
+
+
+def check_manifest_keys(failures, files, workloads):
+    learner, actors = workloads
+    secret, entries = documented_keys(failures, files)
+    mounted = {}
+    commands = []
+    for workload, subcommand in ((learner, "learner"), (actors, "actor")):
+        c = container(workload, subcommand)
+        for path, entry in secret_files(failures, workload, c, secret,
+                                        entries).items():
+            failures.expect(mounted.setdefault(path, entry) == entry,
+                            f"{path} is {mounted[path]} in one pod and "
+                            f"{entry} in another")
+        where = f"{workload['metadata']['name']} container {c['name']}"
+        commands.append((where, ponder_args(c)[1:]))
+        for kind in ("readinessProbe", "livenessProbe"):
+            if probe_args(c.get(kind)) is not None:
+                commands.append((f"{where} {kind}", probe_args(c.get(kind))))
+
+    def key_of(path):
+        entry = mounted.get(path, "")
+        if os.path.splitext(entry)[1] != os.path.splitext(path)[1]:
+            return None
+        return os.path.splitext(entry)[0]
+
+    def keys_in(directory):
+        return {key_of(path) for path in mounted
+                if os.path.dirname(path) == directory.rstrip("/") and
+                path.endswith(".pub")} - {None}
+
+    check_keys(failures, commands[0], commands[1:], key_of, keys_in)
+
+
 def check_replica_setting(failures, files, count):
     """Changing the one actor count in kustomization.yaml moves both."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -249,6 +324,7 @@ def main():
         k8s = check_experiment(failures, objects)
         for workload in k8s["workloads"]:
             check_pod(failures, files, objects, workload)
+        check_manifest_keys(failures, files, k8s["workloads"])
         check_replica_setting(failures, files, 5)
         check_agrees_with_compose(failures, files, k8s)
         failures.expect(
