@@ -1,7 +1,8 @@
 // What the actor/learner protocol costs: encoding and validating an
 // episode's samples and a set of weights, a batch's round trip over a real
 // loopback socket, and how many samples per second the learner can absorb
-// (decode, validate, convert, store) on one core. CartPole shapes (4
+// (decode, validate, convert, store) on one core; the loopback ones with
+// and without CURVE (argument 1 and 0). CartPole shapes (4
 // observations, 2 actions, the paper's 4-256-256-3 network, 200-step
 // episodes).
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include "learner/replay_buffer.h"
 #include "net/network.h"
 #include "transport/convert.h"
+#include "transport/curve_keys.h"
 #include "transport/sample_batch.h"
 #include "transport/socket.h"
 #include "transport/validation.h"
@@ -80,29 +82,78 @@ void BM_WeightsEncodeAndValidate(benchmark::State& state) {
 }
 BENCHMARK(BM_WeightsEncodeAndValidate);
 
+// A learner and a connected actor over loopback TCP; with `curve`, the
+// actor holds an authorized key pair, as under `ponder learner
+// --curve_key`.
+struct LoopbackPair {
+  std::unique_ptr<Socket> learner;
+  std::unique_ptr<Socket> actor;
+};
+
+LoopbackPair Connected(bool curve) {
+  SocketSecurity server;
+  SocketSecurity client;
+  if (curve) {
+    const CurveKeyPair learner_keys = *GenerateCurveKeyPair();
+    const CurveKeyPair actor_keys = *GenerateCurveKeyPair();
+    server = {.curve = true,
+              .own = learner_keys,
+              .authorized_keys = {actor_keys.public_key}};
+    client = {.curve = true,
+              .own = actor_keys,
+              .learner_public_key = learner_keys.public_key};
+  }
+  LoopbackPair pair;
+  pair.learner =
+      *Socket::Bind("tcp://127.0.0.1:*", Shape().socket_max_bytes, server);
+  pair.actor = *Socket::Connect(pair.learner->endpoint(), "bench-actor",
+                                Shape().socket_max_bytes, client);
+  return pair;
+}
+
 // An episode's batch from a DEALER to a ROUTER over loopback TCP, validated
 // there, and its acknowledgement back: the messaging an actor pays per
 // episode under the sync schedule, excluding training.
 void BM_EpisodeRoundTripLoopback(benchmark::State& state) {
-  std::unique_ptr<Socket> learner =
-      *Socket::Bind("tcp://127.0.0.1:*", Shape().socket_max_bytes);
-  std::unique_ptr<Socket> actor = *Socket::Connect(
-      learner->endpoint(), "bench-actor", Shape().socket_max_bytes);
+  LoopbackPair pair = Connected(state.range(0) == 1);
   const proto::Envelope episode = Episode();
   const proto::Envelope ack = MakeEnvelope(
       [](proto::Envelope* e) { e->mutable_sample_ack()->set_sequence(1); });
   for (auto _ : state) {
-    (void)actor->Send(episode);
-    std::optional<RawMessage> received = *learner->Receive(5.0);
+    (void)pair.actor->Send(episode);
+    std::optional<RawMessage> received = *pair.learner->Receive(5.0);
     absl::StatusOr<proto::Envelope> decoded =
         DecodeEnvelope(received->payload, Shape(), Receiver::kLearner);
     benchmark::DoNotOptimize(decoded.ok());
-    (void)learner->SendTo(received->peer, ack);
-    benchmark::DoNotOptimize(actor->Receive(5.0));
+    (void)pair.learner->SendTo(received->peer, ack);
+    benchmark::DoNotOptimize(pair.actor->Receive(5.0));
   }
   state.SetItemsProcessed(state.iterations() * kSteps);
 }
-BENCHMARK(BM_EpisodeRoundTripLoopback)->UseRealTime();
+BENCHMARK(BM_EpisodeRoundTripLoopback)->Arg(0)->Arg(1)->UseRealTime();
+
+// A set of weights from the learner to an actor and the actor's Ack back:
+// the largest message, where encryption costs most.
+void BM_WeightsRoundTripLoopback(benchmark::State& state) {
+  LoopbackPair pair = Connected(state.range(0) == 1);
+  PolicyValueNetwork network = *PolicyValueNetwork::Create(Shape().network, 1);
+  const proto::Envelope weights = MakeEnvelope([&](proto::Envelope* e) {
+    *e->mutable_weights() = ToProto(network.parameters(), 1);
+  });
+  const proto::Envelope ack = MakeEnvelope(
+      [](proto::Envelope* e) { e->mutable_weights_ack()->set_version(1); });
+  // The learner learns the actor's routing id from its first message.
+  (void)pair.actor->Send(ack);
+  const std::string peer = (*pair.learner->Receive(5.0))->peer;
+  for (auto _ : state) {
+    (void)pair.learner->SendTo(peer, weights);
+    benchmark::DoNotOptimize(pair.actor->Receive(5.0));
+    (void)pair.actor->Send(ack);
+    benchmark::DoNotOptimize(pair.learner->Receive(5.0));
+  }
+  state.SetBytesProcessed(state.iterations() * 4 * Shape().parameter_count);
+}
+BENCHMARK(BM_WeightsRoundTripLoopback)->Arg(0)->Arg(1)->UseRealTime();
 
 }  // namespace
 }  // namespace ponder

@@ -11,6 +11,7 @@
 #include "absl/strings/strip.h"
 #include "common/status_macros.h"
 #include "transport/handshake_monitor.h"
+#include "transport/zap_handler.h"
 
 namespace ponder {
 namespace {
@@ -74,6 +75,9 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
     socket_.set(zmq::sockopt::router_mandatory, 1);
   }
 }
+
+// Out of line: ZapHandler is only declared in the header.
+Socket::~Socket() = default;
 
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
     const std::string& endpoint, size_t max_message_bytes,

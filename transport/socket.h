@@ -36,9 +36,10 @@
 #include "absl/strings/string_view.h"
 #include "proto/ponder.pb.h"
 #include "transport/curve_keys.h"
-#include "transport/zap_handler.h"
 
 namespace ponder {
+
+class ZapHandler;  // transport/zap_handler.h
 
 struct RawMessage {
   std::string peer;     // routing id of the sender (ROUTER only)
@@ -78,6 +79,7 @@ class Socket {
   static absl::StatusOr<std::unique_ptr<Socket>> Connect(
       const std::string& endpoint, const std::string& identity,
       size_t max_message_bytes, const SocketSecurity& security = {});
+  ~Socket();
 
   // Waits up to `timeout_s` for one message; nullopt if none came or a
   // signal interrupted the wait.

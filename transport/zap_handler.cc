@@ -65,6 +65,13 @@ ZapHandler::ZapHandler(zmq::socket_t handler, zmq::socket_t monitor,
 ZapHandler::~ZapHandler() {
   stop_ = true;
   thread_.join();
+  // Closing alone frees the endpoint later, on libzmq's reaper thread; an
+  // unbind frees it now, so that a new learner in this process can bind it.
+  try {
+    handler_.unbind(kZapEndpoint);
+  } catch (const zmq::error_t&) {
+    // Already gone with the context: nothing to free.
+  }
   const int64_t denied = denied_;
   const int64_t failed = failed_handshakes_;
   if (denied + failed > 0) {
