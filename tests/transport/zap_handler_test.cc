@@ -16,12 +16,6 @@
 namespace ponder {
 namespace {
 
-std::vector<uint8_t> Binary(const std::string& z85) {
-  std::vector<uint8_t> bytes(32);
-  EXPECT_NE(zmq_z85_decode(bytes.data(), z85.c_str()), nullptr);
-  return bytes;
-}
-
 class ZapHandlerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -36,22 +30,30 @@ class ZapHandlerTest : public ::testing::Test {
   }
 
   // Sends `frames` and returns the reply's frames.
-  std::vector<std::string> Ask(const std::vector<zmq::const_buffer>& frames) {
-    zmq::send_multipart(client_, frames);
+  std::vector<std::string> Ask(const std::vector<std::string>& frames) {
+    std::vector<zmq::const_buffer> buffers;
+    for (const std::string& frame : frames) {
+      buffers.push_back(zmq::buffer(frame));
+    }
+    zmq::send_multipart(client_, buffers);
     std::vector<zmq::message_t> reply;
     EXPECT_TRUE(zmq::recv_multipart(client_, std::back_inserter(reply)));
     std::vector<std::string> texts;
     for (const zmq::message_t& frame : reply)
       texts.push_back(frame.to_string());
+    EXPECT_EQ(texts.size(), 6u);
+    texts.resize(6);
     return texts;
   }
 
+  // RFC 27: version, request id, domain, address, identity, mechanism,
+  // then the client's binary public key.
   std::vector<std::string> AskCurve(const std::string& z85_key) {
-    const std::vector<uint8_t> key = Binary(z85_key);
-    return Ask({zmq::str_buffer("1.0"), zmq::str_buffer("7"),
-                zmq::str_buffer(""), zmq::str_buffer("10.0.0.9"),
-                zmq::str_buffer(""), zmq::str_buffer("CURVE"),
-                zmq::buffer(key)});
+    std::string key(32, '\0');
+    EXPECT_NE(
+        zmq_z85_decode(reinterpret_cast<uint8_t*>(key.data()), z85_key.c_str()),
+        nullptr);
+    return Ask({"1.0", "7", "", "10.0.0.9", "", "CURVE", key});
   }
 
   zmq::context_t context_;
@@ -84,26 +86,20 @@ TEST_F(ZapHandlerTest, RefusesAnUnknownKey) {
 }
 
 TEST_F(ZapHandlerTest, RefusesOtherMechanismsAndMalformedRequests) {
-  std::vector<std::string> reply =
-      Ask({zmq::str_buffer("1.0"), zmq::str_buffer("1"), zmq::str_buffer(""),
-           zmq::str_buffer("10.0.0.9"), zmq::str_buffer(""),
-           zmq::str_buffer("NULL")});
-  ASSERT_EQ(reply.size(), 6u);
-  EXPECT_EQ(reply[2], "400");
-  reply = Ask({zmq::str_buffer("9.9"), zmq::str_buffer("2"),
-               zmq::str_buffer(""), zmq::str_buffer(""), zmq::str_buffer(""),
-               zmq::str_buffer("CURVE"), zmq::str_buffer("short")});
-  ASSERT_EQ(reply.size(), 6u);
-  EXPECT_EQ(reply[2], "500");
-  reply = Ask({zmq::str_buffer("1.0")});
-  ASSERT_EQ(reply.size(), 6u);
-  EXPECT_EQ(reply[2], "500");
-  // A CURVE request whose key is not 32 bytes.
-  reply = Ask({zmq::str_buffer("1.0"), zmq::str_buffer("3"),
-               zmq::str_buffer(""), zmq::str_buffer(""), zmq::str_buffer(""),
-               zmq::str_buffer("CURVE"), zmq::str_buffer("short")});
-  ASSERT_EQ(reply.size(), 6u);
-  EXPECT_EQ(reply[2], "400");
+  struct Case {
+    std::vector<std::string> request;
+    std::string status;
+  };
+  const std::vector<Case> cases = {
+      {{"1.0", "1", "", "10.0.0.9", "", "NULL"}, "400"},
+      {{"9.9", "2", "", "", "", "CURVE", std::string(32, 'k')}, "500"},
+      {{"1.0"}, "500"},
+      // A CURVE key that is not 32 bytes.
+      {{"1.0", "3", "", "", "", "CURVE", "short"}, "400"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(Ask(c.request)[2], c.status) << c.request[0];
+  }
   EXPECT_EQ(zap_->denied(), 4);
   EXPECT_EQ(zap_->accepted(), 0);
 }
