@@ -5,7 +5,6 @@
 
 #include <cerrno>
 #include <csignal>
-#include <cstring>
 #include <iterator>
 #include <zmq_addon.hpp>
 
