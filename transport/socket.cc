@@ -2,15 +2,17 @@
 
 #include <arpa/inet.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
 #include "common/status_macros.h"
-#include "transport/handshake_monitor.h"
 #include "transport/zap_handler.h"
 
 namespace ponder {
@@ -39,6 +41,17 @@ absl::Status CheckKeyPair(const CurveKeyPair& pair) {
   PONDER_RETURN_IF_ERROR(CheckCurveAvailable());
   PONDER_RETURN_IF_ERROR(CheckKey(pair.public_key, "the own public key"));
   return CheckKey(pair.secret_key, "the own secret key");
+}
+
+// Envelope.run_id is field 14, a fixed64: tag (14 << 3) | 1. A field
+// appended to a serialised message overrides an earlier value of it.
+constexpr char kRunIdTag = static_cast<char>((14 << 3) | 1);
+
+void AppendRunId(uint64_t run_id, std::string* payload) {
+  char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>(run_id >> (8 * i));
+  payload->push_back(kRunIdTag);
+  payload->append(bytes, sizeof(bytes));
 }
 
 }  // namespace
@@ -70,6 +83,8 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
   socket_.set(zmq::sockopt::maxmsgsize,
               static_cast<int64_t>(max_message_bytes));
   socket_.set(zmq::sockopt::linger, 0);
+  socket_.set(zmq::sockopt::sndhwm, kQueueMessages);
+  socket_.set(zmq::sockopt::rcvhwm, kQueueMessages);
   if (router_) {
     // Report a send to a vanished peer instead of dropping it silently.
     socket_.set(zmq::sockopt::router_mandatory, 1);
@@ -98,10 +113,10 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
     // Before the bind: no client may arrive while nobody guards the door.
     PONDER_ASSIGN_OR_RETURN(
         socket->zap_,
-        ZapHandler::Start(ProcessContext(), security.authorized_keys,
-                          &socket->socket_));
+        ZapHandler::Start(ProcessContext(), security.authorized_keys));
   }
   try {
+    socket->Monitor();
     socket->socket_.bind(endpoint);
     socket->endpoint_ = socket->socket_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& error) {
@@ -124,11 +139,9 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
     socket->socket_.set(zmq::sockopt::curve_publickey, security.own.public_key);
     socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
   }
-  PONDER_ASSIGN_OR_RETURN(
-      socket->handshakes_,
-      MonitorHandshakes(ProcessContext(), &socket->socket_));
   try {
     socket->socket_.set(zmq::sockopt::routing_id, identity);
+    socket->Monitor();
     socket->socket_.connect(endpoint);
     socket->endpoint_ = endpoint;
   } catch (const zmq::error_t& error) {
@@ -157,6 +170,12 @@ absl::StatusOr<std::optional<RawMessage>> Socket::Receive(double timeout_s) {
     if (router_) {
       message.peer = frames[0].to_string();
       data = 1;
+      // Which connection the peer speaks on, so that its drop names it.
+      // (ZMQ_SRCFD is deprecated but the only way to tie the two.)
+      // zmq_msg_get, not message_t::get, which throws where there is no
+      // descriptor (-1).
+      const int connection = zmq_msg_get(frames[0].handle(), ZMQ_SRCFD);
+      if (connection >= 0) NotePeerConnection(message.peer, connection);
     }
     message.well_formed = frames.size() == data + 1;
     if (frames.size() > data) message.payload = frames[data].to_string();
@@ -174,6 +193,7 @@ absl::Status Socket::SendFrames(const std::string* peer,
   if (!envelope.SerializeToString(&payload)) {
     return absl::InternalError("cannot serialise a message");
   }
+  if (run_id_ != 0) AppendRunId(run_id_, &payload);
   try {
     if (peer != nullptr &&
         !socket_.send(zmq::buffer(*peer),
@@ -202,30 +222,118 @@ absl::Status Socket::SendTo(const std::string& peer,
 std::string Socket::endpoint() const { return endpoint_; }
 
 absl::Status Socket::Refusal() {
-  if (!handshakes_) return refusal_;
-  while (std::optional<HandshakeFailure> failure =
-             ReadHandshakeFailure(handshakes_)) {
-    const std::string learner = absl::StrCat("the learner at ", endpoint_);
-    if (failure->mechanism_mismatch()) {
-      refusal_ = absl::PermissionDeniedError(absl::StrCat(
-          learner,
-          " and this peer disagree on CURVE: a learner with keys needs "
-          "--curve_key and --learner_key, one without keys takes neither"));
-    } else if (failure->event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
-      refusal_ = absl::PermissionDeniedError(absl::StrCat(
-          learner, " refused this peer's key (ZAP status ", failure->value,
-          "): the public key of --curve_key is not in its "
-          "--authorized_keys"));
-    } else if (refusal_.ok()) {
-      refusal_ = absl::PermissionDeniedError(absl::StrCat(
-          learner, " broke off the CURVE handshake; check --learner_key"));
-    }
-  }
+  DrainMonitor();
   return refusal_;
 }
 
-int64_t Socket::refused_connections() const {
+void Socket::NoteHandshakeFailure(uint16_t event, uint32_t value) {
+  if (router_) {
+    // ZAP's own refusals are counted where they are made.
+    if (zap_ != nullptr && event != ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+      zap_->CountFailedHandshake(event, value);
+    }
+    return;
+  }
+  const std::string learner = absl::StrCat("the learner at ", endpoint_);
+  if (event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL &&
+      value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH) {
+    refusal_ = absl::PermissionDeniedError(absl::StrCat(
+        learner,
+        " and this peer disagree on CURVE: a learner with keys needs "
+        "--curve_key and --learner_key, one without keys takes neither"));
+  } else if (event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+    refusal_ = absl::PermissionDeniedError(
+        absl::StrCat(learner, " refused this peer's key (ZAP status ", value,
+                     "): the public key of --curve_key is not in its "
+                     "--authorized_keys"));
+  } else if (refusal_.ok()) {
+    refusal_ = absl::PermissionDeniedError(absl::StrCat(
+        learner, " broke off the CURVE handshake; check --learner_key"));
+  }
+}
+
+int64_t Socket::refused_connections() {
+  DrainMonitor();
   return zap_ == nullptr ? 0 : zap_->denied() + zap_->failed_handshakes();
+}
+
+void Socket::Monitor() {
+  // Each monitor needs its own inproc name within the process.
+  static std::atomic<int> monitors{0};
+  const std::string name = absl::StrCat("inproc://monitor-", ++monitors);
+  if (zmq_socket_monitor(socket_.handle(), name.c_str(),
+                         ZMQ_EVENT_DISCONNECTED |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) != 0) {
+    throw zmq::error_t();
+  }
+  monitor_.emplace(ProcessContext(), zmq::socket_type::pair);
+  monitor_->set(zmq::sockopt::linger, 0);
+  monitor_->connect(name);
+}
+
+void Socket::DrainMonitor() {
+  try {
+    // Each event is two frames: the event number and its value (the
+    // connection's file descriptor for a drop, an error code for a failed
+    // handshake), then the endpoint.
+    zmq::message_t frame;
+    while (monitor_->recv(frame, zmq::recv_flags::dontwait)) {
+      uint16_t event = 0;
+      uint32_t value = 0;
+      if (frame.size() >= sizeof(event) + sizeof(value)) {
+        std::memcpy(&event, frame.data(), sizeof(event));
+        std::memcpy(&value, frame.data<char>() + sizeof(event), sizeof(value));
+        if (event == ZMQ_EVENT_DISCONNECTED) {
+          dropped_.push_back(static_cast<int>(value));
+        } else {
+          NoteHandshakeFailure(event, value);
+        }
+      }
+      while (monitor_->get(zmq::sockopt::rcvmore)) {
+        if (!monitor_->recv(frame, zmq::recv_flags::dontwait)) break;
+      }
+    }
+  } catch (const zmq::error_t&) {
+    // A monitor that fails says nothing; the silence checks still hold.
+  }
+}
+
+std::vector<int> Socket::TakeDroppedConnections() {
+  DrainMonitor();
+  return std::exchange(dropped_, {});
+}
+
+bool Socket::TakeDisconnected() { return !TakeDroppedConnections().empty(); }
+
+void Socket::NoteDroppedPeers() {
+  for (int connection : TakeDroppedConnections()) {
+    auto peers = peers_by_connection_.find(connection);
+    if (peers == peers_by_connection_.end()) continue;
+    for (const std::string& peer : peers->second) {
+      disconnected_peers_.push_back(peer);
+      connection_of_peer_.erase(peer);
+    }
+    peers_by_connection_.erase(peers);
+  }
+}
+
+void Socket::NotePeerConnection(const std::string& peer, int connection) {
+  // A drop reported before this message is an older connection's.
+  NoteDroppedPeers();
+  auto known = connection_of_peer_.find(peer);
+  if (known != connection_of_peer_.end()) {
+    if (known->second == connection) return;
+    peers_by_connection_[known->second].erase(peer);
+  }
+  connection_of_peer_[peer] = connection;
+  peers_by_connection_[connection].insert(peer);
+}
+
+std::vector<std::string> Socket::TakeDisconnectedPeers() {
+  NoteDroppedPeers();
+  return std::exchange(disconnected_peers_, {});
 }
 
 void Socket::SetLinger(double seconds) {

@@ -6,7 +6,9 @@
 // address it and a reconnect keeps its identity. Sends never block: the
 // protocol's acknowledgements keep every queue short. All sockets of a
 // process share one ZeroMQ context, so "inproc://name" endpoints connect a
-// learner and its peers inside one process (tests do).
+// learner and its peers inside one process (tests do). Every peer's queue
+// is bounded (kQueueMessages each way), so no peer can make a process
+// buffer without limit.
 //
 // With a SocketSecurity that has `curve` set, the connection is CURVE
 // (encrypted, and authenticated both ways): the learner's ROUTER admits only
@@ -25,8 +27,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 #include <zmq.hpp>
@@ -102,10 +106,25 @@ class Socket {
 
   // Connections a CURVE learner refused so far: unauthorized keys and
   // failed handshakes (0 without CURVE).
-  int64_t refused_connections() const;
+  int64_t refused_connections();
 
   // How long queued messages may still be sent after the socket closes.
   void SetLinger(double seconds);
+
+  // From now on every message sent carries Envelope.run_id = `run_id`
+  // (proto/ponder.proto), whatever the envelope says.
+  void StampRunId(uint64_t run_id) { run_id_ = run_id; }
+
+  // DEALER: whether the connection to the learner dropped since the last
+  // call (its process died or restarted). Reconnection is automatic; the
+  // caller decides what a drop means.
+  bool TakeDisconnected();
+  // ROUTER: the peers whose connection dropped since the last call (their
+  // process died, or will reconnect), as far as they were heard from.
+  std::vector<std::string> TakeDisconnectedPeers();
+
+  // Messages a peer may have queued in either direction.
+  static constexpr int kQueueMessages = 64;
 
  private:
   Socket(zmq::socket_type type, size_t max_message_bytes);
@@ -118,8 +137,28 @@ class Socket {
   zmq::socket_t socket_;
   bool router_;
   std::string endpoint_;
-  zmq::socket_t handshakes_;  // DEALER: its failed handshakes
-  absl::Status refusal_;
+  // Starts the monitor of this socket's disconnects and failed handshakes.
+  void Monitor();
+  // Reads the monitor's events: drops into dropped_, failed handshakes to
+  // NoteHandshakeFailure.
+  void DrainMonitor();
+  // ROUTER: counted (and logged) by zap_; DEALER: kept as refusal_.
+  void NoteHandshakeFailure(uint16_t event, uint32_t value);
+  // Drains the monitor: the connections that dropped, by file descriptor.
+  std::vector<int> TakeDroppedConnections();
+  // ROUTER: moves the peers of dropped connections to disconnected_peers_.
+  void NoteDroppedPeers();
+  void NotePeerConnection(const std::string& peer, int connection);
+
+  uint64_t run_id_ = 0;
+  // Receives the socket's events.
+  std::optional<zmq::socket_t> monitor_;
+  std::vector<int> dropped_;  // connections dropped, not yet taken
+  absl::Status refusal_;      // DEALER: why the learner refused it
+  // ROUTER: the connection each peer was last heard on, and back.
+  std::map<std::string, int> connection_of_peer_;
+  std::map<int, std::set<std::string>> peers_by_connection_;
+  std::vector<std::string> disconnected_peers_;
 };
 
 }  // namespace ponder

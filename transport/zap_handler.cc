@@ -10,7 +10,6 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/log.h"
-#include "transport/handshake_monitor.h"
 
 namespace ponder {
 namespace {
@@ -20,19 +19,25 @@ constexpr char kWho[] = "learner";
 constexpr char kZapEndpoint[] = "inproc://zeromq.zap.01";
 constexpr long kPollMs = 100;  // how soon the thread notices a stop
 
-const char* Refused(const HandshakeFailure& failure) {
-  if (failure.mechanism_mismatch()) return "a peer without CURVE keys";
-  if (failure.cryptographic()) {
-    return "a peer holding the wrong learner public key";
+const char* Refused(uint16_t event, uint32_t value) {
+  if (event != ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL) {
+    return "a peer whose CURVE handshake failed";
   }
-  return "a peer that broke the CURVE handshake";
+  switch (value) {
+    case ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH:
+      return "a peer without CURVE keys";
+    case ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC:
+    case ZMQ_PROTOCOL_ERROR_ZMTP_KEY_EXCHANGE:
+      return "a peer holding the wrong learner public key";
+    default:
+      return "a peer that broke the CURVE handshake";
+  }
 }
 
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<ZapHandler>> ZapHandler::Start(
-    zmq::context_t& context, const std::vector<std::string>& authorized_keys,
-    zmq::socket_t* watched) {
+    zmq::context_t& context, const std::vector<std::string>& authorized_keys) {
   zmq::socket_t handler(context, zmq::socket_type::rep);
   handler.set(zmq::sockopt::linger, 0);
   try {
@@ -42,24 +47,15 @@ absl::StatusOr<std::unique_ptr<ZapHandler>> ZapHandler::Start(
         absl::StrCat("cannot start the CURVE authenticator (", error.what(),
                      "): another one is running in this process"));
   }
-  zmq::socket_t monitor;
-  if (watched != nullptr) {
-    absl::StatusOr<zmq::socket_t> events = MonitorHandshakes(context, watched);
-    if (!events.ok()) return events.status();
-    monitor = *std::move(events);
-  }
   std::unique_ptr<ZapHandler> zap(new ZapHandler(
-      std::move(handler), std::move(monitor),
+      std::move(handler),
       std::set<std::string>(authorized_keys.begin(), authorized_keys.end())));
   zap->thread_ = std::thread([raw = zap.get()] { raw->Run(); });
   return zap;
 }
 
-ZapHandler::ZapHandler(zmq::socket_t handler, zmq::socket_t monitor,
-                       std::set<std::string> authorized)
-    : handler_(std::move(handler)),
-      monitor_(std::move(monitor)),
-      authorized_(std::move(authorized)) {}
+ZapHandler::ZapHandler(zmq::socket_t handler, std::set<std::string> authorized)
+    : handler_(std::move(handler)), authorized_(std::move(authorized)) {}
 
 ZapHandler::~ZapHandler() {
   stop_ = true;
@@ -86,15 +82,11 @@ void ZapHandler::Run() {
   sigset_t all;
   sigfillset(&all);
   pthread_sigmask(SIG_BLOCK, &all, nullptr);
-  std::vector<zmq::pollitem_t> items = {{handler_.handle(), 0, ZMQ_POLLIN, 0}};
-  if (monitor_) items.push_back({monitor_.handle(), 0, ZMQ_POLLIN, 0});
+  zmq::pollitem_t item = {handler_.handle(), 0, ZMQ_POLLIN, 0};
   while (!stop_) {
     try {
-      zmq::poll(items.data(), items.size(), std::chrono::milliseconds(kPollMs));
-      if (items[0].revents & ZMQ_POLLIN) Answer();
-      if (items.size() > 1 && (items[1].revents & ZMQ_POLLIN)) {
-        CountFailedHandshake();
-      }
+      zmq::poll(&item, 1, std::chrono::milliseconds(kPollMs));
+      if (item.revents & ZMQ_POLLIN) Answer();
     } catch (const zmq::error_t& error) {
       if (error.num() == EINTR) continue;
       // Unanswered requests leave clients waiting: nobody gets in.
@@ -148,16 +140,13 @@ void ZapHandler::Answer() {
   zmq::send_multipart(handler_, reply);
 }
 
-void ZapHandler::CountFailedHandshake() {
-  const std::optional<HandshakeFailure> failure =
-      ReadHandshakeFailure(monitor_);
-  // ZAP's own refusals are counted where they are made.
-  if (!failure || failure->event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) return;
+void ZapHandler::CountFailedHandshake(uint16_t event, uint32_t value) {
   ++failed_handshakes_;
-  LogDenial(Refused(*failure));
+  LogDenial(Refused(event, value));
 }
 
 void ZapHandler::LogDenial(const std::string& what) {
+  std::lock_guard<std::mutex> lock(log_mutex_);
   const auto now = std::chrono::steady_clock::now();
   ++unlogged_;
   const bool logged_before =

@@ -31,6 +31,11 @@ ponder_test(distributed_test distributed_test.cc
   absl::time
   RUNS_PONDER)
 
+# Crashes: kill -9 of learners and actors, replacements, resumed runs.
+ponder_test(crash_test crash_test.cc
+  LIBS ponder_experiment ponder_common absl::strings absl::time
+  RUNS_PONDER)
+
 # CURVE keys: keygen, a keyed run that refuses peers without the right
 # keys, an exposed bind refused without keys, bad key files.
 ponder_test(curve_auth_test curve_auth_test.cc

@@ -130,7 +130,7 @@ TEST(CurveAuthTest, AKeyedLearnerAdmitsOnlyPeersWithTheRightKeys) {
     EXPECT_FALSE(Contains(cluster.ActorLog(actor), "welcomed"))
         << cluster.ActorLog(actor);
   }
-  EXPECT_TRUE(Contains(cluster.ActorLog(without), "needs --curve_key"))
+  EXPECT_TRUE(Contains(cluster.ActorLog(without), "--curve_key"))
       << cluster.ActorLog(without);
   EXPECT_TRUE(
       Contains(cluster.ActorLog(stranger), "is not in its --authorized_keys"))

@@ -1,4 +1,5 @@
 ponder_test(transport_test
+  convert_test.cc
   curve_keys_test.cc
   sample_batch_test.cc
   socket_security_test.cc

@@ -22,7 +22,7 @@ class ZapHandlerTest : public ::testing::Test {
     allowed_ = *GenerateCurveKeyPair();
     stranger_ = *GenerateCurveKeyPair();
     absl::StatusOr<std::unique_ptr<ZapHandler>> zap =
-        ZapHandler::Start(context_, {allowed_.public_key}, nullptr);
+        ZapHandler::Start(context_, {allowed_.public_key});
     ASSERT_TRUE(zap.ok()) << zap.status();
     zap_ = *std::move(zap);
     client_.set(zmq::sockopt::linger, 0);
@@ -106,7 +106,7 @@ TEST_F(ZapHandlerTest, RefusesOtherMechanismsAndMalformedRequests) {
 
 TEST_F(ZapHandlerTest, OneHandlerPerContext) {
   absl::StatusOr<std::unique_ptr<ZapHandler>> second =
-      ZapHandler::Start(context_, {allowed_.public_key}, nullptr);
+      ZapHandler::Start(context_, {allowed_.public_key});
   ASSERT_FALSE(second.ok());
   EXPECT_NE(second.status().message().find("another one is running"),
             std::string::npos)
