@@ -55,7 +55,7 @@ start() {
 # state_is STATE: the learner answers the probe and reports STATE.
 state_is() {
   ip netns exec "$box" "$ponder" probe --connect="$endpoint" --timeout=1s \
-    2>/dev/null | grep -q ": $1,"
+    "${peer_keys[@]}" 2>/dev/null | grep -q ": $1,"
 }
 
 # await_state STATE: waits up to 60 s for the learner to report STATE.
@@ -87,18 +87,25 @@ stop() {
 
 endpoint="tcp://127.0.0.1:5555"
 flags=(--flagfile="$source_dir/deploy/experiment.flags" --budget=300s)
+# With CURVE keys, as in a container, so that the probe may see the state.
+"$ponder" keygen --out="$work/keys" --name=learner >/dev/null
+"$ponder" keygen --out="$work/keys/clients" --name=actor >/dev/null
+learner_keys=(--curve_key="$work/keys/learner.key"
+              --authorized_keys="$work/keys/clients")
+peer_keys=(--curve_key="$work/keys/clients/actor.key"
+           --learner_key="$work/keys/learner.pub")
 
 # Stopped before the run starts (`docker-compose down` or a deleted
 # deployment while actors are still joining): a learner waiting for its
 # actors exits 0, an actor still looking for its learner exits promptly.
-start waiting-learner learner "${flags[@]}" --bind="$endpoint" --actors=1 \
+start waiting-learner learner "${flags[@]}" "${learner_keys[@]}" --bind="$endpoint" --actors=1 \
   --out="$work/unstarted"
 stop_pids=("$pid")
 await_state waiting_for_actors
 stop "${pids[-1]}"
 ((status[${pids[-1]}] == 0)) || fail "a learner waiting for actors exited" \
   "with status ${status[${pids[-1]}]} after SIGTERM"
-start waiting-actor actor "${flags[@]}" --connect="$endpoint" \
+start waiting-actor actor "${flags[@]}" "${peer_keys[@]}" --connect="$endpoint" \
   --connect_timeout=60s
 stop_pids=("$pid")
 sleep 1
@@ -107,11 +114,11 @@ echo "stopped before the run: the learner exited 0, an actor still" \
   "connecting exited ${status[${pids[-1]}]}"
 
 # Stopped during the run: both exit 0 and the learner writes its report.
-start learner learner "${flags[@]}" --bind="$endpoint" --actors=1 \
+start learner learner "${flags[@]}" "${learner_keys[@]}" --bind="$endpoint" --actors=1 \
   --out="$work/run"
 stop_pids=("$pid")
 learner=${pids[-1]}
-start actor actor "${flags[@]}" --connect="$endpoint" --connect_timeout=60s
+start actor actor "${flags[@]}" "${peer_keys[@]}" --connect="$endpoint" --connect_timeout=60s
 stop_pids+=("$pid")
 actor=${pids[-1]}
 await_state running
