@@ -10,8 +10,8 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
-#include "common/file_util.h"
 #include "common/experiment_settings.h"
+#include "common/file_util.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -75,11 +75,12 @@ Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
 
 // A resumed run must be the same experiment: its settings agree with those
 // config.json recorded, and it has not finished.
-absl::Status CheckResumable(const RunDirectory& directory, const Json& settings) {
+absl::Status CheckResumable(const RunDirectory& directory,
+                            const Json& settings) {
   if (RunFinished(directory.dir())) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "the run in --out=", directory.dir(),
-        " has finished; there is nothing to resume"));
+    return absl::FailedPreconditionError(
+        absl::StrCat("the run in --out=", directory.dir(),
+                     " has finished; there is nothing to resume"));
   }
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(directory.config()));
   absl::StatusOr<Json> recorded = ParseJson(text);
@@ -157,15 +158,16 @@ absl::Status RunLearner(const ExperimentConfig& config,
   // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(
       std::unique_ptr<Socket> socket,
-      Socket::Bind(options.bind, parts.shape.socket_max_bytes));
+      Socket::Bind(options.bind, parts.shape.socket_max_bytes,
+                   options.security));
   parts.socket = socket.get();
+  parts.peers_authenticated = options.security.curve;
   std::optional<proto::SessionState> resumed;
-  PONDER_ASSIGN_OR_RETURN(
-      std::unique_ptr<RunWriter> writer,
-      OpenRun(options,
-              RunConfigJson(config, parts.shape, profile,
-                            training->updates_per_sample()),
-              training.get(), &resumed));
+  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
+                          OpenRun(options,
+                                  RunConfigJson(config, parts.shape, profile,
+                                                training->updates_per_sample()),
+                                  training.get(), &resumed));
   parts.writer = writer.get();
   // A launcher that bound "*" learns the port from here.
   PONDER_RETURN_IF_ERROR(writer->WriteEndpoint(socket->endpoint()));

@@ -46,6 +46,8 @@ struct LearnerOptions {
   // Continue the run in out_dir from its resume point if it holds one
   // (else start it); without, a directory holding a run is refused.
   bool resume = false;
+  // CURVE keys for the socket bound at `bind`, or none.
+  SocketSecurity security;
   double progress_every_s = 0.5;
   // After Stop, how long actors get to send their final ledgers.
   double stop_grace_s = 3.0;

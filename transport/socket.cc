@@ -1,5 +1,7 @@
 #include "transport/socket.h"
 
+#include <arpa/inet.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -7,7 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
+#include "common/status_macros.h"
+#include "transport/zap_handler.h"
 
 namespace ponder {
 namespace {
@@ -25,6 +31,18 @@ zmq::context_t& ProcessContext() {
   return context;
 }
 
+absl::Status CheckKey(absl::string_view key, absl::string_view what) {
+  if (IsCurveKey(key)) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat(what, " is not a Z85 CURVE key"));
+}
+
+absl::Status CheckKeyPair(const CurveKeyPair& pair) {
+  PONDER_RETURN_IF_ERROR(CheckCurveAvailable());
+  PONDER_RETURN_IF_ERROR(CheckKey(pair.public_key, "the own public key"));
+  return CheckKey(pair.secret_key, "the own secret key");
+}
+
 // Envelope.run_id is field 14, a fixed64: tag (14 << 3) | 1. A field
 // appended to a serialised message overrides an earlier value of it.
 constexpr char kRunIdTag = static_cast<char>((14 << 3) | 1);
@@ -37,6 +55,27 @@ void AppendRunId(uint64_t run_id, std::string* payload) {
 }
 
 }  // namespace
+
+bool IsLocalEndpoint(absl::string_view endpoint) {
+  if (absl::StartsWith(endpoint, "ipc://") ||
+      absl::StartsWith(endpoint, "inproc://")) {
+    return true;
+  }
+  if (!absl::ConsumePrefix(&endpoint, "tcp://")) return false;
+  const size_t colon = endpoint.rfind(':');
+  if (colon == absl::string_view::npos) return false;
+  std::string host(endpoint.substr(0, colon));
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  in_addr v4;
+  in6_addr v6;
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) {
+    return (ntohl(v4.s_addr) >> 24) == 127;
+  }
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 &&
+         IN6_IS_ADDR_LOOPBACK(&v6);
+}
 
 Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
     : socket_(ProcessContext(), type),
@@ -52,10 +91,30 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
   }
 }
 
+// Out of line: ZapHandler is only declared in the header.
+Socket::~Socket() = default;
+
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
-    const std::string& endpoint, size_t max_message_bytes) {
+    const std::string& endpoint, size_t max_message_bytes,
+    const SocketSecurity& security) {
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::router, max_message_bytes));
+  if (security.curve) {
+    PONDER_RETURN_IF_ERROR(CheckKeyPair(security.own));
+    if (security.authorized_keys.empty()) {
+      return absl::InvalidArgumentError(
+          "a CURVE learner needs at least one authorized client key");
+    }
+    for (const std::string& key : security.authorized_keys) {
+      PONDER_RETURN_IF_ERROR(CheckKey(key, "an authorized key"));
+    }
+    socket->socket_.set(zmq::sockopt::curve_server, 1);
+    socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
+    // Before the bind: no client may arrive while nobody guards the door.
+    PONDER_ASSIGN_OR_RETURN(
+        socket->zap_,
+        ZapHandler::Start(ProcessContext(), security.authorized_keys));
+  }
   try {
     socket->Monitor();
     socket->socket_.bind(endpoint);
@@ -68,9 +127,18 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
 
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
     const std::string& endpoint, const std::string& identity,
-    size_t max_message_bytes) {
+    size_t max_message_bytes, const SocketSecurity& security) {
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::dealer, max_message_bytes));
+  if (security.curve) {
+    PONDER_RETURN_IF_ERROR(CheckKeyPair(security.own));
+    PONDER_RETURN_IF_ERROR(
+        CheckKey(security.learner_public_key, "the learner's public key"));
+    socket->socket_.set(zmq::sockopt::curve_serverkey,
+                        security.learner_public_key);
+    socket->socket_.set(zmq::sockopt::curve_publickey, security.own.public_key);
+    socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
+  }
   try {
     socket->socket_.set(zmq::sockopt::routing_id, identity);
     socket->Monitor();
@@ -133,6 +201,7 @@ absl::Status Socket::SendFrames(const std::string* peer,
       return absl::UnavailableError("send queue full");
     }
     if (!socket_.send(zmq::buffer(payload), zmq::send_flags::dontwait)) {
+      PONDER_RETURN_IF_ERROR(Refusal());
       return absl::UnavailableError("send queue full");
     }
   } catch (const zmq::error_t& error) {
@@ -152,12 +221,51 @@ absl::Status Socket::SendTo(const std::string& peer,
 
 std::string Socket::endpoint() const { return endpoint_; }
 
+absl::Status Socket::Refusal() {
+  DrainMonitor();
+  return refusal_;
+}
+
+void Socket::NoteHandshakeFailure(uint16_t event, uint32_t value) {
+  if (router_) {
+    // ZAP's own refusals are counted where they are made.
+    if (zap_ != nullptr && event != ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+      zap_->CountFailedHandshake(event, value);
+    }
+    return;
+  }
+  const std::string learner = absl::StrCat("the learner at ", endpoint_);
+  if (event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL &&
+      value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH) {
+    refusal_ = absl::PermissionDeniedError(absl::StrCat(
+        learner,
+        " and this peer disagree on CURVE: a learner with keys needs "
+        "--curve_key and --learner_key, one without keys takes neither"));
+  } else if (event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+    refusal_ = absl::PermissionDeniedError(
+        absl::StrCat(learner, " refused this peer's key (ZAP status ", value,
+                     "): the public key of --curve_key is not in its "
+                     "--authorized_keys"));
+  } else if (refusal_.ok()) {
+    refusal_ = absl::PermissionDeniedError(absl::StrCat(
+        learner, " broke off the CURVE handshake; check --learner_key"));
+  }
+}
+
+int64_t Socket::refused_connections() {
+  DrainMonitor();
+  return zap_ == nullptr ? 0 : zap_->denied() + zap_->failed_handshakes();
+}
+
 void Socket::Monitor() {
   // Each monitor needs its own inproc name within the process.
   static std::atomic<int> monitors{0};
   const std::string name = absl::StrCat("inproc://monitor-", ++monitors);
   if (zmq_socket_monitor(socket_.handle(), name.c_str(),
-                         ZMQ_EVENT_DISCONNECTED) != 0) {
+                         ZMQ_EVENT_DISCONNECTED |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                             ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) != 0) {
     throw zmq::error_t();
   }
   monitor_.emplace(ProcessContext(), zmq::socket_type::pair);
@@ -165,21 +273,22 @@ void Socket::Monitor() {
   monitor_->connect(name);
 }
 
-std::vector<int> Socket::TakeDroppedConnections() {
-  std::vector<int> dropped;
+void Socket::DrainMonitor() {
   try {
-    // Each event is two frames: the event number and its value (here the
-    // connection's file descriptor), then the endpoint.
+    // Each event is two frames: the event number and its value (the
+    // connection's file descriptor for a drop, an error code for a failed
+    // handshake), then the endpoint.
     zmq::message_t frame;
     while (monitor_->recv(frame, zmq::recv_flags::dontwait)) {
       uint16_t event = 0;
       uint32_t value = 0;
       if (frame.size() >= sizeof(event) + sizeof(value)) {
         std::memcpy(&event, frame.data(), sizeof(event));
-        std::memcpy(&value, frame.data<char>() + sizeof(event),
-                    sizeof(value));
+        std::memcpy(&value, frame.data<char>() + sizeof(event), sizeof(value));
         if (event == ZMQ_EVENT_DISCONNECTED) {
-          dropped.push_back(static_cast<int>(value));
+          dropped_.push_back(static_cast<int>(value));
+        } else {
+          NoteHandshakeFailure(event, value);
         }
       }
       while (monitor_->get(zmq::sockopt::rcvmore)) {
@@ -189,7 +298,11 @@ std::vector<int> Socket::TakeDroppedConnections() {
   } catch (const zmq::error_t&) {
     // A monitor that fails says nothing; the silence checks still hold.
   }
-  return dropped;
+}
+
+std::vector<int> Socket::TakeDroppedConnections() {
+  DrainMonitor();
+  return std::exchange(dropped_, {});
 }
 
 bool Socket::TakeDisconnected() { return !TakeDroppedConnections().empty(); }
