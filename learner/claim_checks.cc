@@ -17,7 +17,8 @@ absl::Status Impossible(absl::string_view what, absl::string_view why) {
 
 // A trace walks at most as deep as the tree (which gains one node per
 // trace) or the time limit `depth`, evaluates at most one state per action,
-// and each real step evaluates its root once. Loose, but finite: charges
+// and each real step (and the first state of an episode) evaluates its root
+// once. Loose, but finite: charges
 // cannot be made up without bound.
 absl::Status CheckSearchCounts(absl::string_view what,
                                const OperationCounts& base,
@@ -27,9 +28,17 @@ absl::Status CheckSearchCounts(absl::string_view what,
   const int64_t most = traces * (traces + depth) + steps;
   if (counts.path_steps - base.path_steps > most ||
       counts.model_steps - base.model_steps > most ||
-      counts.evaluations - base.evaluations > most + traces) {
-    return Impossible(what, "more search steps or evaluations than its "
-                            "traces can make");
+      counts.evaluations - base.evaluations >
+          most + traces + (counts.episodes - base.episodes) + 1) {
+    return Impossible(
+        what, absl::StrCat("more search steps or evaluations than its "
+                           "traces can make (",
+                           traces, " traces, ", steps, " real steps, ",
+                           counts.path_steps - base.path_steps, " path steps, ",
+                           counts.model_steps - base.model_steps,
+                           " model steps, ",
+                           counts.evaluations - base.evaluations,
+                           " evaluations)"));
   }
   return absl::OkStatus();
 }
