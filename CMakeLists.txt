@@ -17,6 +17,14 @@ option(PONDER_NATIVE "Compile for the host CPU (-march=native)" OFF)
 # OFF builds the libraries and the `ponder` binary only, without looking for
 # GoogleTest or Google Benchmark (the Docker image builds so).
 option(PONDER_BUILD_TESTS "Build the tests and benchmarks" ON)
+# A tree for finding memory errors and undefined behaviour (build-asan/ in
+# scripts/test.sh): every Ponder target built with ASan and UBSan, and UBSan
+# errors fatal so that a test fails on them.
+option(PONDER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The libFuzzer targets in fuzz/ (clang only; implies PONDER_SANITIZE and
+# instruments every target for libFuzzer's coverage). Build them alone:
+# `cmake --build build-fuzz --target ponder_fuzzers` (fuzz/CMakeLists.txt).
+option(PONDER_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
@@ -46,6 +54,20 @@ target_compile_features(ponder_base INTERFACE cxx_std_20)
 target_compile_options(ponder_base INTERFACE
   -Wall -Wextra -Wno-unused-parameter
   $<$<BOOL:${PONDER_NATIVE}>:-march=native>)
+if(PONDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT PONDER_BUILD_TESTS)
+    message(FATAL_ERROR "PONDER_FUZZ needs clang "
+      "(-DCMAKE_CXX_COMPILER=clang++-14) and PONDER_BUILD_TESTS")
+  endif()
+  set(PONDER_SANITIZE ON)
+  target_compile_options(ponder_base INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+if(PONDER_SANITIZE)
+  target_compile_options(ponder_base INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  target_link_options(ponder_base INTERFACE -fsanitize=address,undefined)
+endif()
 
 # Build provenance for config.json (common/build_info.h).
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -82,4 +104,7 @@ if(PONDER_BUILD_TESTS)
   add_subdirectory(bench)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PONDER_FUZZ)
+  add_subdirectory(fuzz)
 endif()

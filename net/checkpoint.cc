@@ -135,8 +135,12 @@ absl::StatusOr<Checkpoint> ReadCheckpoint(const std::string& path) {
     return absl::DataLossError(
         absl::StrCat("checkpoint ", path, " is corrupt: checksum mismatch"));
   }
+  // Every layer holds parameters: a header claiming more layers than
+  // parameters is refused before Layout::For builds an entry for each.
   if (absl::Status status = checkpoint.shape.Validate();
-      !status.ok() || Layout::For(checkpoint.shape).parameter_count != count) {
+      !status.ok() ||
+      static_cast<uint64_t>(checkpoint.shape.hidden_layers) > count ||
+      Layout::For(checkpoint.shape).parameter_count != count) {
     return absl::DataLossError(absl::StrCat(
         "checkpoint ", path, " has an inconsistent shape header (",
         checkpoint.shape.ShapeString(), ", ", count, " parameters)"));

@@ -2,20 +2,24 @@
 # Installs the Debian packages Ponder needs to build, test and plot.
 # Idempotent: packages already present are left alone, so it is cheap to rerun.
 #
-#   setup.sh [--build-only] [--list]
+#   setup.sh [--build-only] [--sanitize] [--list]
 #
 # --build-only: only what building the libraries and the `ponder` binary
 # needs (cmake -DPONDER_BUILD_TESTS=OFF, as docker/Dockerfile builds).
+# --sanitize: also clang and its sanitizer and libFuzzer runtimes, for the
+# build-asan/ and build-fuzz/ trees (scripts/test.sh sanitize, fuzz).
 # --list: print the packages, one a line, and install nothing.
 set -euo pipefail
 
 build_only=false
+sanitize=false
 list=false
 for arg in "$@"; do
   case $arg in
     --build-only) build_only=true ;;
+    --sanitize) sanitize=true ;;
     --list) list=true ;;
-    *) echo "usage: setup.sh [--build-only] [--list]" >&2; exit 2 ;;
+    *) echo "usage: setup.sh [--build-only] [--sanitize] [--list]" >&2; exit 2 ;;
   esac
 done
 
@@ -37,6 +41,10 @@ if ! $build_only; then
     iproute2
     python3-yaml docker-compose
   )
+fi
+
+if $sanitize; then
+  packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 fi
 
 if $list; then

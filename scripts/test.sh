@@ -1,6 +1,50 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test. Tests read ../shared/reference/.
+# Sets up, builds and runs every test, as CI does (.ci/run). Three stages:
+#   native    build/ (scripts/build.sh) and the whole suite
+#   sanitize  build-asan/: clang with AddressSanitizer and UBSan (errors
+#             fatal), the whole suite again
+#   fuzz      build-fuzz/: the libFuzzer targets (fuzz/), a fixed number of
+#             runs each from a fixed seed; any crash fails
+#
+#   test.sh [native|sanitize|fuzz]...   # default: all three, in this order
+#
+# Tests read ../shared/reference/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/build.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+stages=("$@")
+((${#stages[@]})) || stages=(native sanitize fuzz)
+jobs=$(nproc)
+
+# configure_clang DIR OPTION: a RelWithDebInfo clang tree with OPTION on.
+configure_clang() {
+  ./scripts/setup.sh --sanitize
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER=clang++-14 "-D$2=ON" >/dev/null
+}
+
+# A sanitizer report says where; UBSan's then gives the whole stack.
+export UBSAN_OPTIONS=print_stacktrace=1
+
+for stage in "${stages[@]}"; do
+  echo "== test.sh: $stage"
+  case $stage in
+    native)
+      ./scripts/build.sh
+      ctest --test-dir build --output-on-failure -j"$jobs"
+      ;;
+    sanitize)
+      configure_clang build-asan PONDER_SANITIZE
+      cmake --build build-asan -j"$jobs"
+      ctest --test-dir build-asan --output-on-failure -j"$jobs"
+      ;;
+    fuzz)
+      configure_clang build-fuzz PONDER_FUZZ
+      cmake --build build-fuzz --target ponder_fuzzers -j"$jobs"
+      ctest --test-dir build-fuzz -L fuzz --output-on-failure -j"$jobs"
+      ;;
+    *)
+      echo "usage: test.sh [native|sanitize|fuzz]..." >&2
+      exit 2
+      ;;
+  esac
+done

@@ -46,3 +46,10 @@ add_test(NAME container_signal_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200 LABELS e2e)
+
+# A learner flooded with 10^6 mutated messages from hostile peers while a
+# real actor plays (about a minute; longer under ASan).
+ponder_test(wire_flood_test wire_flood_test.cc
+  LIBS ponder_testing_envelopes ponder_transport ponder_experiment
+  ponder_common ponder_proto cppzmq absl::strings
+  RUNS_PONDER)

@@ -72,6 +72,7 @@ class Cluster {
     return Wait(&actors_.at(i), timeout_s);
   }
   ChildProcess& learner() { return learner_.at(0); }
+  ChildProcess& actor(int i) { return actors_.at(i); }
 
   std::string LearnerLog() const { return Log(learner_.at(0)); }
   std::string ActorLog(int i) const { return Log(actors_.at(i)); }

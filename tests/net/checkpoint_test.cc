@@ -1,8 +1,11 @@
 #include "net/checkpoint.h"
 
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include "common/checksum.h"
 #include "common/file_util.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -139,6 +142,25 @@ TEST_F(CheckpointTest, CorruptTruncatedAndForeignFilesAreRejected) {
                  "older Ponder");
 
   ExpectRejected(TempPath("missing.ckpt"), absl::StatusCode::kNotFound, "");
+}
+
+// The checksum guards against accidents, not against a crafted file: a
+// header claiming a billion hidden layers, with its checksum made to match,
+// is refused at once instead of laying out a billion layers (found by
+// fuzz/checkpoint_fuzzer.cc).
+TEST_F(CheckpointTest, AHeaderWithAbsurdlyManyLayersIsRefused) {
+  absl::StatusOr<std::string> bytes = ReadFile(path_);
+  ASSERT_TRUE(bytes.ok());
+  std::string crafted = *bytes;
+  constexpr size_t kHiddenLayers = 8 + 4 + 3 * 4;
+  const int32_t layers = 1 << 30;
+  std::memcpy(crafted.data() + kHiddenLayers, &layers, sizeof(layers));
+  const size_t body = crafted.size() - sizeof(uint64_t);
+  const uint64_t checksum = Checksum64(absl::string_view(crafted.data(), body));
+  std::memcpy(crafted.data() + body, &checksum, sizeof(checksum));
+  ASSERT_TRUE(WriteFileAtomically(TempPath("layers.ckpt"), crafted).ok());
+  ExpectRejected(TempPath("layers.ckpt"), absl::StatusCode::kDataLoss,
+                 "inconsistent shape header");
 }
 
 }  // namespace

@@ -16,3 +16,14 @@ target_link_libraries(ponder_testing_ponder_process INTERFACE
 
 # netns_harness.sh is sourced by e2e/'s scripts that run ponder in network
 # namespaces.
+
+# Valid messages of every kind, and seeded mutations of them: the seeds of
+# fuzz/'s corpus and the hostile peers of e2e/wire_flood_test.cc.
+add_library(ponder_testing_envelopes
+  envelope_mutator.cc
+  valid_envelopes.cc
+)
+target_link_libraries(ponder_testing_envelopes
+  PUBLIC ponder_base ponder_common ponder_proto absl::statusor
+  PRIVATE ponder_envs ponder_costs ponder_net ponder_transport
+  ponder_learner_process absl::strings)
