@@ -12,6 +12,7 @@
 
 #include "absl/status/status.h"
 #include "fuzz/fuzz_configs.h"
+#include "google/protobuf/stubs/logging.h"
 #include "learner/learner_messages.h"
 #include "transport/convert.h"
 #include "transport/validation.h"
@@ -87,6 +88,14 @@ void DecodeEverywhere(absl::string_view bytes) {
 
 }  // namespace
 }  // namespace ponder
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  // Protobuf logs every string that is not UTF-8: most mutated Hellos.
+  static google::protobuf::LogSilencer* quiet =
+      new google::protobuf::LogSilencer;
+  (void)quiet;
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   ponder::DecodeEverywhere(

@@ -40,7 +40,8 @@ for stage in "${stages[@]}"; do
     fuzz)
       configure_clang build-fuzz PONDER_FUZZ
       cmake --build build-fuzz --target ponder_fuzzers -j"$jobs"
-      ctest --test-dir build-fuzz -L fuzz --output-on-failure -j"$jobs"
+      # Verbose: each target's line of executions, rate and crashes.
+      ctest --test-dir build-fuzz -L fuzz --verbose -j"$jobs"
       ;;
     *)
       echo "usage: test.sh [native|sanitize|fuzz]..." >&2
