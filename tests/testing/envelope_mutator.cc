@@ -130,53 +130,44 @@ void EnvelopeMutator::MutateField(proto::Envelope* envelope) {
   }
   const uint64_t pick = rng_();
   const uint64_t random = rng_();
+  // Sets the singular field, or the repeated field's element `index`.
+  auto set = [&](auto value, auto setter, auto repeated_setter) {
+    index < 0 ? (r->*setter)(message, field, value)
+              : (r->*repeated_setter)(message, field, index, value);
+  };
   switch (field->cpp_type()) {
-    case FieldDescriptor::CPPTYPE_INT32: {
-      const int32_t v = HostileInteger<int32_t>(pick, random);
-      index < 0 ? r->SetInt32(message, field, v)
-                : r->SetRepeatedInt32(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_INT32:
+      set(HostileInteger<int32_t>(pick, random), &Reflection::SetInt32,
+          &Reflection::SetRepeatedInt32);
       break;
-    }
-    case FieldDescriptor::CPPTYPE_INT64: {
-      const int64_t v = HostileInteger<int64_t>(pick, random);
-      index < 0 ? r->SetInt64(message, field, v)
-                : r->SetRepeatedInt64(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_INT64:
+      set(HostileInteger<int64_t>(pick, random), &Reflection::SetInt64,
+          &Reflection::SetRepeatedInt64);
       break;
-    }
-    case FieldDescriptor::CPPTYPE_UINT32: {
-      const uint32_t v = HostileInteger<uint32_t>(pick, random);
-      index < 0 ? r->SetUInt32(message, field, v)
-                : r->SetRepeatedUInt32(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_UINT32:
+      set(HostileInteger<uint32_t>(pick, random), &Reflection::SetUInt32,
+          &Reflection::SetRepeatedUInt32);
       break;
-    }
-    case FieldDescriptor::CPPTYPE_UINT64: {
-      const uint64_t v = HostileInteger<uint64_t>(pick, random);
-      index < 0 ? r->SetUInt64(message, field, v)
-                : r->SetRepeatedUInt64(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_UINT64:
+      set(HostileInteger<uint64_t>(pick, random), &Reflection::SetUInt64,
+          &Reflection::SetRepeatedUInt64);
       break;
-    }
-    case FieldDescriptor::CPPTYPE_FLOAT: {
-      const float v = HostileReal<float>(pick, random);
-      index < 0 ? r->SetFloat(message, field, v)
-                : r->SetRepeatedFloat(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      set(HostileReal<float>(pick, random), &Reflection::SetFloat,
+          &Reflection::SetRepeatedFloat);
       break;
-    }
-    case FieldDescriptor::CPPTYPE_DOUBLE: {
-      const double v = HostileReal<double>(pick, random);
-      index < 0 ? r->SetDouble(message, field, v)
-                : r->SetRepeatedDouble(message, field, index, v);
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      set(HostileReal<double>(pick, random), &Reflection::SetDouble,
+          &Reflection::SetRepeatedDouble);
       break;
-    }
+    case FieldDescriptor::CPPTYPE_ENUM:
+      // proto3 enums are open: any number parses.
+      set(HostileInteger<int32_t>(pick, random), &Reflection::SetEnumValue,
+          &Reflection::SetRepeatedEnumValue);
+      break;
     case FieldDescriptor::CPPTYPE_BOOL:
       if (index < 0) r->SetBool(message, field, !r->GetBool(*message, field));
       break;
-    case FieldDescriptor::CPPTYPE_ENUM: {
-      // proto3 enums are open: any number parses.
-      const int v = HostileInteger<int32_t>(pick, random);
-      index < 0 ? r->SetEnumValue(message, field, v)
-                : r->SetRepeatedEnumValue(message, field, index, v);
-      break;
-    }
     case FieldDescriptor::CPPTYPE_STRING: {
       // Empty, random bytes (rarely UTF-8, so the encoding does not parse),
       // past the Hello's limits, or now and then as long as a frame allows.
