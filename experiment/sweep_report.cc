@@ -12,7 +12,9 @@
 namespace ponder {
 namespace {
 
-std::string Optional(const std::optional<double>& value, const char* format) {
+// A FormatSpec, not a const char*: clang checks the format at compile time.
+std::string Optional(const std::optional<double>& value,
+                     const absl::FormatSpec<double>& format) {
   return value.has_value() ? absl::StrFormat(format, *value) : std::string("");
 }
 
