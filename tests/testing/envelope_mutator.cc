@@ -98,7 +98,10 @@ T HostileReal(uint64_t pick, uint64_t random) {
 void EnvelopeMutator::MutateField(proto::Envelope* envelope) {
   std::vector<FieldRef> fields;
   CollectFields(envelope, &fields);
-  const auto [message, field] = fields[Below(fields.size())];
+  // Not a structured binding: clang 14 cannot capture one in a lambda.
+  const FieldRef chosen = fields[Below(fields.size())];
+  Message* const message = chosen.message;
+  const FieldDescriptor* const field = chosen.field;
   const Reflection* r = message->GetReflection();
   int index = -1;  // singular
   if (field->is_repeated()) {
