@@ -48,7 +48,7 @@ set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200 LABELS e2e)
 
 # A learner flooded with 10^6 mutated messages from hostile peers while a
-# real actor plays (about a minute; longer under ASan).
+# real actor plays (about 1.5 min; under ASan a fifth of the flood).
 ponder_test(wire_flood_test wire_flood_test.cc
   LIBS ponder_testing_envelopes ponder_transport ponder_experiment
   ponder_common ponder_proto cppzmq absl::strings

@@ -1,7 +1,7 @@
 // A real learner flooded with hostile messages over TCP while a real actor
 // plays: 10^6 seeded mutations of valid envelopes (bit flips, truncations,
 // splices, hostile field values, other protocol versions, several frames;
-// tests/testing/envelope_mutator.h) from three DEALERs and 200 short-lived
+// tests/testing/envelope_mutator.h) from three DEALERs and 220 short-lived
 // ones, plus a peer past the socket's size limit and one that does not
 // speak ZeroMQ. The learner must answer throughout, count exactly the
 // messages it should drop, keep its peak memory bounded and still finish
@@ -47,19 +47,6 @@
 namespace ponder {
 namespace {
 
-constexpr int kFloodPeers = 3;
-constexpr int kChunk = 1000;        // messages per peer between pings
-constexpr int kRounds = 330;        // 330 x 3 x 1000 = 990,000 messages
-constexpr int kChurnEvery = 33;     // rounds; 10 times
-constexpr int kChurnPeers = 20;     // each time, 20 peers
-constexpr int kChurnMessages = 50;  // of 50 messages each: 10,000 more
-constexpr int kTotal = kRounds * kFloodPeers * kChunk +
-                       (kRounds / kChurnEvery) * kChurnPeers * kChurnMessages;
-static_assert(kTotal == 1000000);
-// The actor is paused while the budget's used share exceeds this share of
-// the flood's progress: the run keeps a quarter of its budget for after.
-constexpr double kPauseRatio = 0.75;
-
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAsan = true;
 #elif defined(__has_feature)
@@ -67,6 +54,22 @@ constexpr bool kAsan = __has_feature(address_sanitizer);
 #else
 constexpr bool kAsan = false;
 #endif
+
+constexpr int kFloodPeers = 3;
+constexpr int kChunk = 1000;  // messages per peer between pings
+// 330 x 3 x 1000 = 990,000 messages. Under ASan the learner handles them
+// about ten times slower, so the sanitizer tree sends a fifth of them.
+constexpr int kRounds = kAsan ? 66 : 330;
+constexpr int kChurns = 11;         // times during the flood
+constexpr int kChurnPeers = 20;     // each time, 20 peers
+constexpr int kChurnMessages = 50;  // of 50 messages each
+constexpr int kTotal =
+    kRounds * kFloodPeers * kChunk + kChurns * kChurnPeers * kChurnMessages;
+static_assert(kAsan || kTotal == 1001000);
+// The actor is paused while the budget's used share exceeds this share of
+// the flood's progress: the run keeps a quarter of its budget for after.
+constexpr double kPauseRatio = 0.75;
+
 // The learner's peak resident memory after the flood. Its own needs are
 // tens of megabytes; a leak per message (10^6 of them) would pass any
 // bound here. Under ASan add its quarantine of freed memory (256 MiB) and
@@ -292,7 +295,7 @@ TEST(WireFloodTest, LearnerSurvivesAMillionHostileMessagesAndFinishes) {
       paused = behind;
       pauses += behind ? 1 : 0;
     }
-    if ((round + 1) % kChurnEvery == 0) {
+    if ((round + 1) % (kRounds / kChurns) == 0) {
       for (int i = 0; i < kChurnPeers; ++i) {
         // ZeroMQ's own identities, a new one each time.
         Peer churn(context, cluster.endpoint(), "");
