@@ -114,7 +114,11 @@ absl::StatusOr<ValidEnvelopes> MakeValidEnvelopes(
 
   PONDER_ASSIGN_OR_RETURN(const PolicyValueNetwork network,
                           PolicyValueNetwork::Create(shape.network, 1));
-  valid.to_actor.push_back(WelcomeMessage(0, Schedule::kSync, shape));
+  ActorEntry slot;
+  slot.resume_point.set_next_episode(3);  // a replacement's Welcome
+  slot.resume_point.set_sigma(1.0);
+  valid.to_actor.push_back(
+      WelcomeMessage(slot, Schedule::kSync, shape, /*run_id=*/42));
   valid.to_actor.push_back(WeightsMessage(network.parameters(), 1));
   PONDER_ASSIGN_OR_RETURN(const CostProfile profile,
                           CostProfile::Load(config.cost_profile));
