@@ -37,6 +37,7 @@
 #include "google/protobuf/stubs/logging.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
+#include "rundir/run_reader.h"
 #include "tests/e2e/cluster.h"
 #include "tests/testing/envelope_mutator.h"
 #include "tests/testing/valid_envelopes.h"
@@ -284,12 +285,18 @@ TEST(WireFloodTest, LearnerSurvivesAMillionHostileMessagesAndFinishes) {
           << "the learner stopped answering after " << sent << " messages\n"
           << learner_log();
     }
-    ASSERT_TRUE(pong->state() == proto::RUN_STATE_WAITING_FOR_ACTORS ||
-                pong->state() == proto::RUN_STATE_RUNNING)
-        << "the run ended before the flood: state " << pong->state() << "\n"
+    // A stranger learns only that the learner is alive; the run's state
+    // comes from its progress.json.
+    EXPECT_EQ(pong->state(), proto::RUN_STATE_UNSPECIFIED);
+    absl::StatusOr<RunProgress> progress = ReadRunProgress(cluster.run_dir());
+    ASSERT_TRUE(progress.ok()) << progress.status();
+    ASSERT_TRUE(progress->state == proto::RUN_STATE_WAITING_FOR_ACTORS ||
+                progress->state == proto::RUN_STATE_RUNNING)
+        << "the run ended before the flood: state " << progress->state << "\n"
         << learner_log();
-    const bool behind = pong->time_s() > kPauseRatio * pong->budget_s() * sent /
-                                             static_cast<double>(kTotal);
+    const bool behind = progress->time_s > kPauseRatio * progress->budget_s *
+                                               sent /
+                                               static_cast<double>(kTotal);
     if (behind != paused) {
       cluster.actor(actor).Signal(behind ? SIGSTOP : SIGCONT);
       paused = behind;

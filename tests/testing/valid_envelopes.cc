@@ -54,8 +54,11 @@ absl::StatusOr<proto::Envelope> EpisodeBatch(const ExperimentConfig& config) {
   }
   proto::EpisodeResult* result = builder.mutable_result();
   result->set_total_return(total_return);
-  result->set_finished(true);
+  // Cut short unless the environment ended it: finished only then.
+  result->set_finished(step.terminated || step.truncated);
   result->set_terminated(step.terminated);
+  builder.mutable_resume_point()->set_total_real_steps(counts.real_steps);
+  builder.mutable_resume_point()->set_sigma(1.0);
   result->set_mean_depth(2.0);
   result->set_policy_entropy(0.69);
   return builder.Finish(counts);
