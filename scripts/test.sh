@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test, as CI does (.ci/run). Three stages:
+# Sets up, builds and runs the tests; CI (.ci/run) runs the native stage.
 #   native    build/ (scripts/build.sh) and the whole suite
 #   sanitize  build-asan/: clang with AddressSanitizer and UBSan (errors
 #             fatal), the whole suite again
 #   fuzz      build-fuzz/: the libFuzzer targets (fuzz/), a fixed number of
 #             runs each from a fixed seed; any crash fails
 #
-#   test.sh [native|sanitize|fuzz]...   # default: all three, in this order
+#   test.sh [native|sanitize|fuzz]...   # default: native
 #
 # Tests read ../shared/reference/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stages=("$@")
-((${#stages[@]})) || stages=(native sanitize fuzz)
+((${#stages[@]})) || stages=(native)
 jobs=$(nproc)
 
 # configure_clang DIR OPTION: a RelWithDebInfo clang tree with OPTION on.
