@@ -56,6 +56,7 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("overshoot_s", s.overshoot_s);
   visit("departures", s.departures);
   visit("checkpoint_failures", s.checkpoint_failures);
+  visit("skipped_updates", s.skipped_updates);
   visit("finished", s.finished);
 }
 

@@ -86,6 +86,8 @@ struct RunSummary {
   int64_t departures = 0;
   // Checkpoints that could not be written (the run went on).
   int64_t checkpoint_failures = 0;
+  // Updates skipped because their loss or gradient was not finite.
+  int64_t skipped_updates = 0;
   bool finished = false;
 };
 
