@@ -73,3 +73,10 @@ add_test(NAME container_signal_test
     $<TARGET_FILE:ponder> ${CMAKE_SOURCE_DIR})
 set_tests_properties(container_signal_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 200 LABELS e2e)
+
+# Attacks on the learner (strangers that are never admitted, an admitted
+# impostor that lies), each compared with the same run without the attack.
+ponder_test(attack_test attack_test.cc
+  LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
+  ponder_proto cppzmq absl::strings absl::time
+  RUNS_PONDER)

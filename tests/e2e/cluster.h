@@ -15,6 +15,8 @@
 #ifndef PONDER_TESTS_E2E_CLUSTER_H_
 #define PONDER_TESTS_E2E_CLUSTER_H_
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -86,6 +88,19 @@ class Cluster {
   }
   ChildProcess& learner() { return learner_.back(); }
   ChildProcess& actor(int i) { return actors_.at(i); }
+
+  // The learner's peak resident memory so far (VmHWM), -1 once it is gone.
+  int64_t LearnerPeakRssKiB() {
+    const std::string status =
+        ReadFile(absl::StrCat("/proc/", learner().pid(), "/status"))
+            .value_or("");
+    const size_t at = status.find("VmHWM:");
+    long long kib = -1;
+    if (at != std::string::npos) {
+      std::sscanf(status.c_str() + at, "VmHWM: %lld kB", &kib);
+    }
+    return kib;
+  }
 
   std::string LearnerLog() const { return Log(learner_.back()); }
   std::string ActorLog(int i) const { return Log(actors_.at(i)); }
