@@ -41,9 +41,9 @@
 namespace ponder {
 namespace {
 
-// The learner's own needs are tens of megabytes (measured: about 25 MiB
-// with or without an attack); a learner that kept what strangers send, or
-// took in the 64 MB message, passes the bound.
+// The learner's peak memory: measured 19 MiB without an attack and 27 MiB
+// with the strangers' (a Release build); a learner that kept what
+// strangers send, or took in the 64 MB message, passes the bound.
 constexpr int64_t kMaxLearnerRssKiB = 80 * 1024;
 // An attacked learner's log: its ordinary lines and a few about the attack.
 // One line per message of the attack would be thousands.
@@ -72,6 +72,22 @@ bool AwaitLog(const Cluster& cluster, const std::string& text) {
   return false;
 }
 
+// A learner with `slots` actor slots and a real actor, which it has
+// welcomed to slot 0; returns the actor's position in the cluster.
+int StartRun(Cluster& cluster, int slots) {
+  cluster.StartLearner(RunFlags(slots));
+  const int actor = cluster.StartActor(RunFlags(slots));
+  EXPECT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
+  return actor;
+}
+
+// The run's settings, as the learner wrote them to config.json.
+ExperimentConfig RunConfig(const Cluster& cluster) {
+  absl::StatusOr<ExperimentConfig> config = ReadRunConfig(cluster.run_dir());
+  EXPECT_TRUE(config.ok()) << config.status();
+  return config.value_or(ExperimentConfig());
+}
+
 // Whether progress.json says the run is under way. Called a second after
 // the attack's last Pong: progress.json is at most half a second old, so
 // the learner was still running after it handled the attack.
@@ -92,9 +108,12 @@ struct Outcome {
   Json budget;
   int log_lines = 0;
   double wall_s = 0.0;
+  // The attack's messages that the learner must count as bad.
+  int64_t expected_bad = 0;
 };
 
-Outcome Finish(Cluster& cluster, double started_s) {
+// Waits for the run's end and reads what it left; `actor` is the real one.
+Outcome Finish(Cluster& cluster, int actor, double started_s) {
   Outcome outcome;
   const double give_up = MonotonicSeconds() + 300.0;
   while (MonotonicSeconds() < give_up) {
@@ -114,6 +133,8 @@ Outcome Finish(Cluster& cluster, double started_s) {
   const std::vector<absl::string_view> lines =
       absl::StrSplit(cluster.LearnerLog(), '\n', absl::SkipEmpty());
   outcome.log_lines = static_cast<int>(lines.size());
+  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
+  EXPECT_EQ(outcome.exit_code, 0) << cluster.LearnerLog();
   return outcome;
 }
 
@@ -170,6 +191,15 @@ void Print(const char* scenario, const Outcome& baseline,
       static_cast<long long>(BadMessages(attacked)),
       static_cast<long long>(BadMessages(baseline)), attacked.log_lines,
       baseline.log_lines, attacked.wall_s, baseline.wall_s);
+}
+
+// The run without the attack, then with it (`run(attack)`).
+void CompareWithBaseline(const char* scenario, Outcome (*run)(bool)) {
+  const Outcome baseline = run(/*attack=*/false);
+  const Outcome attacked = run(/*attack=*/true);
+  ExpectUnaffected(baseline, attacked);
+  EXPECT_EQ(BadMessages(attacked), attacked.expected_bad);
+  Print(scenario, baseline, attacked);
 }
 
 proto::Envelope HelloFrom(const ExperimentConfig& config,
@@ -380,35 +410,25 @@ int64_t AttackAsStrangers(const Cluster& cluster,
   return bad;
 }
 
-Outcome StrangerRun(bool attack, int64_t* expected_bad) {
+Outcome StrangerRun(bool attack) {
   const double started_s = MonotonicSeconds();
   Cluster cluster(attack ? "strangers" : "strangers_baseline");
-  cluster.StartLearner(RunFlags(1));
-  const int actor = cluster.StartActor(RunFlags(1));
+  int64_t expected_bad = 0;
+  // Once the real actor holds the run's only slot, a stranger with the
+  // right settings is refused, never admitted.
+  const int actor = StartRun(cluster, /*slots=*/1);
   if (attack) {
-    // After the real actor holds the run's only slot: a stranger with the
-    // right settings is then refused, never admitted.
-    EXPECT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
-    absl::StatusOr<ExperimentConfig> config = ReadRunConfig(cluster.run_dir());
-    EXPECT_TRUE(config.ok()) << config.status();
-    *expected_bad =
-        AttackAsStrangers(cluster, config.value_or(ExperimentConfig()));
+    expected_bad = AttackAsStrangers(cluster, RunConfig(cluster));
     EXPECT_TRUE(StillRunning(cluster))
         << "the run ended before the attack did; it proves nothing";
   }
-  Outcome outcome = Finish(cluster, started_s);
-  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
-  EXPECT_EQ(outcome.exit_code, 0) << cluster.LearnerLog();
+  Outcome outcome = Finish(cluster, actor, started_s);
+  outcome.expected_bad = expected_bad;
   return outcome;
 }
 
 TEST(AttackTest, StrangersChangeNothingInTheRun) {
-  int64_t expected_bad = 0;
-  const Outcome baseline = StrangerRun(/*attack=*/false, nullptr);
-  const Outcome attacked = StrangerRun(/*attack=*/true, &expected_bad);
-  ExpectUnaffected(baseline, attacked);
-  EXPECT_EQ(BadMessages(attacked), expected_bad);
-  Print("strangers", baseline, attacked);
+  CompareWithBaseline("strangers", StrangerRun);
 }
 
 // A peer admitted as an actor that plays nothing: it says Hello, holds
@@ -526,30 +546,27 @@ class Impostor {
   std::optional<proto::Pong> pong_;
 };
 
-Outcome ImpostorRun(bool lie, int64_t* expected_bad) {
+Outcome ImpostorRun(bool lie) {
   const double started_s = MonotonicSeconds();
   Cluster cluster(lie ? "impostor" : "impostor_baseline");
-  cluster.StartLearner(RunFlags(2));
-  const int actor = cluster.StartActor(RunFlags(2));
+  int64_t expected_bad = 0;
   // The real actor takes slot 0, so that both runs play it alike.
-  EXPECT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
-  absl::StatusOr<ExperimentConfig> config = ReadRunConfig(cluster.run_dir());
-  EXPECT_TRUE(config.ok()) << config.status();
-  absl::StatusOr<WireShape> shape = WireShape::For(*config);
+  const int actor = StartRun(cluster, /*slots=*/2);
+  const ExperimentConfig config = RunConfig(cluster);
+  absl::StatusOr<WireShape> shape = WireShape::For(config);
   EXPECT_TRUE(shape.ok()) << shape.status();
-  Impostor impostor(cluster, *config, *shape);
+  Impostor impostor(cluster, config, *shape);
   EXPECT_TRUE(impostor.Join()) << cluster.LearnerLog();
   if (lie) {
-    *expected_bad = impostor.Lie();
+    expected_bad = impostor.Lie();
     std::optional<proto::Pong> pong = impostor.Ping();
     EXPECT_TRUE(pong.has_value()) << cluster.LearnerLog();
     EXPECT_EQ(pong.value_or(proto::Pong()).state(), proto::RUN_STATE_RUNNING)
         << "the run ended before the lies arrived; they prove nothing";
   }
   EXPECT_TRUE(impostor.PlayOut()) << cluster.LearnerLog();
-  Outcome outcome = Finish(cluster, started_s);
-  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
-  EXPECT_EQ(outcome.exit_code, 0) << cluster.LearnerLog();
+  Outcome outcome = Finish(cluster, actor, started_s);
+  outcome.expected_bad = expected_bad;
   // The impostor's final report was taken: the learner did not wait out
   // the grace for it.
   EXPECT_TRUE(absl::StrContains(cluster.LearnerLog(), "actor-1 has stopped"))
@@ -558,12 +575,7 @@ Outcome ImpostorRun(bool lie, int64_t* expected_bad) {
 }
 
 TEST(AttackTest, AnAdmittedImpostorsLiesChangeNothingInTheRun) {
-  int64_t expected_bad = 0;
-  const Outcome baseline = ImpostorRun(/*lie=*/false, nullptr);
-  const Outcome attacked = ImpostorRun(/*lie=*/true, &expected_bad);
-  ExpectUnaffected(baseline, attacked);
-  EXPECT_EQ(BadMessages(attacked), expected_bad);
-  Print("impostor", baseline, attacked);
+  CompareWithBaseline("impostor", ImpostorRun);
 }
 
 }  // namespace
