@@ -147,8 +147,9 @@ absl::Status LearnerSession::OnHello(const std::string& peer,
   ActorRoster::Admission admission =
       roster_.Admit(peer, hello, parts_.clock->WallSeconds());
   if (admission.refusal.has_value()) {
-    Log(kWho, absl::StrCat("refused ", hello.actor_name(), ": ",
-                           admission.refusal->reason()));
+    // Rate limited: a stranger may say Hello a million times.
+    refusal_log_.Record(kWho, absl::StrCat("refused ", hello.actor_name(), ": ",
+                                           admission.refusal->reason()));
     return SendTo(peer, RefusalMessage(*admission.refusal));
   }
   ActorEntry* actor = admission.actor;
@@ -237,7 +238,6 @@ absl::Status LearnerSession::OnSamples(const std::string& peer,
   // A duplicate (never expected from a DEALER) is acknowledged again only.
   if (part.sequence() > actor->last_sequence) {
     actor->last_sequence = part.sequence();
-    actor->counts = FromProto(part.counts());
     absl::StatusOr<const proto::SampleBatch*> episode =
         assembler_.Add(actor->index, part);
     if (episode.ok() && *episode != nullptr) {
@@ -253,7 +253,9 @@ absl::Status LearnerSession::OnSamples(const std::string& peer,
                              " so far): ", episode.status().message()));
     } else if (*episode != nullptr) {
       const proto::SampleBatch& whole = **episode;
-      actor->batch_counts = FromProto(whole.counts());
+      // Counts are taken only from an episode whose claims hold.
+      actor->counts = FromProto(whole.counts());
+      actor->batch_counts = actor->counts;
       // Where the slot's play continues, in the learner's own terms.
       actor->resume_point = whole.resume_point();
       actor->resume_point.set_next_episode(whole.episode() + 1);

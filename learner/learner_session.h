@@ -147,6 +147,7 @@ class LearnerSession {
   RunStatistics stats_;
   EpisodeAssembler assembler_{parts_.shape};
   RateLimitedLog bad_message_log_{parts_.clock};
+  RateLimitedLog refusal_log_{parts_.clock};
 
   const uint64_t run_id_;
   const double began_s_;  // learner wall clock at construction
