@@ -297,8 +297,8 @@ void ActorSession::Finish() {
       : link_->deadline().Passed() ? "the deadline"
       : ModeledSpent()             ? "the modeled budget"
                                    : "an error";
-  const bool departing = !link_->stopped() && !link_->deadline().Passed() &&
-                         !ModeledSpent();
+  const bool departing =
+      !link_->stopped() && !link_->deadline().Passed() && !ModeledSpent();
   absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true,
                                           /*in_search=*/false, departing);
   // Give the last batch and report time to leave.

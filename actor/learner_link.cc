@@ -89,10 +89,10 @@ absl::Status LearnerLink::Pump(double timeout_s, bool in_search) {
     lost_since_ = now;
   }
   if (lost_since_.has_value() && now - *lost_since_ > options_.learner_lost_s) {
-    return absl::UnavailableError(absl::StrCat(
-        "the connection to the learner at ", options_.connect,
-        " dropped and its run has not spoken for ", options_.learner_lost_s,
-        " s: the learner is gone"));
+    return absl::UnavailableError(
+        absl::StrCat("the connection to the learner at ", options_.connect,
+                     " dropped and its run has not spoken for ",
+                     options_.learner_lost_s, " s: the learner is gone"));
   }
   if (now - last_heard_ > options_.learner_timeout_s) {
     return absl::UnavailableError(absl::StrCat(

@@ -43,8 +43,8 @@ struct LearnerLinkOptions {
   // learner: a learner that died (or was replaced by another run's) is
   // noticed in this time, a busy one only after learner_timeout_s.
   double learner_lost_s = 3.0;
-  double hello_every_s = 1.0;        // Hellos until a learner answers
-  double ping_after_s = 1.0;         // silence after which the actor pings
+  double hello_every_s = 1.0;  // Hellos until a learner answers
+  double ping_after_s = 1.0;   // silence after which the actor pings
 };
 
 class LearnerLink {

@@ -24,7 +24,6 @@ ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "(tcp://*:5555, 0.0.0.0, a host's address) needs --curve_key and "
           "--authorized_keys (see `ponder keygen`), or --insecure.");
 
-
 namespace ponder::cli {
 namespace {
 

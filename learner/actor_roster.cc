@@ -59,8 +59,9 @@ ActorRoster::Admission ActorRoster::Admit(const std::string& peer,
     slot->index = size() - 1;
     slot->name = absl::StrCat("actor-", slot->index);
   } else {
-    auto departed = std::find_if(slots_.begin(), slots_.end(),
-                                 [](const ActorEntry& s) { return s.departed; });
+    auto departed =
+        std::find_if(slots_.begin(), slots_.end(),
+                     [](const ActorEntry& s) { return s.departed; });
     if (departed == slots_.end()) {
       // An actor that replaces a dead one may come before the death is
       // noticed: it tries again (actor/learner_link.h).

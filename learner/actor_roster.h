@@ -35,8 +35,8 @@ namespace ponder {
 // One slot and the process holding it now.
 struct ActorEntry {
   int index = 0;
-  std::string name;  // actor-<index>
-  std::string peer;  // routing id of the process holding the slot
+  std::string name;   // actor-<index>
+  std::string peer;   // routing id of the process holding the slot
   int processes = 1;  // how many processes have held the slot
   // The holding process left (final report) or fell silent; the slot waits
   // for a replacement.
@@ -115,8 +115,8 @@ class ActorRoster {
   // For a resume point: each slot as of its newest batch, with what its
   // processes spent. Restored slots await new processes, which continue
   // their play as replacements do.
-  void SaveTo(google::protobuf::RepeatedPtrField<proto::SlotState>* slots)
-      const;
+  void SaveTo(
+      google::protobuf::RepeatedPtrField<proto::SlotState>* slots) const;
   absl::Status Restore(
       const google::protobuf::RepeatedPtrField<proto::SlotState>& slots,
       int64_t departures);

@@ -31,14 +31,13 @@ absl::Status CheckSearchCounts(absl::string_view what,
       counts.evaluations - base.evaluations >
           most + traces + (counts.episodes - base.episodes) + 1) {
     return Impossible(
-        what, absl::StrCat("more search steps or evaluations than its "
-                           "traces can make (",
-                           traces, " traces, ", steps, " real steps, ",
-                           counts.path_steps - base.path_steps, " path steps, ",
-                           counts.model_steps - base.model_steps,
-                           " model steps, ",
-                           counts.evaluations - base.evaluations,
-                           " evaluations)"));
+        what,
+        absl::StrCat("more search steps or evaluations than its "
+                     "traces can make (",
+                     traces, " traces, ", steps, " real steps, ",
+                     counts.path_steps - base.path_steps, " path steps, ",
+                     counts.model_steps - base.model_steps, " model steps, ",
+                     counts.evaluations - base.evaluations, " evaluations)"));
   }
   return absl::OkStatus();
 }
@@ -68,9 +67,9 @@ absl::Status CheckCountsGrow(const OperationCounts& before,
   };
   for (const auto& field : fields) {
     if (field.after < field.before) {
-      return Impossible(what, absl::StrCat("counts.", field.name,
-                                           " went back from ", field.before,
-                                           " to ", field.after));
+      return Impossible(what,
+                        absl::StrCat("counts.", field.name, " went back from ",
+                                     field.before, " to ", field.after));
     }
   }
   return absl::OkStatus();
@@ -144,10 +143,10 @@ absl::Status CheckBatchClaims(const ActorEntry& actor,
   const int64_t total_steps =
       actor.resume_point.total_real_steps() + batch.samples_size();
   if (resume.total_real_steps() != total_steps) {
-    return Impossible(kWhat, absl::StrCat("resume_point.total_real_steps is ",
-                                          resume.total_real_steps(),
-                                          ", the samples make it ",
-                                          total_steps));
+    return Impossible(
+        kWhat, absl::StrCat("resume_point.total_real_steps is ",
+                            resume.total_real_steps(), ", the samples make it ",
+                            total_steps));
   }
   if (!std::isfinite(resume.nu()) || !std::isfinite(resume.eta()) ||
       !std::isfinite(resume.sigma()) || resume.sigma() <= 0.0) {

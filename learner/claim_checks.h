@@ -33,11 +33,11 @@ absl::Status CheckReportClaims(const ActorEntry& actor,
                                int episode_steps);
 
 // A whole episode's (all its parts') counts move on from the slot's
-// previous episode by what its samples say: one real step per sample, at least the samples' traces and
-// at most one cut step's more, at most one episode, nothing learned; they
-// are no lower than the newest report's; and its resume point moves on by
-// its samples with a finite return normalisation. No trace goes deeper than
-// `episode_steps` (the environment's time limit).
+// previous episode by what its samples say: one real step per sample, at least
+// the samples' traces and at most one cut step's more, at most one episode,
+// nothing learned; they are no lower than the newest report's; and its resume
+// point moves on by its samples with a finite return normalisation. No trace
+// goes deeper than `episode_steps` (the environment's time limit).
 absl::Status CheckBatchClaims(const ActorEntry& actor,
                               const proto::SampleBatch& batch,
                               const ExperimentConfig& config,

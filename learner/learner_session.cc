@@ -69,10 +69,10 @@ absl::Status LearnerSession::Restore(const proto::SessionState& state) {
   checkpoint_failures_ = state.checkpoint_failures();
   resume_points_ = state.number();
   resumed_ = state;
-  Log(kWho, absl::StrCat("resuming at ", state.budget_used_s(),
-                         " s into the budget: weights version ",
-                         weights_version_, ", ", stats_.episodes(),
-                         " episodes so far"));
+  Log(kWho,
+      absl::StrCat("resuming at ", state.budget_used_s(),
+                   " s into the budget: weights version ", weights_version_,
+                   ", ", stats_.episodes(), " episodes so far"));
   return absl::OkStatus();
 }
 
@@ -153,18 +153,18 @@ absl::Status LearnerSession::OnHello(const std::string& peer,
     return SendTo(peer, RefusalMessage(*admission.refusal));
   }
   ActorEntry* actor = admission.actor;
-  const proto::Envelope welcome =
-      WelcomeMessage(*actor, parts_.training->schedule(), parts_.shape, run_id_);
+  const proto::Envelope welcome = WelcomeMessage(
+      *actor, parts_.training->schedule(), parts_.shape, run_id_);
   // A repeated Hello gets the Welcome again and nothing else: the weights
   // go only after the previous ones were acknowledged.
   if (!admission.is_new) return SendTo(peer, welcome);
-  Log(kWho, absl::StrCat(admission.replacement ? "a replacement took "
-                                               : "welcomed ",
-                         hello.actor_name(), " as ", actor->name,
-                         admission.replacement
-                             ? absl::StrCat(" (process ", actor->processes,
-                                            " of the slot)")
-                             : ""));
+  Log(kWho,
+      absl::StrCat(
+          admission.replacement ? "a replacement took " : "welcomed ",
+          hello.actor_name(), " as ", actor->name,
+          admission.replacement
+              ? absl::StrCat(" (process ", actor->processes, " of the slot)")
+              : ""));
   PONDER_RETURN_IF_ERROR(SendTo(peer, welcome));
   PONDER_RETURN_IF_ERROR(SendWeights(peer, actor));
   if (running()) PONDER_RETURN_IF_ERROR(SendTo(peer, Start()));
@@ -423,7 +423,8 @@ void LearnerSession::DepartLostActors() {
   for (const std::string& peer : parts_.socket->TakeDisconnectedPeers()) {
     ActorEntry* actor = roster_.Find(peer);
     if (actor != nullptr && roster_.Depart(actor)) {
-      Log(kWho, absl::StrCat(actor->name, "'s connection dropped: it departed; "
+      Log(kWho, absl::StrCat(actor->name,
+                             "'s connection dropped: it departed; "
                              "its slot awaits a replacement"));
     }
   }
@@ -484,10 +485,9 @@ absl::Status LearnerSession::MaybeCheckpoint() {
     // finish: the final checkpoint and reports may yet be written.
     ++checkpoint_failures_;
     next_checkpoint_ = budget_.Used() + every / 10.0;
-    Log(kWho, absl::StrCat("the checkpoint at ", seconds,
-                           " s failed (trying again at ",
-                           std::llround(next_checkpoint_),
-                           " s): ", status.message()));
+    Log(kWho, absl::StrCat(
+                  "the checkpoint at ", seconds, " s failed (trying again at ",
+                  std::llround(next_checkpoint_), " s): ", status.message()));
   }
   return absl::OkStatus();
 }
@@ -612,8 +612,8 @@ absl::Status LearnerSession::Finish() {
       parts_.writer->directory().final_checkpoint());
   if (!checkpoint.ok()) {
     ++checkpoint_failures_;
-    Log(kWho, absl::StrCat("the final checkpoint failed: ",
-                           checkpoint.message()));
+    Log(kWho,
+        absl::StrCat("the final checkpoint failed: ", checkpoint.message()));
   }
   if (interrupted_run_ && budget_.started()) {
     // A stopped run (SIGTERM: a preempted pod, Ctrl-C) resumes from here.

@@ -42,9 +42,8 @@ absl::StatusOr<proto::SessionState> ReadResumePoint(const std::string& path) {
         absl::StrCat(path, " is not a resume point (it does not parse)"));
   }
   if (file.format() != kFormat) {
-    return absl::DataLossError(absl::StrCat(path, " has format ",
-                                            file.format(), ", this build reads ",
-                                            kFormat));
+    return absl::DataLossError(absl::StrCat(path, " has format ", file.format(),
+                                            ", this build reads ", kFormat));
   }
   if (Checksum64(file.session_state()) != file.checksum()) {
     return absl::DataLossError(

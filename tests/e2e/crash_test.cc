@@ -21,7 +21,8 @@ bool AwaitState(const Cluster& cluster, const std::string& state) {
   const double give_up = MonotonicSeconds() + 60.0;
   while (MonotonicSeconds() < give_up) {
     // The learner may be replacing the file: read quietly.
-    absl::StatusOr<Json> progress = ParseJson(cluster.ReadText("progress.json"));
+    absl::StatusOr<Json> progress =
+        ParseJson(cluster.ReadText("progress.json"));
     if (progress.ok() &&
         JsonGet<std::string>(*progress, "state").value_or("") == state) {
       return true;
@@ -85,8 +86,7 @@ TEST(CrashTest, ALearnerRefusesADirectoryHoldingARunUnlessResuming) {
   const std::string episodes = cluster.ReadText("episodes.csv");
   cluster.StartLearner({"--actors=1", "--budget=1s"}, /*refused=*/true);
   EXPECT_EQ(cluster.WaitLearner(), 2);
-  EXPECT_NE(cluster.LearnerLog().find("already holds a run"),
-            std::string::npos)
+  EXPECT_NE(cluster.LearnerLog().find("already holds a run"), std::string::npos)
       << cluster.LearnerLog();
   // A finished run is not resumed either, and nothing was touched.
   cluster.StartLearner({"--actors=1", "--budget=1s", "--resume"},
@@ -104,9 +104,8 @@ TEST(CrashTest, AResumeWithOtherSettingsIsRefusedNamingTheSetting) {
   ASSERT_TRUE(AwaitState(cluster, "running")) << cluster.LearnerLog();
   cluster.learner().Signal(SIGKILL);
   cluster.WaitActor(actor, 60);
-  cluster.StartLearner(
-      {"--actors=1", "--budget=60s", "--n_mcts=3", "--resume"},
-      /*refused=*/true);
+  cluster.StartLearner({"--actors=1", "--budget=60s", "--n_mcts=3", "--resume"},
+                       /*refused=*/true);
   EXPECT_EQ(cluster.WaitLearner(), 2);
   EXPECT_NE(cluster.LearnerLog().find("setting n_mcts"), std::string::npos)
       << cluster.LearnerLog();
@@ -115,10 +114,9 @@ TEST(CrashTest, AResumeWithOtherSettingsIsRefusedNamingTheSetting) {
 // The experiment of the resume tests: sync and modeled, so that it is
 // deterministic, with resume points every 20 modeled seconds.
 std::vector<std::string> ModeledRun() {
-  return {"--actors=1",          "--env=cartpole",
-          "--n_mcts=4",          "--seed=11",
-          "--budget_kind=modeled", "--cost_profile=paper2019",
-          "--budget=120s",       "--checkpoint_every=20s"};
+  return {"--actors=1",    "--env=cartpole",        "--n_mcts=4",
+          "--seed=11",     "--budget_kind=modeled", "--cost_profile=paper2019",
+          "--budget=120s", "--checkpoint_every=20s"};
 }
 
 std::vector<std::string> With(std::vector<std::string> args,
@@ -154,8 +152,8 @@ TEST(CrashTest, AModeledSyncRunResumedAfterKill9EndsAsIfNeverStopped) {
   Json a = whole.ReadJson("summary.json");
   Json b = killed.ReadJson("summary.json");
   EXPECT_TRUE(JsonGet<bool>(b, "finished").value_or(false));
-  for (const char* key : {"final_performance", "episodes", "updates",
-                          "traces", "real_steps", "weights_version"}) {
+  for (const char* key : {"final_performance", "episodes", "updates", "traces",
+                          "real_steps", "weights_version"}) {
     EXPECT_EQ(DumpJson(a[key]), DumpJson(b[key])) << key;
   }
   Json budget_a = whole.ReadJson("budget.json");
@@ -214,8 +212,7 @@ TEST(CrashTest, AKilledActorNeitherEndsTheRunNorDelaysItsEnd) {
   // The learner waited for the survivor's final report only, not for the
   // grace it gives a missing one (3 s).
   EXPECT_LT(JsonGet<double>(summary, "overshoot_s").value_or(99), 3.0);
-  EXPECT_NE(cluster.LearnerLog().find("connection dropped"),
-            std::string::npos)
+  EXPECT_NE(cluster.LearnerLog().find("connection dropped"), std::string::npos)
       << cluster.LearnerLog();
 }
 
@@ -230,8 +227,7 @@ TEST(CrashTest, AReplacementActorTakesTheDeadOnesSlotAndContinuesIt) {
   EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
   EXPECT_EQ(cluster.WaitActor(replacement), 0)
       << cluster.ActorLog(replacement) << cluster.LearnerLog();
-  EXPECT_NE(cluster.LearnerLog().find("a replacement took"),
-            std::string::npos)
+  EXPECT_NE(cluster.LearnerLog().find("a replacement took"), std::string::npos)
       << cluster.LearnerLog();
   Json budget = cluster.ReadJson("budget.json");
   EXPECT_EQ(JsonGet<int64_t>(budget["processes"][1], "processes").value_or(0),

@@ -294,9 +294,9 @@ TEST(WireFloodTest, LearnerSurvivesAMillionHostileMessagesAndFinishes) {
                 progress->state == proto::RUN_STATE_RUNNING)
         << "the run ended before the flood: state " << progress->state << "\n"
         << learner_log();
-    const bool behind = progress->time_s > kPauseRatio * progress->budget_s *
-                                               sent /
-                                               static_cast<double>(kTotal);
+    const bool behind =
+        progress->time_s >
+        kPauseRatio * progress->budget_s * sent / static_cast<double>(kTotal);
     if (behind != paused) {
       cluster.actor(actor).Signal(behind ? SIGSTOP : SIGCONT);
       paused = behind;

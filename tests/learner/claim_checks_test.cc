@@ -41,7 +41,8 @@ class ClaimChecksTest : public testing::Test {
 };
 
 TEST_F(ClaimChecksTest, AnHonestBatchPasses) {
-  EXPECT_TRUE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
+  EXPECT_TRUE(
+      CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
 }
 
 TEST_F(ClaimChecksTest, ABatchCutInASearchMayCountOneUnrecordedStep) {
@@ -66,7 +67,9 @@ TEST_F(ClaimChecksTest, EachImpossibleClaimIsNamed) {
       {"claim training",
        [](proto::SampleBatch* b) { b->mutable_counts()->set_updates(5); }},
       {"more than",
-       [](proto::SampleBatch* b) { b->mutable_samples(0)->set_traces(100000); }},
+       [](proto::SampleBatch* b) {
+         b->mutable_samples(0)->set_traces(100000);
+       }},
       {"total_real_steps",
        [](proto::SampleBatch* b) {
          b->mutable_resume_point()->set_total_real_steps(3);
@@ -90,7 +93,8 @@ TEST_F(ClaimChecksTest, EachImpossibleClaimIsNamed) {
 
 TEST_F(ClaimChecksTest, ABatchMayNotFallBehindTheNewestReport) {
   slot_.counts.traces = 200;  // a report during the next episode
-  EXPECT_FALSE(CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
+  EXPECT_FALSE(
+      CheckBatchClaims(slot_, Honest(slot_, 5, 8), config_, kSteps).ok());
 }
 
 TEST_F(ClaimChecksTest, ReportsMayClaimAtMostOneEpisodeMore) {

@@ -152,8 +152,7 @@ class LearnerSessionTest : public testing::Test {
     proto::Envelope start = Next();
     ASSERT_TRUE(start.has_start());
     EXPECT_EQ(start.start().budget_kind(), proto::BUDGET_KIND_WALL);
-    EXPECT_DOUBLE_EQ(start.start().remaining_seconds(),
-                     config_.budget_seconds);
+    EXPECT_DOUBLE_EQ(start.start().remaining_seconds(), config_.budget_seconds);
     EXPECT_EQ(session()->state(), proto::RUN_STATE_RUNNING);
   }
 
@@ -353,8 +352,7 @@ TEST_F(LearnerSessionTest, ARunHasNoMoreActorsThanItsSlots) {
     absl::StatusOr<std::optional<RawMessage>> raw = (*stranger)->Receive(0.0);
     ASSERT_TRUE(raw.ok());
     if (raw->has_value()) {
-      answer = *DecodeEnvelope((*raw)->payload, parts_.shape,
-                               Receiver::kActor);
+      answer = *DecodeEnvelope((*raw)->payload, parts_.shape, Receiver::kActor);
     }
   }
   ASSERT_TRUE(answer.has_value());
@@ -382,8 +380,8 @@ TEST_F(LearnerSessionTest, ASilentActorsSlotGoesToAReplacementThatContinues) {
         (*replacement)->Receive(0.0);
     ASSERT_TRUE(raw.ok());
     if (raw->has_value()) {
-      welcome = *DecodeEnvelope((*raw)->payload, parts_.shape,
-                                Receiver::kActor);
+      welcome =
+          *DecodeEnvelope((*raw)->payload, parts_.shape, Receiver::kActor);
     }
   }
   ASSERT_TRUE(welcome.has_value());
