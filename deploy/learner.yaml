@@ -1,5 +1,6 @@
-# The learner: one pod (a Job, so a learner that finished is not restarted
-# into its own run directory), the Service actors reach it by, and the volume
+# The learner: one pod (a Job, so a learner that finished is not started
+# again; one that crashed or was preempted restarts with --resume and goes
+# on from its last resume point), the Service actors reach it by, and the volume
 # holding the run directory. Its CURVE keys come from the Secret ponder-keys
 # (deploy/README.md makes it with `ponder keygen`): its own secret key, and
 # the actors' public key as the one client it admits.
@@ -34,14 +35,15 @@ metadata:
 spec:
   parallelism: 1
   completions: 1
-  # A learner cannot resume a run, and a new one would refuse the old run
-  # directory: a failed learner is left failed for you to inspect.
-  backoffLimit: 0
+  # A crashed or preempted learner restarts and resumes its run
+  # (--resume); after four failures in a row the Job is left failed for you
+  # to inspect.
+  backoffLimit: 4
   template:
     metadata:
       labels: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
     spec:
-      restartPolicy: Never
+      restartPolicy: OnFailure
       # SIGTERM makes the learner write its report and checkpoint first.
       terminationGracePeriodSeconds: 60
       securityContext:
@@ -60,6 +62,7 @@ spec:
             - --curve_key=/keys/learner.key
             - --authorized_keys=/keys/clients
             - --out=/runs/experiment
+            - --resume
           ports:
             - name: ponder
               containerPort: 5555

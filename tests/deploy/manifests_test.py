@@ -147,6 +147,13 @@ def check_experiment(failures, objects):
                     f"but the actors Deployment has "
                     f"{actors['spec'].get('replicas')} replicas")
 
+    # A restarted learner (a crash, a preempted pod) continues its run.
+    failures.expect("--resume" in learner_args,
+                    "the learner lacks --resume: a restart would refuse its "
+                    "own run directory")
+    failures.expect(pod_spec(learner).get("restartPolicy") == "OnFailure",
+                    "the learner pod is not restarted on failure")
+
     _, port = parse_endpoint(flag_value(learner_args, "bind") or "")
     host, actor_port = parse_endpoint(flag_value(actor_args, "connect") or "")
     services = find(objects, "Service", host.split(".")[0])
