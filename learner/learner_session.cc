@@ -371,6 +371,16 @@ absl::Status LearnerSession::Handle(const RawMessage& raw) {
           ? DecodeEnvelope(raw.payload, parts_.shape, Receiver::kLearner)
           : absl::InvalidArgumentError("message of several frames");
   ActorEntry* actor = roster_.Find(raw.peer);
+  if (envelope.ok() && actor == nullptr && envelope->run_id() == run_id_ &&
+      !envelope->has_hello()) {
+    // Welcomed once, its slot since given to a replacement (it fell silent
+    // and was presumed dead): it must stop rather than wait for answers.
+    refusal_log_.Record(kWho, "refused a replaced actor that spoke again");
+    proto::Refusal refusal;
+    refusal.set_reason(
+        "this actor fell silent and its slot was given to a replacement");
+    return SendTo(raw.peer, RefusalMessage(refusal));
+  }
   if (envelope.ok()) {
     absl::Status in_context = CheckInContext(*envelope, actor);
     if (!in_context.ok()) envelope = in_context;

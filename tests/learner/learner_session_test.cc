@@ -392,9 +392,11 @@ TEST_F(LearnerSessionTest, ASilentActorsSlotGoesToAReplacementThatContinues) {
   EXPECT_EQ(welcome->welcome().resume().total_real_steps(), 5);
   EXPECT_EQ(welcome->welcome().resume().counts().real_steps(), 5);
 
-  // The departed process's messages no longer count.
+  // The departed process's messages no longer count: it is told to stop.
   Send(Episode(2, 5, /*finished=*/true));
-  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  proto::Envelope told = Next();
+  ASSERT_TRUE(told.has_refusal()) << told.DebugString();
+  EXPECT_NE(told.refusal().reason().find("replacement"), std::string::npos);
   EXPECT_EQ(session()->statistics().samples_received(), 5);
 
   interrupted_ = true;
