@@ -101,18 +101,6 @@ bool CountedBad(const std::vector<std::string>& frames, const WireShape& shape,
   return !envelope->has_hello() && !envelope->has_ping();
 }
 
-// VmHWM: the process's peak resident memory so far.
-int64_t PeakRssKiB(pid_t pid) {
-  const std::string status =
-      ReadFile(absl::StrCat("/proc/", pid, "/status")).value_or("");
-  const size_t at = status.find("VmHWM:");
-  long long kib = -1;
-  if (at != std::string::npos) {
-    std::sscanf(status.c_str() + at, "VmHWM: %lld kB", &kib);
-  }
-  return kib;
-}
-
 // A DEALER of the flood, with the pongs it waits for.
 class Peer {
  public:
@@ -315,7 +303,7 @@ TEST(WireFloodTest, LearnerSurvivesAMillionHostileMessagesAndFinishes) {
     }
   }
   ASSERT_EQ(sent, kTotal);
-  const int64_t peak_rss_kib = PeakRssKiB(cluster.learner().pid());
+  const int64_t peak_rss_kib = cluster.LearnerPeakRssKiB();
   if (paused) cluster.actor(actor).Signal(SIGCONT);
 
   ASSERT_EQ(cluster.WaitLearner(600), 0) << learner_log();
