@@ -31,7 +31,7 @@ struct ActorOptions {
   std::string name;                  // empty: hostname-pid
   SocketSecurity security;           // CURVE keys, or none
   double connect_timeout_s = 120.0;  // waiting for a learner to answer
-  double learner_timeout_s = 30.0;   // silence that counts as a lost learner
+  double learner_timeout_s = 300.0;  // see LearnerLinkOptions
   int max_unacked_batches = 4;       // batches in flight before waiting
   // Samples per SampleBatch; 0: as many as one message holds
   // (WireShape::max_part_samples). Not a flag: tests lower it to send an

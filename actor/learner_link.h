@@ -38,7 +38,11 @@ namespace ponder {
 struct LearnerLinkOptions {
   std::string connect;               // for messages only
   double connect_timeout_s = 120.0;  // waiting for a learner to answer
-  double learner_timeout_s = 30.0;   // silence that counts as a lost learner
+  // Silence of a still-connected learner that counts as a lost one. Long,
+  // because a sync learner says nothing during its training pass, which a
+  // big buffer on a slow machine (or a sanitizer build) makes minutes long;
+  // a dead learner drops the connection and is noticed in learner_lost_s.
+  double learner_timeout_s = 300.0;
   // How long a dropped connection may stay without word from this run's
   // learner: a learner that died (or was replaced by another run's) is
   // noticed in this time, a busy one only after learner_timeout_s.

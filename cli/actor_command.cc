@@ -21,8 +21,9 @@ ABSL_FLAG(std::string, actor_name, "",
           "index that names the actor in the run's files.");
 ABSL_FLAG(absl::Duration, connect_timeout, absl::Seconds(120),
           "How long to keep trying to reach the learner.");
-ABSL_FLAG(absl::Duration, learner_timeout, absl::Seconds(30),
-          "How long the learner may stay silent before the actor gives up.");
+ABSL_FLAG(absl::Duration, learner_timeout, absl::Seconds(300),
+          "How long a connected learner may stay silent before the actor "
+          "gives up (a dropped connection is noticed within seconds).");
 
 namespace ponder::cli {
 namespace {

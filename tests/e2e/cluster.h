@@ -27,6 +27,7 @@
 #include "common/json.h"
 #include "experiment/child_process.h"
 #include "gtest/gtest.h"
+#include "tests/testing/sanitizers.h"
 
 namespace ponder {
 
@@ -119,7 +120,7 @@ class Cluster {
  private:
   // Reads the endpoint the learner publishes (docs/run_directory.md).
   void AwaitEndpoint() {
-    const double give_up = MonotonicSeconds() + 60.0;
+    const double give_up = MonotonicSeconds() + 60.0 * kHangGuardScale;
     while (MonotonicSeconds() < give_up && !learner().Poll().has_value()) {
       std::string line = ReadText("endpoint");
       if (!line.empty() && line.back() == '\n') {
@@ -142,7 +143,7 @@ class Cluster {
     return std::move(child).value();
   }
   static int Wait(ChildProcess* child, double timeout_s) {
-    return child->WaitFor(timeout_s).value_or(-1);
+    return child->WaitFor(timeout_s * kHangGuardScale).value_or(-1);
   }
   static std::string Log(const ChildProcess& child) {
     return ReadFile(child.log_path()).value_or("");

@@ -12,6 +12,7 @@
 #include "common/clock.h"
 #include "gtest/gtest.h"
 #include "tests/e2e/cluster.h"
+#include "tests/testing/sanitizers.h"
 
 namespace ponder {
 namespace {
@@ -33,7 +34,7 @@ bool AwaitState(const Cluster& cluster, const std::string& state) {
 }
 
 bool AwaitFile(const std::string& path) {
-  const double give_up = MonotonicSeconds() + 120.0;
+  const double give_up = MonotonicSeconds() + 120.0 * kHangGuardScale;
   while (MonotonicSeconds() < give_up) {
     if (std::filesystem::exists(path)) return true;
     absl::SleepFor(absl::Milliseconds(20));

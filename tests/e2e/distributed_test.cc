@@ -72,7 +72,10 @@ std::set<std::string> ActorsWithEpisodes(const std::string& csv) {
 void RunTwoActors(const std::string& name, const std::string& schedule) {
   Cluster cluster(name);
   cluster.StartLearner(
-      {"--actors=2", "--budget=3s", "--schedule=" + schedule, "--n_mcts=4"});
+      // Weights every 5 updates, so that even a slow (sanitizer) build
+      // publishes several within the 3 s.
+      {"--actors=2", "--budget=3s", "--schedule=" + schedule, "--n_mcts=4",
+       "--publish_every=5"});
   cluster.StartActor({"--n_mcts=4"});
   cluster.StartActor({"--n_mcts=4"});
   ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();

@@ -40,6 +40,7 @@
 #include "rundir/run_reader.h"
 #include "tests/e2e/cluster.h"
 #include "tests/testing/envelope_mutator.h"
+#include "tests/testing/sanitizers.h"
 #include "tests/testing/valid_envelopes.h"
 #include "transport/convert.h"
 #include "transport/validation.h"
@@ -47,14 +48,6 @@
 
 namespace ponder {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-constexpr bool kAsan = __has_feature(address_sanitizer);
-#else
-constexpr bool kAsan = false;
-#endif
 
 constexpr int kFloodPeers = 3;
 constexpr int kChunk = 1000;  // messages per peer between pings

@@ -14,6 +14,7 @@
 #include "common/file_util.h"
 #include "experiment/child_process.h"
 #include "gtest/gtest.h"
+#include "tests/testing/sanitizers.h"
 
 namespace ponder {
 
@@ -34,7 +35,7 @@ inline PonderResult RunPonder(std::vector<std::string> args,
   EXPECT_TRUE(child.ok()) << child.status();
   if (!child.ok()) return {};
   PonderResult result;
-  result.exit_code = *child->WaitFor(600.0);
+  result.exit_code = *child->WaitFor(600.0 * kHangGuardScale);
   result.output = ReadFile(log).value_or("");
   return result;
 }

@@ -26,6 +26,7 @@
 #include "common/file_util.h"
 #include "experiment/child_process.h"
 #include "rundir/run_reader.h"
+#include "tests/testing/sanitizers.h"
 
 namespace ponder {
 
@@ -89,7 +90,7 @@ inline std::optional<pid_t> FindProcess(const std::vector<std::string>& args) {
 }
 
 // A deadline for what must happen, never a claim about speed.
-inline constexpr double kPatienceS = 120.0;
+inline constexpr double kPatienceS = 120.0 * kHangGuardScale;
 
 // Polls until `condition()` holds; false if `process` ended first or
 // patience ran out.
