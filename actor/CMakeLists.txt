@@ -4,7 +4,8 @@ add_library(ponder_actor
   episode_player.cc
 )
 target_link_libraries(ponder_actor
-  PUBLIC ponder_base ponder_mcts ponder_envs ponder_net ponder_common
+  PUBLIC ponder_base ponder_mcts ponder_planning ponder_envs ponder_net
+  ponder_common
   absl::function_ref absl::statusor
   PRIVATE absl::strings)
 
@@ -14,4 +15,4 @@ add_library(ponder_actor_process actor_process.cc learner_link.cc)
 target_link_libraries(ponder_actor_process
   PUBLIC ponder_base ponder_common ponder_transport ponder_costs ponder_proto
   absl::function_ref absl::status
-  PRIVATE ponder_actor ponder_mcts ponder_net absl::strings)
+  PRIVATE ponder_actor ponder_mcts ponder_planning ponder_net absl::strings)

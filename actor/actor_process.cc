@@ -23,7 +23,7 @@
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "common/time_ledger.h"
-#include "mcts/planning_budget.h"
+#include "planning/planning_budget.h"
 #include "net/network.h"
 #include "transport/convert.h"
 #include "transport/sample_batch.h"

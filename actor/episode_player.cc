@@ -7,8 +7,16 @@
 #include "absl/strings/str_cat.h"
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
+#include "planning/mcts_root_search.h"
 
 namespace ponder {
+namespace {
+
+// The planning rule's seeds come from a stream of the search seed that no
+// other part of a player draws from.
+constexpr uint64_t kPlanningStream = uint64_t{1} << 61;
+
+}  // namespace
 
 EpisodePlayer::EpisodePlayer(const EpisodePlayerOptions& options,
                              Environment* real, Environment* model,
@@ -36,6 +44,52 @@ absl::Status EpisodePlayer::CheckPrediction(const StepResult& step, int t) {
       " (its snapshot/restore is not exact)"));
 }
 
+absl::Status EpisodePlayer::ApplyPlan(StepPlan plan, int t,
+                                      StepRecord* record) {
+  const int num_actions = search_.num_actions();
+  const auto bad = [t](absl::string_view what) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "episode player: the planning rule's ", what, " at step ", t));
+  };
+  if (!std::isfinite(plan.policy_weight) || plan.policy_weight < 0.0f ||
+      !std::isfinite(plan.value_weight) || plan.value_weight < 0.0f) {
+    return bad(absl::StrCat("loss weights (", plan.policy_weight, ", ",
+                            plan.value_weight, ") are not finite and >= 0"));
+  }
+  RootTargets targets = search_.Targets();
+  if (plan.policy.empty()) {
+    record->sample.policy = std::move(targets.policy);
+  } else {
+    double sum = 0.0;
+    bool in_range = static_cast<int>(plan.policy.size()) == num_actions;
+    for (float p : plan.policy) {
+      in_range = in_range && std::isfinite(p) && p >= 0.0f;
+      sum += p;
+    }
+    if (!in_range || std::abs(sum - 1.0) > 1e-4) {
+      return bad(absl::StrCat("policy target of ", plan.policy.size(),
+                              " entries is no distribution over ", num_actions,
+                              " actions"));
+    }
+    record->sample.policy = std::move(plan.policy);
+  }
+  record->sample.value = targets.value;
+  record->sample.policy_weight = plan.policy_weight;
+  record->sample.value_weight = plan.value_weight;
+  if (plan.action < 0) {
+    record->action = search_.ChooseAction();
+    return absl::OkStatus();
+  }
+  absl::StatusOr<std::vector<ActionStats>> root = search_.ActionStatsAt({});
+  if (plan.action >= num_actions || !root.ok() ||
+      !(*root)[plan.action].expanded) {
+    return bad(
+        absl::StrCat("action ", plan.action, " is not a tried root action"));
+  }
+  record->action = plan.action;
+  return absl::OkStatus();
+}
+
 absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
     absl::FunctionRef<bool()> should_stop) {
   if (real_ == nullptr || budget_ == nullptr || clock_ == nullptr) {
@@ -54,31 +108,30 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
   const uint64_t episode = static_cast<uint64_t>(next_episode_++);
   real_->Reset(seeds_.reset + episode);
   search_.Reseed(MixSeed(seeds_.search, episode));
+  budget_->StartEpisode(
+      MixSeed(MixSeed(seeds_.search, kPlanningStream), episode));
   ++acting_counts_.episodes;
   PONDER_RETURN_IF_ERROR(search_.StartEpisode(real_->Save()));
   EpisodeResult result;
   for (int t = 0;; ++t) {
     const double plan_start = clock_->WallSeconds();
     const int64_t total_steps = total_real_steps_;
-    const int traces = budget_->TracesForStep({total_steps, t});
-    if (traces < 1) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "episode player: the planning budget asked for ", traces,
-          " traces at step ", t, "; at least 1 is needed to choose an action"));
-    }
     result.exploration_c = options_.exploration.At(total_steps);
-    PONDER_ASSIGN_OR_RETURN(
-        int ran, search_.Search(traces, result.exploration_c, should_stop));
-    if (ran < traces) return result;  // stopped: finished stays false
+    MctsRootSearch search(&search_, result.exploration_c, should_stop);
+    PONDER_ASSIGN_OR_RETURN(StepPlan plan,
+                            budget_->PlanStep({total_steps, t}, &search));
+    if (search.stopped()) return result;  // finished stays false
+    if (search.traces() < 1) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "episode player: the planning rule ran no trace at step ", t,
+          "; at least 1 is needed to choose an action"));
+    }
     StepRecord record;
-    RootTargets targets = search_.Targets();
-    record.sample.policy = std::move(targets.policy);
-    record.sample.value = targets.value;
     real_->Observe(absl::MakeSpan(observation_scratch_));
     record.sample.observation.assign(observation_scratch_.begin(),
                                      observation_scratch_.end());
-    record.action = search_.ChooseAction();
-    record.traces = ran;
+    PONDER_RETURN_IF_ERROR(ApplyPlan(std::move(plan), t, &record));
+    record.traces = search.traces();
     const double act_start = clock_->WallSeconds();
     PONDER_ASSIGN_OR_RETURN(StepResult step, real_->Step(record.action));
     const double act_end = clock_->WallSeconds();
@@ -110,7 +163,8 @@ OperationCounts EpisodePlayer::counts() const {
 }
 
 PlayerResumePoint EpisodePlayer::resume_point() const {
-  return {next_episode_, total_real_steps_, counts(), search_.normalization()};
+  return {next_episode_, total_real_steps_, counts(), search_.normalization(),
+          budget_ != nullptr ? budget_->State() : std::vector<double>()};
 }
 
 absl::Status EpisodePlayer::Resume(const PlayerResumePoint& point) {
@@ -130,6 +184,18 @@ absl::Status EpisodePlayer::Resume(const PlayerResumePoint& point) {
         "episode player: cannot resume with return normalisation nu ", n.nu,
         ", eta ", n.eta, ", sigma ", n.sigma,
         " (all must be finite, sigma > 0)"));
+  }
+  if (budget_ == nullptr && !point.planning_state.empty()) {
+    return absl::InvalidArgumentError(
+        "episode player: a planning state to restore but no budget");
+  }
+  if (budget_ != nullptr) {
+    if (absl::Status restored = budget_->Restore(point.planning_state);
+        !restored.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("episode player: cannot resume the planning rule: ",
+                       restored.message()));
+    }
   }
   next_episode_ = point.next_episode;
   total_real_steps_ = point.total_real_steps;

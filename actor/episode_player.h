@@ -1,10 +1,12 @@
 // Plays one real episode with the search: plan, record the target, act.
 //
-// At every real step the player asks its PlanningBudget for a number of
-// traces, runs them with the exploration constant of the schedule at the
-// total number of real steps so far, records the root targets as a Sample,
-// samples the action from pi, steps the real environment and moves the tree
-// root to the chosen child. The search keeps its return normalisation from
+// At every real step the player hands its PlanningBudget the step's search
+// (planning/mcts_root_search.h, with the exploration constant of the schedule
+// at the total number of real steps so far); the rule runs the traces and
+// returns a StepPlan. The player records the root targets as a Sample (the
+// plan's policy target and loss weights if it gives them), samples the action
+// from pi (or takes the plan's), steps the real environment and moves the
+// tree root to the chosen child. The search keeps its return normalisation from
 // one episode to the next, so keep one player per actor; a new process
 // continues an earlier one's episodes by resuming at its PlayerResumePoint.
 //
@@ -28,8 +30,8 @@
 #include "envs/environment.h"
 #include "mcts/exploration.h"
 #include "mcts/mcts.h"
-#include "mcts/planning_budget.h"
 #include "net/evaluator.h"
+#include "planning/planning_budget.h"
 
 namespace ponder {
 
@@ -46,7 +48,7 @@ struct StepRecord {
   Sample sample;              // the real state's observation, pi and V_hat
   int action = 0;             // the action taken
   double reward = 0.0;        // the real reward received
-  int traces = 0;             // traces run for this step
+  int traces = 0;             // traces the planning rule ran for this step
   double plan_seconds = 0.0;  // wall time in search, targets and re-rooting
   double act_seconds = 0.0;   // wall time in the real environment's step
 };
@@ -66,9 +68,10 @@ struct EpisodeResult {
   double exploration_c = 0.0;
 };
 
-// The seeds of episode e: the real environment resets with reset + e and the
-// search's RNG restarts from MixSeed(search, e), so episode e plays the same
-// whatever process played the episodes before it.
+// The seeds of episode e: the real environment resets with reset + e, the
+// search's RNG restarts from MixSeed(search, e) and the planning rule's from
+// a stream of its own derived from `search` and e, so episode e plays the
+// same whatever process played the episodes before it.
 struct PlayerSeeds {
   uint64_t search = 0;
   uint64_t reset = 0;
@@ -80,7 +83,8 @@ struct PlayerResumePoint {
   int64_t next_episode = 0;      // episodes played, finished or cut short
   int64_t total_real_steps = 0;  // real steps in them; drives the decay of c
   OperationCounts counts;        // counts() after them
-  ReturnNormalization normalization;  // the search's
+  ReturnNormalization normalization;   // the search's
+  std::vector<double> planning_state;  // the budget's State()
 };
 
 class EpisodePlayer {
@@ -96,9 +100,10 @@ class EpisodePlayer {
   // Plays the next episode until it terminates or reaches the time limit.
   // `should_stop` is checked before every trace, so a deadline ends the
   // episode within one trace; the result then has finished = false and the
-  // steps completed so far. Errors: invalid options, a budget below 1 trace,
-  // an environment or search failure, or a model whose prediction differs
-  // from the real step (search needs exact snapshots).
+  // steps completed so far. Errors: invalid options, a budget that ran no
+  // trace or planned a policy or action that does not fit the root, an
+  // environment or search failure, or a model whose prediction differs from
+  // the real step (search needs exact snapshots).
   absl::StatusOr<EpisodeResult> Play(absl::FunctionRef<bool()> should_stop);
 
   // Everything planned and acted, for the modeled clock: the search's counts
@@ -112,12 +117,15 @@ class EpisodePlayer {
   PlayerResumePoint resume_point() const;
   // Continues from `point` instead of episode 0. Only before the first
   // Play (FailedPrecondition after); InvalidArgument for a negative episode
-  // or step count, or a normalisation that is not finite or has sigma <= 0.
+  // or step count, a normalisation that is not finite or has sigma <= 0, or
+  // a planning state the budget refuses to Restore.
   absl::Status Resume(const PlayerResumePoint& point);
 
  private:
   // The real step must land where the tree's new root says it would.
   absl::Status CheckPrediction(const StepResult& step, int t);
+  // Fills the record's sample and action from the search and `plan`.
+  absl::Status ApplyPlan(StepPlan plan, int t, StepRecord* record);
 
   EpisodePlayerOptions options_;
   Environment* real_;

@@ -4,4 +4,5 @@ add_library(ponder_agent
 target_link_libraries(ponder_agent
   PUBLIC ponder_base ponder_learner ponder_mcts ponder_net ponder_common
   absl::statusor
-  PRIVATE ponder_actor ponder_envs ponder_paper_defaults absl::strings)
+  PRIVATE ponder_actor ponder_envs ponder_paper_defaults ponder_planning
+  absl::strings)

@@ -13,7 +13,7 @@
 #include "envs/registry.h"
 #include "experiment/paper_defaults.h"
 #include "learner/replay_buffer.h"
-#include "mcts/planning_budget.h"
+#include "planning/planning_budget.h"
 
 namespace ponder {
 namespace {

@@ -82,6 +82,8 @@ absl::Status Mcts::StartEpisode(const Snapshot& root_state) {
   model_node_ = root_;
   compacted_size_ = 1;
   step_ = 0;
+  step_returns_.clear();
+  reused_visits_ = 0;
   return absl::OkStatus();
 }
 
@@ -184,6 +186,8 @@ absl::Status Mcts::RunTrace(double c) {
     parent.return_sum += value;
     parent.return_square_sum += value * value;
   }
+  // The loop ends at the root, with the return backed up through it.
+  step_returns_.push_back(value);
   return absl::OkStatus();
 }
 
@@ -201,6 +205,12 @@ absl::StatusOr<int> Mcts::Search(int n_traces, double c,
   if (nodes_[root_].terminal) {
     return absl::FailedPreconditionError(
         "mcts: the root is terminal; start a new episode");
+  }
+  // Reserved up front, so that the traces themselves allocate nothing here;
+  // doubling keeps a rule that searches in small chunks linear.
+  const size_t needed = step_returns_.size() + n_traces;
+  if (step_returns_.capacity() < needed) {
+    step_returns_.reserve(std::max(needed, 2 * step_returns_.capacity()));
   }
   int ran = 0;
   while (ran < n_traces && !should_stop()) {
@@ -318,6 +328,8 @@ absl::Status Mcts::Advance(int action) {
   UpdateNormalization();
   ++step_;
   root_ = child;
+  step_returns_.clear();
+  reused_visits_ = nodes_[root_].n;
   MaybeCompact();
   return absl::OkStatus();
 }
@@ -370,6 +382,10 @@ void Mcts::MaybeCompact() {
 
 int Mcts::root_visits() const { return root_ < 0 ? 0 : nodes_[root_].n; }
 
+float Mcts::root_value() const {
+  return root_ < 0 ? 0.0f : nodes_[root_].value;
+}
+
 bool Mcts::root_terminal() const {
   return root_ >= 0 && nodes_[root_].terminal;
 }
@@ -413,6 +429,7 @@ size_t Mcts::MemoryBytes() const {
          remap_.capacity() * sizeof(int32_t) +
          order_.capacity() * sizeof(int32_t) +
          path_.capacity() * sizeof(path_[0]) +
+         step_returns_.capacity() * sizeof(double) +
          observation_scratch_.capacity() * sizeof(double) +
          prior_scratch_.capacity() * sizeof(float);
 }

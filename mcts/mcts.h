@@ -128,8 +128,18 @@ class Mcts {
   void set_normalization(const ReturnNormalization& normalization) {
     normalization_ = normalization;
   }
+  int num_actions() const { return num_actions_; }
   int root_visits() const;
   bool root_terminal() const;
+  // The network's value of the root state (0 at a terminal root).
+  float root_value() const;
+  // The raw returns the traces since the last StartEpisode or Advance backed
+  // up through the root, oldest first: what a planning rule reads of the
+  // step's search (planning/planning_budget.h).
+  absl::Span<const double> step_returns() const { return step_returns_; }
+  // The root's visits at the last StartEpisode or Advance: those its subtree
+  // kept from earlier steps.
+  int reused_visits() const { return reused_visits_; }
   // The observation stored at the root node (the model's view of the state).
   absl::Span<const float> RootObservation() const;
   // The statistics of every action at the node reached from the root by
@@ -204,6 +214,8 @@ class Mcts {
   int step_ = 0;
   ReturnNormalization normalization_;
   OperationCounts counts_;
+  std::vector<double> step_returns_;
+  int reused_visits_ = 0;
 
   // Reused buffers, so that a trace allocates nothing beyond its new node.
   std::vector<std::pair<int32_t, int32_t>> path_;  // (node, action)

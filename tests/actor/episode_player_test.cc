@@ -14,8 +14,8 @@
 #include "experiment/paper_defaults.h"
 #include "gtest/gtest.h"
 #include "mcts/exploration.h"
-#include "mcts/planning_budget.h"
 #include "net/network.h"
+#include "planning/planning_budget.h"
 #include "tests/testing/toy_mdp.h"
 
 namespace ponder {
@@ -23,18 +23,28 @@ namespace {
 
 constexpr auto kNeverStop = [] { return false; };
 
-// Records what the player asked for, and answers a fixed number.
+// Records what the player asked for, runs a fixed number of traces and
+// plans what it was given.
 class RecordingBudget final : public PlanningBudget {
  public:
-  explicit RecordingBudget(int traces) : traces_(traces) {}
-  int TracesForStep(const BudgetContext& context) override {
+  explicit RecordingBudget(int traces, StepPlan plan = {})
+      : traces_(traces), plan_(std::move(plan)) {}
+  void StartEpisode(uint64_t seed) override { seeds.push_back(seed); }
+  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+                                    RootSearch* search) override {
     contexts.push_back(context);
-    return traces_;
+    reused.push_back(search->reused_visits());
+    absl::StatusOr<int> ran = search->Run(traces_);
+    if (!ran.ok()) return ran.status();
+    return plan_;
   }
+  std::vector<uint64_t> seeds;
   std::vector<BudgetContext> contexts;
+  std::vector<int> reused;
 
  private:
   int traces_;
+  StepPlan plan_;
 };
 
 EpisodePlayerOptions ToyOptions(int time_limit = 0) {
@@ -122,6 +132,72 @@ TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
     EXPECT_EQ(budget.contexts[t].episode_step, t);
     EXPECT_EQ(budget.contexts[t].total_real_steps, 100 + t);
   }
+}
+
+TEST(EpisodePlayer, TakesThePlansTargetsWeightsAndAction) {
+  StepPlan plan;
+  plan.policy = {0.25f, 0.75f};
+  plan.action = 1;
+  plan.policy_weight = 0.0f;
+  plan.value_weight = 0.5f;
+  RecordingBudget budget(6, plan);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 3);
+  absl::StatusOr<EpisodeResult> episode = toy.Play();
+  ASSERT_TRUE(episode.ok()) << episode.status();
+  ASSERT_EQ(episode->steps.size(), 3u);
+  for (const StepRecord& step : episode->steps) {
+    EXPECT_EQ(step.sample.policy, plan.policy);
+    EXPECT_EQ(step.action, 1);
+    EXPECT_EQ(step.traces, 6);
+    EXPECT_EQ(step.sample.policy_weight, 0.0f);
+    EXPECT_EQ(step.sample.value_weight, 0.5f);
+  }
+  // The subtree of action 1 is kept from one step to the next: its root
+  // counts the traces that went on below it (3 of 6, then 4 of 2 + 6).
+  EXPECT_EQ(budget.reused, (std::vector<int>{0, 2, 3}));
+}
+
+TEST(EpisodePlayer, RefusesAPlanThatDoesNotFitTheRoot) {
+  StepPlan short_policy;
+  short_policy.policy = {1.0f};
+  StepPlan not_a_distribution;
+  not_a_distribution.policy = {0.5f, 0.6f};
+  StepPlan out_of_range;
+  out_of_range.action = 2;
+  StepPlan negative_weight;
+  negative_weight.value_weight = -1.0f;
+  for (const StepPlan& plan :
+       {short_policy, not_a_distribution, out_of_range, negative_weight}) {
+    RecordingBudget budget(4, plan);
+    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 3);
+    EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
+  }
+  // One trace expands one root action; the other was never tried.
+  StepPlan untried;
+  untried.action = 1;
+  RecordingBudget first(1, {});
+  ToyPlayer probe(EndlessMdp(2), EndlessMdp(2), &first, 1);
+  absl::StatusOr<EpisodeResult> probed = probe.Play();
+  ASSERT_TRUE(probed.ok());
+  untried.action = 1 - probed->steps[0].action;
+  RecordingBudget budget(1, untried);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 1);
+  EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(EpisodePlayer, GivesTheRuleOneSeedPerEpisode) {
+  std::vector<std::vector<uint64_t>> seeds;
+  for (uint64_t search_seed : {5, 5, 6}) {
+    RecordingBudget budget(2);
+    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 2, search_seed);
+    ASSERT_TRUE(toy.Play().ok());
+    ASSERT_TRUE(toy.Play().ok());
+    seeds.push_back(budget.seeds);
+  }
+  ASSERT_EQ(seeds[0].size(), 2u);
+  EXPECT_NE(seeds[0][0], seeds[0][1]);
+  EXPECT_EQ(seeds[0], seeds[1]);
+  EXPECT_NE(seeds[0], seeds[2]);
 }
 
 TEST(EpisodePlayer, StopsMidSearchWhenTold) {

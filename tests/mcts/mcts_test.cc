@@ -7,7 +7,6 @@
 
 #include "gtest/gtest.h"
 #include "mcts/exploration.h"
-#include "mcts/planning_budget.h"
 #include "net/evaluator.h"
 #include "tests/testing/toy_mdp.h"
 
@@ -76,6 +75,37 @@ TEST_F(SearchOn, ChainFindsTheFarReward) {
   RootTargets targets = search_->Targets();
   EXPECT_GT(targets.policy[kChainRight], 0.5f);
   EXPECT_GT(Root()[kChainRight].q, 0.5);  // the reward was backed up
+}
+
+// A planning rule reads each step's returns and the visits kept from the
+// step before (planning/planning_budget.h).
+TEST_F(SearchOn, KeepsTheStepsReturnsAndTheReusedVisits) {
+  Start(TrapMdp());
+  EXPECT_EQ(search_->reused_visits(), 0);
+  Run(5);
+  Run(7);
+  ASSERT_EQ(search_->step_returns().size(), 12u);
+  // The returns are the raw ones the root's edges average.
+  double sum = 0.0, q_sum = 0.0;
+  for (double r : search_->step_returns()) sum += r;
+  for (const ActionStats& stats : Root()) q_sum += stats.visits * stats.q;
+  EXPECT_NEAR(sum, q_sum, 1e-12);
+  // A greedy trace starts with +1 and meets -1s, a patient one 0 then 0.5.
+  for (double r : search_->step_returns()) {
+    EXPECT_TRUE(r == 1.0 || r == 0.0 || r == 0.5 || r == -1.0 || r == -2.0)
+        << r;
+  }
+  // The trace that expanded the child ended there, the others went on.
+  const int kept = Root()[kTrapGreedy].visits - 1;
+  ASSERT_TRUE(search_->Advance(kTrapGreedy).ok());
+  EXPECT_TRUE(search_->step_returns().empty());
+  EXPECT_EQ(search_->reused_visits(), kept);
+  EXPECT_EQ(search_->root_visits(), kept);
+  Run(3);
+  EXPECT_EQ(search_->step_returns().size(), 3u);
+  ASSERT_TRUE(search_->StartEpisode(mdp_->Save()).ok());
+  EXPECT_TRUE(search_->step_returns().empty());
+  EXPECT_EQ(search_->reused_visits(), 0);
 }
 
 TEST_F(SearchOn, TrapIsAvoidedWithEnoughTraces) {
@@ -366,12 +396,6 @@ TEST(ExplorationSchedule, DecaysLinearlyThenHolds) {
   EXPECT_DOUBLE_EQ((ExplorationSchedule{2.0, 1.0, 0}.At(0)), 1.0);
   EXPECT_FALSE((ExplorationSchedule{-1.0, 1.0, 10}.Validate().ok()));
   EXPECT_FALSE((ExplorationSchedule{NAN, 1.0, 10}.Validate().ok()));
-}
-
-TEST(FixedBudget, GivesTheSameTracesEveryStep) {
-  FixedBudget budget(8);
-  EXPECT_EQ(budget.TracesForStep({0, 0}), 8);
-  EXPECT_EQ(budget.TracesForStep({12345, 199}), 8);
 }
 
 }  // namespace

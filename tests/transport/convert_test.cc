@@ -21,6 +21,7 @@ TEST(Convert, PlayerResumeRoundTripsExactly) {
                   .training_calls = 9};
   // Values whose decimal forms would round.
   point.normalization = {.nu = 0.1 + 0.2, .eta = 1.0 / 3.0, .sigma = 1e-300};
+  point.planning_state = {-2.0 / 3.0, 0.0, 7.5};
   proto::PlayerResume message;
   ToProto(point, &message);
   proto::PlayerResume parsed;
@@ -32,6 +33,7 @@ TEST(Convert, PlayerResumeRoundTripsExactly) {
   EXPECT_EQ(back.normalization.nu, point.normalization.nu);
   EXPECT_EQ(back.normalization.eta, point.normalization.eta);
   EXPECT_EQ(back.normalization.sigma, point.normalization.sigma);
+  EXPECT_EQ(back.planning_state, point.planning_state);
 }
 
 }  // namespace

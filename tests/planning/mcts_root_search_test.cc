@@ -1,0 +1,81 @@
+// The player's RootSearch over a real Mcts, and the fixed budget through it.
+#include "planning/mcts_root_search.h"
+
+#include <memory>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "net/evaluator.h"
+#include "planning/planning_budget.h"
+#include "tests/testing/toy_mdp.h"
+
+namespace ponder {
+namespace {
+
+TEST(MctsRootSearch, CountsTracesAndStopsWhenTold) {
+  ToyMdp mdp = TrapMdp();
+  UniformEvaluator evaluator(1, mdp.num_actions());
+  Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
+  mdp.Reset(0);
+  ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
+  int calls = 0;
+  auto eighth_call = [&] { return ++calls > 7; };
+  MctsRootSearch search(&mcts, /*c=*/1.0, eighth_call);
+  EXPECT_EQ(search.num_actions(), 2);
+  EXPECT_EQ(search.reused_visits(), 0);
+  EXPECT_EQ(search.Run(4).value(), 4);
+  EXPECT_FALSE(search.stopped());
+  EXPECT_EQ(search.Run(0).value(), 0);
+  EXPECT_FALSE(search.stopped());
+  EXPECT_EQ(search.Run(5).value(), 3);  // the 8th call says stop
+  EXPECT_TRUE(search.stopped());
+  EXPECT_EQ(search.traces(), 7);
+  EXPECT_EQ(search.step_returns().size(), 7u);
+  const std::vector<ActionStats> root = search.RootStats();
+  ASSERT_EQ(root.size(), 2u);
+  EXPECT_EQ(root[0].visits + root[1].visits, 7);
+  EXPECT_EQ(search.root_value(), 0.0f);
+  EXPECT_EQ(search.RunThrough(0, 1).status().code(),
+            absl::StatusCode::kUnimplemented);
+}
+
+TEST(MctsRootSearch, SeesTheVisitsKeptFromTheLastStep) {
+  ToyMdp mdp = TrapMdp();
+  UniformEvaluator evaluator(1, mdp.num_actions());
+  Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
+  mdp.Reset(0);
+  ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
+  auto never = [] { return false; };
+  ASSERT_TRUE(mcts.Search(20, 1.0, never).ok());
+  const int kept = mcts.ActionStatsAt({}).value()[kTrapGreedy].visits - 1;
+  ASSERT_TRUE(mcts.Advance(kTrapGreedy).ok());
+  MctsRootSearch search(&mcts, 1.0, never);
+  EXPECT_EQ(search.reused_visits(), kept);
+  EXPECT_TRUE(search.step_returns().empty());
+}
+
+TEST(FixedBudget, RunsTheSameTracesEveryStep) {
+  ToyMdp mdp = EndlessMdp(3);
+  UniformEvaluator evaluator(1, mdp.num_actions());
+  Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
+  mdp.Reset(0);
+  ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
+  FixedBudget budget(8);
+  auto never = [] { return false; };
+  for (int t = 0; t < 3; ++t) {
+    MctsRootSearch search(&mcts, 1.0, never);
+    absl::StatusOr<StepPlan> plan = budget.PlanStep({t, t}, &search);
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    EXPECT_EQ(search.traces(), 8);
+    EXPECT_TRUE(plan->policy.empty());
+    EXPECT_EQ(plan->action, -1);
+    EXPECT_EQ(plan->policy_weight, 1.0f);
+    ASSERT_TRUE(mcts.Advance(0).ok());
+  }
+  EXPECT_TRUE(budget.State().empty());
+  EXPECT_TRUE(budget.Restore({}).ok());
+  EXPECT_FALSE(budget.Restore({1.0}).ok());
+}
+
+}  // namespace
+}  // namespace ponder
