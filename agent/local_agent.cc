@@ -14,6 +14,7 @@
 #include "experiment/paper_defaults.h"
 #include "learner/replay_buffer.h"
 #include "planning/planning_budget.h"
+#include "planning/planning_rules.h"
 
 namespace ponder {
 namespace {
@@ -72,9 +73,11 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
                             PaperExploration(options.env.name));
   }
   Trainer trainer(options.trainer, network);
-  FixedBudget budget(options.n_mcts);
+  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<PlanningBudget> budget,
+                          MakePlanningBudget(options.planning, options.n_mcts,
+                                             envs.real->num_actions()));
   EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
-                       network, &budget, RealClock::Get(),
+                       network, budget.get(), RealClock::Get(),
                        {.search = MixSeed(options.seed, kSearch),
                         .reset = MixSeed(options.seed, kEpisodes)});
   ReplayBuffer buffer(options.replay_capacity);

@@ -25,12 +25,14 @@
 #include "mcts/mcts.h"
 #include "net/network.h"
 #include "net/trainer.h"
+#include "planning/planning_options.h"
 
 namespace ponder {
 
 struct LocalAgentOptions {
   EnvConfig env;                  // required, e.g. {"cartpole", {}}
   int n_mcts = 8;                 // traces per real step; >= 1
+  PlanningOptions planning;       // the rule; n_mcts is its target mean
   int episodes = 50;              // episodes to play; >= 0
   uint64_t seed = 1;              // network, search, resets and shuffles
   size_t replay_capacity = 5000;  // the paper's FIFO

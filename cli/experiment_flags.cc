@@ -65,6 +65,15 @@ PONDER_SETTING_FLAG(std::optional<std::string>, episode);
 PONDER_SETTING_FLAG(uint64_t, seed);
 // Text: `ponder sweep` reads it as a list.
 PONDER_SETTING_FLAG(std::string, n_mcts);
+PONDER_SETTING_FLAG(ponder::PlanningRule, planning);
+PONDER_SETTING_FLAG(int, paper_base);
+PONDER_SETTING_FLAG(int, paper_min);
+PONDER_SETTING_FLAG(int, paper_max);
+PONDER_SETTING_FLAG(int, visit_cap_min);
+PONDER_SETTING_FLAG(double, kl_threshold);
+PONDER_SETTING_FLAG(double, kl_pace);
+PONDER_SETTING_FLAG(double, kl_bank);
+// ---- pcr and gumbel settings (branch pcrgumbel) ----
 PONDER_SETTING_FLAG(absl::Duration, budget);
 PONDER_SETTING_FLAG(ponder::BudgetKind, budget_kind);
 PONDER_SETTING_FLAG(std::string, cost_profile);

@@ -83,6 +83,7 @@ absl::Status ExperimentConfig::Validate() const {
     return absl::InvalidArgumentError(
         "--cost_profile must name a profile or file for a modeled budget");
   }
+  PONDER_RETURN_IF_ERROR(planning.Validate());
   if (replay_capacity < batch_size) {
     return absl::InvalidArgumentError(
         absl::StrCat("--replay_capacity (", replay_capacity,

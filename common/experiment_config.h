@@ -27,6 +27,7 @@
 #include "absl/strings/string_view.h"
 #include "common/env_config.h"
 #include "common/global_budget.h"
+#include "planning/planning_options.h"
 
 namespace ponder {
 
@@ -58,8 +59,11 @@ using Setting = std::pair<std::string, std::string>;
 struct ExperimentConfig {
   EnvConfig env{"cartpole", {}};  // --env, --time_limit, --reward, --episode
   uint64_t seed = 1;              // --seed
-  int n_mcts = 8;                 // --n_mcts: traces per real step, >= 1
-  double budget_seconds = 60.0;   // --budget, > 0
+  // --n_mcts: traces per real step, >= 1; the target mean of an adaptive
+  // planning rule.
+  int n_mcts = 8;
+  PlanningOptions planning;      // --planning and its rules' settings
+  double budget_seconds = 60.0;  // --budget, > 0
   BudgetKind budget_kind = BudgetKind::kWall;  // --budget_kind
   // --cost_profile: a built-in profile's name or a profile file, for
   // modeled budgets (costs/cost_profile.h); unused by the other kinds.

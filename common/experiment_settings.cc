@@ -40,6 +40,9 @@ absl::string_view Syntax(const std::optional<Schedule>*) {
   return "sync, async or auto";
 }
 absl::string_view Syntax(const ValueTarget*) { return "search or return"; }
+absl::string_view Syntax(const PlanningRule*) {
+  return "fixed, paper, visit_cap, kl, pcr or gumbel";
+}
 template <typename T>
 absl::string_view Syntax(const std::optional<T>*) {
   return Syntax(static_cast<const T*>(nullptr));
@@ -120,6 +123,15 @@ Accessor<T> Member(T Config::*member) {
   return {[member](const Config& config) { return config.*member; },
           [member](T value, Config* config) {
             config->*member = std::move(value);
+          }};
+}
+
+// A setting of the planning rule (ExperimentConfig::planning).
+template <typename T>
+Accessor<T> Planning(T PlanningOptions::*member) {
+  return {[member](const Config& config) { return config.planning.*member; },
+          [member](T value, Config* config) {
+            config->planning.*member = std::move(value);
           }};
 }
 
@@ -283,6 +295,41 @@ std::vector<ExperimentSetting> MakeTable() {
       Row("n_mcts", kAgreed, Member(&Config::n_mcts), AtLeast(1),
           "Search traces per real step (`ponder sweep` takes a "
           "comma-separated list)."),
+      Row("planning", kAgreed, Planning(&PlanningOptions::rule), std::nullopt,
+          "How many traces each real step gets: fixed (--n_mcts every "
+          "step), paper (the original's variance rule), visit_cap (--n_mcts "
+          "minus the visits the tree kept), kl (stop when the root's visits "
+          "settle, paced to a mean of --n_mcts), pcr or gumbel "
+          "(docs/planning.md)."),
+      Row("paper_base", kAgreed, Planning(&PlanningOptions::paper_base),
+          AtLeast(1),
+          "--planning=paper: traces every step runs before the rule looks at "
+          "their returns' variance."),
+      Row("paper_min", kAgreed, Planning(&PlanningOptions::paper_min),
+          AtLeast(1),
+          "--planning=paper: N_min; more traces are run only if the rule asks "
+          "for more than this."),
+      Row("paper_max", kAgreed, Planning(&PlanningOptions::paper_max),
+          AtLeast(1),
+          "--planning=paper: N_max, the most traces run after the first "
+          "--paper_base."),
+      Row("visit_cap_min", kAgreed, Planning(&PlanningOptions::visit_cap_min),
+          AtLeast(1),
+          "--planning=visit_cap: the fewest new traces a step runs however "
+          "many visits its tree kept."),
+      Row("kl_threshold", kAgreed, Planning(&PlanningOptions::kl_threshold),
+          FinitePositive(),
+          "--planning=kl: the starting stop threshold on KL(old || new) of "
+          "the root visits per trace; the rule paces it."),
+      Row("kl_pace", kAgreed, Planning(&PlanningOptions::kl_pace),
+          FinitePositive(),
+          "--planning=kl: how fast the log threshold follows a step's "
+          "relative excess over --n_mcts."),
+      Row("kl_bank", kAgreed, Planning(&PlanningOptions::kl_bank),
+          FiniteAtLeast(0),
+          "--planning=kl: saved traces a step may spend, as a multiple of "
+          "--n_mcts; no step runs more than (1 + kl_bank) * n_mcts."),
+      // ---- pcr and gumbel settings (branch pcrgumbel) ----
       Row("budget", kLocal, Seconds(&Config::budget_seconds),
           Requirement<absl::Duration>{"a positive duration",
                                       [](const absl::Duration& budget) {

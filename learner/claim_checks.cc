@@ -45,7 +45,8 @@ absl::Status CheckSearchCounts(absl::string_view what,
 }  // namespace
 
 int MaxTracesPerStep(const ExperimentConfig& config) {
-  return 4 * std::max(config.n_mcts, 16);
+  return std::max(4 * std::max(config.n_mcts, 16),
+                  PlanningMaxTraces(config.planning, config.n_mcts));
 }
 
 absl::Status CheckCountsGrow(const OperationCounts& before,

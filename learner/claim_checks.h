@@ -15,8 +15,9 @@
 
 namespace ponder {
 
-// The most traces one real step may report: the planning budget's n_mcts,
-// with room for rules that spend more on some steps than on others.
+// The most traces one real step may report: the planning rule's most
+// (planning/planning_options.h PlanningMaxTraces), and never below
+// 4 * max(n_mcts, 16).
 int MaxTracesPerStep(const ExperimentConfig& config);
 
 // No count goes backwards from `before` to `after`; `what` names the

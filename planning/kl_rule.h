@@ -1,0 +1,60 @@
+// `--planning=kl`: stop searching when the root's visits stop moving,
+// paced so that the run spends n_bar traces per step on average.
+//
+// A step runs 1 trace, then chunks of |A|; after each chunk it compares the
+// root's visit distribution with the one before the chunk and stops once
+// KL(old || new) / (traces in the chunk) is below the threshold (Leela Chess
+// Zero's KL-gain stopper), so the minimum is |A| + 1 traces. A step may run
+// at most n_bar plus the bank, the traces earlier steps saved by stopping
+// below n_bar; the bank holds at most bank_share * n_bar, so no step runs
+// more than PlanningMaxTraces (planning/planning_options.h) and the run's
+// mean never exceeds n_bar. After each step the log threshold moves by
+// pace * (traces - n_bar) / n_bar (clamped to [kMinLogThreshold, 0]): steps
+// above n_bar make the next ones stop sooner, steps below let them run
+// longer, so the mean settles at n_bar with little left unspent.
+//
+//   KlRule rule(/*n_bar=*/16, options);  // options.kl_threshold, ...
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
+//
+// State() is {log threshold, bank}.
+#ifndef PONDER_PLANNING_KL_RULE_H_
+#define PONDER_PLANNING_KL_RULE_H_
+
+#include <vector>
+
+#include "planning/planning_budget.h"
+#include "planning/planning_options.h"
+
+namespace ponder {
+
+class KlRule final : public PlanningBudget {
+ public:
+  // The lowest log threshold: below it no step of any real search stops
+  // early, so the pace has nothing left to gain.
+  static constexpr double kMinLogThreshold = -40.0;
+
+  KlRule(int n_bar, const PlanningOptions& options);
+
+  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+                                    RootSearch* search) override;
+  std::vector<double> State() const override;
+  absl::Status Restore(absl::Span<const double> state) override;
+
+ private:
+  int n_bar_;
+  double pace_;
+  double bank_cap_;
+  int max_traces_;
+  double log_threshold_;
+  double bank_ = 0.0;
+  std::vector<double> old_visits_, new_visits_;
+};
+
+// KL(old || new) of two visit-count vectors, each normalised to a
+// distribution; actions `old` never visited contribute nothing.
+double VisitKl(absl::Span<const double> old_visits,
+               absl::Span<const double> new_visits);
+
+}  // namespace ponder
+
+#endif  // PONDER_PLANNING_KL_RULE_H_

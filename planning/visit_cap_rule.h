@@ -1,0 +1,30 @@
+// `--planning=visit_cap`: count what the re-rooted tree already holds.
+//
+// A step runs max(min, n_bar - reused) new traces, where reused are the
+// root's visits kept from the previous step, so the root holds about n_bar
+// visits at every step instead of n_bar new ones on top of the kept ones.
+//
+//   VisitCapRule rule(/*n_bar=*/16, /*min=*/1);
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
+#ifndef PONDER_PLANNING_VISIT_CAP_RULE_H_
+#define PONDER_PLANNING_VISIT_CAP_RULE_H_
+
+#include "planning/planning_budget.h"
+
+namespace ponder {
+
+class VisitCapRule final : public PlanningBudget {
+ public:
+  VisitCapRule(int n_bar, int min) : n_bar_(n_bar), min_(min) {}
+
+  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+                                    RootSearch* search) override;
+
+ private:
+  int n_bar_;
+  int min_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_PLANNING_VISIT_CAP_RULE_H_
