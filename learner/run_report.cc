@@ -68,6 +68,8 @@ RunSummary MakeRunSummary(const RunReportInputs& in) {
   summary.unfinished_episodes = in.stats.unfinished_episodes();
   summary.real_steps = in.stats.real_steps();
   summary.traces = in.stats.traces();
+  summary.traces_per_step = {in.stats.MeanTracesPerStep(),
+                             in.stats.MeanTracesByEpisodeStep()};
   summary.updates = in.parts.training->updates();
   summary.weights_version = in.weights_version;
   summary.samples_received = in.stats.samples_received();

@@ -7,9 +7,33 @@ namespace ponder {
 void RunStatistics::AddBatch(const proto::SampleBatch& batch, int64_t dropped) {
   samples_received_ += batch.samples_size();
   samples_dropped_ += dropped;
-  for (const proto::Sample& sample : batch.samples()) {
-    traces_ += sample.traces();
+  const size_t length = batch.samples_size();
+  if (step_traces_.size() < length) {
+    step_traces_.resize(length, 0);
+    step_samples_.resize(length, 0);
   }
+  for (size_t t = 0; t < length; ++t) {
+    const int64_t traces = batch.samples(t).traces();
+    traces_ += traces;
+    step_traces_[t] += traces;
+    ++step_samples_[t];
+  }
+}
+
+double RunStatistics::MeanTracesPerStep() const {
+  return samples_received_ > 0
+             ? static_cast<double>(traces_) / samples_received_
+             : 0.0;
+}
+
+std::vector<double> RunStatistics::MeanTracesByEpisodeStep() const {
+  std::vector<double> means(step_traces_.size());
+  for (size_t t = 0; t < means.size(); ++t) {
+    if (step_samples_[t] > 0) {
+      means[t] = static_cast<double>(step_traces_[t]) / step_samples_[t];
+    }
+  }
+  return means;
 }
 
 void RunStatistics::AddEpisode(double time_s, double total_return) {
@@ -49,6 +73,9 @@ proto::StatisticsState RunStatistics::State() const {
   state.set_unfinished_episodes(unfinished_episodes_);
   state.set_traces(traces_);
   state.set_bad_messages(bad_messages_);
+  state.mutable_step_traces()->Assign(step_traces_.begin(), step_traces_.end());
+  state.mutable_step_samples()->Assign(step_samples_.begin(),
+                                       step_samples_.end());
   for (const auto& [time_s, total_return] : finished_returns_) {
     state.add_finished_time_s(time_s);
     state.add_finished_return(total_return);
@@ -69,6 +96,12 @@ RunStatistics RunStatistics::FromState(const proto::StatisticsState& state) {
   stats.unfinished_episodes_ = state.unfinished_episodes();
   stats.traces_ = state.traces();
   stats.bad_messages_ = state.bad_messages();
+  const int steps =
+      std::min(state.step_traces_size(), state.step_samples_size());
+  stats.step_traces_.assign(state.step_traces().begin(),
+                            state.step_traces().begin() + steps);
+  stats.step_samples_.assign(state.step_samples().begin(),
+                             state.step_samples().begin() + steps);
   return stats;
 }
 

@@ -2,6 +2,8 @@
 // messages, and the returns behind progress.json's recent mean and
 // summary.json's final performance.
 //
+// Batches are whole episodes (learner/episode_assembler.h).
+//
 //   RunStatistics stats;
 //   stats.AddBatch(batch, /*dropped=*/0);
 //   if (batch.result().finished()) stats.AddEpisode(budget.Used(), 21.0);
@@ -48,6 +50,10 @@ class RunStatistics {
   int64_t unfinished_episodes() const { return unfinished_episodes_; }
   int64_t real_steps() const { return samples_received_; }
   int64_t traces() const { return traces_; }
+  // Traces per sample, in all and at each step index of an episode (a
+  // batch is a whole episode, its samples in order).
+  double MeanTracesPerStep() const;
+  std::vector<double> MeanTracesByEpisodeStep() const;
   int64_t bad_messages() const { return bad_messages_; }
 
   // For a resume point: everything counted so far, and back.
@@ -60,6 +66,8 @@ class RunStatistics {
   int64_t episodes_ = 0;
   int64_t unfinished_episodes_ = 0;
   int64_t traces_ = 0;
+  std::vector<int64_t> step_traces_;   // [t]: summed over samples at step t
+  std::vector<int64_t> step_samples_;  // [t]: samples at step t
   int64_t bad_messages_ = 0;
   std::deque<double> recent_returns_;
   std::vector<std::pair<double, double>> finished_returns_;  // (time, return)

@@ -48,6 +48,7 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("unfinished_episodes", s.unfinished_episodes);
   visit("real_steps", s.real_steps);
   visit("traces", s.traces);
+  visit("traces_per_step", s.traces_per_step);
   visit("updates", s.updates);
   visit("weights_version", s.weights_version);
   visit("samples_received", s.samples_received);
@@ -58,6 +59,12 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("checkpoint_failures", s.checkpoint_failures);
   visit("skipped_updates", s.skipped_updates);
   visit("finished", s.finished);
+}
+
+template <typename Self, typename Visit>
+void TracesPerStepFields(Self& t, Visit&& visit) {
+  visit("mean", t.mean);
+  visit("by_episode_step", t.by_episode_step);
 }
 
 template <typename Self, typename Visit>
@@ -108,6 +115,7 @@ Json Encode(proto::RunState state) { return RunStateName(state); }
 Json Encode(const CategorySeconds& seconds);
 Json Encode(const OperationCounts& counts);
 Json Encode(const ProcessBudget& process);
+Json Encode(const TracesPerStep& traces);
 template <typename T>
 Json Encode(const std::optional<T>& value) {
   return value.has_value() ? Encode(*value) : Json();
@@ -143,6 +151,11 @@ Json Encode(const OperationCounts& counts) {
 
 Json Encode(const ProcessBudget& process) {
   return EncodeRecord(process, [](auto& p, auto&& v) { ProcessFields(p, v); });
+}
+
+Json Encode(const TracesPerStep& traces) {
+  return EncodeRecord(traces,
+                      [](auto& t, auto&& v) { TracesPerStepFields(t, v); });
 }
 
 // Reading: each value type from the JSON at `key` of an object. Errors name
@@ -188,6 +201,10 @@ absl::Status Decode(const Json& object, const std::string& key,
                     OperationCounts* out);
 absl::Status Decode(const Json& object, const std::string& key,
                     ProcessBudget* out);
+absl::Status Decode(const Json& object, const std::string& key,
+                    TracesPerStep* out);
+absl::Status Decode(const Json& object, const std::string& key,
+                    std::vector<double>* out);
 
 template <typename T>
 absl::Status Decode(const Json& object, const std::string& key,
@@ -251,6 +268,24 @@ absl::Status Decode(const Json& object, const std::string& key,
   PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
   return DecodeRecord(
       *json, key, [](auto& p, auto&& v) { ProcessFields(p, v); }, out);
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    TracesPerStep* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
+  return DecodeRecord(
+      *json, key, [](auto& t, auto&& v) { TracesPerStepFields(t, v); }, out);
+}
+
+absl::Status Decode(const Json& object, const std::string& key,
+                    std::vector<double>* out) {
+  PONDER_ASSIGN_OR_RETURN(const Json* array, JsonGetArray(object, key));
+  out->assign(array->size(), 0.0);
+  for (size_t i = 0; i < array->size(); ++i) {
+    PONDER_ASSIGN_OR_RETURN(
+        (*out)[i], JsonAs<double>((*array)[i], absl::StrCat(key, "[", i, "]")));
+  }
+  return absl::OkStatus();
 }
 
 absl::Status Decode(const Json& object, const std::string& key,

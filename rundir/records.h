@@ -60,6 +60,13 @@ struct RunProgress {
 };
 
 // summary.json: written once, when the run ends.
+// How many traces the planning rule ran per real step: the mean over every
+// sample received, and the mean at each step index within an episode.
+struct TracesPerStep {
+  double mean = 0.0;
+  std::vector<double> by_episode_step;  // [t]: mean at episode step t
+};
+
 struct RunSummary {
   std::string env;
   int64_t n_mcts = 0;
@@ -76,6 +83,7 @@ struct RunSummary {
   int64_t unfinished_episodes = 0;
   int64_t real_steps = 0;
   int64_t traces = 0;
+  TracesPerStep traces_per_step;
   int64_t updates = 0;
   uint64_t weights_version = 0;
   int64_t samples_received = 0;

@@ -16,6 +16,7 @@
 #include "mcts/exploration.h"
 #include "net/network.h"
 #include "planning/planning_budget.h"
+#include "planning/planning_rules.h"
 #include "tests/testing/toy_mdp.h"
 
 namespace ponder {
@@ -296,14 +297,14 @@ TEST(EpisodePlayer, PlaysEveryRegisteredEnvironment) {
 // A CartPole player with a fixed network, as one actor process would make
 // it; each instance has its own environments and network, like a process.
 struct CartPolePlayer {
-  CartPolePlayer()
+  explicit CartPolePlayer(const PlanningOptions& planning = {})
       : envs(MakeEpisodeEnvironments({"cartpole", {}}).value()),
         network(PolicyValueNetwork::Create(
                     {.observation_size = 4, .num_actions = 2}, 7)
                     .value()),
-        budget(12),
-        player(Options(), envs.real.get(), envs.model.get(), &network, &budget,
-               RealClock::Get(), {.search = 11, .reset = 23}) {}
+        budget(MakePlanningBudget(planning, 12, 2).value()),
+        player(Options(), envs.real.get(), envs.model.get(), &network,
+               budget.get(), RealClock::Get(), {.search = 11, .reset = 23}) {}
   static EpisodePlayerOptions Options() {
     EpisodePlayerOptions options;
     options.exploration = {0.8, 0.05, 300};  // decays over the episodes
@@ -313,7 +314,7 @@ struct CartPolePlayer {
 
   EpisodeEnvironments envs;
   PolicyValueNetwork network;
-  FixedBudget budget;
+  std::unique_ptr<PlanningBudget> budget;
   EpisodePlayer player;
 };
 
@@ -409,6 +410,37 @@ TEST(EpisodePlayer, ResumedPlayerPlaysOnExactlyAsTheOriginal) {
   EXPECT_NE(PlayEpisodes(forgetful.player, kAfter), expected);
   CartPolePlayer fresh;
   EXPECT_NE(PlayEpisodes(fresh.player, kAfter), expected);
+}
+
+// A rule that keeps state (the paper rule's running variance) continues
+// from the resume point's planning_state as if never stopped.
+TEST(EpisodePlayer, ResumedPlayerContinuesItsPlanningRuleExactly) {
+  constexpr int kBefore = 2, kAfter = 2;
+  PlanningOptions paper;
+  paper.rule = PlanningRule::kPaper;
+  CartPolePlayer original(paper);
+  ASSERT_EQ(PlayEpisodes(original.player, kBefore).size(), kBefore);
+  const PlayerResumePoint point = original.player.resume_point();
+  ASSERT_EQ(point.planning_state.size(), 2u);
+  EXPECT_EQ(point.planning_state[1], point.total_real_steps);
+  const std::vector<Played> expected = PlayEpisodes(original.player, kAfter);
+
+  CartPolePlayer resumed(paper);
+  ASSERT_TRUE(resumed.player.Resume(point).ok());
+  EXPECT_EQ(PlayEpisodes(resumed.player, kAfter), expected);
+
+  // Without the rule's state the same episodes get other budgets.
+  PlayerResumePoint stateless = point;
+  stateless.planning_state.clear();
+  CartPolePlayer forgetful(paper);
+  ASSERT_FALSE(forgetful.player.Resume(stateless).ok());
+  stateless.planning_state = {1.0, 0.0};
+  ASSERT_TRUE(forgetful.player.Resume(stateless).ok());
+  EXPECT_NE(PlayEpisodes(forgetful.player, kAfter), expected);
+  // A fixed budget keeps no state and refuses one.
+  CartPolePlayer fixed;
+  EXPECT_EQ(fixed.player.Resume(point).code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 TEST(EpisodePlayer, ResumeRefusesBadPointsAndUsedPlayers) {

@@ -43,5 +43,22 @@ TEST(RunStatisticsTest, BatchesCountSamplesTracesAndDrops) {
   EXPECT_EQ(stats.bad_messages(), 1);
 }
 
+TEST(RunStatisticsTest, TracesPerStepByEpisodeStepSurviveAResume) {
+  proto::SampleBatch longer, shorter;
+  for (int traces : {30, 10, 8}) longer.add_samples()->set_traces(traces);
+  for (int traces : {20, 12}) shorter.add_samples()->set_traces(traces);
+  RunStatistics stats;
+  EXPECT_EQ(stats.MeanTracesPerStep(), 0.0);
+  EXPECT_TRUE(stats.MeanTracesByEpisodeStep().empty());
+  stats.AddBatch(longer, 0);
+  stats.AddBatch(shorter, 0);
+  EXPECT_DOUBLE_EQ(stats.MeanTracesPerStep(), 80.0 / 5);
+  EXPECT_EQ(stats.MeanTracesByEpisodeStep(),
+            (std::vector<double>{25.0, 11.0, 8.0}));
+  const RunStatistics resumed = RunStatistics::FromState(stats.State());
+  EXPECT_EQ(resumed.MeanTracesByEpisodeStep(), stats.MeanTracesByEpisodeStep());
+  EXPECT_EQ(resumed.MeanTracesPerStep(), stats.MeanTracesPerStep());
+}
+
 }  // namespace
 }  // namespace ponder

@@ -23,6 +23,7 @@ RunSummary FullSummary() {
   s.unfinished_episodes = 1;
   s.real_steps = 9001;
   s.traces = 72008;
+  s.traces_per_step = {8.000111, {20.5, 9.0, 1.0 / 3.0}};
   s.updates = 4242;
   s.weights_version = 121;
   s.samples_received = 9001;
@@ -46,6 +47,9 @@ TEST(RecordsTest, SummaryRoundTripsThroughText) {
   EXPECT_EQ(back.cost_profile, "paper2019");
   EXPECT_EQ(back.final_performance, 186.7);
   EXPECT_EQ(back.traces, 72008);
+  EXPECT_EQ(back.traces_per_step.mean, 8.000111);
+  EXPECT_EQ(back.traces_per_step.by_episode_step,
+            summary.traces_per_step.by_episode_step);
   EXPECT_EQ(back.weights_version, 121u);
   EXPECT_EQ(back.overshoot_s, 0.125);
   EXPECT_TRUE(back.finished);
@@ -85,6 +89,13 @@ TEST(RecordsTest, ErrorsNameTheKey) {
   absl::Status unknown = FromJson(json, &back);
   EXPECT_FALSE(unknown.ok());
   EXPECT_NE(unknown.message().find("budget_kind"), std::string::npos);
+
+  json = ToJson(FullSummary());
+  json["traces_per_step"]["by_episode_step"][1] = "many";
+  absl::Status inner = FromJson(json, &back);
+  EXPECT_FALSE(inner.ok());
+  EXPECT_NE(inner.message().find("by_episode_step"), std::string::npos)
+      << inner;
 
   json = ToJson(FullSummary());
   json["updates"] = 1.5;
