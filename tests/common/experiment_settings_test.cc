@@ -25,6 +25,14 @@ ExperimentConfig EveryFieldChanged() {
       {{"time_limit", "300"}, {"reward", "classic"}, {"episode", "upstream"}}};
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
+  config.planning = {.rule = PlanningRule::kKl,
+                     .paper_base = 8,
+                     .paper_min = 4,
+                     .paper_max = 40,
+                     .visit_cap_min = 3,
+                     .kl_threshold = 0.25,
+                     .kl_pace = 0.5,
+                     .kl_bank = 0.5};
   config.budget_seconds = 0.1;
   config.budget_kind = BudgetKind::kModeled;
   config.cost_profile = "native";
@@ -92,6 +100,8 @@ TEST(ExperimentSettingsTest, TextsAreTheFlagsSyntax) {
       {"argmax_actions", "true"},
       {"value_target", "return"},
       {"checkpoint_every", "10us"},
+      {"planning", "kl"},
+      {"kl_threshold", "0.25"},
   };
   for (const auto& [name, text] : expected) EXPECT_EQ(texts.at(name), text);
 
@@ -166,7 +176,11 @@ TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {
   // different builds agree only if they stay.
   EXPECT_THAT(ExperimentConfig().AgreedSettings(),
               ElementsAre(Pair("env", "cartpole"), Pair("seed", "1"),
-                          Pair("n_mcts", "8"), Pair("hidden_units", "256"),
+                          Pair("n_mcts", "8"), Pair("planning", "fixed"),
+                          Pair("paper_base", "16"), Pair("paper_min", "9"),
+                          Pair("paper_max", "64"), Pair("visit_cap_min", "1"),
+                          Pair("kl_threshold", "0.001"), Pair("kl_pace", "0.1"),
+                          Pair("kl_bank", "2"), Pair("hidden_units", "256"),
                           Pair("hidden_layers", "2"), Pair("c_start", "0.8"),
                           Pair("c_end", "0.05"), Pair("c_decay_steps", "500"),
                           Pair("argmax_actions", "false"),
