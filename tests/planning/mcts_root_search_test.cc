@@ -12,12 +12,22 @@
 namespace ponder {
 namespace {
 
-TEST(MctsRootSearch, CountsTracesAndStopsWhenTold) {
+// A search of TrapMdp, started at its first state.
+struct TrapSearch {
+  TrapSearch() {
+    mdp.Reset(0);
+    started = mcts.StartEpisode(mdp.Save()).ok();
+  }
   ToyMdp mdp = TrapMdp();
-  UniformEvaluator evaluator(1, mdp.num_actions());
-  Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
-  mdp.Reset(0);
-  ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
+  UniformEvaluator evaluator{1, 2};
+  Mcts mcts{MctsOptions(), &mdp, &evaluator, /*seed=*/1};
+  bool started = false;
+};
+
+TEST(MctsRootSearch, CountsTracesAndStopsWhenTold) {
+  TrapSearch trap;
+  ASSERT_TRUE(trap.started);
+  Mcts& mcts = trap.mcts;
   int calls = 0;
   auto eighth_call = [&] { return ++calls > 7; };
   MctsRootSearch search(&mcts, /*c=*/1.0, eighth_call);
@@ -40,11 +50,9 @@ TEST(MctsRootSearch, CountsTracesAndStopsWhenTold) {
 }
 
 TEST(MctsRootSearch, SeesTheVisitsKeptFromTheLastStep) {
-  ToyMdp mdp = TrapMdp();
-  UniformEvaluator evaluator(1, mdp.num_actions());
-  Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
-  mdp.Reset(0);
-  ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
+  TrapSearch trap;
+  ASSERT_TRUE(trap.started);
+  Mcts& mcts = trap.mcts;
   auto never = [] { return false; };
   ASSERT_TRUE(mcts.Search(20, 1.0, never).ok());
   const int kept = mcts.ActionStatsAt({}).value()[kTrapGreedy].visits - 1;
