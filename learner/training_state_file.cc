@@ -18,6 +18,14 @@ bool AllFinite(const google::protobuf::RepeatedField<float>& values) {
   return true;
 }
 
+// NaN is not one.
+bool AllLossWeights(const google::protobuf::RepeatedField<float>& weights) {
+  for (float weight : weights) {
+    if (!(weight >= 0.0f && weight <= 1.0f)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 absl::Status WriteTrainingState(const std::string& path,
@@ -67,6 +75,20 @@ void AppendSample(const Sample& sample, proto::SampleBlock* block) {
                                      sample.observation.end());
   block->mutable_policies()->Add(sample.policy.begin(), sample.policy.end());
   block->add_values(sample.value);
+  // A block of unweighted samples keeps its weights empty, so a run that
+  // never weights writes the file it wrote before they existed; the first
+  // weighted sample fills in the ones before it.
+  const bool weighted = block->policy_weights_size() > 0 ||
+                        sample.policy_weight != 1.0f ||
+                        sample.value_weight != 1.0f;
+  if (!weighted) return;
+  const int earlier = block->values_size() - 1;
+  if (block->policy_weights_size() == 0) {
+    block->mutable_policy_weights()->Resize(earlier, 1.0f);
+    block->mutable_value_weights()->Resize(earlier, 1.0f);
+  }
+  block->add_policy_weights(sample.policy_weight);
+  block->add_value_weights(sample.value_weight);
 }
 
 absl::StatusOr<std::vector<Sample>> SamplesFromBlock(
@@ -88,6 +110,20 @@ absl::StatusOr<std::vector<Sample>> SamplesFromBlock(
     return absl::DataLossError(
         absl::StrCat(what, " holds a sample that is not finite"));
   }
+  const bool weighted = block.policy_weights_size() > 0;
+  if ((weighted || block.value_weights_size() > 0) &&
+      (static_cast<size_t>(block.policy_weights_size()) != count ||
+       static_cast<size_t>(block.value_weights_size()) != count)) {
+    return absl::DataLossError(absl::StrCat(
+        what, " holds ", count, " samples with ", block.policy_weights_size(),
+        " policy weights and ", block.value_weights_size(),
+        " value weights; a block has none or one each per sample"));
+  }
+  if (!AllLossWeights(block.policy_weights()) ||
+      !AllLossWeights(block.value_weights())) {
+    return absl::DataLossError(
+        absl::StrCat(what, " holds a loss weight outside [0, 1]"));
+  }
   std::vector<Sample> samples(count);
   for (size_t i = 0; i < count; ++i) {
     const float* observation = block.observations().data() + i * observations;
@@ -95,6 +131,10 @@ absl::StatusOr<std::vector<Sample>> SamplesFromBlock(
     samples[i].observation.assign(observation, observation + observations);
     samples[i].policy.assign(policy, policy + actions);
     samples[i].value = block.values(static_cast<int>(i));
+    if (weighted) {
+      samples[i].policy_weight = block.policy_weights(static_cast<int>(i));
+      samples[i].value_weight = block.value_weights(static_cast<int>(i));
+    }
   }
   return samples;
 }

@@ -33,7 +33,8 @@ absl::StatusOr<proto::TrainingState> ReadTrainingState(const std::string& path);
 void AppendSample(const Sample& sample, proto::SampleBlock* block);
 // The samples in order. DataLoss naming `what` unless the block holds
 // whole samples of `observation_size` observations and `num_actions` policy
-// entries, all finite.
+// entries, all finite, and loss weights (none, or one each per sample) in
+// [0, 1].
 absl::StatusOr<std::vector<Sample>> SamplesFromBlock(
     const proto::SampleBlock& block, int observation_size, int num_actions,
     const std::string& what);

@@ -68,6 +68,11 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
   for (int s = 0; s < rows; ++s) {
     float* out = head_.data() + static_cast<size_t>(s) * head_rows;
     const std::vector<float>& target = batch[s]->policy;
+    // A weight of 1 multiplies exactly, so unweighted batches train as they
+    // did before weights existed.
+    const double policy_weight = batch[s]->policy_weight;
+    const float policy_scale = batch[s]->policy_weight * inverse_rows;
+    const float value_scale = batch[s]->value_weight * inverse_rows;
     const float max_logit = *std::max_element(out, out + num_actions_);
     float sum_exp = 0.0f;
     for (int a = 0; a < num_actions_; ++a) {
@@ -76,17 +81,17 @@ LossTerms LossGradient::Compute(absl::Span<const float> parameters,
     const float log_sum_exp = max_logit + std::log(sum_exp);
     float target_mass = 0.0f;
     for (int a = 0; a < num_actions_; ++a) {
-      policy_loss -= static_cast<double>(target[a]) * (out[a] - log_sum_exp);
+      policy_loss -= policy_weight * target[a] * (out[a] - log_sum_exp);
       target_mass += target[a];
     }
     // d/dlogit of -sum pi log softmax = softmax * sum(pi) - pi.
     for (int a = 0; a < num_actions_; ++a) {
       const float softmax = std::exp(out[a] - log_sum_exp);
-      out[a] = (softmax * target_mass - target[a]) * inverse_rows;
+      out[a] = (softmax * target_mass - target[a]) * policy_scale;
     }
     const float error = out[num_actions_] - batch[s]->value;
-    value_loss += static_cast<double>(error) * error;
-    out[num_actions_] = 2.0f * value_loss_weight_ * error * inverse_rows;
+    value_loss += static_cast<double>(error) * error * batch[s]->value_weight;
+    out[num_actions_] = 2.0f * value_loss_weight_ * error * value_scale;
   }
   LossTerms terms;
   terms.value_loss = static_cast<float>(value_loss / rows);

@@ -18,10 +18,17 @@
 
 namespace ponder {
 
+// Means over the B samples of a batch, each sample's term times its loss
+// weight (common/sample.h) and the sum divided by B, not by the sum of the
+// weights (as KataGo): a weight-0 sample adds nothing and takes nothing away
+// from the others' share, so the step size of the rest does not grow with
+// the share of weight-0 samples, and a batch of weight 0 is a zero step.
 struct LossTerms {
-  float loss = 0.0f;         // value_loss_weight * value_loss + policy_loss
-  float value_loss = 0.0f;   // mean((V - V_hat)^2)
-  float policy_loss = 0.0f;  // mean(-sum_a pi(a) log softmax(logits)(a))
+  float loss = 0.0f;  // value_loss_weight * value_loss + policy_loss
+  // sum_s value_weight_s * (V_s - V_hat_s)^2 / B
+  float value_loss = 0.0f;
+  // sum_s policy_weight_s * -sum_a pi_s(a) log softmax(logits_s)(a) / B
+  float policy_loss = 0.0f;
 };
 
 class LossGradient {

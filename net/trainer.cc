@@ -88,6 +88,12 @@ absl::Status Trainer::ValidateBatch(
       return absl::InvalidArgumentError(absl::StrCat(
           "training sample ", s, " has a non-finite observation or value"));
     }
+    if (!(sample->policy_weight >= 0.0f && sample->policy_weight <= 1.0f) ||
+        !(sample->value_weight >= 0.0f && sample->value_weight <= 1.0f)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "training sample ", s, " has loss weights ", sample->policy_weight,
+          " and ", sample->value_weight, "; both must be in [0, 1]"));
+    }
     for (float p : sample->policy) {
       if (!(p >= 0.0f) || !std::isfinite(p)) {
         return absl::InvalidArgumentError(absl::StrCat(

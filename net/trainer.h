@@ -1,7 +1,10 @@
 // Trains a PolicyValueNetwork on search targets with Adam.
 //
-// Loss per minibatch: value_loss_weight * mean((V - V_hat)^2)
-//                     + mean(cross_entropy(pi_target, softmax(logits))),
+// Loss per minibatch: value_loss_weight * mean(w_v * (V - V_hat)^2)
+//                     + mean(w_p * cross_entropy(pi_target, softmax(logits))),
+// with each sample's loss weights w_p, w_v (common/sample.h; 1 unless a
+// planning rule set them) and the means over the batch size
+// (net/gradients.h LossTerms),
 // gradients clipped to a global norm (TensorFlow's clip_by_global_norm), then
 // one Adam step (TensorFlow 1's AdamOptimizer: epsilon is added to sqrt(v)
 // and the bias correction is folded into the step size).
@@ -45,8 +48,8 @@ struct TrainerOptions {
 
 struct TrainStepReport {
   float loss = 0.0f;           // value_loss_weight * value_loss + policy_loss
-  float value_loss = 0.0f;     // mean((V - V_hat)^2), unweighted
-  float policy_loss = 0.0f;    // mean cross-entropy
+  float value_loss = 0.0f;     // mean(w_v * (V - V_hat)^2)
+  float policy_loss = 0.0f;    // mean(w_p * cross-entropy)
   float gradient_norm = 0.0f;  // global norm before clipping
   // The loss or gradient was not finite (a sample too large for float
   // arithmetic): the step left parameters and Adam state untouched.
@@ -62,7 +65,8 @@ class Trainer {
 
   // One Adam step on the minibatch, computed on the parameters before the
   // step. Each sample needs observation_size() observations, num_actions()
-  // policy entries (non-negative) and everything finite; otherwise
+  // policy entries (non-negative), loss weights in [0, 1] and everything
+  // finite; otherwise
   // InvalidArgument naming the sample and nothing changes. Empty batch is
   // InvalidArgument too. Finite samples can still overflow the loss or its
   // gradient; that step is skipped (report.skipped), not an error, so one

@@ -117,6 +117,8 @@ Sample FromProto(const proto::Sample& sample) {
                          sample.observation().end());
   out.policy.assign(sample.policy().begin(), sample.policy().end());
   out.value = sample.value();
+  if (sample.has_policy_weight()) out.policy_weight = sample.policy_weight();
+  if (sample.has_value_weight()) out.value_weight = sample.value_weight();
   return out;
 }
 

@@ -24,6 +24,11 @@ void SampleBatchBuilder::AddSample(const Sample& sample, int traces) {
   out->mutable_policy()->Add(sample.policy.begin(), sample.policy.end());
   out->set_value(sample.value);
   out->set_traces(traces);
+  // Left absent at the default, so a run that never weights sends what it
+  // sent before the fields existed.
+  if (sample.policy_weight != 1.0f)
+    out->set_policy_weight(sample.policy_weight);
+  if (sample.value_weight != 1.0f) out->set_value_weight(sample.value_weight);
   traces_ += traces;
 }
 

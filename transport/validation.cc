@@ -96,6 +96,15 @@ absl::Status Outside(absl::string_view what, double value,
                           " (", why, ")"));
 }
 
+// An absent weight is 1; a present one must be in [0, 1] (NaN is not).
+template <typename Where>
+absl::Status CheckLossWeight(Where where, absl::string_view name, bool present,
+                             float weight) {
+  if (!present || (weight >= 0.0f && weight <= 1.0f)) return absl::OkStatus();
+  return Bad(absl::StrCat(where(), " has ", name, " = ", weight,
+                          ", not a loss weight in [0, 1]"));
+}
+
 absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
                          int index) {
   // Names the sample; built only for a refusal, so that checking stays cheap.
@@ -135,6 +144,11 @@ absl::Status CheckSample(const proto::Sample& sample, const WireShape& shape,
     return Bad(absl::StrCat(where(), "'s policy sums to ", sum, ", not 1"));
   }
   if (sample.traces() < 0) return Bad(absl::StrCat(where(), " has traces < 0"));
+  PONDER_RETURN_IF_ERROR(CheckLossWeight(where, "policy_weight",
+                                         sample.has_policy_weight(),
+                                         sample.policy_weight()));
+  PONDER_RETURN_IF_ERROR(CheckLossWeight(
+      where, "value_weight", sample.has_value_weight(), sample.value_weight()));
   return absl::OkStatus();
 }
 

@@ -42,7 +42,8 @@ ExperimentConfig SmallConfig(Schedule schedule) {
 
 // Episode e: 7 to 11 random samples, every third one ended by the
 // environment; with version = e, every fourth is planned with weights 3
-// versions old, too stale for async training.
+// versions old, too stale for async training. In every third episode from
+// the second, every other sample has loss weights (a cheap search's).
 proto::SampleBatch Episode(int e) {
   proto::SampleBatch batch;
   for (const Sample& sample : RandomSamples(kShape, 7 + e % 5, 100 + e)) {
@@ -51,6 +52,10 @@ proto::SampleBatch Episode(int e) {
                                     sample.observation.end());
     out->mutable_policy()->Add(sample.policy.begin(), sample.policy.end());
     out->set_value(sample.value);
+    if (e % 3 == 1 && batch.samples_size() % 2 == 0) {
+      out->set_policy_weight(0.0f);
+      out->set_value_weight(0.5f);
+    }
   }
   batch.mutable_result()->set_terminated(e % 3 == 0);
   batch.set_weights_version(static_cast<uint64_t>(e % 4 == 3 ? e - 3 : e));
@@ -321,11 +326,50 @@ TEST_F(TrainingStateRefusalTest, RefusesInconsistentContents) {
                          state.mutable_replay()->add_values(0.5f);
                        }),
                 absl::StatusCode::kDataLoss, "replay buffer");
+  ExpectRefused(Edited("weights.state",
+                       [](proto::TrainingState& state) {
+                         state.mutable_replay()->add_policy_weights(0.5f);
+                       }),
+                absl::StatusCode::kDataLoss, "policy weights");
+  ExpectRefused(Edited("weight.state",
+                       [](proto::TrainingState& state) {
+                         state.mutable_replay()->set_value_weights(0, 2.0f);
+                       }),
+                absl::StatusCode::kDataLoss, "loss weight outside [0, 1]");
   ExpectRefused(Edited("rng.state",
                        [](proto::TrainingState& state) {
                          state.set_replay_rng("not a generator");
                        }),
                 absl::StatusCode::kDataLoss, "RNG");
+}
+
+// A block of unweighted samples has no weights (a fixed run's state file is
+// what it was before weights existed); the first weighted sample fills in
+// the ones before it, and the weights come back exactly.
+TEST(SampleBlockTest, LossWeightsRoundTripAndUnweightedBlocksCarryNone) {
+  const std::vector<Sample> samples = RandomSamples(kShape, 4, 3);
+  proto::SampleBlock unweighted;
+  for (const Sample& sample : samples) AppendSample(sample, &unweighted);
+  EXPECT_EQ(unweighted.policy_weights_size(), 0);
+  EXPECT_EQ(unweighted.value_weights_size(), 0);
+
+  std::vector<Sample> weighted = samples;
+  weighted[2].policy_weight = 0.0f;
+  weighted[2].value_weight = 0.75f;
+  weighted[3].value_weight = 0.125f;
+  proto::SampleBlock block;
+  for (const Sample& sample : weighted) AppendSample(sample, &block);
+  proto::SampleBlock parsed;
+  ASSERT_TRUE(parsed.ParseFromString(block.SerializeAsString()));
+  absl::StatusOr<std::vector<Sample>> back = SamplesFromBlock(
+      parsed, kShape.observation_size, kShape.num_actions, "the block");
+  ASSERT_TRUE(back.ok()) << back.status();
+  ASSERT_EQ(back->size(), weighted.size());
+  for (size_t i = 0; i < weighted.size(); ++i) {
+    EXPECT_EQ((*back)[i].policy_weight, weighted[i].policy_weight) << i;
+    EXPECT_EQ((*back)[i].value_weight, weighted[i].value_weight) << i;
+    EXPECT_EQ((*back)[i].policy, weighted[i].policy) << i;
+  }
 }
 
 }  // namespace

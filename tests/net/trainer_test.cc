@@ -91,6 +91,12 @@ TEST(TrainerTest, InvalidBatchesChangeNothing) {
       {"infinite observation", [](Sample& s) { s.observation[0] = INFINITY; },
        "non-finite"},
       {"negative policy", [](Sample& s) { s.policy[1] = -0.5f; }, "negative"},
+      {"NaN policy weight", [](Sample& s) { s.policy_weight = std::nanf(""); },
+       "loss weights"},
+      {"value weight above 1", [](Sample& s) { s.value_weight = 1.5f; },
+       "loss weights"},
+      {"negative value weight", [](Sample& s) { s.value_weight = -0.1f; },
+       "loss weights"},
   };
   for (const Case& c : cases) {
     std::vector<Sample> samples = good;

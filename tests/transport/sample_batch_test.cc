@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "transport/convert.h"
 #include "transport/validation.h"
 
 namespace ponder {
@@ -81,6 +82,30 @@ TEST(SampleBatchTest, AnEpisodeThatFitsIsOneLastPart) {
   EXPECT_EQ(parts[0].sample_batch().part(), 0);
   EXPECT_TRUE(parts[0].sample_batch().last_part());
   EXPECT_EQ(parts[0].sample_batch().result().length(), 1);
+}
+
+// A planning rule's loss weights reach the learner's Sample exactly; a
+// sample at the default weights sends no weight fields, as before they
+// existed, and an old peer's sample without them reads as weights 1.
+TEST(SampleBatchTest, LossWeightsTravelAndDefaultsStayOffTheWire) {
+  SampleBatchBuilder builder({.sequence = 1});
+  Sample cheap{{0.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.0f}, 1.0f};
+  cheap.policy_weight = 0.0f;
+  cheap.value_weight = 0.375f;
+  builder.AddSample(cheap, 2);
+  builder.AddSample({{0.0f, 0.0f, 0.0f, 0.0f}, {0.5f, 0.5f}, 1.0f}, 9);
+  proto::Envelope parsed;
+  ASSERT_TRUE(parsed.ParseFromString(builder.Finish({}).SerializeAsString()));
+  const proto::SampleBatch& batch = parsed.sample_batch();
+  ASSERT_EQ(batch.samples_size(), 2);
+  const Sample cheap_back = FromProto(batch.samples(0));
+  EXPECT_EQ(cheap_back.policy_weight, 0.0f);
+  EXPECT_EQ(cheap_back.value_weight, 0.375f);
+  EXPECT_FALSE(batch.samples(1).has_policy_weight());
+  EXPECT_FALSE(batch.samples(1).has_value_weight());
+  const Sample full_back = FromProto(batch.samples(1));
+  EXPECT_EQ(full_back.policy_weight, 1.0f);
+  EXPECT_EQ(full_back.value_weight, 1.0f);
 }
 
 }  // namespace

@@ -121,6 +121,26 @@ TEST_F(ValidationTest, RefusesNonFiniteAndOutOfRangeNumbers) {
   EXPECT_FALSE(ForLearner(ledger).ok());
 }
 
+TEST_F(ValidationTest, LossWeightsMustBeInTheUnitInterval) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (float bad :
+       {nan, -0.25f, 1.5f, std::numeric_limits<float>::infinity()}) {
+    proto::Envelope envelope = Batch();
+    envelope.mutable_sample_batch()->mutable_samples(0)->set_policy_weight(bad);
+    EXPECT_THAT(Refusal(envelope), HasSubstr("policy_weight")) << bad;
+    envelope = Batch();
+    envelope.mutable_sample_batch()->mutable_samples(0)->set_value_weight(bad);
+    EXPECT_THAT(Refusal(envelope), HasSubstr("value_weight")) << bad;
+  }
+  for (float good : {0.0f, 0.5f, 1.0f}) {
+    proto::Envelope envelope = Batch();
+    envelope.mutable_sample_batch()->mutable_samples(0)->set_policy_weight(
+        good);
+    envelope.mutable_sample_batch()->mutable_samples(0)->set_value_weight(good);
+    EXPECT_TRUE(ForLearner(envelope).ok()) << good;
+  }
+}
+
 TEST_F(ValidationTest, EachSideAcceptsOnlyWhatTheOtherSends) {
   EXPECT_FALSE(ForActor(Batch()).ok());
   proto::Envelope stop = MakeEnvelope(
