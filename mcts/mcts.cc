@@ -69,6 +69,14 @@ absl::Status Mcts::CheckReady() const {
   return absl::OkStatus();
 }
 
+absl::Status Mcts::CheckAction(int action) const {
+  if (action < 0 || action >= num_actions_) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "mcts: action ", action, " out of range [0, ", num_actions_, ")"));
+  }
+  return absl::OkStatus();
+}
+
 absl::Status Mcts::StartEpisode(const Snapshot& root_state) {
   PONDER_RETURN_IF_ERROR(options_status_);
   root_ = -1;
@@ -156,11 +164,11 @@ absl::StatusOr<int32_t> Mcts::Expand(int32_t parent, int action) {
   return child;
 }
 
-absl::Status Mcts::RunTrace(double c) {
+absl::Status Mcts::RunTrace(int first_action, double c) {
   path_.clear();
   int32_t node = root_;
+  int action = first_action >= 0 ? first_action : Select(nodes_[node], c);
   while (true) {
-    const int action = Select(nodes_[node], c);
     path_.emplace_back(node, action);
     const int32_t child = edges_[nodes_[node].first_edge + action].child;
     if (child < 0) {
@@ -169,6 +177,7 @@ absl::Status Mcts::RunTrace(double c) {
     }
     node = child;
     if (nodes_[node].terminal) break;
+    action = Select(nodes_[node], c);
   }
   ++counts_.traces;
   counts_.path_steps += static_cast<int64_t>(path_.size());
@@ -189,6 +198,17 @@ absl::Status Mcts::RunTrace(double c) {
 
 absl::StatusOr<int> Mcts::Search(int n_traces, double c,
                                  absl::FunctionRef<bool()> should_stop) {
+  return RunTraces(/*first_action=*/-1, n_traces, c, should_stop);
+}
+
+absl::StatusOr<int> Mcts::SearchThrough(int action, int n_traces, double c,
+                                        absl::FunctionRef<bool()> should_stop) {
+  PONDER_RETURN_IF_ERROR(CheckAction(action));
+  return RunTraces(action, n_traces, c, should_stop);
+}
+
+absl::StatusOr<int> Mcts::RunTraces(int first_action, int n_traces, double c,
+                                    absl::FunctionRef<bool()> should_stop) {
   PONDER_RETURN_IF_ERROR(CheckReady());
   if (n_traces < 0) {
     return absl::InvalidArgumentError(
@@ -204,7 +224,7 @@ absl::StatusOr<int> Mcts::Search(int n_traces, double c,
   }
   int ran = 0;
   while (ran < n_traces && !should_stop()) {
-    PONDER_RETURN_IF_ERROR(RunTrace(c));
+    PONDER_RETURN_IF_ERROR(RunTrace(first_action, c));
     ++ran;
   }
   return ran;
@@ -303,10 +323,7 @@ void Mcts::UpdateNormalization() {
 
 absl::Status Mcts::Advance(int action) {
   PONDER_RETURN_IF_ERROR(CheckReady());
-  if (action < 0 || action >= num_actions_) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "mcts: action ", action, " out of range [0, ", num_actions_, ")"));
-  }
+  PONDER_RETURN_IF_ERROR(CheckAction(action));
   const Node& root = nodes_[root_];
   const int32_t child =
       root.terminal ? -1 : edges_[root.first_edge + action].child;

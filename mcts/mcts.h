@@ -98,6 +98,13 @@ class Mcts {
   // the failing trace).
   absl::StatusOr<int> Search(int n_traces, double c,
                              absl::FunctionRef<bool()> should_stop);
+  // The same, with the first action of every trace forced to `action` (the
+  // root's child is expanded by the first trace if it has none); below it
+  // selection is as in Search. For rules that choose the root's actions
+  // themselves (planning/gumbel_root.h). An action out of range is an error
+  // too.
+  absl::StatusOr<int> SearchThrough(int action, int n_traces, double c,
+                                    absl::FunctionRef<bool()> should_stop);
 
   // pi and V_hat at the root. Before any trace: uniform pi and the root's
   // network value.
@@ -170,12 +177,16 @@ class Mcts {
   };
 
   absl::Status CheckReady() const;
+  absl::Status CheckAction(int action) const;
   // Appends a node for the model's current state; evaluates it unless it is
   // terminal. Returns its index.
   int32_t AddNode(double reward, bool terminal);
   int Select(const Node& node, double c);
   absl::StatusOr<int32_t> Expand(int32_t parent, int action);
-  absl::Status RunTrace(double c);
+  // Search and SearchThrough; `first_action` -1 selects at the root too.
+  absl::StatusOr<int> RunTraces(int first_action, int n_traces, double c,
+                                absl::FunctionRef<bool()> should_stop);
+  absl::Status RunTrace(int first_action, double c);
   void UpdateNormalization();
   // Moves the subtree under root_ to the front of fresh arenas when discarded
   // nodes make up at least half of the held ones.

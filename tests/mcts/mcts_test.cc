@@ -323,6 +323,66 @@ TEST_F(SearchOn, BadCallsAreErrors) {
             absl::StatusCode::kFailedPrecondition);
 }
 
+// Forced traces all start with the given action, expand its child on the
+// first trace and select as usual below it.
+TEST_F(SearchOn, SearchThroughForcesOnlyTheFirstAction) {
+  Start(ChainMdp(5));
+  absl::StatusOr<int> ran =
+      search_->SearchThrough(kChainRight, 7, 1.0, kNeverStop);
+  ASSERT_TRUE(ran.ok()) << ran.status();
+  EXPECT_EQ(*ran, 7);
+  std::vector<ActionStats> root = Root();
+  EXPECT_EQ(root[kChainRight].visits, 7);
+  EXPECT_TRUE(root[kChainRight].expanded);
+  EXPECT_EQ(root[kChainQuit].visits + root[kChainBack].visits, 0);
+  // The first trace ended at the new child; the other 6 chose among its
+  // actions.
+  const std::vector<ActionStats> below =
+      search_->ActionStatsAt({kChainRight}).value();
+  int below_visits = 0, below_expanded = 0;
+  for (const ActionStats& stats : below) {
+    below_visits += stats.visits;
+    below_expanded += stats.expanded;
+  }
+  EXPECT_EQ(below_visits, 6);
+  EXPECT_EQ(below_expanded, 3);  // equal Q: the unvisited go first
+
+  // A terminal child: the first forced trace adds it, the others end there.
+  const size_t nodes = search_->node_count();
+  ASSERT_TRUE(search_->SearchThrough(kChainQuit, 3, 1.0, kNeverStop).ok());
+  root = Root();
+  EXPECT_EQ(root[kChainQuit].visits, 3);
+  EXPECT_EQ(search_->node_count(), nodes + 1);
+  EXPECT_EQ(search_->root_visits(), 10);
+  // Ordinary traces go on from the statistics the forced ones left.
+  Run(5);
+  EXPECT_EQ(search_->root_visits(), 15);
+}
+
+TEST_F(SearchOn, SearchThroughIsDeterministicAndChecksItsAction) {
+  auto forced_tree = [this](uint64_t seed) {
+    Start(ChainMdp(6), seed);
+    EXPECT_TRUE(search_->SearchThrough(kChainBack, 40, 1.0, kNeverStop).ok());
+    Run(20);
+    return WholeTree(*search_);
+  };
+  const std::vector<ActionStats> a = forced_tree(3), b = forced_tree(3);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].visits, b[i].visits) << i;
+    EXPECT_EQ(a[i].q, b[i].q) << i;
+  }
+  EXPECT_EQ(search_->SearchThrough(3, 1, 1.0, kNeverStop).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(search_->SearchThrough(-1, 1, 1.0, kNeverStop).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  int calls = 0;
+  absl::StatusOr<int> ran =
+      search_->SearchThrough(kChainRight, 10, 1.0, [&] { return ++calls > 2; });
+  ASSERT_TRUE(ran.ok());
+  EXPECT_EQ(*ran, 2);
+}
+
 TEST(Mcts, NeedsAnEpisodeAndMatchingSizes) {
   ToyMdp mdp = ChainMdp(3);
   UniformEvaluator evaluator(1, 3);
