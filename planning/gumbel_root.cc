@@ -1,0 +1,159 @@
+#include "planning/gumbel_root.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "planning/random_draws.h"
+
+namespace ponder {
+namespace {
+
+// Mctx's floor on the spread of the root's Q values when rescaling them.
+constexpr double kMinQSpread = 1e-8;
+
+// Halving keeps ceil(m / 2) of m actions, so k actions take ceil(log2 k)
+// phases to reach one; a single action takes one phase of all the traces.
+int Phases(int k) {
+  int phases = 0;
+  for (int m = k; m > 1; m = (m + 1) / 2) ++phases;
+  return std::max(1, phases);
+}
+
+}  // namespace
+
+absl::Status GumbelOptions::Validate() const {
+  if (considered_actions < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("gumbel: the considered actions must be >= 1, got ",
+                     considered_actions));
+  }
+  if (!std::isfinite(c_visit) || c_visit < 0.0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("gumbel: c_visit must be finite and >= 0, got ", c_visit));
+  }
+  if (!std::isfinite(c_scale) || c_scale <= 0.0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("gumbel: c_scale must be finite and > 0, got ", c_scale));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::unique_ptr<GumbelBudget>> GumbelBudget::Create(
+    const GumbelOptions& options, int n_bar) {
+  PONDER_RETURN_IF_ERROR(options.Validate());
+  if (n_bar < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("gumbel: the traces per step must be >= 1, got ", n_bar));
+  }
+  return std::unique_ptr<GumbelBudget>(new GumbelBudget(options, n_bar));
+}
+
+void GumbelBudget::Score(const RootSearch& search) {
+  const std::vector<ActionStats> stats = search.RootStats();
+  const int actions = static_cast<int>(stats.size());
+  double visits = 0.0, max_visits = 0.0;
+  double visited_prior = 0.0, visited_prior_q = 0.0;
+  for (const ActionStats& action : stats) {
+    visits += action.visits;
+    max_visits = std::max<double>(max_visits, action.visits);
+    if (action.visits == 0) continue;
+    visited_prior += action.prior;
+    visited_prior_q += action.prior * action.q;
+  }
+  const double root_value = search.root_value();
+  const double v_mix =
+      visited_prior > 0.0
+          ? (root_value + visits * visited_prior_q / visited_prior) /
+                (1.0 + visits)
+          : root_value;
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (int a = 0; a < actions; ++a) {
+    sigma_[a] = stats[a].visits > 0 ? stats[a].q : v_mix;  // completed Q
+    low = std::min(low, sigma_[a]);
+    high = std::max(high, sigma_[a]);
+  }
+  const double spread = std::max(high - low, kMinQSpread);
+  const double scale = (options_.c_visit + max_visits) * options_.c_scale;
+  for (int a = 0; a < actions; ++a) {
+    sigma_[a] = scale * (sigma_[a] - low) / spread;
+    score_[a] = noise_[a] + logits_[a] + sigma_[a];
+  }
+}
+
+absl::StatusOr<StepPlan> GumbelBudget::PlanStep(const BudgetContext& context,
+                                                RootSearch* search) {
+  const int actions = search->num_actions();
+  const std::vector<ActionStats> stats = search->RootStats();
+  logits_.resize(actions);
+  noise_.resize(actions);
+  sigma_.resize(actions);
+  score_.resize(actions);
+  step_visits_.assign(actions, 0);
+  for (int a = 0; a < actions; ++a) {
+    // A prior that underflowed to 0 still gets a finite logit.
+    logits_[a] =
+        std::log(std::max(stats[a].prior, std::numeric_limits<float>::min()));
+    noise_[a] = -std::log(-std::log(OpenUnitUniform(rng_)));
+    score_[a] = noise_[a] + logits_[a];
+  }
+  // Best first; equal scores (measure zero) by index, so the order is a
+  // function of the draws alone.
+  auto by_score = [this](int a, int b) {
+    return score_[a] > score_[b] || (score_[a] == score_[b] && a < b);
+  };
+  remaining_.resize(actions);
+  std::iota(remaining_.begin(), remaining_.end(), 0);
+  std::sort(remaining_.begin(), remaining_.end(), by_score);
+  remaining_.resize(std::min({options_.considered_actions, actions, n_bar_}));
+
+  const int phases = Phases(static_cast<int>(remaining_.size()));
+  for (int phase = 0; phase < phases; ++phase) {
+    const int traces =
+        static_cast<int>(static_cast<int64_t>(phase + 1) * n_bar_ / phases -
+                         static_cast<int64_t>(phase) * n_bar_ / phases);
+    const int m = static_cast<int>(remaining_.size());
+    for (int j = 0; j < m; ++j) {
+      const int count = traces / m + (j < traces % m ? 1 : 0);
+      if (count == 0) continue;
+      PONDER_ASSIGN_OR_RETURN(int ran,
+                              search->RunThrough(remaining_[j], count));
+      step_visits_[remaining_[j]] += ran;
+      if (search->stopped()) return StepPlan();
+    }
+    Score(*search);
+    std::sort(remaining_.begin(), remaining_.end(), by_score);
+    if (phase + 1 < phases) remaining_.resize((m + 1) / 2);
+  }
+
+  StepPlan plan;
+  int most = 0;
+  for (int a : remaining_) most = std::max(most, step_visits_[a]);
+  for (int a : remaining_) {
+    if (step_visits_[a] == most) {
+      plan.action = a;
+      break;
+    }
+  }
+  double high = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < actions; ++a)
+    high = std::max(high, logits_[a] + sigma_[a]);
+  double total = 0.0;
+  std::vector<double> weights(actions);
+  for (int a = 0; a < actions; ++a) {
+    weights[a] = std::exp(logits_[a] + sigma_[a] - high);
+    total += weights[a];
+  }
+  plan.policy.resize(actions);
+  for (int a = 0; a < actions; ++a) {
+    plan.policy[a] = static_cast<float>(weights[a] / total);
+  }
+  return plan;
+}
+
+}  // namespace ponder

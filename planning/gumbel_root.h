@@ -1,0 +1,88 @@
+// Gumbel root search (Danihelka et al. 2022, "Policy improvement by planning
+// with Gumbel"): the root's actions are chosen by the rule, not by PUCT, and
+// the step trains the completed-Q policy target instead of the visit counts.
+//
+// Per step, with logits l(a) = log prior(a) and Gumbel noise g(a):
+//  1. k = min(considered_actions, |A|, n_bar) actions are sampled without
+//     replacement as the top k of g + l.
+//  2. Sequential halving spends exactly n_bar traces in ceil(log2 k) phases
+//     (phase i gets floor((i+1) n_bar / P) - floor(i n_bar / P) of them):
+//     a phase splits its traces evenly over the remaining actions through
+//     RunThrough (the remainder one each to the best ranked), then keeps the
+//     best ceil(half) by g + l + sigma(q_hat). Below the root every trace
+//     selects by the search's ordinary PUCT rule.
+//  3. The action is the best by that score among the remaining actions with
+//     the most traces of this step (Mctx's rule: never an unvisited one).
+//  4. The policy target is softmax(l + sigma(q_hat)) over all actions.
+// sigma(q) = (c_visit + max_b N(b)) * c_scale * q, N counting the root's
+// visits including those reused from the last step. q_hat is the completed
+// Q rescaled to [0, 1] by the min and max over all root actions (0 for all
+// when they are equal within 1e-8), as Mctx's
+// qtransform_completed_by_mix_value; an action without visits is completed with
+// the paper's v_mix (Appendix D):
+//   v_mix = (v + N / sum_{b: N(b)>0} pi(b) * sum_{a: N(a)>0} pi(a) q(a))
+//           / (1 + N),  N = sum_b N(b), v the network's root value.
+//
+//   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<GumbelBudget> gumbel,
+//                           GumbelBudget::Create(GumbelOptions(), 16));
+//   gumbel->StartEpisode(seed);
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, gumbel->PlanStep(context, &search));
+//   // plan.action and plan.policy are set
+//
+// The noise comes only from the seed of StartEpisode; no state is carried
+// across episodes (State() is empty).
+#ifndef PONDER_PLANNING_GUMBEL_ROOT_H_
+#define PONDER_PLANNING_GUMBEL_ROOT_H_
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "planning/planning_budget.h"
+
+namespace ponder {
+
+struct GumbelOptions {
+  int considered_actions = 16;  // k before the caps above, >= 1; the paper's
+  double c_visit = 50.0;        // the paper's, >= 0
+  double c_scale = 1.0;         // the paper's, > 0
+
+  absl::Status Validate() const;
+};
+
+class GumbelBudget final : public PlanningBudget {
+ public:
+  // Invalid options or n_bar < 1 are InvalidArgument naming the setting.
+  static absl::StatusOr<std::unique_ptr<GumbelBudget>> Create(
+      const GumbelOptions& options, int n_bar);
+
+  void StartEpisode(uint64_t seed) override { rng_.seed(seed); }
+  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+                                    RootSearch* search) override;
+
+ private:
+  GumbelBudget(const GumbelOptions& options, int n_bar)
+      : options_(options), n_bar_(n_bar) {}
+
+  // g + l + sigma(q_hat) for every action, from the root as it is now.
+  void Score(const RootSearch& search);
+
+  GumbelOptions options_;
+  int n_bar_;
+  std::mt19937_64 rng_;
+  // Per step, by action: logits, noise, sigma(q_hat), the score and this
+  // step's traces; and the actions still in the halving, best first.
+  std::vector<double> logits_;
+  std::vector<double> noise_;
+  std::vector<double> sigma_;
+  std::vector<double> score_;
+  std::vector<int> step_visits_;
+  std::vector<int> remaining_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_PLANNING_GUMBEL_ROOT_H_
