@@ -73,7 +73,12 @@ PONDER_SETTING_FLAG(int, visit_cap_min);
 PONDER_SETTING_FLAG(double, kl_threshold);
 PONDER_SETTING_FLAG(double, kl_pace);
 PONDER_SETTING_FLAG(double, kl_bank);
-// ---- pcr and gumbel settings (branch pcrgumbel) ----
+PONDER_SETTING_FLAG(double, pcr_full_probability);
+PONDER_SETTING_FLAG(double, pcr_cheap_ratio);
+PONDER_SETTING_FLAG(double, pcr_cheap_value_weight);
+PONDER_SETTING_FLAG(int, gumbel_considered_actions);
+PONDER_SETTING_FLAG(double, gumbel_c_visit);
+PONDER_SETTING_FLAG(double, gumbel_c_scale);
 PONDER_SETTING_FLAG(absl::Duration, budget);
 PONDER_SETTING_FLAG(ponder::BudgetKind, budget_kind);
 PONDER_SETTING_FLAG(std::string, cost_profile);

@@ -135,6 +135,17 @@ Accessor<T> Planning(T PlanningOptions::*member) {
           }};
 }
 
+// A setting of one rule's options within the planning rule's.
+template <typename Part, typename T>
+Accessor<T> Planning(Part PlanningOptions::*part, T Part::*member) {
+  return {[part, member](const Config& config) {
+            return config.planning.*part.*member;
+          },
+          [part, member](T value, Config* config) {
+            config->planning.*part.*member = std::move(value);
+          }};
+}
+
 // Seconds held as a double, given as a duration.
 Accessor<absl::Duration> Seconds(double Config::*member) {
   return {
@@ -210,6 +221,14 @@ Requirement<T> AtLeast(T min) {
 Requirement<double> FiniteAtLeast(double min) {
   return {absl::StrCat("finite and >= ", min), [min](const double& value) {
             return std::isfinite(value) && value >= min;
+          }};
+}
+
+// A probability or weight: in [0, 1], or (0, 1] if zero is excluded.
+Requirement<double> UnitInterval(bool zero_allowed) {
+  return {zero_allowed ? "in [0, 1]" : "in (0, 1]",
+          [zero_allowed](const double& value) {
+            return (zero_allowed ? value >= 0.0 : value > 0.0) && value <= 1.0;
           }};
 }
 
@@ -329,7 +348,35 @@ std::vector<ExperimentSetting> MakeTable() {
           FiniteAtLeast(0),
           "--planning=kl: saved traces a step may spend, as a multiple of "
           "--n_mcts; no step runs more than (1 + kl_bank) * n_mcts."),
-      // ---- pcr and gumbel settings (branch pcrgumbel) ----
+      Row("pcr_full_probability", kAgreed,
+          Planning(&PlanningOptions::pcr, &PcrOptions::full_probability),
+          UnitInterval(false),
+          "--planning=pcr: the share of steps that search fully and train "
+          "the policy (KataGo's 0.25)."),
+      Row("pcr_cheap_ratio", kAgreed,
+          Planning(&PlanningOptions::pcr, &PcrOptions::cheap_ratio),
+          UnitInterval(false),
+          "--planning=pcr: a cheap search's traces over a full one's "
+          "(KataGo's 100/600); both follow from it, the share and --n_mcts."),
+      Row("pcr_cheap_value_weight", kAgreed,
+          Planning(&PlanningOptions::pcr, &PcrOptions::cheap_value_weight),
+          UnitInterval(true),
+          "--planning=pcr: the loss weight of a cheap search's value target "
+          "(its policy target's is 0)."),
+      Row("gumbel_considered_actions", kAgreed,
+          Planning(&PlanningOptions::gumbel,
+                   &GumbelOptions::considered_actions),
+          AtLeast(1),
+          "--planning=gumbel: root actions sampled for sequential halving "
+          "(at most the task's actions and --n_mcts)."),
+      Row("gumbel_c_visit", kAgreed,
+          Planning(&PlanningOptions::gumbel, &GumbelOptions::c_visit),
+          FiniteAtLeast(0),
+          "--planning=gumbel: c_visit of sigma(q) = (c_visit + max N) "
+          "c_scale q."),
+      Row("gumbel_c_scale", kAgreed,
+          Planning(&PlanningOptions::gumbel, &GumbelOptions::c_scale),
+          FinitePositive(), "--planning=gumbel: c_scale of sigma(q)."),
       Row("budget", kLocal, Seconds(&Config::budget_seconds),
           Requirement<absl::Duration>{"a positive duration",
                                       [](const absl::Duration& budget) {

@@ -5,18 +5,18 @@
 namespace ponder {
 
 absl::StatusOr<int> MctsRootSearch::Run(int n) {
-  absl::StatusOr<int> ran = search_->Search(n, c_, should_stop_);
+  return Count(search_->Search(n, c_, should_stop_), n);
+}
+
+absl::StatusOr<int> MctsRootSearch::RunThrough(int action, int n) {
+  return Count(search_->SearchThrough(action, n, c_, should_stop_), n);
+}
+
+absl::StatusOr<int> MctsRootSearch::Count(absl::StatusOr<int> ran, int n) {
   if (!ran.ok()) return ran.status();
   traces_ += *ran;
   stopped_ = stopped_ || *ran < n;
   return *ran;
-}
-
-absl::StatusOr<int> MctsRootSearch::RunThrough(int action, int n) {
-  // The pcrgumbel branch adds the forced-root-action search to Mcts and
-  // fills this in.
-  return absl::UnimplementedError(
-      "planning: RunThrough needs the forced-root-action search");
 }
 
 std::vector<ActionStats> MctsRootSearch::RootStats() const {

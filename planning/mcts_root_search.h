@@ -42,6 +42,9 @@ class MctsRootSearch final : public RootSearch {
   }
 
  private:
+  // Adds what a search ran to this step's traces; fewer than `n` is a stop.
+  absl::StatusOr<int> Count(absl::StatusOr<int> ran, int n);
+
   Mcts* search_;
   double c_;
   absl::FunctionRef<bool()> should_stop_;

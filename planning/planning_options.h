@@ -23,14 +23,35 @@ namespace ponder {
 // fixed: n_mcts traces every step (the paper's experiments). paper: the
 // original code's variance rule. visit_cap: n_mcts minus the visits the
 // re-rooted tree kept. kl: stop when the root's visit distribution stops
-// moving, paced to a mean of n_mcts. pcr, gumbel: see planning/pcr_rule.h
-// and planning/gumbel_rule.h.
+// moving, paced to a mean of n_mcts. pcr: playout-cap randomisation
+// (planning/playout_cap.h). gumbel: Gumbel root search with the completed-Q
+// policy target (planning/gumbel_root.h).
 enum class PlanningRule { kFixed, kPaper, kVisitCap, kKl, kPcr, kGumbel };
 const char* PlanningRuleName(PlanningRule rule);
 // Flag syntax (absl/flags/marshalling.h): the names above.
 bool AbslParseFlag(absl::string_view text, PlanningRule* rule,
                    std::string* error);
 std::string AbslUnparseFlag(PlanningRule rule);
+
+// pcr: planning/playout_cap.h.
+struct PcrOptions {
+  double full_probability = 0.25;   // p, in (0, 1]; KataGo's 0.25
+  double cheap_ratio = 1.0 / 6.0;   // n_cheap / n_full, in (0, 1]; 100/600
+  double cheap_value_weight = 1.0;  // in [0, 1]; KataGo trains the value
+
+  absl::Status Validate() const;
+  bool operator==(const PcrOptions&) const = default;
+};
+
+// gumbel: planning/gumbel_root.h.
+struct GumbelOptions {
+  int considered_actions = 16;  // k before the caps above, >= 1; the paper's
+  double c_visit = 50.0;        // the paper's, >= 0
+  double c_scale = 1.0;         // the paper's, > 0
+
+  absl::Status Validate() const;
+  bool operator==(const GumbelOptions&) const = default;
+};
 
 struct PlanningOptions {
   PlanningRule rule = PlanningRule::kFixed;  // --planning
@@ -57,7 +78,8 @@ struct PlanningOptions {
   double kl_pace = 0.1;        // --kl_pace, > 0
   double kl_bank = 2.0;        // --kl_bank, >= 0
 
-  // ---- pcr and gumbel (branch pcrgumbel) ----
+  PcrOptions pcr;        // --pcr_*
+  GumbelOptions gumbel;  // --gumbel_*
 
   // What the settings require of each other (their own ranges are the
   // settings table's); the error names the flags.

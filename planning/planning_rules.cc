@@ -4,8 +4,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "planning/gumbel_root.h"
 #include "planning/kl_rule.h"
 #include "planning/paper_rule.h"
+#include "planning/playout_cap.h"
 #include "planning/visit_cap_rule.h"
 
 namespace ponder {
@@ -54,12 +56,11 @@ absl::StatusOr<std::unique_ptr<PlanningBudget>> MakePlanningBudget(
     case PlanningRule::kKl:
       return std::make_unique<KlRule>(n_bar, options);
     case PlanningRule::kPcr:
+      return PlayoutCapBudget::Create(options.pcr, n_bar);
     case PlanningRule::kGumbel:
-      break;
+      return GumbelBudget::Create(options.gumbel, n_bar);
   }
-  return absl::UnimplementedError(
-      absl::StrCat("--planning=", PlanningRuleName(options.rule),
-                   " is not in this build yet"));
+  return absl::InvalidArgumentError("planning: an unknown rule");
 }
 
 }  // namespace ponder

@@ -17,8 +17,7 @@ namespace ponder {
 
 // The rule of `options` with a target mean (or, for fixed, exact count) of
 // `n_bar` traces per step in a task of `num_actions` actions.
-// InvalidArgument for settings out of range (naming the flag), Unimplemented
-// for a rule this build does not have.
+// InvalidArgument for settings out of range (naming the setting).
 absl::StatusOr<std::unique_ptr<PlanningBudget>> MakePlanningBudget(
     const PlanningOptions& options, int n_bar, int num_actions);
 

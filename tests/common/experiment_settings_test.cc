@@ -25,14 +25,19 @@ ExperimentConfig EveryFieldChanged() {
       {{"time_limit", "300"}, {"reward", "classic"}, {"episode", "upstream"}}};
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
-  config.planning = {.rule = PlanningRule::kKl,
-                     .paper_base = 8,
-                     .paper_min = 4,
-                     .paper_max = 40,
-                     .visit_cap_min = 3,
-                     .kl_threshold = 0.25,
-                     .kl_pace = 0.5,
-                     .kl_bank = 0.5};
+  config.planning = {
+      .rule = PlanningRule::kKl,
+      .paper_base = 8,
+      .paper_min = 4,
+      .paper_max = 40,
+      .visit_cap_min = 3,
+      .kl_threshold = 0.25,
+      .kl_pace = 0.5,
+      .kl_bank = 0.5,
+      .pcr = {.full_probability = 0.5,
+              .cheap_ratio = 0.25,
+              .cheap_value_weight = 0.5},
+      .gumbel = {.considered_actions = 4, .c_visit = 10.0, .c_scale = 0.5}};
   config.budget_seconds = 0.1;
   config.budget_kind = BudgetKind::kModeled;
   config.cost_profile = "native";
@@ -174,17 +179,22 @@ TEST(ExperimentSettingsTest, BadTextsNameTheFlagAndWhatItTakes) {
 TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {
   // These names and texts make the settings hash; an actor and a learner of
   // different builds agree only if they stay.
-  EXPECT_THAT(ExperimentConfig().AgreedSettings(),
-              ElementsAre(Pair("env", "cartpole"), Pair("seed", "1"),
-                          Pair("n_mcts", "8"), Pair("planning", "fixed"),
-                          Pair("paper_base", "16"), Pair("paper_min", "9"),
-                          Pair("paper_max", "64"), Pair("visit_cap_min", "1"),
-                          Pair("kl_threshold", "0.001"), Pair("kl_pace", "0.1"),
-                          Pair("kl_bank", "2"), Pair("hidden_units", "256"),
-                          Pair("hidden_layers", "2"), Pair("c_start", "0.8"),
-                          Pair("c_end", "0.05"), Pair("c_decay_steps", "500"),
-                          Pair("argmax_actions", "false"),
-                          Pair("value_target", "search")));
+  EXPECT_THAT(
+      ExperimentConfig().AgreedSettings(),
+      ElementsAre(Pair("env", "cartpole"), Pair("seed", "1"),
+                  Pair("n_mcts", "8"), Pair("planning", "fixed"),
+                  Pair("paper_base", "16"), Pair("paper_min", "9"),
+                  Pair("paper_max", "64"), Pair("visit_cap_min", "1"),
+                  Pair("kl_threshold", "0.001"), Pair("kl_pace", "0.1"),
+                  Pair("kl_bank", "2"), Pair("pcr_full_probability", "0.25"),
+                  Pair("pcr_cheap_ratio", "0.16666666666666666"),
+                  Pair("pcr_cheap_value_weight", "1"),
+                  Pair("gumbel_considered_actions", "16"),
+                  Pair("gumbel_c_visit", "50"), Pair("gumbel_c_scale", "1"),
+                  Pair("hidden_units", "256"), Pair("hidden_layers", "2"),
+                  Pair("c_start", "0.8"), Pair("c_end", "0.05"),
+                  Pair("c_decay_steps", "500"), Pair("argmax_actions", "false"),
+                  Pair("value_target", "search")));
   // The environment with its options.
   EXPECT_EQ(EveryFieldChanged().AgreedSettings().front().second,
             "mountaincar:episode=upstream,reward=classic,time_limit=300");

@@ -45,8 +45,22 @@ TEST(MctsRootSearch, CountsTracesAndStopsWhenTold) {
   ASSERT_EQ(root.size(), 2u);
   EXPECT_EQ(root[0].visits + root[1].visits, 7);
   EXPECT_EQ(search.root_value(), 0.0f);
-  EXPECT_EQ(search.RunThrough(0, 1).status().code(),
-            absl::StatusCode::kUnimplemented);
+}
+
+TEST(MctsRootSearch, RunThroughSendsEveryTraceThroughTheAction) {
+  TrapSearch trap;
+  ASSERT_TRUE(trap.started);
+  auto never = [] { return false; };
+  MctsRootSearch search(&trap.mcts, /*c=*/1.0, never);
+  ASSERT_EQ(search.Run(2).value(), 2);
+  const std::vector<ActionStats> before = search.RootStats();
+  EXPECT_EQ(search.RunThrough(1, 3).value(), 3);
+  EXPECT_EQ(search.traces(), 5);
+  EXPECT_EQ(search.step_returns().size(), 5u);
+  const std::vector<ActionStats> after = search.RootStats();
+  EXPECT_EQ(after[0].visits, before[0].visits);
+  EXPECT_EQ(after[1].visits, before[1].visits + 3);
+  EXPECT_FALSE(search.stopped());
 }
 
 TEST(MctsRootSearch, SeesTheVisitsKeptFromTheLastStep) {

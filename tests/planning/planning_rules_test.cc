@@ -23,7 +23,7 @@ TEST(MakePlanningBudget, BuildsEveryRuleOfThisBuild) {
   }
 }
 
-TEST(MakePlanningBudget, RefusesBadSettingsAndRulesNotBuilt) {
+TEST(MakePlanningBudget, RefusesBadSettings) {
   PlanningOptions options;
   EXPECT_EQ(MakePlanningBudget(options, 0, 2).status().code(),
             absl::StatusCode::kInvalidArgument);
@@ -36,8 +36,14 @@ TEST(MakePlanningBudget, RefusesBadSettingsAndRulesNotBuilt) {
             absl::StatusCode::kInvalidArgument);
   options = {};
   options.rule = PlanningRule::kPcr;
+  options.pcr.full_probability = 0.0;
   EXPECT_EQ(MakePlanningBudget(options, 8, 2).status().code(),
-            absl::StatusCode::kUnimplemented);
+            absl::StatusCode::kInvalidArgument);
+  options = {};
+  options.rule = PlanningRule::kGumbel;
+  options.gumbel.c_scale = 0.0;
+  EXPECT_EQ(MakePlanningBudget(options, 8, 2).status().code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 TEST(PlanningRule, NamesRoundTrip) {
