@@ -1,9 +1,13 @@
-// `ponder sweep`: every (n_mcts, seed) pair as a `ponder run`, resumable,
-// then sweep.csv, results.md and the figures (experiment/sweep_runner.h,
-// sweep_report.h, figures.h).
+// `ponder sweep`: every (rule, n_mcts, seed) triple of the grid as a `ponder
+// run`, resumable, then sweep.csv, results.md and the figures
+// (experiment/sweep_runner.h, sweep_report.h, figures.h). Or one part of
+// that: --only_index=I does run I of the grid alone (one Kubernetes pod of
+// --emit=k8s, experiment/sweep_manifests.h), --aggregate=DIR only the
+// tables and figures of the runs DIR holds.
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -27,16 +31,37 @@
 #include "common/status_macros.h"
 #include "experiment/figures.h"
 #include "experiment/sweep_lock.h"
+#include "experiment/sweep_manifests.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
 #include "experiment/sweep_spec.h"
 
-ABSL_FLAG(int, seeds, 3, "Runs per n_mcts, with seeds 1..N.");
+ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
 ABSL_FLAG(std::string, parallel, "auto",
           "Runs at a time, or auto: every core under a modeled budget (its "
           "runs do not depend on the machine), else 1. More than 1 under a "
           "wall or CPU budget only where it is fair: with --budget_kind=cpu, "
-          "or when the cores suffice for every run's learner and actors.");
+          "or when the cores suffice for every run's learner and actors. "
+          "With --emit=k8s: pods at a time (auto: every run at once).");
+ABSL_FLAG(std::string, only_index, "",
+          "Do run I of the grid alone and write no tables (e.g. one pod of "
+          "--emit=k8s); `env` reads I from JOB_COMPLETION_INDEX. Grid order, "
+          "from 0: the rules as --planning lists them, then n_mcts "
+          "ascending, then seed (the rule paper: one run per seed). Safe "
+          "beside other indexes in the same --out; sweep.json must hold the "
+          "same grid.");
+ABSL_FLAG(std::string, emit, "",
+          "k8s: run nothing; write the sweep's sweep.json and Kubernetes "
+          "manifests (an Indexed Job, one pod per run, and the aggregation "
+          "Job) to --out (deploy/README.md).");
+ABSL_FLAG(std::string, aggregate, "",
+          "A sweep directory: run nothing, write its results.md, sweep.csv "
+          "and figures from the finished runs. Fails naming the unfinished "
+          "runs unless --allow_missing. Other sweep flags are ignored: "
+          "sweep.json says what the sweep is.");
+ABSL_FLAG(bool, allow_missing, false,
+          "--aggregate: aggregate the finished runs even if some are "
+          "missing (named on stderr, noted in results.md), exit 0.");
 ABSL_FLAG(std::string, preset, "",
           "One of the paper's experiments: paper-cartpole, paper-mountaincar, "
           "paper-racecar (the paper's full budget on the modeled clock of the "
@@ -59,7 +84,8 @@ std::vector<std::string_view> SweepFlagNames() {
     if (name != "seed") names.push_back(name);
   }
   for (std::string_view name :
-       {"out", "seeds", "parallel", "preset", "budget_scale", "plot"}) {
+       {"out", "seeds", "parallel", "preset", "budget_scale", "plot",
+        "only_index", "emit", "aggregate", "allow_missing"}) {
     names.push_back(name);
   }
   return names;
@@ -67,7 +93,7 @@ std::vector<std::string_view> SweepFlagNames() {
 
 struct ValidatedSweep {
   SweepSpec spec;
-  ExperimentConfig base;  // every run's configuration but n_mcts and seed
+  ExperimentConfig base;  // every run's configuration but rule, n_mcts, seed
 };
 
 // The flags, read once: a preset fills in what the command line did not
@@ -76,6 +102,13 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   SettingTexts texts = ExperimentFlagTexts();
   std::string grid = texts.at("n_mcts");
   texts.erase("n_mcts");
+  // The run setting --planning (absent from a binary without rules) is the
+  // sweep's list of rules, as --n_mcts is its grid.
+  std::string rules = kFixedPlanning;
+  if (auto planning = texts.find("planning"); planning != texts.end()) {
+    if (!planning->second.empty()) rules = planning->second;
+    texts.erase(planning);
+  }
   int seeds = absl::GetFlag(FLAGS_seeds);
   std::optional<double> preset_budget;
   if (const std::string name = absl::GetFlag(FLAGS_preset); !name.empty()) {
@@ -108,7 +141,17 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   base.budget_seconds =
       absl::ToDoubleSeconds(absl::Seconds(base.budget_seconds) * scale);
   PONDER_RETURN_IF_ERROR(base.Validate());
-  return ValidatedSweep{SweepSpecFor(base, std::move(n_mcts), seeds), base};
+  PONDER_ASSIGN_OR_RETURN(std::vector<std::string> planning,
+                          ParsePlanningList(rules));
+  // Every rule checked now, not when its first run starts.
+  for (const std::string& rule : planning) {
+    PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
+                            (SweepRun{n_mcts.front(), 1, rule}.ConfigFrom(base)));
+    PONDER_RETURN_IF_ERROR(config.Validate());
+  }
+  return ValidatedSweep{
+      SweepSpecFor(base, std::move(n_mcts), seeds, std::move(planning)),
+      base};
 }
 
 // --parallel as a number of runs at a time.
@@ -166,39 +209,50 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
       cores));
 }
 
-// Whether `dir` holds nothing but, perhaps, the lock of a sweep that was
-// stopped before it wrote sweep.json.
-bool EmptyButLock(const std::string& dir) {
+// Whether `dir` holds nothing but what sweeps that have not yet written
+// sweep.json leave: the locks, and sweep.json's drafts of processes writing
+// it right now.
+bool EmptyButLocks(const std::string& dir) {
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    if (entry.path().filename() != kSweepLockFile) return false;
+    const std::string name = entry.path().filename().string();
+    if (name != kSweepLockFile && name != kRunLocksDir &&
+        !name.starts_with("sweep.json.")) {
+      return false;
+    }
   }
   return !error;
 }
 
-// A new sweep directory, or one this sweep's settings have run in before,
-// locked for this process's lifetime.
-absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
-                                          const SweepSpec& spec) {
+// `dir` made if new; an error if it holds something that is no sweep.
+absl::Status MakeSweepDir(const std::string& dir) {
   if (dir.empty()) {
     return absl::InvalidArgumentError(
         "--out must name the sweep directory, e.g. --out=sweeps/cartpole");
   }
   std::error_code error;
   if (std::filesystem::exists(dir, error)) {
-    if (!EmptyButLock(dir) && absl::IsNotFound(ReadSweepSpec(dir).status())) {
+    if (!EmptyButLocks(dir) && absl::IsNotFound(ReadSweepSpec(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
           "--out=", dir,
           " exists, is not empty and holds no sweep.json: not a sweep "
           "directory; choose another --out"));
     }
-  } else {
-    std::filesystem::create_directories(dir, error);
-    if (error) {
-      return absl::InternalError(
-          absl::StrCat("cannot create ", dir, ": ", error.message()));
-    }
+    return absl::OkStatus();
   }
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    return absl::InternalError(
+        absl::StrCat("cannot create ", dir, ": ", error.message()));
+  }
+  return absl::OkStatus();
+}
+
+// A new sweep directory, or one this sweep's settings have run in before,
+// locked for this process's lifetime.
+absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
+                                          const SweepSpec& spec) {
+  PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
   PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
   absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
   if (stored.ok()) {
@@ -210,22 +264,39 @@ absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
   return lock;
 }
 
+// The same for run `run` of the grid alone: other runs may be under way in
+// `dir`, so sweep.json is written only if absent and must hold this grid.
+absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
+                                        const SweepSpec& spec,
+                                        const SweepRun& run) {
+  PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
+  PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::AcquireRun(dir, run.Name()));
+  PONDER_ASSIGN_OR_RETURN(bool written, WriteSweepSpecIfAbsent(dir, spec));
+  if (!written) {
+    PONDER_ASSIGN_OR_RETURN(SweepSpec stored, ReadSweepSpec(dir));
+    PONDER_RETURN_IF_ERROR(CheckSameSettings(stored, spec));
+    PONDER_RETURN_IF_ERROR(CheckSameGrid(stored, spec));
+  }
+  return lock;
+}
+
+// `finish_hint` tells how to finish an incomplete sweep.
 absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
-                         const std::string& fairness) {
+                         const std::string& note,
+                         const std::string& finish_hint) {
   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
                           CollectFinishedRuns(dir, spec));
   PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir + "/sweep.csv", runs));
-  std::vector<std::string> notes = {fairness};
+  std::vector<std::string> notes = {note};
   const int expected = static_cast<int>(spec.Runs().size());
   if (static_cast<int>(runs.size()) < expected) {
     notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
-                                 expected,
-                                 " runs finished; rerun the same command to "
-                                 "finish the rest."));
+                                 expected, " runs finished; ", finish_hint));
   }
   return WriteResultsMarkdown(dir + "/results.md", spec,
                               AggregateByBudget(runs), runs, notes);
 }
+
 
 int Fail(const absl::Status& status, int code) {
   std::fprintf(stderr, "ponder sweep: %s\n",
@@ -233,19 +304,182 @@ int Fail(const absl::Status& status, int code) {
   return code;
 }
 
+// The figures unless --noplot: 0, or the exit code of a failure.
+int WriteFigures(const std::string& dir) {
+  if (!absl::GetFlag(FLAGS_plot)) return 0;
+  absl::StatusOr<std::vector<std::string>> figures =
+      MakeFigures(dir, FigureOptions());
+  if (!figures.ok()) return Fail(figures.status(), 1);
+  std::printf("figures: %s/figures/ (%zu files)\n", dir.c_str(),
+              figures->size());
+  return 0;
+}
+
+// --only_index as an index of `runs`: the flag's number, or with `env`
+// JOB_COMPLETION_INDEX's.
+absl::StatusOr<size_t> ResolveIndex(const std::string& text, size_t runs) {
+  std::string index_text = text;
+  if (text == "env") {
+    const char* env = std::getenv("JOB_COMPLETION_INDEX");
+    if (env == nullptr) {
+      return absl::InvalidArgumentError(
+          "--only_index=env but JOB_COMPLETION_INDEX is not set (a pod of "
+          "an Indexed Job has it)");
+    }
+    index_text = env;
+  }
+  size_t index = 0;
+  if (!absl::SimpleAtoi(index_text, &index) || index >= runs) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--only_index must be env or an index of the grid's ", runs,
+        " runs (0..", runs - 1, "), got '", index_text, "'"));
+  }
+  return index;
+}
+
+// --only_index: run `index` of the grid, nothing else.
+int RunOneIndex(const std::string& dir, const ValidatedSweep& sweep,
+                size_t index) {
+  const std::vector<SweepRun> runs = sweep.spec.Runs();
+  const SweepRun& run = runs[index];
+  // Held until this process ends: the run is this process's alone.
+  absl::StatusOr<SweepLock> lock = PrepareRunDir(dir, sweep.spec, run);
+  if (!lock.ok()) return Fail(lock.status(), 2);
+  std::printf("run %zu of the grid's %zu: %s\n", index, runs.size(),
+              run.Name().c_str());
+  InstallInterruptHandler();
+  SweepRunnerOptions options;
+  options.out_dir = dir;
+  options.base = sweep.base;
+  options.runs = {run};
+  absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
+  if (!report.ok()) return Fail(report.status(), 1);
+  if (report->interrupted) return 130;
+  if (!report->failures.empty()) {
+    return Fail(absl::InternalError(absl::StrCat(
+                    run.Name(), " failed; run this index again to redo it")),
+                1);
+  }
+  return 0;
+}
+
+// --emit=k8s: sweep.json and the manifests in `dir`, nothing run.
+int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
+  const size_t runs = sweep.spec.Runs().size();
+  SweepManifestOptions options;
+  options.spec = sweep.spec;
+  options.cpus_per_run = sweep.base.actors + 1;
+  options.parallelism = static_cast<int>(runs);
+  if (const std::string text = absl::GetFlag(FLAGS_parallel); text != "auto") {
+    if (!absl::SimpleAtoi(text, &options.parallelism) ||
+        options.parallelism < 1) {
+      return Fail(absl::InvalidArgumentError(absl::StrCat(
+                      "--parallel must be auto or an integer >= 1, got '",
+                      text, "'")),
+                  2);
+    }
+  }
+  absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep.spec);
+  if (!lock.ok()) return Fail(lock.status(), 2);
+  if (absl::Status written = WriteSweepManifests(dir, options);
+      !written.ok()) {
+    return Fail(written, 1);
+  }
+  std::printf(
+      "%s: sweep.json and the manifests of %zu runs, %d pods at a time\n"
+      "run:       kubectl apply -k %s\n"
+      "then:      kubectl wait --for=condition=complete --timeout=24h "
+      "job/sweep\n"
+      "aggregate: kubectl apply -k %s/aggregate\n",
+      dir.c_str(), runs, options.parallelism, dir.c_str(), dir.c_str());
+  return 0;
+}
+
+// --aggregate: the tables and figures of the runs `dir` holds.
+int Aggregate(const std::string& dir) {
+  absl::StatusOr<SweepSpec> spec = ReadSweepSpec(dir);
+  if (absl::IsNotFound(spec.status())) {
+    return Fail(absl::NotFoundError(absl::StrCat(
+                    "--aggregate=", dir,
+                    " holds no sweep.json: not a sweep directory")),
+                2);
+  }
+  if (!spec.ok()) return Fail(spec.status(), 2);
+  const std::vector<std::string> unfinished = UnfinishedRuns(dir, *spec);
+  const bool allow_missing = absl::GetFlag(FLAGS_allow_missing);
+  if (!unfinished.empty()) {
+    const std::string message =
+        absl::StrCat(unfinished.size(), " of ", spec->Runs().size(),
+                     " runs are missing or unfinished (index name): ",
+                     absl::StrJoin(unfinished, ", "));
+    if (!allow_missing) {
+      return Fail(absl::FailedPreconditionError(absl::StrCat(
+                      message,
+                      "; run those indexes, or aggregate what exists with "
+                      "--allow_missing")),
+                  1);
+    }
+    std::fprintf(stderr, "ponder sweep: %s\n", message.c_str());
+  }
+  auto kind = spec->settings.find("budget_kind");
+  const bool modeled =
+      kind != spec->settings.end() && kind->second == "modeled";
+  const std::string note = absl::StrCat(
+      "Aggregated by `ponder sweep --aggregate` from runs made by separate "
+      "processes (`ponder sweep --only_index`, e.g. one Kubernetes pod "
+      "each). ",
+      modeled ? "Under a modeled budget a run's results do not depend on "
+                "the machine it ran on."
+              : "Under a wall or CPU budget the runs compare fairly only if "
+                "every one had the same resources.");
+  if (absl::Status written = WriteTables(
+          dir, *spec, note, "run the missing indexes and aggregate again.");
+      !written.ok()) {
+    return Fail(written, 1);
+  }
+  std::printf("results: %s/results.md, %s/sweep.csv\n", dir.c_str(),
+              dir.c_str());
+  return WriteFigures(dir);
+}
+
 int SweepMain(const std::vector<char*>& args) {
   if (!args.empty()) {
     std::fprintf(stderr, "ponder sweep: unexpected argument '%s'\n", args[0]);
     return 2;
   }
+  if (const std::string dir = absl::GetFlag(FLAGS_aggregate); !dir.empty()) {
+    return Aggregate(dir);
+  }
   absl::StatusOr<ValidatedSweep> sweep = ReadSweepFlags();
   if (!sweep.ok()) return Fail(sweep.status(), 2);
+  const std::string dir = absl::GetFlag(FLAGS_out);
+  const std::string emit = absl::GetFlag(FLAGS_emit);
+  const std::string only_index = absl::GetFlag(FLAGS_only_index);
+  if (!emit.empty()) {
+    if (emit != "k8s") {
+      return Fail(absl::InvalidArgumentError(absl::StrCat(
+                      "--emit must be k8s (Kubernetes manifests), got '", emit,
+                      "'")),
+                  2);
+    }
+    if (!only_index.empty()) {
+      return Fail(absl::InvalidArgumentError(
+                      "--emit runs nothing: it takes no --only_index"),
+                  2);
+    }
+    return EmitManifests(dir, *sweep);
+  }
+  if (!only_index.empty()) {
+    absl::StatusOr<size_t> index =
+        ResolveIndex(only_index, sweep->spec.Runs().size());
+    if (!index.ok()) return Fail(index.status(), 2);
+    return RunOneIndex(dir, *sweep, *index);
+  }
   absl::StatusOr<int> parallel =
       ResolveParallel(absl::GetFlag(FLAGS_parallel), sweep->base);
   if (!parallel.ok()) return Fail(parallel.status(), 2);
   absl::StatusOr<std::string> fairness = FairnessNote(*parallel, sweep->base);
   if (!fairness.ok()) return Fail(fairness.status(), 2);
-  const std::string dir = absl::GetFlag(FLAGS_out);
   // Held until this process ends: one sweep at a time in a directory.
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep->spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
@@ -255,7 +489,7 @@ int SweepMain(const std::vector<char*>& args) {
   SweepRunnerOptions options;
   options.out_dir = dir;
   options.base = sweep->base;
-  options.spec = sweep->spec;
+  options.runs = sweep->spec.Runs();
   options.parallel = *parallel;
   // A run takes about its budget plus start-up and reporting (a CPU budget
   // too: in the sync schedule one process computes at a time); a modeled
@@ -267,20 +501,16 @@ int SweepMain(const std::vector<char*>& args) {
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
   if (!report.ok()) return Fail(report.status(), 1);
-  if (absl::Status written = WriteTables(dir, sweep->spec, *fairness);
+  if (absl::Status written =
+          WriteTables(dir, sweep->spec, *fairness,
+                      "rerun the same command to finish the rest.");
       !written.ok()) {
     return Fail(written, 1);
   }
   std::printf("results: %s/results.md, %s/sweep.csv\n", dir.c_str(),
               dir.c_str());
   if (report->interrupted) return 130;
-  if (absl::GetFlag(FLAGS_plot)) {
-    absl::StatusOr<std::vector<std::string>> figures =
-        MakeFigures(dir, FigureOptions());
-    if (!figures.ok()) return Fail(figures.status(), 1);
-    std::printf("figures: %s/figures/ (%zu files)\n", dir.c_str(),
-                figures->size());
-  }
+  if (int code = WriteFigures(dir); code != 0) return code;
   if (!report->failures.empty()) {
     return Fail(absl::InternalError(absl::StrCat(
                     report->failures.size(),
@@ -294,7 +524,9 @@ int SweepMain(const std::vector<char*>& args) {
 
 extern const Subcommand kSweepCommand = {
     .name = "sweep",
-    .summary = "run an (n_mcts x seeds) grid of experiments and aggregate it",
+    .summary = "run a (planning x n_mcts x seeds) grid of experiments and "
+               "aggregate it; or one run of it, its Kubernetes Job, or only "
+               "its tables",
     .flags = SweepFlagNames(),
     .run = SweepMain,
 };

@@ -27,6 +27,7 @@ add_library(ponder_experiment
   status_line.cc
   run_launcher.cc
   sweep_lock.cc
+  sweep_manifests.cc
   sweep_report.cc
   sweep_runner.cc
   sweep_spec.cc

@@ -1,17 +1,26 @@
-// The lock that makes `ponder sweep` the only one working in its directory:
-// an flock on DIR/sweep.lock, held as long as the SweepLock lives (the
-// process's lifetime in `ponder sweep`) and released by the kernel however
-// the process ends, even by SIGKILL. The file holds the holder's pid, so a
-// second sweep can say who holds it.
+// The locks that keep `ponder sweep` processes from working on the same
+// runs: flocks, held as long as the SweepLock lives (the process's lifetime
+// in `ponder sweep`) and released by the kernel however the process ends,
+// even by SIGKILL.
+//
+// A whole sweep holds DIR/sweep.lock exclusively: it is the only sweep in
+// DIR. A process doing one run of the grid (`ponder sweep --only_index`, one
+// per Kubernetes pod) holds DIR/sweep.lock shared, so any number of them work
+// side by side but never beside a whole sweep, and DIR/locks/<run>.lock
+// exclusively, so no two do the same run (a retried pod whose predecessor
+// still runs). On a shared volume the locks need a file system whose flock
+// reaches across nodes (NFSv4, CephFS); the run directory's heartbeat
+// (rundir/run_reader.h) is the second guard either way.
 //
 //   PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
-//   ... run the sweep ...
+//   PONDER_ASSIGN_OR_RETURN(SweepLock one, SweepLock::AcquireRun(dir, name));
 //
 // Not inherited by children: they would hold it after their parent died.
 #ifndef PONDER_EXPERIMENT_SWEEP_LOCK_H_
 #define PONDER_EXPERIMENT_SWEEP_LOCK_H_
 
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 
@@ -19,9 +28,16 @@ namespace ponder {
 
 class SweepLock {
  public:
-  // Locks `dir`/sweep.lock (creating it; `dir` must exist) without waiting.
-  // FailedPrecondition naming the holder's pid if another process holds it.
+  // The whole sweep: locks `dir`/sweep.lock (creating it; `dir` must exist)
+  // exclusively without waiting and writes this process's pid into it, so a
+  // second sweep can say who holds it. FailedPrecondition naming the holder
+  // if another process holds it.
   static absl::StatusOr<SweepLock> Acquire(const std::string& dir);
+  // One run, `run_name`: `dir`/sweep.lock shared and `dir`/locks/
+  // <run_name>.lock exclusively, without waiting. FailedPrecondition naming
+  // the whole sweep or the other process doing the run.
+  static absl::StatusOr<SweepLock> AcquireRun(const std::string& dir,
+                                              const std::string& run_name);
 
   SweepLock(SweepLock&& other) noexcept;
   SweepLock& operator=(SweepLock&& other) noexcept;
@@ -30,13 +46,16 @@ class SweepLock {
   ~SweepLock();
 
  private:
-  explicit SweepLock(int fd) : fd_(fd) {}
+  explicit SweepLock(std::vector<int> fds) : fds_(std::move(fds)) {}
+  void Release();
 
-  int fd_ = -1;
+  std::vector<int> fds_;
 };
 
-// The lock file's name inside a sweep directory.
+// The lock file's name inside a sweep directory, and the folder of the
+// per-run locks.
 inline constexpr char kSweepLockFile[] = "sweep.lock";
+inline constexpr char kRunLocksDir[] = "locks";
 
 }  // namespace ponder
 

@@ -65,7 +65,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
 
   SweepRunnerReport report;
   std::deque<SweepRun> pending;
-  for (const SweepRun& run : options.spec.Runs()) {
+  for (const SweepRun& run : options.runs) {
     const std::string dir = options.out_dir + "/runs/" + run.Name();
     if (RunFinished(dir)) {
       ++report.skipped;
@@ -91,8 +91,10 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
       return absl::InternalError(
           absl::StrCat("cannot clear ", dir, ": ", remove_error.message()));
     }
+    PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
+                            run.ConfigFrom(options.base));
     std::vector<std::string> argv = {options.binary, "run", "--out=" + dir};
-    for (std::string& arg : ToFlagArgs(run.ConfigFrom(options.base))) {
+    for (std::string& arg : ToFlagArgs(config)) {
       argv.push_back(std::move(arg));
     }
     const std::string log = logs + "/" + run.Name() + ".log";

@@ -1,14 +1,15 @@
-// Runs the (n_mcts, seed) grid of a sweep as `ponder run` children, skipping
-// finished runs, and shows overall progress: the engine behind `ponder
-// sweep` (which then aggregates with sweep_report.h).
+// Runs the (rule, n_mcts, seed) grid of a sweep, or some of its runs, as
+// `ponder run` children, skipping finished runs, and shows overall progress:
+// the engine behind `ponder sweep` (which then aggregates with
+// sweep_report.h).
 //
 //   SweepRunnerOptions options;
 //   options.out_dir = "sweeps/cartpole";
 //   options.base = base;
-//   options.spec = SweepSpecFor(base, grid, seeds);
+//   options.runs = SweepSpecFor(base, grid, seeds).Runs();
 //   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
 //
-// Run r is `BINARY run --out=DIR ToFlagArgs(r.ConfigFrom(base))`
+// Run r is `BINARY run --out=DIR ToFlagArgs(*r.ConfigFrom(base))`
 // (common/experiment_settings.h), in DIR = out_dir/runs/<r.Name()>; it logs
 // its own output (plain progress lines and its summary) to
 // out_dir/logs/<r.Name()>.log. A run counts as done iff its summary.json
@@ -19,7 +20,8 @@
 // (rundir/run_reader.h): the learner of a sweep killed a moment ago may
 // still be writing its report. A failed run does not stop the sweep: it is
 // reported and redone by the next invocation. The caller holds the sweep's
-// lock (sweep_lock.h), so no other sweep works in out_dir meanwhile.
+// lock (sweep_lock.h) for the runs it gives, so no other sweep works on
+// them meanwhile.
 // On SIGINT/SIGTERM the running children get SIGINT (they stop cleanly and
 // keep what they recorded) and RunSweep returns with `interrupted` set.
 #ifndef PONDER_EXPERIMENT_SWEEP_RUNNER_H_
@@ -38,9 +40,11 @@ namespace ponder {
 struct SweepRunnerOptions {
   std::string binary = "/proc/self/exe";  // the `ponder` executable
   std::string out_dir;                    // required
-  // Every run's configuration but its n_mcts and seed: validated.
+  // Every run's configuration but its rule, n_mcts and seed: validated.
   ExperimentConfig base;
-  SweepSpec spec;    // required: the grid and seeds, its settings base's
+  // Required: the runs to do, all of a spec's Runs() or some of them (a spec
+  // whose settings are base's).
+  std::vector<SweepRun> runs;
   int parallel = 1;  // runs at a time, >= 1
   // Expected seconds of one run before any has been timed here.
   double expected_run_s = 60.0;

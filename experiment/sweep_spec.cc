@@ -1,6 +1,10 @@
 #include "experiment/sweep_spec.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -18,13 +22,26 @@
 namespace ponder {
 
 std::string SweepRun::Name() const {
-  return absl::StrCat("n", n_mcts, "-s", seed);
+  if (planning == kPaperPlanning) return absl::StrCat("paper-s", seed);
+  const std::string name = absl::StrCat("n", n_mcts, "-s", seed);
+  return planning == kFixedPlanning ? name : absl::StrCat(planning, "-", name);
 }
 
-ExperimentConfig SweepRun::ConfigFrom(const ExperimentConfig& base) const {
+absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
+    const ExperimentConfig& base) const {
   ExperimentConfig config = base;
-  config.n_mcts = n_mcts;
+  if (n_mcts > 0) config.n_mcts = n_mcts;
   config.seed = static_cast<uint64_t>(seed);
+  // A fixed run sets no rule, so it is the run it was before rules existed.
+  if (planning != kFixedPlanning) {
+    if (absl::Status applied =
+            ApplySettingTexts({{"planning", planning}}, &config);
+        !applied.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--planning=", planning, ": this binary cannot run it (",
+          applied.message(), ")"));
+    }
+  }
   return config;
 }
 
@@ -36,22 +53,30 @@ std::map<std::string, std::string> SharedSettings(
   std::map<std::string, std::string> settings = ToSettingTexts(config);
   settings.erase("n_mcts");
   settings.erase("seed");
+  settings.erase("planning");
   return settings;
 }
 
 }  // namespace
 
 SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
-                       int seeds) {
+                       int seeds, std::vector<std::string> planning) {
   return {.n_mcts = std::move(n_mcts),
           .seeds = seeds,
+          .planning = std::move(planning),
           .settings = SharedSettings(base)};
 }
 
 std::vector<SweepRun> SweepSpec::Runs() const {
   std::vector<SweepRun> runs;
-  for (int n : n_mcts) {
-    for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed});
+  for (const std::string& rule : planning) {
+    if (rule == kPaperPlanning) {
+      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({0, seed, rule});
+      continue;
+    }
+    for (int n : n_mcts) {
+      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed, rule});
+    }
   }
   return runs;
 }
@@ -65,7 +90,10 @@ std::vector<std::string> SweepSpec::SettingArgs() const {
 }
 
 Json SweepSpec::ToJson() const {
-  return {{"n_mcts", n_mcts}, {"seeds", seeds}, {"settings", settings}};
+  return {{"n_mcts", n_mcts},
+          {"seeds", seeds},
+          {"planning", planning},
+          {"settings", settings}};
 }
 
 absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
@@ -79,6 +107,15 @@ absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
     spec.n_mcts.push_back(value);
   }
   PONDER_ASSIGN_OR_RETURN(spec.seeds, JsonGet<int>(json, "seeds"));
+  if (json.contains("planning")) {
+    PONDER_ASSIGN_OR_RETURN(const Json* rules, JsonGetArray(json, "planning"));
+    spec.planning.clear();
+    for (const Json& rule : *rules) {
+      PONDER_ASSIGN_OR_RETURN(std::string name,
+                              JsonAs<std::string>(rule, "'planning'"));
+      spec.planning.push_back(std::move(name));
+    }
+  }
   PONDER_ASSIGN_OR_RETURN(const Json* shared, JsonGetObject(json, "settings"));
   for (const auto& [name, value] : shared->items()) {
     if (!value.is_string()) {
@@ -109,6 +146,24 @@ absl::Status WriteSweepSpec(const std::string& sweep_dir,
                              DumpJson(spec.ToJson()) + "\n");
 }
 
+absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
+                                            const SweepSpec& spec) {
+  const std::string path = sweep_dir + "/sweep.json";
+  // Unique per process on any node: every pod's pid may be 1.
+  char host[256] = {};
+  gethostname(host, sizeof(host) - 1);
+  const std::string draft = absl::StrCat(path, ".", host, ".", getpid());
+  PONDER_RETURN_IF_ERROR(
+      WriteFileAtomically(draft, DumpJson(spec.ToJson()) + "\n"));
+  const int linked = link(draft.c_str(), path.c_str());
+  const int error = errno;
+  unlink(draft.c_str());
+  if (linked == 0) return true;
+  if (error == EEXIST) return false;
+  return absl::InternalError(
+      absl::StrCat("cannot create ", path, ": ", std::strerror(error)));
+}
+
 absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
   std::vector<int> values;
   for (absl::string_view item :
@@ -125,6 +180,44 @@ absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
   return values;
+}
+
+absl::StatusOr<std::vector<std::string>> ParsePlanningList(
+    std::string_view text) {
+  std::vector<std::string> rules;
+  for (absl::string_view item :
+       absl::StrSplit(absl::string_view(text.data(), text.size()), ',')) {
+    item = absl::StripAsciiWhitespace(item);
+    if (item.empty() || !std::all_of(item.begin(), item.end(), [](char c) {
+          return (c >= 'a' && c <= 'z') || c == '_';
+        })) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--planning must be a comma-separated list of rule names (fixed, "
+          "paper, kl, ...), got '",
+          std::string(text), "'"));
+    }
+    if (std::find(rules.begin(), rules.end(), item) == rules.end()) {
+      rules.emplace_back(item);
+    }
+  }
+  return rules;
+}
+
+absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
+  auto describe = [](const SweepSpec& spec) {
+    return absl::StrCat("--planning=", absl::StrJoin(spec.planning, ","),
+                        " --n_mcts=", absl::StrJoin(spec.n_mcts, ","),
+                        " --seeds=", spec.seeds);
+  };
+  if (stored.planning == current.planning && stored.n_mcts == current.n_mcts &&
+      stored.seeds == current.seeds) {
+    return absl::OkStatus();
+  }
+  return absl::FailedPreconditionError(absl::StrCat(
+      "this sweep directory's grid is ", describe(stored),
+      " but this command's is ", describe(current),
+      "; an index names a run of one fixed grid: give the grid sweep.json "
+      "holds"));
 }
 
 absl::Status CheckSameSettings(const SweepSpec& stored,

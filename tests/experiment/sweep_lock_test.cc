@@ -1,5 +1,6 @@
-// One SweepLock per sweep directory at a time, released when it is
-// destroyed, and never held by a child the holder started.
+// One whole-sweep SweepLock per sweep directory at a time, or any number of
+// one-run locks of different runs; released when destroyed, and never held
+// by a child the holder started.
 #include "experiment/sweep_lock.h"
 
 #include <unistd.h>
@@ -56,6 +57,33 @@ TEST(SweepLockTest, ReleasedWhenDestroyedEvenWhileItsChildrenRun) {
   absl::StatusOr<SweepLock> again = SweepLock::Acquire(dir);
   EXPECT_TRUE(again.ok()) << again.status();
   child->Stop(5.0);
+}
+
+TEST(SweepLockTest, RunsOfOneSweepShareItButNotARunOrAWholeSweep) {
+  const std::string dir = FreshDir("runs");
+  absl::StatusOr<SweepLock> first = SweepLock::AcquireRun(dir, "n8-s1");
+  ASSERT_TRUE(first.ok()) << first.status();
+  absl::StatusOr<SweepLock> other = SweepLock::AcquireRun(dir, "n8-s2");
+  EXPECT_TRUE(other.ok()) << other.status();
+  absl::StatusOr<SweepLock> same = SweepLock::AcquireRun(dir, "n8-s1");
+  ASSERT_FALSE(same.ok());
+  EXPECT_EQ(same.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(same.status().message(), HasSubstr("n8-s1"));
+  absl::StatusOr<SweepLock> whole = SweepLock::Acquire(dir);
+  ASSERT_FALSE(whole.ok());
+  EXPECT_THAT(whole.status().message(), HasSubstr("--only_index"));
+
+  // Once the runs are done the whole sweep may start, and then keeps runs
+  // out, naming itself.
+  *first = std::move(*other);  // releases n8-s1's lock
+  other = absl::UnknownError("moved");
+  first = absl::UnknownError("released");
+  absl::StatusOr<SweepLock> after = SweepLock::Acquire(dir);
+  ASSERT_TRUE(after.ok()) << after.status();
+  absl::StatusOr<SweepLock> run = SweepLock::AcquireRun(dir, "n8-s1");
+  ASSERT_FALSE(run.ok());
+  EXPECT_THAT(run.status().message(),
+              HasSubstr(absl::StrCat("pid ", getpid())));
 }
 
 TEST(SweepLockTest, AMissingDirectoryIsAnErrorNamingIt) {

@@ -1,7 +1,9 @@
 #include "experiment/sweep_spec.h"
 
+#include <filesystem>
 #include <string>
 
+#include "common/experiment_settings.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -81,10 +83,89 @@ TEST(SweepSpecTest, RunsShareTheBaseButNmctsAndSeed) {
   EXPECT_EQ(spec.settings.at("budget"), "20s");
   EXPECT_FALSE(spec.settings.contains("n_mcts"));
   EXPECT_FALSE(spec.settings.contains("seed"));
-  const ExperimentConfig run = SweepRun{8, 3}.ConfigFrom(base);
-  EXPECT_EQ(run.n_mcts, 8);
-  EXPECT_EQ(run.seed, 3u);
-  EXPECT_EQ(run.env, base.env);
+  absl::StatusOr<ExperimentConfig> run = SweepRun{8, 3}.ConfigFrom(base);
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_EQ(run->n_mcts, 8);
+  EXPECT_EQ(run->seed, 3u);
+  EXPECT_EQ(run->env, base.env);
+  EXPECT_EQ(ToFlagArgs(*run), ToFlagArgs(*SweepRun{8, 3, "fixed"}.ConfigFrom(
+                                  base)));
+}
+
+TEST(SweepSpecTest, TheGridOrderIsRulesThenNmctsThenSeeds) {
+  SweepSpec spec;
+  spec.n_mcts = {4, 8};
+  spec.seeds = 2;
+  spec.planning = {"fixed", "paper", "kl"};
+  std::vector<std::string> names;
+  for (const SweepRun& run : spec.Runs()) names.push_back(run.Name());
+  // The example of sweep_spec.h, which documents the order.
+  EXPECT_THAT(names, ElementsAre("n4-s1", "n4-s2", "n8-s1", "n8-s2",
+                                 "paper-s1", "paper-s2", "kl-n4-s1",
+                                 "kl-n4-s2", "kl-n8-s1", "kl-n8-s2"));
+  EXPECT_EQ(spec.Runs()[4].n_mcts, 0);  // paper sets its own budget
+  EXPECT_EQ(spec.Runs()[9].planning, "kl");
+}
+
+TEST(SweepSpecTest, AnOlderSweepJsonWithoutRulesIsFixedOnly) {
+  absl::StatusOr<Json> json =
+      ParseJson(R"({"n_mcts": [1, 8], "seeds": 2, "settings": {}})");
+  ASSERT_TRUE(json.ok());
+  absl::StatusOr<SweepSpec> spec = SweepSpec::FromJson(*json);
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  EXPECT_THAT(spec->planning, ElementsAre("fixed"));
+  EXPECT_EQ(spec->Runs()[0].Name(), "n1-s1");
+
+  SweepSpec rules = *spec;
+  rules.planning = {"fixed", "kl"};
+  absl::StatusOr<SweepSpec> back =
+      SweepSpec::FromJson(*ParseJson(DumpJson(rules.ToJson())));
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->planning, rules.planning);
+}
+
+TEST(ParsePlanningListTest, KeepsTheOrderAndRefusesBadNames) {
+  absl::StatusOr<std::vector<std::string>> rules =
+      ParsePlanningList("kl, fixed,kl,visit_cap");
+  ASSERT_TRUE(rules.ok()) << rules.status();
+  EXPECT_THAT(*rules, ElementsAre("kl", "fixed", "visit_cap"));
+  for (const char* bad : {"", "fixed,", "KL", "kl/../x", "a b"}) {
+    absl::StatusOr<std::vector<std::string>> parsed = ParsePlanningList(bad);
+    ASSERT_FALSE(parsed.ok()) << bad;
+    EXPECT_THAT(parsed.status().message(), HasSubstr("--planning")) << bad;
+  }
+}
+
+TEST(CheckSameGridTest, AnIndexNeedsTheSameGrid) {
+  SweepSpec stored{.n_mcts = {1, 8}, .seeds = 2};
+  SweepSpec current = stored;
+  EXPECT_TRUE(CheckSameGrid(stored, current).ok());
+  current.seeds = 3;
+  EXPECT_THAT(CheckSameGrid(stored, current).message(),
+              HasSubstr("--seeds=2"));
+  current = stored;
+  current.planning = {"fixed", "kl"};
+  EXPECT_THAT(CheckSameGrid(stored, current).message(),
+              HasSubstr("--planning=fixed,kl"));
+}
+
+TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
+  const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  SweepSpec first{.n_mcts = {2}, .seeds = 1};
+  SweepSpec second{.n_mcts = {4}, .seeds = 1};
+  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, first).value_or(false), true);
+  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, second).value_or(true), false);
+  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  EXPECT_THAT(stored->n_mcts, ElementsAre(2));
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry :
+       std::filesystem::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
 }
 
 // A sweep.json written before the settings were one table holds the flags'

@@ -1,0 +1,235 @@
+#include "experiment/sweep_manifests.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "common/file_util.h"
+#include "common/json.h"
+#include "common/status_macros.h"
+
+namespace ponder {
+namespace {
+
+// The image as deploy/kustomization.yaml names it; `kustomize edit set
+// image ponder=REGISTRY/ponder:TAG` in each directory points it elsewhere.
+constexpr char kKustomizationHead[] =
+    "apiVersion: kustomize.config.k8s.io/v1beta1\n"
+    "kind: Kustomization\n"
+    "images:\n"
+    "  - name: ponder\n"
+    "    newName: ponder\n"
+    "    newTag: 0.1.0\n";
+
+constexpr char kPodSecurity[] =
+    "      securityContext:\n"
+    "        runAsNonRoot: true\n"
+    "        runAsUser: 10001\n"
+    "        runAsGroup: 10001\n"
+    "        fsGroup: 10001\n";
+
+// A YAML flow list of quoted strings (JSON's quoting is YAML's).
+std::string YamlList(const std::vector<std::string>& items) {
+  std::vector<std::string> quoted;
+  for (const std::string& item : items) quoted.push_back(DumpJson(Json(item)));
+  return absl::StrCat("[", absl::StrJoin(quoted, ", "), "]");
+}
+
+std::string Labels(const char* component) {
+  return absl::StrCat("{app.kubernetes.io/name: ponder, ",
+                      "app.kubernetes.io/component: ", component, "}");
+}
+
+std::string SweepJobYaml(const SweepManifestOptions& options) {
+  const size_t runs = options.spec.Runs().size();
+  std::string args;
+  for (const std::string& arg :
+       IndexRunArgs(options.spec, options.sweep_dir)) {
+    absl::StrAppend(&args, "            - ", DumpJson(Json(arg)), "\n");
+  }
+  return absl::StrCat(
+      "# Written by `ponder sweep --emit=k8s`: the sweep of sweep.json, one\n"
+      "# pod per run (deploy/README.md, \"A sweep over Kubernetes\").\n"
+      "# Every pod mounts the claim at the sweep directory, so it must be\n"
+      "# ReadWriteMany (NFS, CephFS, a cloud file store).\n"
+      "apiVersion: v1\n"
+      "kind: PersistentVolumeClaim\n"
+      "metadata:\n"
+      "  name: sweep\n"
+      "  labels: ",
+      Labels("sweep"),
+      "\n"
+      "spec:\n"
+      "  accessModes: [ReadWriteMany]\n"
+      "  resources:\n"
+      "    requests:\n"
+      "      storage: 10Gi\n"
+      "---\n"
+      "apiVersion: batch/v1\n"
+      "kind: Job\n"
+      "metadata:\n"
+      "  name: sweep\n"
+      "  labels: ",
+      Labels("sweep"),
+      "\n"
+      "spec:\n"
+      "  # Index I runs run I of the grid order (ponder sweep --help).\n"
+      "  completionMode: Indexed\n"
+      "  completions: ",
+      runs, "\n  parallelism: ", options.parallelism,
+      "\n"
+      "  # A pod that failed (a crash, a lost node) is started again and\n"
+      "  # redoes its run from the start; about one retry per run in all.\n"
+      "  backoffLimit: ",
+      runs,
+      "\n"
+      "  template:\n"
+      "    metadata:\n"
+      "      labels: ",
+      Labels("sweep"),
+      "\n"
+      "    spec:\n"
+      "      restartPolicy: OnFailure\n"
+      "      # SIGTERM: the run stops cleanly; its retry redoes it.\n"
+      "      terminationGracePeriodSeconds: 60\n",
+      kPodSecurity,
+      "      containers:\n"
+      "        - name: run\n"
+      "          image: ponder\n"
+      "          args:\n",
+      args,
+      "          env:\n"
+      "            - name: JOB_COMPLETION_INDEX\n"
+      "              valueFrom:\n"
+      "                fieldRef:\n"
+      "                  fieldPath: metadata.annotations['batch.kubernetes.io/"
+      "job-completion-index']\n"
+      "          resources:\n",
+      absl::StrFormat("            requests: {cpu: \"%d\", memory: 1Gi}\n"
+                      "            limits: {cpu: \"%d\", memory: 2Gi}\n",
+                      options.cpus_per_run, options.cpus_per_run),
+      "          securityContext:\n"
+      "            allowPrivilegeEscalation: false\n"
+      "          volumeMounts:\n"
+      "            - {name: sweep, mountPath: ",
+      DumpJson(Json(options.sweep_dir)),
+      "}\n"
+      "      volumes:\n"
+      "        - name: sweep\n"
+      "          persistentVolumeClaim: {claimName: sweep}\n");
+}
+
+std::string AggregateJobYaml(const SweepManifestOptions& options) {
+  return absl::StrCat(
+      "# Written by `ponder sweep --emit=k8s`: once the Job `sweep` is\n"
+      "# complete, results.md and sweep.csv of its runs on the claim `sweep`;\n"
+      "# the pod stays up for `kubectl cp` (deploy/README.md).\n"
+      "apiVersion: batch/v1\n"
+      "kind: Job\n"
+      "metadata:\n"
+      "  name: sweep-aggregate\n"
+      "  labels: ",
+      Labels("sweep-aggregate"),
+      "\n"
+      "spec:\n"
+      "  parallelism: 1\n"
+      "  completions: 1\n"
+      "  # It names the runs that are missing and fails: not worth retrying.\n"
+      "  backoffLimit: 0\n"
+      "  template:\n"
+      "    metadata:\n"
+      "      labels: ",
+      Labels("sweep-aggregate"),
+      "\n"
+      "    spec:\n"
+      "      restartPolicy: Never\n"
+      "      terminationGracePeriodSeconds: 10\n",
+      kPodSecurity,
+      "      containers:\n"
+      "        - name: aggregate\n"
+      "          image: ponder\n"
+      "          # The image has no matplotlib: `ponder plot` the copy.\n"
+      "          args: ",
+      YamlList({"sweep", "--aggregate=" + options.sweep_dir, "--noplot"}),
+      "\n"
+      "          resources:\n"
+      "            requests: {cpu: 100m, memory: 256Mi}\n"
+      "            limits: {cpu: \"1\", memory: 1Gi}\n"
+      "          securityContext:\n"
+      "            allowPrivilegeEscalation: false\n"
+      "          volumeMounts:\n"
+      "            - {name: sweep, mountPath: ",
+      DumpJson(Json(options.sweep_dir)),
+      "}\n"
+      "        # Keeps the pod, and so the sweep directory, reachable by\n"
+      "        # `kubectl cp` after the aggregation.\n"
+      "        - name: results\n"
+      "          image: ponder\n"
+      "          command: [sh, -c, 'trap \"exit 0\" TERM; sleep infinity & "
+      "wait']\n"
+      "          resources:\n"
+      "            requests: {cpu: 10m, memory: 16Mi}\n"
+      "            limits: {cpu: 100m, memory: 64Mi}\n"
+      "          securityContext:\n"
+      "            allowPrivilegeEscalation: false\n"
+      "          volumeMounts:\n"
+      "            - {name: sweep, mountPath: ",
+      DumpJson(Json(options.sweep_dir)),
+      "}\n"
+      "      volumes:\n"
+      "        - name: sweep\n"
+      "          persistentVolumeClaim: {claimName: sweep}\n");
+}
+
+}  // namespace
+
+std::vector<std::string> IndexRunArgs(const SweepSpec& spec,
+                                      const std::string& sweep_dir) {
+  std::vector<std::string> args = {
+      "sweep",
+      "--only_index=env",
+      "--out=" + sweep_dir,
+      "--noplot",
+      absl::StrCat("--n_mcts=", absl::StrJoin(spec.n_mcts, ",")),
+      absl::StrCat("--seeds=", spec.seeds)};
+  // Only when it says more than the default: a binary without rules has no
+  // --planning flag.
+  if (spec.planning != std::vector<std::string>{kFixedPlanning}) {
+    args.push_back(
+        absl::StrCat("--planning=", absl::StrJoin(spec.planning, ",")));
+  }
+  for (std::string& arg : spec.SettingArgs()) args.push_back(std::move(arg));
+  return args;
+}
+
+absl::Status WriteSweepManifests(const std::string& dir,
+                                 const SweepManifestOptions& options) {
+  std::error_code error;
+  std::filesystem::create_directories(dir + "/aggregate", error);
+  if (error) {
+    return absl::InternalError(
+        absl::StrCat("cannot create ", dir, "/aggregate: ", error.message()));
+  }
+  const char* run_note =
+      "# `kubectl apply -k DIR`: the sweep's runs, one pod each "
+      "(deploy/README.md).\n";
+  const char* aggregate_note =
+      "# `kubectl apply -k DIR/aggregate` once the Job `sweep` is complete "
+      "(deploy/README.md).\n";
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(
+      dir + "/kustomization.yaml",
+      absl::StrCat(run_note, kKustomizationHead,
+                   "resources:\n  - sweep-job.yaml\n")));
+  PONDER_RETURN_IF_ERROR(
+      WriteFileAtomically(dir + "/sweep-job.yaml", SweepJobYaml(options)));
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(
+      dir + "/aggregate/kustomization.yaml",
+      absl::StrCat(aggregate_note, kKustomizationHead,
+                   "resources:\n  - aggregate-job.yaml\n")));
+  return WriteFileAtomically(dir + "/aggregate/aggregate-job.yaml",
+                             AggregateJobYaml(options));
+}
+
+}  // namespace ponder
