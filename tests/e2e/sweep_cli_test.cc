@@ -10,6 +10,8 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "common/file_util.h"
+#include "experiment/child_process.h"
+#include "experiment/sweep_lock.h"
 #include "experiment/sweep_report.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -74,6 +76,7 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
     absl::StatusOr<RunSummary> summary =
         ReadRunSummary(*sweep_ + "/" + cells[column("dir")]);
     ASSERT_TRUE(summary.ok()) << summary.status();
+    EXPECT_EQ(cells[column("planning")], "fixed");
     EXPECT_EQ(cells[column("n_mcts")], std::to_string(summary->n_mcts));
     EXPECT_EQ(cells[column("seed")], std::to_string(summary->seed));
     EXPECT_EQ(cells[column("episodes")], std::to_string(summary->episodes));
@@ -90,13 +93,13 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
   absl::StatusOr<std::string> results = ReadFile(*sweep_ + "/results.md");
   ASSERT_TRUE(results.ok());
   for (const auto& [n_mcts, values] : finals) {
-    const std::string prefix = "| " + std::to_string(n_mcts) + " | ";
+    const std::string prefix = "| fixed | " + std::to_string(n_mcts) + " | ";
     const size_t at = results->find(prefix);
     ASSERT_NE(at, std::string::npos) << n_mcts;
     const std::string row = results->substr(at, results->find('\n', at) - at);
     std::vector<std::string> cells = absl::StrSplit(row, '|');
-    // cells: "", n_mcts, runs, mean, s.e., ...
-    std::string mean_text(absl::StripAsciiWhitespace(cells[3]));
+    // cells: "", planning, n_mcts, runs, mean, s.e., traces / step, ...
+    std::string mean_text(absl::StripAsciiWhitespace(cells[4]));
     mean_text = mean_text.substr(mean_text.find_first_not_of('*'));
     double mean = 0, error = 0;
     ASSERT_TRUE(
@@ -109,7 +112,7 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
     EXPECT_NEAR(mean, expected.mean, kRounding) << row;
     if (expected.standard_error.has_value()) {
       ASSERT_TRUE(
-          absl::SimpleAtod(absl::StripAsciiWhitespace(cells[4]), &error))
+          absl::SimpleAtod(absl::StripAsciiWhitespace(cells[5]), &error))
           << row;
       EXPECT_NEAR(error, *expected.standard_error, kRounding) << row;
     }
@@ -249,6 +252,138 @@ TEST(SweepPresetTest, ThePresetsModeledBudgetGivesWayToAGivenKind) {
     EXPECT_EQ(BudgetKindName(summary->budget_kind), kind);
     EXPECT_DOUBLE_EQ(summary->budget_s, 1.0);  // 500 s x 0.002
   }
+}
+
+}  // namespace
+}  // namespace ponder
+
+namespace ponder {
+namespace {
+
+// A small sweep on the modeled clock, whose runs do not depend on the
+// machine or on which process made them.
+std::vector<std::string> ModeledSweepArgs(const std::string& out) {
+  return {"sweep",          "--env=cartpole",       "--n_mcts=1,4",
+          "--seeds=2",      "--budget=2s",          "--budget_kind=modeled",
+          "--schedule=sync", "--cost_profile=paper2019", "--noplot",
+          "--out=" + out};
+}
+
+// `ponder sweep ARGS` with JOB_COMPLETION_INDEX=index, as a pod of the
+// Indexed Job runs it.
+PonderResult RunIndex(std::vector<std::string> args, int index,
+                      const std::string& log_dir) {
+  args.insert(args.begin(), PONDER_BINARY);
+  args.insert(args.begin(), "JOB_COMPLETION_INDEX=" + std::to_string(index));
+  args.insert(args.begin(), "/usr/bin/env");
+  const std::string log =
+      log_dir + "/index-" + std::to_string(index) + ".log";
+  absl::StatusOr<ChildProcess> child =
+      ChildProcess::Spawn({.argv = args, .log_path = log, .name = "index"});
+  EXPECT_TRUE(child.ok()) << child.status();
+  if (!child.ok()) return {};
+  PonderResult result;
+  result.exit_code = *child->WaitFor(600.0);
+  result.output = ReadFile(log).value_or("");
+  return result;
+}
+
+TEST(SweepFanOutTest, EveryIndexAsItsOwnProcessAggregatesToTheSameSweep) {
+  const std::string dir = FreshDir("sweep_fan_out");
+  const std::string whole = dir + "/whole";
+  const std::string fanned = dir + "/fanned";
+  PonderResult one = RunPonder(ModeledSweepArgs(whole), dir);
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+
+  std::vector<std::string> index_args = ModeledSweepArgs(fanned);
+  index_args.push_back("--only_index=env");
+  // Two indexes at a time in one directory, as pods share a volume.
+  const std::vector<std::string> names = {"n1-s1", "n1-s2", "n4-s1", "n4-s2"};
+  for (int index = 0; index < 4; index += 2) {
+    std::vector<ChildProcess> pair;
+    for (int i = index; i < index + 2; ++i) {
+      std::vector<std::string> argv = {"/usr/bin/env",
+                                       "JOB_COMPLETION_INDEX=" +
+                                           std::to_string(i),
+                                       PONDER_BINARY};
+      argv.insert(argv.end(), index_args.begin(), index_args.end());
+      absl::StatusOr<ChildProcess> child = ChildProcess::Spawn(
+          {.argv = argv,
+           .log_path = dir + "/index-" + std::to_string(i) + ".log",
+           .name = "index"});
+      ASSERT_TRUE(child.ok()) << child.status();
+      pair.push_back(*std::move(child));
+    }
+    for (int i = 0; i < 2; ++i) {
+      const std::string log = pair[i].log_path();
+      EXPECT_EQ(*pair[i].WaitFor(600.0), 0) << ReadFile(log).value_or("");
+      EXPECT_THAT(ReadFile(log).value_or(""), HasSubstr(names[index + i]));
+    }
+  }
+  // Each index did its run alone and wrote no tables.
+  for (const std::string& name : names) {
+    EXPECT_TRUE(RunFinished(fanned + "/runs/" + name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(fanned + "/sweep.csv"));
+
+  PonderResult aggregate =
+      RunPonder({"sweep", "--aggregate=" + fanned, "--noplot"}, dir);
+  ASSERT_EQ(aggregate.exit_code, 0) << aggregate.output;
+  absl::StatusOr<std::string> whole_csv = ReadFile(whole + "/sweep.csv");
+  absl::StatusOr<std::string> fanned_csv = ReadFile(fanned + "/sweep.csv");
+  ASSERT_TRUE(whole_csv.ok() && fanned_csv.ok());
+  EXPECT_EQ(*fanned_csv, *whole_csv);
+  EXPECT_THAT(ReadFile(fanned + "/results.md").value_or(""),
+              HasSubstr("Aggregated by `ponder sweep --aggregate`"));
+
+  // A finished index is not redone; an index beyond the grid is refused.
+  const auto kept = SummaryTime(fanned, "n4-s1");
+  PonderResult again = RunIndex(index_args, 2, dir);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("1 already finished, 0 to run"));
+  EXPECT_EQ(SummaryTime(fanned, "n4-s1"), kept);
+  PonderResult beyond = RunIndex(index_args, 4, dir);
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_THAT(beyond.output, HasSubstr("0..3"));
+
+  // Another grid in the same directory would give indexes other meanings.
+  std::vector<std::string> other = index_args;
+  other[2] = "--n_mcts=1,4,8";
+  PonderResult regrid = RunIndex(other, 0, dir);
+  EXPECT_EQ(regrid.exit_code, 2);
+  EXPECT_THAT(regrid.output, HasSubstr("--n_mcts=1,4 --seeds=2"));
+
+  // A missing run: named, non-zero, nothing written; --allow_missing
+  // aggregates the rest.
+  fs::remove_all(fanned + "/runs/n1-s2");
+  fs::remove(fanned + "/sweep.csv");
+  PonderResult missing =
+      RunPonder({"sweep", "--aggregate=" + fanned, "--noplot"}, dir);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.output, HasSubstr("1 n1-s2"));
+  EXPECT_FALSE(fs::exists(fanned + "/sweep.csv"));
+  PonderResult allowed = RunPonder(
+      {"sweep", "--aggregate=" + fanned, "--allow_missing", "--noplot"}, dir);
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_THAT(allowed.output, HasSubstr("1 n1-s2"));
+  std::vector<std::string> rows = absl::StrSplit(
+      ReadFile(fanned + "/sweep.csv").value_or(""), '\n', absl::SkipEmpty());
+  EXPECT_EQ(rows.size(), 4u);  // header + 3 runs
+}
+
+// A whole sweep and single indexes exclude each other in one directory.
+TEST(SweepFanOutTest, AnIndexRefusesADirectoryAWholeSweepHolds) {
+  const std::string dir = FreshDir("sweep_index_lock");
+  const std::string sweep = dir + "/sweep";
+  fs::create_directories(sweep);
+  absl::StatusOr<SweepLock> whole = SweepLock::Acquire(sweep);
+  ASSERT_TRUE(whole.ok()) << whole.status();
+  std::vector<std::string> args = ModeledSweepArgs(sweep);
+  args.push_back("--only_index=0");
+  PonderResult refused = RunPonder(args, dir);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output, HasSubstr("a whole `ponder sweep` works in"));
+  EXPECT_FALSE(fs::exists(sweep + "/runs"));
 }
 
 }  // namespace
