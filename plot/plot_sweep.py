@@ -5,7 +5,10 @@ Reads DIR/sweep.csv, every run's episodes.csv and, for RaceCar, the entropy
 grids `ponder plot` computed from the runs' checkpoints
 (DIR/figures/data/entropy_index.csv). Writes PNG and SVG into DIR/figures/:
   learning_curves  return vs time into the budget, mean over seeds +- s.e.
-  tradeoff         final performance vs n_mcts (log2 axis), +- s.e.
+  tradeoff         final performance vs n_mcts (log2 axis), +- s.e., of
+                   the fixed runs, with each adaptive planning rule as a
+                   marked point at its realised mean traces per step
+
   time_split       stacked plan/act/learn/messaging/waiting per n_mcts
   policy_entropy   RaceCar: policy entropy over the ball's (x, y) at
                    several checkpoints (only when the grids exist), with
@@ -77,11 +80,31 @@ def save(figure, out_dir, name, written):
     plt.close(figure)
 
 
+def planning(row):
+    return row.get("planning", "fixed")
+
+
 def by_budget(rows):
     groups = {}
     for row in rows:
-        groups.setdefault(int(row["n_mcts"]), []).append(row)
+        if planning(row) == "fixed":
+            groups.setdefault(int(row["n_mcts"]), []).append(row)
     return dict(sorted(groups.items()))
+
+
+def by_rule(rows):
+    """{(rule, n_mcts or None): rows} of the adaptive rules, in file order."""
+    groups = {}
+    for row in rows:
+        if planning(row) != "fixed":
+            n = int(row["n_mcts"]) if row["n_mcts"] else None
+            groups.setdefault((planning(row), n), []).append(row)
+    return groups
+
+
+def finals_of(rows):
+    return [float(r["final_performance"]) for r in rows
+            if r["final_performance"] != ""]
 
 
 def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
@@ -118,12 +141,11 @@ def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
     save(figure, out_dir, "learning_curves", written)
 
 
-def tradeoff(groups, env, budget, kind, out_dir, written):
+def tradeoff(groups, rules, env, budget, kind, out_dir, written):
     figure, axes = plt.subplots(figsize=(6.5, 4.5))
     xs, means, errors = [], [], []
     for n_mcts, rows in groups.items():
-        finals = [float(r["final_performance"]) for r in rows
-                  if r["final_performance"] != ""]
+        finals = finals_of(rows)
         m, e = mean_and_error(finals)
         xs.append(n_mcts)
         means.append(m)
@@ -132,15 +154,35 @@ def tradeoff(groups, env, budget, kind, out_dir, written):
                      alpha=0.6, zorder=2,
                      label="single seed" if n_mcts == xs[0] else None)
     axes.errorbar(xs, means, yerr=errors, marker="o", capsize=4, zorder=3,
-                  label="mean over seeds +- s.e.")
+                  label="fixed n_mcts: mean over seeds +- s.e.")
     finite = [(m, x) for m, x in zip(means, xs) if not math.isnan(m)]
     if finite:
         best_mean, best_x = max(finite)
         axes.scatter([best_x], [best_mean], marker="*", s=220, color="red",
                      zorder=4, label="best: n_mcts = %d" % best_x)
+    # Each adaptive rule at the traces per step it realised, one colour and
+    # marker per rule.
+    markers = "sD^vP"
+    cmap = plt.get_cmap("tab10")
+    names = list(dict.fromkeys(rule for rule, _ in rules))
+    labelled = set()
+    for (rule, n_mcts), rows in rules.items():
+        m, e = mean_and_error(finals_of(rows))
+        traces, _ = mean_and_error([float(r["traces_per_step"]) for r in rows
+                                    if r.get("traces_per_step", "") != ""])
+        if math.isnan(m) or math.isnan(traces):
+            continue
+        i = names.index(rule)
+        label = None if rule in labelled else rule
+        labelled.add(rule)
+        axes.errorbar([traces], [m], yerr=[0.0 if math.isnan(e) else e],
+                      marker=markers[i % len(markers)], markersize=8,
+                      linestyle="none", capsize=4, color=cmap(1 + i % 9),
+                      zorder=5, label=label)
     axes.set_xscale("log", base=2)
-    axes.set_xticks(xs)
-    axes.set_xticklabels([str(x) for x in xs])
+    if xs:
+        axes.set_xticks(xs)
+        axes.set_xticklabels([str(x) for x in xs])
     axes.set_title("%s: final performance vs planning budget (%g s %s)"
                    % (env, budget, kind))
     axes.set_xlabel("traces per real step, n_mcts (log2 scale)")
@@ -271,9 +313,13 @@ def main():
     budget = float(rows[0]["budget_s"])
     groups = by_budget(rows)
     written = []
-    learning_curves(sweep_dir, groups, summary_env, kind, out_dir, written)
-    tradeoff(groups, summary_env, budget, kind, out_dir, written)
-    time_split(groups, summary_env, kind, out_dir, written)
+    if groups:
+        learning_curves(sweep_dir, groups, summary_env, kind, out_dir,
+                        written)
+    tradeoff(groups, by_rule(rows), summary_env, budget, kind, out_dir,
+             written)
+    if groups:
+        time_split(groups, summary_env, kind, out_dir, written)
     policy_entropy(sweep_dir, summary_env, out_dir, written)
     for path in written:
         print(path)

@@ -1,0 +1,329 @@
+"""Figures of a Ponder sweep: `ponder plot DIR` runs this (embedded in the
+binary) as `/usr/bin/python3 DIR/figures/plot_sweep.py DIR`.
+
+Reads DIR/sweep.csv, every run's episodes.csv and, for RaceCar, the entropy
+grids `ponder plot` computed from the runs' checkpoints
+(DIR/figures/data/entropy_index.csv). Writes PNG and SVG into DIR/figures/:
+  learning_curves  return vs time into the budget, mean over seeds +- s.e.
+  tradeoff         final performance vs n_mcts (log2 axis), +- s.e., of
+                   the fixed runs, with each adaptive planning rule as a
+                   marked point at its realised mean traces per step
+
+  time_split       stacked plan/act/learn/messaging/waiting per n_mcts
+  policy_entropy   RaceCar: policy entropy over the ball's (x, y) at
+                   several checkpoints (only when the grids exist), with
+                   the states visited (the replay buffer at each checkpoint)
+Exits 3 if matplotlib is missing, 2 on unusable input.
+"""
+import csv
+import math
+import os
+import sys
+
+import run_files
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.stderr.write("plot_sweep.py: matplotlib is not installed for "
+                     + sys.executable + " (Debian: apt-get install "
+                     "python3-matplotlib)\n")
+    sys.exit(3)
+
+CATEGORIES = ["plan", "act", "learn", "messaging", "waiting"]
+CURVE_POINTS = 80
+
+
+def fail(message):
+    sys.stderr.write("plot_sweep.py: " + message + "\n")
+    sys.exit(2)
+
+
+def read_csv(path):
+    try:
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+    except OSError as e:
+        fail("cannot read %s: %s" % (path, e))
+
+
+def mean_and_error(values):
+    values = [v for v in values if v is not None and not math.isnan(v)]
+    if not values:
+        return float("nan"), float("nan")
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, float("nan")
+    variance = sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+    return mean, math.sqrt(variance / len(values))
+
+
+def smoothed_curve(episodes, budget, grid):
+    """Mean return of the episodes finished in the trailing window before
+    each grid time (a tenth of the budget); NaN where none finished."""
+    window = budget / 10.0
+    curve = []
+    for t in grid:
+        inside = [r for (s, r) in episodes if t - window < s <= t]
+        curve.append(sum(inside) / len(inside) if inside else float("nan"))
+    return curve
+
+
+def save(figure, out_dir, name, written):
+    figure.tight_layout()
+    for extension in ("png", "svg"):
+        path = os.path.join(out_dir, name + "." + extension)
+        figure.savefig(path, dpi=110)
+        written.append(path)
+    plt.close(figure)
+
+
+def planning(row):
+    return row.get("planning", "fixed")
+
+
+def by_budget(rows):
+    groups = {}
+    for row in rows:
+        if planning(row) == "fixed":
+            groups.setdefault(int(row["n_mcts"]), []).append(row)
+    return dict(sorted(groups.items()))
+
+
+def by_rule(rows):
+    """{(rule, n_mcts or None): rows} of the adaptive rules, in file order."""
+    groups = {}
+    for row in rows:
+        if planning(row) != "fixed":
+            n = int(row["n_mcts"]) if row["n_mcts"] else None
+            groups.setdefault((planning(row), n), []).append(row)
+    return groups
+
+
+def finals_of(rows):
+    return [float(r["final_performance"]) for r in rows
+            if r["final_performance"] != ""]
+
+
+def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
+    budget = max(float(r["budget_s"]) for g in groups.values() for r in g)
+    grid = [budget * (i + 1) / CURVE_POINTS for i in range(CURVE_POINTS)]
+    figure, axes = plt.subplots(figsize=(7.5, 4.5))
+    cmap = plt.get_cmap("viridis")
+    for i, (n_mcts, rows) in enumerate(groups.items()):
+        curves = []
+        for row in rows:
+            episodes = run_files.read_episodes(
+                os.path.join(sweep_dir, row["dir"]))
+            points = [(float(e["time_s"]), float(e["return"]))
+                      for e in episodes]
+            curves.append(smoothed_curve(points, budget, grid))
+        means, errors = [], []
+        for j in range(len(grid)):
+            m, e = mean_and_error([c[j] for c in curves])
+            means.append(m)
+            errors.append(0.0 if math.isnan(e) else e)
+        c = cmap(i / max(1, len(groups) - 1))
+        axes.plot(grid, means, color=c, label="n_mcts = %d (%d seeds)"
+                  % (n_mcts, len(rows)))
+        axes.fill_between(grid, [m - e for m, e in zip(means, errors)],
+                          [m + e for m, e in zip(means, errors)], color=c,
+                          alpha=0.2, linewidth=0)
+    axes.set_title("%s: learning curves (mean over seeds, shaded +- s.e.)"
+                   % env)
+    axes.set_xlabel("time into the budget (s, %s clock)" % kind)
+    axes.set_ylabel("episode return (mean over the last %.3g s)"
+                    % (budget / 10))
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize="small")
+    save(figure, out_dir, "learning_curves", written)
+
+
+def tradeoff(groups, rules, env, budget, kind, out_dir, written):
+    figure, axes = plt.subplots(figsize=(6.5, 4.5))
+    xs, means, errors = [], [], []
+    for n_mcts, rows in groups.items():
+        finals = finals_of(rows)
+        m, e = mean_and_error(finals)
+        xs.append(n_mcts)
+        means.append(m)
+        errors.append(0.0 if math.isnan(e) else e)
+        axes.scatter([n_mcts] * len(finals), finals, color="grey", s=12,
+                     alpha=0.6, zorder=2,
+                     label="single seed" if n_mcts == xs[0] else None)
+    axes.errorbar(xs, means, yerr=errors, marker="o", capsize=4, zorder=3,
+                  label="fixed n_mcts: mean over seeds +- s.e.")
+    finite = [(m, x) for m, x in zip(means, xs) if not math.isnan(m)]
+    if finite:
+        best_mean, best_x = max(finite)
+        axes.scatter([best_x], [best_mean], marker="*", s=220, color="red",
+                     zorder=4, label="best: n_mcts = %d" % best_x)
+    # Each adaptive rule at the traces per step it realised, one colour and
+    # marker per rule.
+    markers = "sD^vP"
+    cmap = plt.get_cmap("tab10")
+    names = list(dict.fromkeys(rule for rule, _ in rules))
+    labelled = set()
+    for (rule, n_mcts), rows in rules.items():
+        m, e = mean_and_error(finals_of(rows))
+        traces, _ = mean_and_error([float(r["traces_per_step"]) for r in rows
+                                    if r.get("traces_per_step", "") != ""])
+        if math.isnan(m) or math.isnan(traces):
+            continue
+        i = names.index(rule)
+        label = None if rule in labelled else rule
+        labelled.add(rule)
+        axes.errorbar([traces], [m], yerr=[0.0 if math.isnan(e) else e],
+                      marker=markers[i % len(markers)], markersize=8,
+                      linestyle="none", capsize=4, color=cmap(1 + i % 9),
+                      zorder=5, label=label)
+    axes.set_xscale("log", base=2)
+    if xs:
+        axes.set_xticks(xs)
+        axes.set_xticklabels([str(x) for x in xs])
+    axes.set_title("%s: final performance vs planning budget (%g s %s)"
+                   % (env, budget, kind))
+    axes.set_xlabel("traces per real step, n_mcts (log2 scale)")
+    axes.set_ylabel("final performance (mean return, last 15% of budget)")
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize="small")
+    save(figure, out_dir, "tradeoff", written)
+
+
+def time_split(groups, env, kind, out_dir, written):
+    figure, axes = plt.subplots(figsize=(7, 4.5))
+    labels = [str(n) for n in groups]
+    bottoms = [0.0] * len(groups)
+    cmap = plt.get_cmap("tab10")
+    for k, category in enumerate(CATEGORIES):
+        heights = []
+        for rows in groups.values():
+            heights.append(sum(float(r[category + "_s"]) for r in rows)
+                           / len(rows))
+        axes.bar(labels, heights, bottom=bottoms, color=cmap(k),
+                 label=category)
+        bottoms = [b + h for b, h in zip(bottoms, heights)]
+    axes.set_title("%s: where the time went (mean per run)" % env)
+    axes.set_xlabel("traces per real step, n_mcts")
+    axes.set_ylabel("seconds, summed over processes (%s clock)" % kind)
+    axes.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1, 1))
+    save(figure, out_dir, "time_split", written)
+
+
+def read_grid(path):
+    rows = read_csv(path)
+    xs = sorted({float(r["x"]) for r in rows})
+    ys = sorted({float(r["y"]) for r in rows})
+    values = [[float("nan")] * len(xs) for _ in ys]
+    xi = {x: i for i, x in enumerate(xs)}
+    yi = {y: i for i, y in enumerate(ys)}
+    for r in rows:
+        values[yi[float(r["y"])]][xi[float(r["x"])]] = float(r["entropy"])
+    return xs, ys, values
+
+
+def policy_entropy(sweep_dir, env, out_dir, written):
+    index_path = os.path.join(out_dir, "data", "entropy_index.csv")
+    if not os.path.exists(index_path):
+        return
+    index = read_csv(index_path)
+    if not index:
+        return
+    budgets = sorted({int(r["n_mcts"]) for r in index})
+    times = {n: sorted({float(r["time_s"]) for r in index
+                        if int(r["n_mcts"]) == n}) for n in budgets}
+    columns = max(len(t) for t in times.values())
+    figure, grid_axes = plt.subplots(
+        len(budgets), columns, figsize=(2.6 * columns + 1.6,
+                                        2.5 * len(budgets) + 0.6),
+        squeeze=False, constrained_layout=True)
+    max_entropy = max(float(r["max_entropy"]) for r in index)
+    image = None
+    for row_i, n_mcts in enumerate(budgets):
+        for col in range(columns):
+            axes = grid_axes[row_i][col]
+            if col >= len(times[n_mcts]):
+                axes.axis("off")
+                continue
+            t = times[n_mcts][col]
+            entry = [r for r in index if int(r["n_mcts"]) == n_mcts
+                     and float(r["time_s"]) == t][0]
+            xs, ys, values = read_grid(os.path.join(out_dir, "data",
+                                                    entry["file"]))
+            image = axes.imshow(values, origin="lower", aspect="equal",
+                                extent=(xs[0], xs[-1], ys[0], ys[-1]),
+                                vmin=0, vmax=max_entropy, cmap="magma")
+            if entry.get("states"):
+                states = read_csv(os.path.join(out_dir, "data",
+                                               entry["states"]))
+                step = max(1, len(states) // 1500)
+                axes.scatter([float(r["o0"]) for r in states[::step]],
+                             [float(r["o1"]) for r in states[::step]],
+                             s=3, color="tab:blue", alpha=0.5, linewidths=0,
+                             label="states visited (replay buffer)")
+                axes.set_xlim(xs[0], xs[-1])
+                axes.set_ylim(ys[0], ys[-1])
+            axes.plot([0], [0], marker=">", color="cyan", markersize=7,
+                      linestyle="none", label="car (facing +x)")
+            axes.set_title("n_mcts=%d seed %s, t=%.0f s"
+                           % (n_mcts, entry["seed"], t), fontsize="small")
+            # Outer axes only: every panel shares the same extent.
+            if row_i == len(budgets) - 1:
+                axes.set_xlabel("ball x in car frame (m, forward)",
+                                fontsize="small")
+            if col == 0:
+                axes.set_ylabel("ball y in car frame (m, left)",
+                                fontsize="small")
+            if row_i == 0 and col == 0:
+                axes.legend(fontsize="x-small", loc="lower left")
+    figure.suptitle("%s: policy entropy over the observation space "
+                    "(t: time into the budget)" % env)
+    if image is not None:
+        figure.colorbar(image, ax=grid_axes, shrink=0.6,
+                        label="policy entropy (nats; max ln 9 = %.2f)"
+                        % max_entropy)
+    for extension in ("png", "svg"):
+        path = os.path.join(out_dir, "policy_entropy." + extension)
+        figure.savefig(path, dpi=100)
+        written.append(path)
+    plt.close(figure)
+
+
+def read_env(sweep_dir, row):
+    try:
+        summary = run_files.read_summary(os.path.join(sweep_dir, row["dir"]))
+        return summary.get("env", "?").split(":")[0]
+    except (OSError, ValueError):
+        return "?"
+
+
+def main():
+    if len(sys.argv) != 2:
+        fail("usage: plot_sweep.py SWEEP_DIR")
+    sweep_dir = sys.argv[1]
+    rows = read_csv(os.path.join(sweep_dir, "sweep.csv"))
+    if not rows:
+        fail("%s/sweep.csv has no finished runs to plot" % sweep_dir)
+    out_dir = os.path.join(sweep_dir, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    summary_env = read_env(sweep_dir, rows[0])
+    kind = rows[0]["budget_kind"]
+    budget = float(rows[0]["budget_s"])
+    groups = by_budget(rows)
+    written = []
+    if groups:
+        learning_curves(sweep_dir, groups, summary_env, kind, out_dir,
+                        written)
+    tradeoff(groups, by_rule(rows), summary_env, budget, kind, out_dir,
+             written)
+    if groups:
+        time_split(groups, summary_env, kind, out_dir, written)
+    policy_entropy(sweep_dir, summary_env, out_dir, written)
+    for path in written:
+        print(path)
+
+
+if __name__ == "__main__":
+    main()
