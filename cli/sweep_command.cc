@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -145,13 +145,13 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
                           ParsePlanningList(rules));
   // Every rule checked now, not when its first run starts.
   for (const std::string& rule : planning) {
-    PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
-                            (SweepRun{n_mcts.front(), 1, rule}.ConfigFrom(base)));
+    PONDER_ASSIGN_OR_RETURN(
+        ExperimentConfig config,
+        (SweepRun{n_mcts.front(), 1, rule}.ConfigFrom(base)));
     PONDER_RETURN_IF_ERROR(config.Validate());
   }
   return ValidatedSweep{
-      SweepSpecFor(base, std::move(n_mcts), seeds, std::move(planning)),
-      base};
+      SweepSpecFor(base, std::move(n_mcts), seeds, std::move(planning)), base};
 }
 
 // --parallel as a number of runs at a time.
@@ -270,7 +270,8 @@ absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
                                         const SweepSpec& spec,
                                         const SweepRun& run) {
   PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
-  PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::AcquireRun(dir, run.Name()));
+  PONDER_ASSIGN_OR_RETURN(SweepLock lock,
+                          SweepLock::AcquireRun(dir, run.Name()));
   PONDER_ASSIGN_OR_RETURN(bool written, WriteSweepSpecIfAbsent(dir, spec));
   if (!written) {
     PONDER_ASSIGN_OR_RETURN(SweepSpec stored, ReadSweepSpec(dir));
@@ -296,7 +297,6 @@ absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
   return WriteResultsMarkdown(dir + "/results.md", spec,
                               AggregateByBudget(runs), runs, notes);
 }
-
 
 int Fail(const absl::Status& status, int code) {
   std::fprintf(stderr, "ponder sweep: %s\n",
@@ -373,16 +373,15 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
   if (const std::string text = absl::GetFlag(FLAGS_parallel); text != "auto") {
     if (!absl::SimpleAtoi(text, &options.parallelism) ||
         options.parallelism < 1) {
-      return Fail(absl::InvalidArgumentError(absl::StrCat(
-                      "--parallel must be auto or an integer >= 1, got '",
-                      text, "'")),
-                  2);
+      return Fail(
+          absl::InvalidArgumentError(absl::StrCat(
+              "--parallel must be auto or an integer >= 1, got '", text, "'")),
+          2);
     }
   }
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep.spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
-  if (absl::Status written = WriteSweepManifests(dir, options);
-      !written.ok()) {
+  if (absl::Status written = WriteSweepManifests(dir, options); !written.ok()) {
     return Fail(written, 1);
   }
   std::printf(
@@ -457,10 +456,10 @@ int SweepMain(const std::vector<char*>& args) {
   const std::string only_index = absl::GetFlag(FLAGS_only_index);
   if (!emit.empty()) {
     if (emit != "k8s") {
-      return Fail(absl::InvalidArgumentError(absl::StrCat(
-                      "--emit must be k8s (Kubernetes manifests), got '", emit,
-                      "'")),
-                  2);
+      return Fail(
+          absl::InvalidArgumentError(absl::StrCat(
+              "--emit must be k8s (Kubernetes manifests), got '", emit, "'")),
+          2);
     }
     if (!only_index.empty()) {
       return Fail(absl::InvalidArgumentError(
@@ -524,9 +523,10 @@ int SweepMain(const std::vector<char*>& args) {
 
 extern const Subcommand kSweepCommand = {
     .name = "sweep",
-    .summary = "run a (planning x n_mcts x seeds) grid of experiments and "
-               "aggregate it; or one run of it, its Kubernetes Job, or only "
-               "its tables",
+    .summary =
+        "run a (planning x n_mcts x seeds) grid of experiments and "
+        "aggregate it; or one run of it, its Kubernetes Job, or only "
+        "its tables",
     .flags = SweepFlagNames(),
     .run = SweepMain,
 };

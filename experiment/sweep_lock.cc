@@ -54,14 +54,13 @@ absl::StatusOr<SweepLock> SweepLock::Acquire(const std::string& dir) {
     // Shared holders are runs of single indexes; they leave the pid alone.
     if (absl::StatusOr<int> shared = LockFile(path, LOCK_SH); shared.ok()) {
       close(*shared);
-      return absl::FailedPreconditionError(absl::StrCat(
-          "`ponder sweep --only_index` processes work in ", dir,
-          " (they hold ", path, " shared); wait for them to end"));
+      return absl::FailedPreconditionError(
+          absl::StrCat("`ponder sweep --only_index` processes work in ", dir,
+                       " (they hold ", path, " shared); wait for them to end"));
     }
-    return absl::FailedPreconditionError(
-        absl::StrCat("another `ponder sweep` works in ", dir, " (",
-                     Holder(path), " holds ", path,
-                     "); wait for it to end or stop it"));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "another `ponder sweep` works in ", dir, " (", Holder(path), " holds ",
+        path, "); wait for it to end or stop it"));
   }
   if (!fd.ok()) return fd.status();
   const std::string pid = absl::StrCat(getpid(), "\n");
@@ -80,10 +79,9 @@ absl::StatusOr<SweepLock> SweepLock::AcquireRun(const std::string& dir,
   const std::string sweep_path = absl::StrCat(dir, "/", kSweepLockFile);
   absl::StatusOr<int> shared = LockFile(sweep_path, LOCK_SH);
   if (absl::IsUnavailable(shared.status())) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("a whole `ponder sweep` works in ", dir, " (",
-                     Holder(sweep_path), " holds ", sweep_path,
-                     "); wait for it to end or stop it"));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "a whole `ponder sweep` works in ", dir, " (", Holder(sweep_path),
+        " holds ", sweep_path, "); wait for it to end or stop it"));
   }
   if (!shared.ok()) return shared.status();
   SweepLock lock({*shared});

@@ -45,8 +45,7 @@ std::string Labels(const char* component) {
 std::string SweepJobYaml(const SweepManifestOptions& options) {
   const size_t runs = options.spec.Runs().size();
   std::string args;
-  for (const std::string& arg :
-       IndexRunArgs(options.spec, options.sweep_dir)) {
+  for (const std::string& arg : IndexRunArgs(options.spec, options.sweep_dir)) {
     absl::StrAppend(&args, "            - ", DumpJson(Json(arg)), "\n");
   }
   return absl::StrCat(
@@ -218,10 +217,10 @@ absl::Status WriteSweepManifests(const std::string& dir,
   const char* aggregate_note =
       "# `kubectl apply -k DIR/aggregate` once the Job `sweep` is complete "
       "(deploy/README.md).\n";
-  PONDER_RETURN_IF_ERROR(WriteFileAtomically(
-      dir + "/kustomization.yaml",
-      absl::StrCat(run_note, kKustomizationHead,
-                   "resources:\n  - sweep-job.yaml\n")));
+  PONDER_RETURN_IF_ERROR(
+      WriteFileAtomically(dir + "/kustomization.yaml",
+                          absl::StrCat(run_note, kKustomizationHead,
+                                       "resources:\n  - sweep-job.yaml\n")));
   PONDER_RETURN_IF_ERROR(
       WriteFileAtomically(dir + "/sweep-job.yaml", SweepJobYaml(options)));
   PONDER_RETURN_IF_ERROR(WriteFileAtomically(

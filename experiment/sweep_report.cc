@@ -91,8 +91,7 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     record.dir = dir;
     PONDER_ASSIGN_OR_RETURN(record.summary, ReadRunSummary(path));
     PONDER_ASSIGN_OR_RETURN(record.traces_per_step, ReadTracesPerStep(path));
-    if (!record.traces_per_step.has_value() &&
-        run.planning == kFixedPlanning) {
+    if (!record.traces_per_step.has_value() && run.planning == kFixedPlanning) {
       record.traces_per_step = run.n_mcts;
     }
     PONDER_ASSIGN_OR_RETURN(BudgetReport budget, ReadBudgetReport(path));
@@ -276,14 +275,13 @@ absl::Status WriteResultsMarkdown(const std::string& path,
     if (row.mean_final.has_value() && row.fixed_at_same_traces.has_value()) {
       difference = *row.mean_final - *row.fixed_at_same_traces;
     }
-    absl::StrAppend(
-        &text, "| ", RowLabel(row), " | ", runs_text, " | ", mean, " | ",
-        Optional(row.standard_error, "%.2f"), " | ",
-        Optional(row.mean_traces_per_step, "%.1f"), " | ",
-        Optional(row.fixed_at_same_traces, "%.2f"), " | ",
-        Optional(difference, "%+.2f"), " | ",
-        absl::StrFormat("%.1f", row.mean_episodes), " | ",
-        absl::StrFormat("%.0f", row.mean_real_steps), " |\n");
+    absl::StrAppend(&text, "| ", RowLabel(row), " | ", runs_text, " | ", mean,
+                    " | ", Optional(row.standard_error, "%.2f"), " | ",
+                    Optional(row.mean_traces_per_step, "%.1f"), " | ",
+                    Optional(row.fixed_at_same_traces, "%.2f"), " | ",
+                    Optional(difference, "%+.2f"), " | ",
+                    absl::StrFormat("%.1f", row.mean_episodes), " | ",
+                    absl::StrFormat("%.0f", row.mean_real_steps), " |\n");
   }
   absl::StrAppend(
       &text,
@@ -319,14 +317,13 @@ absl::Status WriteResultsMarkdown(const std::string& path,
                   "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const RunRecord& r : runs) {
     std::string final_text = Optional(r.summary.final_performance, "%.2f");
-    absl::StrAppend(&text, "| ", r.dir, " | ", r.run.planning, " | ",
-                    NmctsText(r.run), " | ", r.run.seed, " | ",
-                    final_text.empty() ? "n/a" : final_text, " | ",
-                    r.summary.episodes, " | ", r.summary.real_steps, " | ",
-                    r.summary.traces, " | ",
-                    Optional(r.traces_per_step, "%.1f"), " | ",
-                    r.summary.updates, " | ",
-                    absl::StrFormat("%.3f", r.summary.overshoot_s), " |\n");
+    absl::StrAppend(
+        &text, "| ", r.dir, " | ", r.run.planning, " | ", NmctsText(r.run),
+        " | ", r.run.seed, " | ", final_text.empty() ? "n/a" : final_text,
+        " | ", r.summary.episodes, " | ", r.summary.real_steps, " | ",
+        r.summary.traces, " | ", Optional(r.traces_per_step, "%.1f"), " | ",
+        r.summary.updates, " | ",
+        absl::StrFormat("%.3f", r.summary.overshoot_s), " |\n");
   }
   return WriteFileAtomically(path, text);
 }

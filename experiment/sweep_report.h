@@ -44,7 +44,7 @@ struct RunRecord {
 struct BudgetRow {
   std::string planning = kFixedPlanning;
   int n_mcts = 0;  // 0 for the rule `paper`
-  int runs = 0;  // finished runs aggregated
+  int runs = 0;    // finished runs aggregated
   // Over the runs whose final window held an episode; none if no run's did.
   std::optional<double> mean_final;
   std::optional<double> standard_error;  // needs two such runs

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <utility>
 
@@ -37,9 +37,9 @@ absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
     if (absl::Status applied =
             ApplySettingTexts({{"planning", planning}}, &config);
         !applied.ok()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "--planning=", planning, ": this binary cannot run it (",
-          applied.message(), ")"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("--planning=", planning, ": this binary cannot run it (",
+                       applied.message(), ")"));
     }
   }
   return config;

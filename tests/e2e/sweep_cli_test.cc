@@ -263,10 +263,11 @@ namespace {
 // A small sweep on the modeled clock, whose runs do not depend on the
 // machine or on which process made them.
 std::vector<std::string> ModeledSweepArgs(const std::string& out) {
-  return {"sweep",          "--env=cartpole",       "--n_mcts=1,4",
-          "--seeds=2",      "--budget=2s",          "--budget_kind=modeled",
-          "--schedule=sync", "--cost_profile=paper2019", "--noplot",
-          "--out=" + out};
+  return {"sweep",           "--env=cartpole",
+          "--n_mcts=1,4",    "--seeds=2",
+          "--budget=2s",     "--budget_kind=modeled",
+          "--schedule=sync", "--cost_profile=paper2019",
+          "--noplot",        "--out=" + out};
 }
 
 // `ponder sweep ARGS` with JOB_COMPLETION_INDEX=index, as a pod of the
@@ -276,8 +277,7 @@ PonderResult RunIndex(std::vector<std::string> args, int index,
   args.insert(args.begin(), PONDER_BINARY);
   args.insert(args.begin(), "JOB_COMPLETION_INDEX=" + std::to_string(index));
   args.insert(args.begin(), "/usr/bin/env");
-  const std::string log =
-      log_dir + "/index-" + std::to_string(index) + ".log";
+  const std::string log = log_dir + "/index-" + std::to_string(index) + ".log";
   absl::StatusOr<ChildProcess> child =
       ChildProcess::Spawn({.argv = args, .log_path = log, .name = "index"});
   EXPECT_TRUE(child.ok()) << child.status();
@@ -302,10 +302,9 @@ TEST(SweepFanOutTest, EveryIndexAsItsOwnProcessAggregatesToTheSameSweep) {
   for (int index = 0; index < 4; index += 2) {
     std::vector<ChildProcess> pair;
     for (int i = index; i < index + 2; ++i) {
-      std::vector<std::string> argv = {"/usr/bin/env",
-                                       "JOB_COMPLETION_INDEX=" +
-                                           std::to_string(i),
-                                       PONDER_BINARY};
+      std::vector<std::string> argv = {
+          "/usr/bin/env", "JOB_COMPLETION_INDEX=" + std::to_string(i),
+          PONDER_BINARY};
       argv.insert(argv.end(), index_args.begin(), index_args.end());
       absl::StatusOr<ChildProcess> child = ChildProcess::Spawn(
           {.argv = argv,

@@ -172,7 +172,8 @@ TEST_F(RuleSweepReportTest, RowsPerRuleAndBudgetWithTheFixedCurveAtTheirMean) {
               HasSubstr("| kl | 4 | 2 | 22.00 | 1.00 | 8.0 | 21.50 | +0.50 |"));
   EXPECT_THAT(results, HasSubstr("| paper | own | 2 | 26.00 | 1.00 | 20.0 |  "
                                  "|  |"));
-  EXPECT_THAT(results, HasSubstr("| fixed | 4 | 2 | 11.00 | 1.00 | 4.0 |  |  |"));
+  EXPECT_THAT(results,
+              HasSubstr("| fixed | 4 | 2 | 11.00 | 1.00 | 4.0 |  |  |"));
 }
 
 }  // namespace

@@ -88,8 +88,8 @@ TEST(SweepSpecTest, RunsShareTheBaseButNmctsAndSeed) {
   EXPECT_EQ(run->n_mcts, 8);
   EXPECT_EQ(run->seed, 3u);
   EXPECT_EQ(run->env, base.env);
-  EXPECT_EQ(ToFlagArgs(*run), ToFlagArgs(*SweepRun{8, 3, "fixed"}.ConfigFrom(
-                                  base)));
+  EXPECT_EQ(ToFlagArgs(*run),
+            ToFlagArgs(*SweepRun{8, 3, "fixed"}.ConfigFrom(base)));
 }
 
 TEST(SweepSpecTest, TheGridOrderIsRulesThenNmctsThenSeeds) {
@@ -100,9 +100,9 @@ TEST(SweepSpecTest, TheGridOrderIsRulesThenNmctsThenSeeds) {
   std::vector<std::string> names;
   for (const SweepRun& run : spec.Runs()) names.push_back(run.Name());
   // The example of sweep_spec.h, which documents the order.
-  EXPECT_THAT(names, ElementsAre("n4-s1", "n4-s2", "n8-s1", "n8-s2",
-                                 "paper-s1", "paper-s2", "kl-n4-s1",
-                                 "kl-n4-s2", "kl-n8-s1", "kl-n8-s2"));
+  EXPECT_THAT(names, ElementsAre("n4-s1", "n4-s2", "n8-s1", "n8-s2", "paper-s1",
+                                 "paper-s2", "kl-n4-s1", "kl-n4-s2", "kl-n8-s1",
+                                 "kl-n8-s2"));
   EXPECT_EQ(spec.Runs()[4].n_mcts, 0);  // paper sets its own budget
   EXPECT_EQ(spec.Runs()[9].planning, "kl");
 }
@@ -141,8 +141,7 @@ TEST(CheckSameGridTest, AnIndexNeedsTheSameGrid) {
   SweepSpec current = stored;
   EXPECT_TRUE(CheckSameGrid(stored, current).ok());
   current.seeds = 3;
-  EXPECT_THAT(CheckSameGrid(stored, current).message(),
-              HasSubstr("--seeds=2"));
+  EXPECT_THAT(CheckSameGrid(stored, current).message(), HasSubstr("--seeds=2"));
   current = stored;
   current.planning = {"fixed", "kl"};
   EXPECT_THAT(CheckSameGrid(stored, current).message(),
