@@ -42,6 +42,24 @@ std::string Labels(const char* component) {
                       "app.kubernetes.io/component: ", component, "}");
 }
 
+// A container's end: no privilege escalation, the claim at `sweep_dir`.
+std::string ContainerTail(const std::string& sweep_dir) {
+  return absl::StrCat(
+      "          securityContext:\n"
+      "            allowPrivilegeEscalation: false\n"
+      "          volumeMounts:\n"
+      "            - {name: sweep, mountPath: ",
+      DumpJson(Json(sweep_dir)), "}\n");
+}
+
+// The pod's last container's end and the pod's volumes.
+std::string LastContainerTail(const std::string& sweep_dir) {
+  return absl::StrCat(ContainerTail(sweep_dir),
+                      "      volumes:\n"
+                      "        - name: sweep\n"
+                      "          persistentVolumeClaim: {claimName: sweep}\n");
+}
+
 std::string SweepJobYaml(const SweepManifestOptions& options) {
   const size_t runs = options.spec.Runs().size();
   std::string args;
@@ -109,15 +127,7 @@ std::string SweepJobYaml(const SweepManifestOptions& options) {
       absl::StrFormat("            requests: {cpu: \"%d\", memory: 1Gi}\n"
                       "            limits: {cpu: \"%d\", memory: 2Gi}\n",
                       options.cpus_per_run, options.cpus_per_run),
-      "          securityContext:\n"
-      "            allowPrivilegeEscalation: false\n"
-      "          volumeMounts:\n"
-      "            - {name: sweep, mountPath: ",
-      DumpJson(Json(options.sweep_dir)),
-      "}\n"
-      "      volumes:\n"
-      "        - name: sweep\n"
-      "          persistentVolumeClaim: {claimName: sweep}\n");
+      LastContainerTail(options.sweep_dir));
 }
 
 std::string AggregateJobYaml(const SweepManifestOptions& options) {
@@ -155,13 +165,8 @@ std::string AggregateJobYaml(const SweepManifestOptions& options) {
       "\n"
       "          resources:\n"
       "            requests: {cpu: 100m, memory: 256Mi}\n"
-      "            limits: {cpu: \"1\", memory: 1Gi}\n"
-      "          securityContext:\n"
-      "            allowPrivilegeEscalation: false\n"
-      "          volumeMounts:\n"
-      "            - {name: sweep, mountPath: ",
-      DumpJson(Json(options.sweep_dir)),
-      "}\n"
+      "            limits: {cpu: \"1\", memory: 1Gi}\n",
+      ContainerTail(options.sweep_dir),
       "        # Keeps the pod, and so the sweep directory, reachable by\n"
       "        # `kubectl cp` after the aggregation.\n"
       "        - name: results\n"
@@ -170,16 +175,8 @@ std::string AggregateJobYaml(const SweepManifestOptions& options) {
       "wait']\n"
       "          resources:\n"
       "            requests: {cpu: 10m, memory: 16Mi}\n"
-      "            limits: {cpu: 100m, memory: 64Mi}\n"
-      "          securityContext:\n"
-      "            allowPrivilegeEscalation: false\n"
-      "          volumeMounts:\n"
-      "            - {name: sweep, mountPath: ",
-      DumpJson(Json(options.sweep_dir)),
-      "}\n"
-      "      volumes:\n"
-      "        - name: sweep\n"
-      "          persistentVolumeClaim: {claimName: sweep}\n");
+      "            limits: {cpu: 100m, memory: 64Mi}\n",
+      LastContainerTail(options.sweep_dir));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // `ponder sweep` and `ponder plot` end to end, on tiny CartPole runs.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -272,19 +273,11 @@ std::vector<std::string> ModeledSweepArgs(const std::string& out) {
 
 // `ponder sweep ARGS` with JOB_COMPLETION_INDEX=index, as a pod of the
 // Indexed Job runs it.
-PonderResult RunIndex(std::vector<std::string> args, int index,
+PonderResult RunIndex(const std::vector<std::string>& args, int index,
                       const std::string& log_dir) {
-  args.insert(args.begin(), PONDER_BINARY);
-  args.insert(args.begin(), "JOB_COMPLETION_INDEX=" + std::to_string(index));
-  args.insert(args.begin(), "/usr/bin/env");
-  const std::string log = log_dir + "/index-" + std::to_string(index) + ".log";
-  absl::StatusOr<ChildProcess> child =
-      ChildProcess::Spawn({.argv = args, .log_path = log, .name = "index"});
-  EXPECT_TRUE(child.ok()) << child.status();
-  if (!child.ok()) return {};
-  PonderResult result;
-  result.exit_code = *child->WaitFor(600.0);
-  result.output = ReadFile(log).value_or("");
+  setenv("JOB_COMPLETION_INDEX", std::to_string(index).c_str(), 1);
+  PonderResult result = RunPonder(args, log_dir);
+  unsetenv("JOB_COMPLETION_INDEX");
   return result;
 }
 
