@@ -14,6 +14,18 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # host's instruction set; every target gets the same flags (through
 # ponder_base) because Eigen's fixed-size alignment depends on them.
 option(PONDER_NATIVE "Compile for the host CPU (-march=native)" OFF)
+# Or for a named CPU level, as the image's variants are (docker/Dockerfile's
+# PONDER_CPU, e.g. x86-64-v3): such a build runs only on CPUs that have it.
+set(PONDER_MARCH "" CACHE STRING
+    "Compile for this CPU (-march=PONDER_MARCH); empty: portable")
+if(PONDER_NATIVE AND PONDER_MARCH)
+  message(FATAL_ERROR "PONDER_NATIVE and PONDER_MARCH=${PONDER_MARCH} "
+    "both choose the CPU; set one")
+elseif(PONDER_NATIVE)
+  set(PONDER_MARCH_FLAG "-march=native")
+elseif(PONDER_MARCH)
+  set(PONDER_MARCH_FLAG "-march=${PONDER_MARCH}")
+endif()
 # OFF builds the libraries and the `ponder` binary only, without looking for
 # GoogleTest or Google Benchmark (the Docker image builds so).
 option(PONDER_BUILD_TESTS "Build the tests and benchmarks" ON)
@@ -52,8 +64,7 @@ target_include_directories(ponder_base INTERFACE
 target_compile_features(ponder_base INTERFACE cxx_std_20)
 # Never -ffast-math: the classic-control environments must match gym bit for bit.
 target_compile_options(ponder_base INTERFACE
-  -Wall -Wextra -Wno-unused-parameter
-  $<$<BOOL:${PONDER_NATIVE}>:-march=native>)
+  -Wall -Wextra -Wno-unused-parameter ${PONDER_MARCH_FLAG})
 if(PONDER_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT PONDER_BUILD_TESTS)
     message(FATAL_ERROR "PONDER_FUZZ needs clang "
@@ -80,8 +91,8 @@ endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" PONDER_BUILD_TYPE_UPPER)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${PONDER_BUILD_TYPE_UPPER}}"
        PONDER_COMPILER_FLAGS)
-if(PONDER_NATIVE)
-  string(APPEND PONDER_COMPILER_FLAGS " -march=native")
+if(PONDER_MARCH_FLAG)
+  string(APPEND PONDER_COMPILER_FLAGS " ${PONDER_MARCH_FLAG}")
 endif()
 configure_file(common/build_info.h.in ${CMAKE_BINARY_DIR}/common/build_info.h
                @ONLY)

@@ -3,12 +3,19 @@
 #
 # Build from the repository's top folder:
 #   docker build -f docker/Dockerfile -t ponder:0.1.0 .
-# (docker-compose.yml and deploy/README.md do this for you.)
+# (docker-compose.yml and deploy/README.md do this for you.) Where the engine
+# has no network bridge (../shared/tools/container-engine), add
+# --network=host.
+#
+# Variant: --build-arg PONDER_CPU=x86-64-v3 (any GCC -march level) builds
+# for that CPU level (AVX2, FMA), faster but only for hosts that have it;
+# tag it so, e.g. ponder:0.1.0-x86-64-v3. README.md, "Containers", has the
+# benchmark ratios.
 
 # Build stage: the same setup step as the README, for building only (no
 # GoogleTest, Google Benchmark or test tools), then a portable Release build.
-# No -DPONDER_NATIVE: the image must run on any x86-64 host, not only the one
-# that built it. Only the binary is built (-DPONDER_BUILD_TESTS=OFF): the
+# No -DPONDER_NATIVE: the image must run on any x86-64 host (or any of the
+# PONDER_CPU level), not only the one that built it. Only the binary is built (-DPONDER_BUILD_TESTS=OFF): the
 # tests read ../shared, which is outside the build context.
 FROM debian:bookworm AS build
 WORKDIR /src
@@ -16,8 +23,9 @@ WORKDIR /src
 COPY scripts/setup.sh scripts/setup.sh
 RUN ./scripts/setup.sh --build-only
 COPY . .
+ARG PONDER_CPU=
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=OFF \
-      -DPONDER_BUILD_TESTS=OFF \
+      -DPONDER_MARCH="$PONDER_CPU" -DPONDER_BUILD_TESTS=OFF \
  && cmake --build /build --target ponder -j"$(nproc)"
 
 # Runtime stage: the shared libraries the binary links and nothing else
