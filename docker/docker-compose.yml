@@ -19,7 +19,8 @@
 # ACTORS sets both the learner's --actors and the actor service's scale; if
 # you pass `--scale actor=N` as well, use the same N. The experiment's
 # settings live in deploy/experiment.flags (shared with Kubernetes), results
-# in the `runs` volume under /runs/${RUN_NAME:-experiment}. Version 2.4 for
+# in the `runs` volume under /runs/${RUN_NAME:-experiment}. LEARNER_PORT
+# (default 5555) is the learner's port. Version 2.4 for
 # `scale`, `init` and the resource limits without swarm.
 version: "2.4"
 
@@ -51,7 +52,7 @@ services:
     command:
       - learner
       - --flagfile=/config/experiment.flags
-      - --bind=tcp://*:5555
+      - --bind=tcp://*:${LEARNER_PORT:-5555}
       - --curve_key=/keys/learner.key
       - --authorized_keys=/keys/clients
       - --actors=${ACTORS:-2}
@@ -65,7 +66,7 @@ services:
         condition: service_completed_successfully
     healthcheck:
       # The probe needs a client key the learner admits, like an actor.
-      test: ["CMD", "ponder", "probe", "--connect=tcp://127.0.0.1:5555", "--timeout=2s",
+      test: ["CMD", "ponder", "probe", "--connect=tcp://127.0.0.1:${LEARNER_PORT:-5555}", "--timeout=2s",
              "--curve_key=/keys/clients/actor.key", "--learner_key=/keys/learner.pub"]
       interval: 5s
       timeout: 5s
@@ -82,7 +83,7 @@ services:
     command:
       - actor
       - --flagfile=/config/experiment.flags
-      - --connect=tcp://learner:5555
+      - --connect=tcp://learner:${LEARNER_PORT:-5555}
       - --curve_key=/keys/clients/actor.key
       - --learner_key=/keys/learner.pub
     volumes:
@@ -97,7 +98,7 @@ services:
         condition: service_started
     restart: on-failure
     healthcheck:
-      test: ["CMD", "ponder", "probe", "--connect=tcp://learner:5555", "--timeout=2s",
+      test: ["CMD", "ponder", "probe", "--connect=tcp://learner:${LEARNER_PORT:-5555}", "--timeout=2s",
              "--curve_key=/keys/clients/actor.key", "--learner_key=/keys/learner.pub"]
       interval: 10s
       timeout: 5s

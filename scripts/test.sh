@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the tests; CI (.ci/run) runs the native stage.
-#   native    build/ (scripts/build.sh) and the whole suite
+# Sets up, builds and runs the tests; CI (.ci/run) runs native, containers.
+#   native    build/ (scripts/build.sh) and the whole suite but the
+#             container tests
+#   containers  a Docker engine (../shared/tools/container-engine, as root),
+#             then the container tests in build/ (label containers): the
+#             image built once, the compose cluster run, stopped and killed
 #   sanitize  build-asan/: clang with AddressSanitizer and UBSan (errors
 #             fatal), the whole suite again
 #   fuzz      build-fuzz/: the libFuzzer targets (fuzz/), a fixed number of
 #             runs each from a fixed seed; any crash fails
 #
-#   test.sh [native|sanitize|fuzz]...   # default: native
+#   test.sh [native|containers|sanitize|fuzz]...   # default: native
 #
 # Tests read ../shared/reference/.
 set -euo pipefail
@@ -30,7 +34,17 @@ for stage in "${stages[@]}"; do
   case $stage in
     native)
       ./scripts/build.sh
-      ctest --test-dir build --output-on-failure -j"$jobs"
+      ctest --test-dir build --output-on-failure -j"$jobs" -LE containers
+      ;;
+    containers)
+      # Without an engine (not root, no tool, dockerd fails) the container
+      # tests skip, saying why.
+      if [[ $(id -u) -eq 0 && -x ../shared/tools/container-engine ]]; then
+        ../shared/tools/container-engine ||
+          echo "test.sh: no container engine; the container tests will skip"
+      fi
+      ./scripts/build.sh
+      ctest --test-dir build --output-on-failure -L containers
       ;;
     sanitize)
       configure_clang build-asan PONDER_SANITIZE
@@ -44,7 +58,7 @@ for stage in "${stages[@]}"; do
       ctest --test-dir build-fuzz -L fuzz --verbose -j"$jobs"
       ;;
     *)
-      echo "usage: test.sh [native|sanitize|fuzz]..." >&2
+      echo "usage: test.sh [native|containers|sanitize|fuzz]..." >&2
       exit 2
       ;;
   esac

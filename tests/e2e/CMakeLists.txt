@@ -87,3 +87,7 @@ ponder_test(attack_test attack_test.cc
   LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
   ponder_proto cppzmq absl::strings absl::time
   RUNS_PONDER)
+
+# The image and the compose cluster on a real Docker engine (label
+# containers, not e2e: they need root and the engine).
+add_subdirectory(containers)
