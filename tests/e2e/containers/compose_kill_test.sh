@@ -13,11 +13,7 @@
 set -euo pipefail
 source "$(dirname "$0")/harness.sh" compose_kill "$@"
 
-export ACTORS=3
-write_flags --budget=30s
-compose up --no-build -d learner actor
-await_state running
-sleep 3  # into the budget
+start_run 3 --budget=30s
 mapfile -t actors < <(containers_of actor)
 ((${#actors[@]} == 3)) || fail "${#actors[@]} actor containers, not 3"
 killed=${actors[0]}
@@ -36,8 +32,20 @@ summary=$(run_file summary.json)
   fail "the run did not finish: $(cat "$summary")"
 
 restarts() { docker inspect -f '{{.RestartCount}}' "$1"; }
-echo "docker kill: the container restarted $(restarts "$killed") times;" \
-  "the crash: $(restarts "$crashed") times"
-cat "$(run_file budget.json)" | python3 -c 'import json,sys; d=json.load(sys.stdin); [print(p["name"], p.get("processes")) for p in d["processes"]]'
-echo "departures: $(json "$summary" 'd.get("departures")')"
-echo "compose_kill_test: passed; $(cat "$summary")"
+# Docker counts `docker kill` as stopped by hand: no restart policy applies.
+[[ $(restarts "$killed") == 0 &&
+   $(docker inspect -f '{{.State.Running}}' "$killed") == false ]] ||
+  fail "the container stopped with docker kill came back"
+(($(restarts "$crashed") >= 1)) ||
+  fail "restart: on-failure did not bring the crashed actor's container back"
+# Both departed; the returning actor took one of the departed slots (the
+# first free one) rather than a fourth: three slots, one held by two
+# processes.
+[[ $(json "$summary" 'd["departures"]') == 2 ]] ||
+  fail "the learner counted $(json "$summary" 'd["departures"]') departures, not 2"
+slots=$(json "$(run_file budget.json)" \
+  'sorted(p["processes"] for p in d["processes"] if p["name"].startswith("actor-"))')
+[[ $slots == "[1, 1, 2]" ]] ||
+  fail "the actor slots were held by $slots processes, not [1, 1, 2]"
+echo "compose_kill_test: passed; slots held by $slots processes;" \
+  "$(cat "$summary")"

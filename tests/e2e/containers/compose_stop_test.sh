@@ -11,12 +11,8 @@
 set -euo pipefail
 source "$(dirname "$0")/harness.sh" compose_stop "$@"
 
-export ACTORS=2
 # Long enough that the stop comes well before the end.
-write_flags --budget=300s
-compose up --no-build -d learner actor
-await_state running
-sleep 3  # into the budget, so that there is something to report
+start_run 2 --budget=300s
 
 learner=$(containers_of learner)
 grace=$(docker inspect -f '{{.Config.StopTimeout}}' "$learner")

@@ -6,7 +6,7 @@
 #   write_flags --budget=20s ...   the flagfile learner and actors read:
 #                                  deploy/experiment.flags, then these
 #   compose up -d                  docker-compose on this test's project
-#   await_state running            the learner's progress.json says so
+#   start_run ACTORS FLAG...       up in the background, into the budget
 #   run_file summary.json          a path in the run directory (runs volume)
 #   json FILE EXPR                 EXPR of the JSON in FILE (python, as `d`)
 #   fail MESSAGE                   print FAIL and exit 1
@@ -89,6 +89,16 @@ await_state() {
     sleep 0.5
   done
   fail "the learner never reported state $1"
+}
+
+# start_run ACTORS FLAG...: the cluster up in the background with ACTORS
+# actors and these flags, a few seconds into its budget.
+start_run() {
+  export ACTORS=$1
+  write_flags "${@:2}"
+  compose up --no-build -d learner actor
+  await_state running
+  sleep 3  # into the budget, so that there is something to report
 }
 
 # The container ids of a service, one a line.
