@@ -65,7 +65,8 @@ PONDER_SETTING_FLAG(std::optional<std::string>, episode);
 PONDER_SETTING_FLAG(uint64_t, seed);
 // Text: `ponder sweep` reads it as a list.
 PONDER_SETTING_FLAG(std::string, n_mcts);
-PONDER_SETTING_FLAG(ponder::PlanningRule, planning);
+// Text: `ponder sweep` reads it as a list of rules.
+PONDER_SETTING_FLAG(std::string, planning);
 PONDER_SETTING_FLAG(int, paper_base);
 PONDER_SETTING_FLAG(int, paper_min);
 PONDER_SETTING_FLAG(int, paper_max);

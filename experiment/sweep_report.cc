@@ -91,7 +91,10 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     record.dir = dir;
     PONDER_ASSIGN_OR_RETURN(record.summary, ReadRunSummary(path));
     PONDER_ASSIGN_OR_RETURN(record.traces_per_step, ReadTracesPerStep(path));
-    if (!record.traces_per_step.has_value() && run.planning == kFixedPlanning) {
+    // A summary from before the rules (none) or of a run without samples
+    // (0) says nothing; a fixed run's steps all ran n_mcts.
+    if (record.traces_per_step.value_or(0.0) <= 0.0 &&
+        run.planning == kFixedPlanning) {
       record.traces_per_step = run.n_mcts;
     }
     PONDER_ASSIGN_OR_RETURN(BudgetReport budget, ReadBudgetReport(path));

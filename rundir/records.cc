@@ -272,6 +272,12 @@ absl::Status Decode(const Json& object, const std::string& key,
 
 absl::Status Decode(const Json& object, const std::string& key,
                     TracesPerStep* out) {
+  // Summaries written before the planning rules have none: every step ran
+  // n_mcts traces, which the reader knows from config.json.
+  if (object.is_object() && !object.contains(key)) {
+    *out = TracesPerStep();
+    return absl::OkStatus();
+  }
   PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
   return DecodeRecord(
       *json, key, [](auto& t, auto&& v) { TracesPerStepFields(t, v); }, out);

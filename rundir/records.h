@@ -62,6 +62,7 @@ struct RunProgress {
 // summary.json: written once, when the run ends.
 // How many traces the planning rule ran per real step: the mean over every
 // sample received, and the mean at each step index within an episode.
+// Empty (mean 0) when read from a summary written before the rules existed.
 struct TracesPerStep {
   double mean = 0.0;
   std::vector<double> by_episode_step;  // [t]: mean at episode step t
