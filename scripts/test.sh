@@ -30,7 +30,8 @@ configure_clang() {
 export UBSAN_OPTIONS=print_stacktrace=1
 
 for stage in "${stages[@]}"; do
-  echo "== test.sh: $stage"
+  echo "== test.sh: $stage, started $(date -u +%T)"
+  SECONDS=0
   case $stage in
     native)
       ./scripts/build.sh
@@ -49,7 +50,8 @@ for stage in "${stages[@]}"; do
     sanitize)
       configure_clang build-asan PONDER_SANITIZE
       cmake --build build-asan -j"$jobs"
-      ctest --test-dir build-asan --output-on-failure -j"$jobs"
+      # The container tests run the image's own (uninstrumented) build.
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE containers
       ;;
     fuzz)
       configure_clang build-fuzz PONDER_FUZZ
@@ -62,4 +64,5 @@ for stage in "${stages[@]}"; do
       exit 2
       ;;
   esac
+  echo "== test.sh: $stage passed in $SECONDS s"
 done
