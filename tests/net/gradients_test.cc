@@ -120,7 +120,8 @@ TEST(LossGradientTest, AWeightZeroPolicyLeavesThePolicyHeadAlone) {
   // of 2; the value row still gets the cheap sample's.
   const std::vector<float> other_alone = gradient_of(alone);
   const std::vector<float> full = gradient_of(two);
-  const DenseLayer& head = Layout::For(options).head();
+  const Layout layout = Layout::For(options);
+  const DenseLayer& head = layout.head();
   const int outputs = head.outputs;
   for (int i = 0; i < head.inputs; ++i) {
     for (int o = 0; o < options.num_actions; ++o) {
