@@ -67,6 +67,7 @@ absl::Status LearnerSession::Restore(const proto::SessionState& state) {
   learner_carried_.cpu = FromProto(state.learner_cpu());
   next_checkpoint_ = state.next_checkpoint_s();
   checkpoint_failures_ = state.checkpoint_failures();
+  refused_before_resume_ = state.refused_connections();
   resume_points_ = state.number();
   resumed_ = state;
   Log(kWho,
@@ -74,6 +75,10 @@ absl::Status LearnerSession::Restore(const proto::SessionState& state) {
                    " s into the budget: weights version ", weights_version_,
                    ", ", stats_.episodes(), " episodes so far"));
   return absl::OkStatus();
+}
+
+int64_t LearnerSession::RefusedConnections() {
+  return refused_before_resume_ + parts_.socket->refused_connections();
 }
 
 LedgerTotals LearnerSession::LearnerLedger() const {
@@ -534,6 +539,7 @@ absl::Status LearnerSession::WriteResumePoint() {
   state.set_next_checkpoint_s(next_checkpoint_);
   state.set_departures(roster_.departures());
   state.set_checkpoint_failures(checkpoint_failures_);
+  state.set_refused_connections(RefusedConnections());
   PONDER_RETURN_IF_ERROR(
       ponder::WriteResumePoint(directory.resume_state(), state));
   // The point written names its own training state; the previous one's
@@ -640,7 +646,8 @@ absl::Status LearnerSession::Finish() {
                          .stats = stats_,
                          .weights_version = weights_version_,
                          .elapsed_s = final_used_,
-                         .checkpoint_failures = checkpoint_failures_};
+                         .checkpoint_failures = checkpoint_failures_,
+                         .refused_connections = RefusedConnections()};
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudget(MakeBudgetReport(inputs)));
   RunSummary summary = MakeRunSummary(inputs);
   summary.finished = !interrupted_run_ && budget_.started();

@@ -131,6 +131,8 @@ class LearnerSession {
   absl::Status WriteResumePoint();
   // The learner's own ledger, earlier processes' included.
   LedgerTotals LearnerLedger() const;
+  // Connections refused at the CURVE handshake, earlier processes' included.
+  int64_t RefusedConnections();
   absl::Status WriteProgress(proto::RunState state);
   proto::Envelope Start() const;
   proto::Envelope Pong(uint64_t nonce, bool reveal_state) const;
@@ -163,6 +165,7 @@ class LearnerSession {
   double used_at_last_final_ = 0.0;
   double final_used_ = 0.0;
   int64_t checkpoint_failures_ = 0;
+  int64_t refused_before_resume_ = 0;  // by the learners before a resume
   int64_t resume_points_ = 0;
   // A resumed run: what its earlier learner processes spent.
   std::optional<proto::SessionState> resumed_;

@@ -79,6 +79,7 @@ RunSummary MakeRunSummary(const RunReportInputs& in) {
   summary.overshoot_s = Overshoot(in);
   summary.departures = in.roster.departures();
   summary.checkpoint_failures = in.checkpoint_failures;
+  summary.refused_connections = in.refused_connections;
   summary.skipped_updates = in.parts.training->skipped_updates();
   return summary;
 }

@@ -27,6 +27,7 @@ struct RunReportInputs {
   uint64_t weights_version = 0;
   double elapsed_s = 0.0;  // budget used when the run ended
   int64_t checkpoint_failures = 0;
+  int64_t refused_connections = 0;  // CURVE handshakes, over the whole run
 };
 
 BudgetReport MakeBudgetReport(const RunReportInputs& in);

@@ -13,7 +13,12 @@ namespace ponder {
 namespace {
 
 // Each record's fields, once, in file order. `visit(key, field)` is called
-// for every field, and the same list writes and reads the record.
+// for every field, and the same list writes and reads the record. A field
+// added after files were first written is visited with kAddedLater: a file
+// written before has no such key, and reading it leaves the default.
+
+enum class Key { kRequired, kAddedLater };
+constexpr Key kAddedLater = Key::kAddedLater;
 
 template <typename Self, typename Visit>
 void ProgressFields(Self& p, Visit&& visit) {
@@ -48,7 +53,9 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("unfinished_episodes", s.unfinished_episodes);
   visit("real_steps", s.real_steps);
   visit("traces", s.traces);
-  visit("traces_per_step", s.traces_per_step);
+  // A summary from before the planning rules has none: every step ran
+  // n_mcts traces, which the reader knows from config.json.
+  visit("traces_per_step", s.traces_per_step, kAddedLater);
   visit("updates", s.updates);
   visit("weights_version", s.weights_version);
   visit("samples_received", s.samples_received);
@@ -57,6 +64,7 @@ void SummaryFields(Self& s, Visit&& visit) {
   visit("overshoot_s", s.overshoot_s);
   visit("departures", s.departures);
   visit("checkpoint_failures", s.checkpoint_failures);
+  visit("refused_connections", s.refused_connections, kAddedLater);
   visit("skipped_updates", s.skipped_updates);
   visit("finished", s.finished);
 }
@@ -130,9 +138,8 @@ Json Encode(const std::vector<T>& values) {
 template <typename Record, typename FieldList>
 Json EncodeRecord(const Record& record, FieldList fields) {
   Json json = Json::object();
-  fields(record, [&json](const char* key, const auto& field) {
-    json[key] = Encode(field);
-  });
+  fields(record, [&json](const char* key, const auto& field,
+                         Key = Key::kRequired) { json[key] = Encode(field); });
   return json;
 }
 
@@ -234,8 +241,9 @@ absl::Status DecodeRecord(const Json& json, const std::string& where,
                       : absl::StrCat("key '", where, "' is not an object"));
   }
   absl::Status status;
-  fields(*record, [&](const char* key, auto& field) {
+  fields(*record, [&](const char* key, auto& field, Key kind = Key::kRequired) {
     if (!status.ok()) return;
+    if (kind == Key::kAddedLater && !json.contains(key)) return;
     status = Decode(json, key, &field);
   });
   if (!status.ok() && !where.empty()) {
@@ -272,12 +280,6 @@ absl::Status Decode(const Json& object, const std::string& key,
 
 absl::Status Decode(const Json& object, const std::string& key,
                     TracesPerStep* out) {
-  // Summaries written before the planning rules have none: every step ran
-  // n_mcts traces, which the reader knows from config.json.
-  if (object.is_object() && !object.contains(key)) {
-    *out = TracesPerStep();
-    return absl::OkStatus();
-  }
   PONDER_ASSIGN_OR_RETURN(const Json* json, JsonGetObject(object, key));
   return DecodeRecord(
       *json, key, [](auto& t, auto&& v) { TracesPerStepFields(t, v); }, out);

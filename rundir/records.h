@@ -95,6 +95,10 @@ struct RunSummary {
   int64_t departures = 0;
   // Checkpoints that could not be written (the run went on).
   int64_t checkpoint_failures = 0;
+  // Connections the CURVE handshake refused: a client key not authorised,
+  // or a failed handshake (0 without keys). Their messages never arrive, so
+  // they are not bad_messages.
+  int64_t refused_connections = 0;
   // Updates skipped because their loss or gradient was not finite.
   int64_t skipped_updates = 0;
   bool finished = false;

@@ -92,21 +92,27 @@ TEST(CurveAuthTest, KeygenWritesAPairAndNeverReplacesIt) {
   }
 }
 
-// The refusals in the learner's last line: "refused N connection(s) in
-// all: D denied by --authorized_keys, F failed CURVE handshake(s)".
-void ExpectRefusals(const std::string& log, int min_denied, int min_failed) {
+// The refusals in the learner's last line, "refused N connection(s) in
+// all: D denied by --authorized_keys, F failed CURVE handshake(s)", against
+// at least `min_denied` and `min_failed`, and N in summary.json.
+void ExpectRefusals(const std::string& log, const Json& summary, int min_denied,
+                    int min_failed) {
   std::smatch match;
   const std::regex line(
-      "refused [0-9]+ connection\\(s\\) in all: ([0-9]+) denied by "
+      "refused ([0-9]+) connection\\(s\\) in all: ([0-9]+) denied by "
       "--authorized_keys, ([0-9]+) failed CURVE handshake");
   ASSERT_TRUE(std::regex_search(log, match, line)) << log;
+  int total = 0;
   int denied = 0;
   int failed = 0;
-  ASSERT_TRUE(absl::SimpleAtoi(match[1].str(), &denied));
-  ASSERT_TRUE(absl::SimpleAtoi(match[2].str(), &failed));
+  ASSERT_TRUE(absl::SimpleAtoi(match[1].str(), &total));
+  ASSERT_TRUE(absl::SimpleAtoi(match[2].str(), &denied));
+  ASSERT_TRUE(absl::SimpleAtoi(match[3].str(), &failed));
   // Refused peers retry, so each may be counted more than once.
   EXPECT_GE(denied, min_denied) << log;
   EXPECT_GE(failed, min_failed) << log;
+  EXPECT_EQ(total, denied + failed) << log;
+  EXPECT_EQ(summary["refused_connections"], total) << summary.dump();
 }
 
 TEST(CurveAuthTest, AKeyedLearnerAdmitsOnlyPeersWithTheRightKeys) {
@@ -164,7 +170,7 @@ TEST(CurveAuthTest, AKeyedLearnerAdmitsOnlyPeersWithTheRightKeys) {
   EXPECT_EQ(summary["bad_messages"], 0);
   // The stranger was denied by key; the keyless actor and probe and the
   // actor holding the wrong learner key failed the handshake.
-  ExpectRefusals(cluster.LearnerLog(), 1, 3);
+  ExpectRefusals(cluster.LearnerLog(), summary, 1, 3);
 }
 
 TEST(CurveAuthTest, AnExposedBindNeedsKeysOrInsecure) {

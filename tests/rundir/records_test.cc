@@ -30,6 +30,7 @@ RunSummary FullSummary() {
   s.samples_dropped = 3;
   s.bad_messages = 2;
   s.overshoot_s = 0.125;
+  s.refused_connections = 5;
   s.finished = true;
   return s;
 }
@@ -52,7 +53,29 @@ TEST(RecordsTest, SummaryRoundTripsThroughText) {
             summary.traces_per_step.by_episode_step);
   EXPECT_EQ(back.weights_version, 121u);
   EXPECT_EQ(back.overshoot_s, 0.125);
+  EXPECT_EQ(back.refused_connections, 5);
   EXPECT_TRUE(back.finished);
+}
+
+// Summaries written by older builds lack the keys added since; they read
+// with those fields at their defaults, while every other key stays required.
+TEST(RecordsTest, SummaryFromBeforeLaterKeysReads) {
+  Json json = ToJson(FullSummary());
+  json.erase("traces_per_step");
+  json.erase("refused_connections");
+  RunSummary back;
+  ASSERT_TRUE(FromJson(json, &back).ok());
+  EXPECT_EQ(back.traces_per_step.mean, 0.0);
+  EXPECT_TRUE(back.traces_per_step.by_episode_step.empty());
+  EXPECT_EQ(back.refused_connections, 0);
+  EXPECT_EQ(back.episodes, 120);
+
+  json["refused_connections"] = "several";
+  absl::Status present_but_wrong = FromJson(json, &back);
+  EXPECT_FALSE(present_but_wrong.ok());
+  EXPECT_NE(present_but_wrong.message().find("refused_connections"),
+            std::string::npos)
+      << present_but_wrong;
 }
 
 TEST(RecordsTest, AbsentOptionalsAreNullAndReadBackAbsent) {
