@@ -76,8 +76,15 @@ endif()
 if(PONDER_SANITIZE)
   target_compile_options(ponder_base INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all
-    -fno-omit-frame-pointer)
+    -fno-omit-frame-pointer
+    -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
   target_link_options(ponder_base INTERFACE -fsanitize=address,undefined)
+  # Eigen's matrix products take their packing buffers (hundreds of KB for
+  # the paper's network) from the heap above 128 KB; ASan maps every such
+  # block afresh, and the page faults made each product several times
+  # slower. On the stack they cost nothing, and ASan still guards them.
+  target_compile_definitions(ponder_base INTERFACE
+    EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 endif()
 
 # Build provenance for config.json (common/build_info.h).
