@@ -32,6 +32,7 @@
 #include "proto/ponder.pb.h"
 #include "rundir/run_reader.h"
 #include "tests/e2e/cluster.h"
+#include "tests/testing/sanitizers.h"
 #include "transport/convert.h"
 #include "transport/sample_batch.h"
 #include "transport/socket.h"
@@ -62,9 +63,9 @@ std::vector<std::string> RunFlags(int actors) {
           "--budget=1500s"};
 }
 
-// Waits until the learner log holds `text` (or 60 s pass).
+// Waits until the learner log holds `text` (or 60 s pass, more under ASan).
 bool AwaitLog(const Cluster& cluster, const std::string& text) {
-  const double give_up = MonotonicSeconds() + 60.0;
+  const double give_up = MonotonicSeconds() + 60.0 * kHangGuardScale;
   while (MonotonicSeconds() < give_up) {
     if (absl::StrContains(cluster.LearnerLog(), text)) return true;
     absl::SleepFor(absl::Milliseconds(20));
@@ -115,7 +116,7 @@ struct Outcome {
 // Waits for the run's end and reads what it left; `actor` is the real one.
 Outcome Finish(Cluster& cluster, int actor, double started_s) {
   Outcome outcome;
-  const double give_up = MonotonicSeconds() + 300.0;
+  const double give_up = MonotonicSeconds() + 300.0 * kHangGuardScale;
   while (MonotonicSeconds() < give_up) {
     outcome.peak_rss_kib =
         std::max(outcome.peak_rss_kib, cluster.LearnerPeakRssKiB());
@@ -498,10 +499,10 @@ class Impostor {
 
   // Takes the learner's messages until `done`, acknowledging weights and
   // pinging every second so that the learner keeps hearing from it; false
-  // after five minutes.
+  // after five minutes (more under ASan).
   template <typename Done>
   bool Pump(Done done) {
-    const double give_up = MonotonicSeconds() + 300.0;
+    const double give_up = MonotonicSeconds() + 300.0 * kHangGuardScale;
     double next_ping = MonotonicSeconds() + 1.0;
     while (!done()) {
       if (MonotonicSeconds() > give_up) return false;

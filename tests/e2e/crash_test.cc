@@ -17,9 +17,10 @@
 namespace ponder {
 namespace {
 
-// Waits until the run's progress.json says `state` (or 60 s pass).
+// Waits until the run's progress.json says `state` (or 60 s pass, more
+// under ASan).
 bool AwaitState(const Cluster& cluster, const std::string& state) {
-  const double give_up = MonotonicSeconds() + 60.0;
+  const double give_up = MonotonicSeconds() + 60.0 * kHangGuardScale;
   while (MonotonicSeconds() < give_up) {
     // The learner may be replacing the file: read quietly.
     absl::StatusOr<Json> progress =
