@@ -9,8 +9,8 @@
 #
 # Variant: --build-arg PONDER_CPU=x86-64-v3 (any GCC -march level) builds
 # for that CPU level (AVX2, FMA), faster but only for hosts that have it;
-# tag it so, e.g. ponder:0.1.0-x86-64-v3. README.md, "Containers", has the
-# benchmark ratios.
+# tag it so, e.g. ponder:0.1.0-x86-64-v3. README.md, "Image variants",
+# has the benchmark ratios.
 
 # Build stage: the same setup step as the README, for building only (no
 # GoogleTest, Google Benchmark or test tools), then a portable Release build.
