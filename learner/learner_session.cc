@@ -435,7 +435,13 @@ void LearnerSession::BeginFinishing(const std::string& reason) {
 }
 
 void LearnerSession::DepartLostActors() {
+  // Once the run is finishing, actors leave because they were told to stop,
+  // and the dropped connection can be noticed before the final report sent
+  // just ahead of it: not a departure. One that never reports is waited for
+  // until the stop grace.
+  const bool finishing = state_ == proto::RUN_STATE_FINISHING;
   for (const std::string& peer : parts_.socket->TakeDisconnectedPeers()) {
+    if (finishing) continue;
     ActorEntry* actor = roster_.Find(peer);
     if (actor != nullptr && roster_.Depart(actor)) {
       Log(kWho, absl::StrCat(actor->name,
