@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/string_view.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
@@ -37,7 +38,7 @@ std::string YamlList(const std::vector<std::string>& items) {
   return absl::StrCat("[", absl::StrJoin(quoted, ", "), "]");
 }
 
-std::string Labels(const char* component) {
+std::string Labels(absl::string_view component) {
   return absl::StrCat("{app.kubernetes.io/name: ponder, ",
                       "app.kubernetes.io/component: ", component, "}");
 }
@@ -60,6 +61,15 @@ std::string LastContainerTail(const std::string& sweep_dir) {
                       "          persistentVolumeClaim: {claimName: sweep}\n");
 }
 
+// A Kubernetes object's first lines: its API, kind, name and labels (the
+// component label is the name).
+std::string ObjectHeader(absl::string_view api_version, absl::string_view kind,
+                         absl::string_view name) {
+  return absl::StrCat("apiVersion: ", api_version, "\nkind: ", kind,
+                      "\nmetadata:\n  name: ", name,
+                      "\n  labels: ", Labels(name), "\n");
+}
+
 std::string SweepJobYaml(const SweepManifestOptions& options) {
   const size_t runs = options.spec.Runs().size();
   std::string args;
@@ -70,27 +80,15 @@ std::string SweepJobYaml(const SweepManifestOptions& options) {
       "# Written by `ponder sweep --emit=k8s`: the sweep of sweep.json, one\n"
       "# pod per run (deploy/README.md, \"A sweep over Kubernetes\").\n"
       "# Every pod mounts the claim at the sweep directory, so it must be\n"
-      "# ReadWriteMany (NFS, CephFS, a cloud file store).\n"
-      "apiVersion: v1\n"
-      "kind: PersistentVolumeClaim\n"
-      "metadata:\n"
-      "  name: sweep\n"
-      "  labels: ",
-      Labels("sweep"),
-      "\n"
+      "# ReadWriteMany (NFS, CephFS, a cloud file store).\n",
+      ObjectHeader("v1", "PersistentVolumeClaim", "sweep"),
       "spec:\n"
       "  accessModes: [ReadWriteMany]\n"
       "  resources:\n"
       "    requests:\n"
       "      storage: 10Gi\n"
-      "---\n"
-      "apiVersion: batch/v1\n"
-      "kind: Job\n"
-      "metadata:\n"
-      "  name: sweep\n"
-      "  labels: ",
-      Labels("sweep"),
-      "\n"
+      "---\n",
+      ObjectHeader("batch/v1", "Job", "sweep"),
       "spec:\n"
       "  # Index I runs run I of the grid order (ponder sweep --help).\n"
       "  completionMode: Indexed\n"
@@ -134,14 +132,8 @@ std::string AggregateJobYaml(const SweepManifestOptions& options) {
   return absl::StrCat(
       "# Written by `ponder sweep --emit=k8s`: once the Job `sweep` is\n"
       "# complete, results.md and sweep.csv of its runs on the claim `sweep`;\n"
-      "# the pod stays up for `kubectl cp` (deploy/README.md).\n"
-      "apiVersion: batch/v1\n"
-      "kind: Job\n"
-      "metadata:\n"
-      "  name: sweep-aggregate\n"
-      "  labels: ",
-      Labels("sweep-aggregate"),
-      "\n"
+      "# the pod stays up for `kubectl cp` (deploy/README.md).\n",
+      ObjectHeader("batch/v1", "Job", "sweep-aggregate"),
       "spec:\n"
       "  parallelism: 1\n"
       "  completions: 1\n"
