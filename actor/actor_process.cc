@@ -20,6 +20,7 @@
 #include "common/clock.h"
 #include "common/log.h"
 #include "common/operation_counts.h"
+#include "common/rate_limited_log.h"
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
 #include "common/time_ledger.h"
@@ -45,6 +46,7 @@ class ActorSession {
         interrupted_(interrupted),
         clock_(RealClock::Get()),
         ledger_(clock_),
+        clamp_log_(clock_),
         name_(options.name.empty() ? DefaultActorName() : options.name) {}
 
   absl::Status Run();
@@ -86,6 +88,7 @@ class ActorSession {
   absl::FunctionRef<bool()> interrupted_;
   Clock* clock_;
   TimeLedger ledger_;
+  RateLimitedLog clamp_log_;  // value targets clamped into the wire's bound
   std::string name_;
 
   WireShape shape_;
@@ -282,6 +285,15 @@ absl::Status ActorSession::PlayEpisodes() {
     const EpisodeDiagnostics diagnostics = DiagnoseEpisode(result->steps);
     if (config_.value_target == ValueTarget::kReturn && result->finished) {
       UseReturnsAsValueTargets(&result->steps);
+    }
+    if (const int clamped = ClampValueTargets(shape_.value, &result->steps)) {
+      clamp_log_.Record(
+          absl::StrCat("actor ", name_),
+          absl::StrCat("clamped ", clamped, " of ", result->steps.size(),
+                       " value targets into [", shape_.value.low, ", ",
+                       shape_.value.high,
+                       "]: the search's values drifted that far past the "
+                       "returns (the learner would refuse the episode)"));
     }
     for (const proto::Envelope& part :
          EncodeEpisode(*result, diagnostics, before)) {

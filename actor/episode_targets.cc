@@ -1,6 +1,7 @@
 #include "actor/episode_targets.h"
 
 #include <cmath>
+#include <limits>
 
 namespace ponder {
 
@@ -30,6 +31,39 @@ void UseReturnsAsValueTargets(std::vector<StepRecord>* steps) {
     return_to_go += step->reward;
     step->sample.value = static_cast<float>(return_to_go);
   }
+}
+
+namespace {
+
+// The float nearest `bound` on the inside of it (toward `inward`).
+float FloatWithin(double bound, double inward) {
+  const float nearest = static_cast<float>(bound);
+  if (nearest > bound && inward < bound) {
+    return std::nextafter(nearest, -std::numeric_limits<float>::infinity());
+  }
+  if (nearest < bound && inward > bound) {
+    return std::nextafter(nearest, std::numeric_limits<float>::infinity());
+  }
+  return nearest;
+}
+
+}  // namespace
+
+int ClampValueTargets(const Interval& bounds, std::vector<StepRecord>* steps) {
+  const float low = FloatWithin(bounds.low, bounds.high);
+  const float high = FloatWithin(bounds.high, bounds.low);
+  int clamped = 0;
+  for (StepRecord& step : *steps) {
+    float& value = step.sample.value;
+    if (value < low) {
+      value = low;
+      ++clamped;
+    } else if (value > high) {
+      value = high;
+      ++clamped;
+    }
+  }
+  return clamped;
 }
 
 }  // namespace ponder

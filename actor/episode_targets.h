@@ -8,12 +8,14 @@
 //   if (config.value_target == ValueTarget::kReturn) {
 //     UseReturnsAsValueTargets(&result.steps);
 //   }
+//   const int clamped = ClampValueTargets(shape.value, &result.steps);
 #ifndef PONDER_ACTOR_EPISODE_TARGETS_H_
 #define PONDER_ACTOR_EPISODE_TARGETS_H_
 
 #include <vector>
 
 #include "actor/episode_player.h"
+#include "envs/environment.h"
 
 namespace ponder {
 
@@ -33,6 +35,13 @@ EpisodeDiagnostics DiagnoseEpisode(const std::vector<StepRecord>& steps);
 // Sets each step's value target to G_t = r_t + r_{t+1} + ... (the paper's
 // gamma = 1). Meant for finished episodes: a cut one has no true return.
 void UseReturnsAsValueTargets(std::vector<StepRecord>* steps);
+
+// Clamps each step's value target into `bounds` (as a float, never past
+// them) and returns how many it moved. The learner refuses a batch holding a
+// value outside its bound (transport/wire_shape.h) and the search's values
+// can drift past it with gamma = 1, so an honest episode would be lost
+// whole. A NaN target stays NaN, for the learner to refuse.
+int ClampValueTargets(const Interval& bounds, std::vector<StepRecord>* steps);
 
 }  // namespace ponder
 
