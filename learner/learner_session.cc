@@ -437,11 +437,14 @@ void LearnerSession::BeginFinishing(const std::string& reason) {
 void LearnerSession::DepartLostActors() {
   // Once the run is finishing, actors leave because they were told to stop,
   // and the dropped connection can be noticed before the final report sent
-  // just ahead of it: not a departure. One that never reports is waited for
-  // until the stop grace.
+  // just ahead of it: not a departure yet. One that never reports departs
+  // at the end of the stop grace (DepartDroppedUnreported).
   const bool finishing = state_ == proto::RUN_STATE_FINISHING;
-  for (const std::string& peer : parts_.socket->TakeDisconnectedPeers()) {
-    if (finishing) continue;
+  for (std::string& peer : parts_.socket->TakeDisconnectedPeers()) {
+    if (finishing) {
+      dropped_while_finishing_.push_back(std::move(peer));
+      continue;
+    }
     ActorEntry* actor = roster_.Find(peer);
     if (actor != nullptr && roster_.Depart(actor)) {
       Log(kWho, absl::StrCat(actor->name,
@@ -454,6 +457,18 @@ void LearnerSession::DepartLostActors() {
     Log(kWho, absl::StrCat(actor->name, " has been silent for ",
                            options_.actor_timeout_s,
                            " s: it departed; its slot awaits a replacement"));
+  }
+}
+
+void LearnerSession::DepartDroppedUnreported() {
+  for (const std::string& peer : dropped_while_finishing_) {
+    ActorEntry* actor = roster_.Find(peer);
+    if (actor != nullptr && roster_.Depart(actor)) {
+      Log(kWho, absl::StrCat(actor->name,
+                             "'s connection dropped while the run finished "
+                             "and it never sent its final report: it "
+                             "departed"));
+    }
   }
 }
 
@@ -619,7 +634,10 @@ absl::Status LearnerSession::Step() {
   if (state_ == proto::RUN_STATE_FINISHING) {
     const bool all_final = roster_.AllFinal();
     if (all_final || now - finishing_since_ > options_.stop_grace_s) {
-      if (!all_final) Log(kWho, "some actors did not report before the grace");
+      if (!all_final) {
+        Log(kWho, "some actors did not report before the grace");
+        DepartDroppedUnreported();
+      }
       final_used_ = std::max(used_at_finishing_, used_at_last_final_);
       state_ = proto::RUN_STATE_DONE;
     }

@@ -19,6 +19,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
@@ -124,6 +125,9 @@ class LearnerSession {
   void BeginFinishing(const std::string& reason);
   // Marks the actors whose connection dropped or that fell silent.
   void DepartLostActors();
+  // At the end of the stop grace: the actors whose connection dropped while
+  // the run finished and that never sent their final report departed.
+  void DepartDroppedUnreported();
   absl::Status MaybeStartBudget();
   absl::Status MaybeCheckpoint();
   absl::Status WriteCheckpoint(int64_t seconds);
@@ -159,6 +163,9 @@ class LearnerSession {
   double next_checkpoint_ = 0.0;
   double next_progress_ = 0.0;
   double finishing_since_ = 0.0;
+  // Peers whose connection dropped while the run finished (a final report
+  // may still be queued behind the drop).
+  std::vector<std::string> dropped_while_finishing_;
   // Budget used when finishing began, and at the newest final report: the
   // run ends at the later of the two, never at a wait for a dead actor.
   double used_at_finishing_ = 0.0;

@@ -95,7 +95,7 @@ struct CellReader {
   const std::vector<absl::string_view>* cells;
   const std::vector<std::string>* columns;
   size_t next = 0;
-  absl::Status status;
+  absl::Status status = absl::OkStatus();
 
   absl::string_view Take(const char** name) {
     *name = (*columns)[next].c_str();
@@ -261,7 +261,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
   return ParseCsv<EpisodeRow>(
       text, EpisodeColumns(),
       [](const std::vector<absl::string_view>& cells, EpisodeRow* row) {
-        CellReader read{&cells, &EpisodeColumns()};
+        CellReader read{.cells = &cells, .columns = &EpisodeColumns()};
         EpisodeHead(*row, read);
         for (const FieldDescriptor* field : ResultFields()) {
           read.Result(field, &row->result);
@@ -277,7 +277,7 @@ absl::StatusOr<std::vector<LearnerRow>> ParseLearnerCsv(
   return ParseCsv<LearnerRow>(
       text, LearnerColumns(),
       [](const std::vector<absl::string_view>& cells, LearnerRow* row) {
-        CellReader read{&cells, &LearnerColumns()};
+        CellReader read{.cells = &cells, .columns = &LearnerColumns()};
         LearnerFields(*row, read);
         return read.status;
       });

@@ -39,15 +39,12 @@ class LearnerSessionTest : public testing::Test {
                                  parts_.shape.max_episode_steps);
     ASSERT_TRUE(training.ok());
     training_ = *std::move(training);
-    static std::atomic<int> next{0};
-    const std::string endpoint =
-        absl::StrCat("inproc://learner-session-", next++);
     absl::StatusOr<std::unique_ptr<Socket>> bound =
-        Socket::Bind(endpoint, parts_.shape.socket_max_bytes);
+        Socket::Bind(Endpoint(), parts_.shape.socket_max_bytes);
     ASSERT_TRUE(bound.ok()) << bound.status();
     learner_socket_ = *std::move(bound);
-    absl::StatusOr<std::unique_ptr<Socket>> peer =
-        Socket::Connect(endpoint, "peer-a", parts_.shape.socket_max_bytes);
+    absl::StatusOr<std::unique_ptr<Socket>> peer = Socket::Connect(
+        learner_socket_->endpoint(), "peer-a", parts_.shape.socket_max_bytes);
     ASSERT_TRUE(peer.ok());
     peer_ = *std::move(peer);
     dir_ = testing::TempDir() + "/session";
@@ -60,6 +57,12 @@ class LearnerSessionTest : public testing::Test {
     parts_.socket = learner_socket_.get();
     parts_.writer = writer_.get();
     parts_.training = training_.get();
+  }
+
+  // inproc:// by default; a dropped connection is noticed only over TCP.
+  virtual std::string Endpoint() {
+    static std::atomic<int> next{0};
+    return absl::StrCat("inproc://learner-session-", next++);
   }
 
   // The session, begun on first use so that a test may change config_ and
@@ -444,6 +447,55 @@ TEST_F(LearnerSessionTest, AFailedCheckpointIsRetriedAndTheRunGoesOn) {
   EXPECT_TRUE(summary->finished);
   EXPECT_EQ(summary->episodes, 3);
   EXPECT_GE(summary->checkpoint_failures, 3);
+}
+
+class LearnerSessionOverTcpTest : public LearnerSessionTest {
+ protected:
+  std::string Endpoint() override { return "tcp://127.0.0.1:*"; }
+
+  // Joins, spends the budget and takes the Stop.
+  void JoinAndFinish() {
+    // Silence alone never departs the actor here.
+    options_.actor_timeout_s = 1000.0;
+    Join();
+    clock_.AdvanceWall(config_.budget_seconds + 1.0);
+    ASSERT_TRUE(Next().has_stop());
+    ASSERT_EQ(session()->state(), proto::RUN_STATE_FINISHING);
+  }
+
+  // Steps for about a second of real time, so that the learner notices the
+  // dropped connection, then past the stop grace to the end of the run.
+  RunSummary StepToTheEnd() {
+    for (int i = 0; i < 200 && !session()->done(); ++i) {
+      EXPECT_TRUE(session()->Step().ok());
+    }
+    clock_.AdvanceWall(options_.stop_grace_s + 1.0);
+    for (int i = 0; i < 200 && !session()->done(); ++i) {
+      EXPECT_TRUE(session()->Step().ok());
+    }
+    EXPECT_TRUE(session()->done());
+    EXPECT_TRUE(session()->Finish().ok());
+    absl::StatusOr<RunSummary> summary = ReadRunSummary(dir_);
+    EXPECT_TRUE(summary.ok()) << summary.status();
+    return summary.ok() ? *summary : RunSummary();
+  }
+};
+
+TEST_F(LearnerSessionOverTcpTest, AnActorLeavingAfterItsFinalReportStays) {
+  JoinAndFinish();
+  Send(Ledger(/*final=*/true));
+  peer_.reset();  // the drop may be noticed before the report
+  const RunSummary summary = StepToTheEnd();
+  EXPECT_TRUE(summary.finished);
+  EXPECT_EQ(summary.departures, 0);
+}
+
+TEST_F(LearnerSessionOverTcpTest, AnActorLeavingWithoutAFinalReportDeparts) {
+  JoinAndFinish();
+  peer_.reset();
+  const RunSummary summary = StepToTheEnd();
+  EXPECT_TRUE(summary.finished);
+  EXPECT_EQ(summary.departures, 1);
 }
 
 }  // namespace
