@@ -218,6 +218,12 @@ Requirement<T> AtLeast(T min) {
           [min](const T& value) { return value >= min; }};
 }
 
+template <typename T>
+Requirement<T> InRange(T min, T max) {
+  return {absl::StrCat("in [", min, ", ", max, "]"),
+          [min, max](const T& value) { return value >= min && value <= max; }};
+}
+
 Requirement<double> FiniteAtLeast(double min) {
   return {absl::StrCat("finite and >= ", min), [min](const double& value) {
             return std::isfinite(value) && value >= min;
@@ -401,10 +407,12 @@ std::vector<ExperimentSetting> MakeTable() {
           "actor, async with more)."),
       Row("actors", kLocal, Member(&Config::actors), AtLeast(1),
           "Actors the learner waits for before the budget starts."),
-      Row("hidden_units", kAgreed, Member(&Config::hidden_units), AtLeast(1),
-          "Units in each hidden layer of the network."),
-      Row("hidden_layers", kAgreed, Member(&Config::hidden_layers), AtLeast(1),
-          "Hidden layers of the network."),
+      // The ceilings only keep the layout's arithmetic and memory small;
+      // what fits is the weights' message size (transport/wire_shape.h).
+      Row("hidden_units", kAgreed, Member(&Config::hidden_units),
+          InRange(1, 65536), "Units in each hidden layer of the network."),
+      Row("hidden_layers", kAgreed, Member(&Config::hidden_layers),
+          InRange(1, 1024), "Hidden layers of the network."),
       Row("learning_rate", kLocal, Member(&Config::learning_rate),
           FinitePositive(), "Adam's learning rate."),
       Row("adam_epsilon", kLocal, Member(&Config::adam_epsilon),

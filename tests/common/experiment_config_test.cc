@@ -28,7 +28,12 @@ TEST(ExperimentConfigTest, ErrorsNameTheFlag) {
           {[](ExperimentConfig& c) { c.actors = 0; }, "--actors"},
           {[](ExperimentConfig& c) { c.publish_every = 0; }, "--publish_every"},
           {[](ExperimentConfig& c) { c.hidden_layers = 0; },
-           "--hidden_layers must be >= 1"},
+           "--hidden_layers must be in [1, 1024]"},
+          // A billion layers would be laid out before any size check.
+          {[](ExperimentConfig& c) { c.hidden_layers = 1000000000; },
+           "--hidden_layers must be in [1, 1024]"},
+          {[](ExperimentConfig& c) { c.hidden_units = 65537; },
+           "--hidden_units must be in [1, 65536]"},
           {[](ExperimentConfig& c) { c.learning_rate = 0; }, "--learning_rate"},
           {[](ExperimentConfig& c) { c.checkpoint_every_seconds = -1; },
            "--checkpoint_every"},

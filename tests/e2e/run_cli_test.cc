@@ -35,7 +35,7 @@ TEST(RunCliTest, BadFlagsAreRefusedBeforeAnythingStarts) {
       {{"--budget_kind=moon"}, "--budget_kind"},
       {{"--schedule=sometimes"}, "--schedule must be sync, async or auto"},
       {{"--time_limit=long"}, "--time_limit must be an integer"},
-      {{"--hidden_layers=0"}, "--hidden_layers must be >= 1"},
+      {{"--hidden_layers=0"}, "--hidden_layers must be in [1, 1024]"},
       {{"--restart_actors=-1"}, "--restart_actors must be at least 0"},
   };
   for (const auto& [flags, expected] : cases) {
