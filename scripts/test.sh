@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the tests; CI (.ci/run) runs native, containers.
+# Sets up, builds and runs the tests; CI (.ci/run) runs all four stages.
 #   native    build/ (scripts/build.sh) and the whole suite but the
 #             container tests
 #   containers  a Docker engine (../shared/tools/container-engine, as root),

@@ -44,8 +44,10 @@ namespace {
 
 // The learner's peak memory: measured 19 MiB without an attack and 27 MiB
 // with the strangers' (a Release build); a learner that kept what
-// strangers send, or took in the 64 MB message, passes the bound.
-constexpr int64_t kMaxLearnerRssKiB = 80 * 1024;
+// strangers send, or took in the 64 MB message, passes the bound. Under
+// ASan add its quarantine of freed memory (256 MiB) and shadow memory:
+// measured 381-392 MiB without an attack, 382-447 MiB with one.
+constexpr int64_t kMaxLearnerRssKiB = (kAsan ? 768 : 80) * 1024;
 // An attacked learner's log: its ordinary lines and a few about the attack.
 // One line per message of the attack would be thousands.
 constexpr int kMaxLogLines = 200;
