@@ -53,6 +53,7 @@ absl::StatusOr<SocketSecurity> LearnerSecurityFromFlags(
     PONDER_ASSIGN_OR_RETURN(security.own, ReadCurveSecretKey(key));
     PONDER_ASSIGN_OR_RETURN(security.authorized_keys,
                             ReadAuthorizedKeys(authorized));
+    security.authorized_keys_dir = authorized;
     return security;
   }
   if (IsLocalEndpoint(bind)) return security;

@@ -111,9 +111,15 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
     socket->socket_.set(zmq::sockopt::curve_server, 1);
     socket->socket_.set(zmq::sockopt::curve_secretkey, security.own.secret_key);
     // Before the bind: no client may arrive while nobody guards the door.
+    ZapHandlerOptions zap;
+    zap.authorized_keys = security.authorized_keys;
+    if (!security.authorized_keys_dir.empty()) {
+      zap.reload = [dir = security.authorized_keys_dir] {
+        return ReadAuthorizedKeys(dir);
+      };
+    }
     PONDER_ASSIGN_OR_RETURN(
-        socket->zap_,
-        ZapHandler::Start(ProcessContext(), security.authorized_keys));
+        socket->zap_, ZapHandler::Start(ProcessContext(), std::move(zap)));
   }
   try {
     socket->Monitor();

@@ -56,12 +56,15 @@ struct RawMessage {
 // How a socket authenticates its peers; the default is not at all.
 struct SocketSecurity {
   bool curve = false;
-  CurveKeyPair own;  // this socket's key pair
+  CurveKeyPair own = {};  // this socket's key pair
   // Connect: the learner's public key; a server with another key is not
   // spoken to.
-  std::string learner_public_key;
-  // Bind: the public keys of the clients admitted.
-  std::vector<std::string> authorized_keys;
+  std::string learner_public_key = {};
+  // Bind: the public keys of the clients admitted, and the directory they
+  // were read from (ReadAuthorizedKeys), if any: it is reread while the
+  // socket lives, so that keys can be added and removed (zap_handler.h).
+  std::vector<std::string> authorized_keys = {};
+  std::string authorized_keys_dir = {};
 };
 
 // True for endpoints no other host can reach: ipc://, inproc:// and tcp://

@@ -37,7 +37,7 @@ const char* Refused(uint16_t event, uint32_t value) {
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<ZapHandler>> ZapHandler::Start(
-    zmq::context_t& context, const std::vector<std::string>& authorized_keys) {
+    zmq::context_t& context, ZapHandlerOptions options) {
   zmq::socket_t handler(context, zmq::socket_type::rep);
   handler.set(zmq::sockopt::linger, 0);
   try {
@@ -47,15 +47,18 @@ absl::StatusOr<std::unique_ptr<ZapHandler>> ZapHandler::Start(
         absl::StrCat("cannot start the CURVE authenticator (", error.what(),
                      "): another one is running in this process"));
   }
-  std::unique_ptr<ZapHandler> zap(new ZapHandler(
-      std::move(handler),
-      std::set<std::string>(authorized_keys.begin(), authorized_keys.end())));
+  std::unique_ptr<ZapHandler> zap(
+      new ZapHandler(std::move(handler), std::move(options)));
   zap->thread_ = std::thread([raw = zap.get()] { raw->Run(); });
   return zap;
 }
 
-ZapHandler::ZapHandler(zmq::socket_t handler, std::set<std::string> authorized)
-    : handler_(std::move(handler)), authorized_(std::move(authorized)) {}
+ZapHandler::ZapHandler(zmq::socket_t handler, ZapHandlerOptions options)
+    : handler_(std::move(handler)),
+      options_(std::move(options)),
+      authorized_(options_.authorized_keys.begin(),
+                  options_.authorized_keys.end()),
+      last_reload_(std::chrono::steady_clock::now()) {}
 
 ZapHandler::~ZapHandler() {
   stop_ = true;
@@ -118,6 +121,7 @@ void ZapHandler::Answer() {
     status = "400";
     text = "CURVE keys required";
   } else {
+    MaybeReload();
     char key[41];
     zmq_z85_encode(key, static_cast<const uint8_t*>(request[6].data()), 32);
     if (authorized_.count(key) > 0) {
@@ -138,6 +142,37 @@ void ZapHandler::Answer() {
       zmq::str_buffer("1.0"), zmq::buffer(request_id), zmq::buffer(status),
       zmq::buffer(text),      zmq::buffer(user),       zmq::str_buffer("")};
   zmq::send_multipart(handler_, reply);
+}
+
+void ZapHandler::MaybeReload() {
+  const auto now = std::chrono::steady_clock::now();
+  if (!options_.reload || now - last_reload_ < options_.reload_every) return;
+  last_reload_ = now;
+  absl::StatusOr<std::vector<std::string>> keys = options_.reload();
+  if (!keys.ok()) {
+    const std::string error(keys.status().message());
+    if (error != last_reload_error_) {
+      Log(kWho, absl::StrCat("cannot reread --authorized_keys (", error,
+                             "); still admitting the ", authorized_.size(),
+                             " key(s) read before"));
+      last_reload_error_ = error;
+    }
+    return;
+  }
+  last_reload_error_.clear();
+  std::set<std::string> now_authorized(keys->begin(), keys->end());
+  if (now_authorized == authorized_) return;
+  int added = 0;
+  for (const std::string& key : now_authorized)
+    added += !authorized_.count(key);
+  const int removed =
+      static_cast<int>(authorized_.size() + added - now_authorized.size());
+  Log(kWho,
+      absl::StrCat("--authorized_keys changed: ", added, " key(s) added, ",
+                   removed, " removed; ", now_authorized.size(),
+                   " admitted from now on (connections already "
+                   "admitted stay)"));
+  authorized_ = std::move(now_authorized);
 }
 
 void ZapHandler::CountFailedHandshake(uint16_t event, uint32_t value) {

@@ -10,10 +10,17 @@
 // ZAP (a peer without keys, or one holding the wrong learner public key),
 // which it reads from the socket's monitor. Refusals are logged, at most one
 // line per kLogEvery, and counted; the counts are logged when the handler
-// stops.
+// stops. Given a way to read the keys again, the handler rereads them (at
+// most every reload_every, when a client arrives), so a key added to or
+// removed from the learner's directory admits or refuses the next client
+// without a restart; connections already admitted stay.
 //
-//   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<ZapHandler> zap,
-//                           ZapHandler::Start(context, keys));
+//   PONDER_ASSIGN_OR_RETURN(
+//       std::unique_ptr<ZapHandler> zap,
+//       ZapHandler::Start(context, {.authorized_keys = keys,
+//                                   .reload = [] {
+//                                     return ReadAuthorizedKeys(dir);
+//                                   }}));
 //   ... router.bind(...) ...
 //   zap->CountFailedHandshake(event, value);  // from the router's monitor
 //   zap->denied();  // clients refused so far
@@ -23,6 +30,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -35,6 +43,14 @@
 
 namespace ponder {
 
+struct ZapHandlerOptions {
+  std::vector<std::string> authorized_keys;  // Z85 public keys admitted
+  // Reads the authorized keys again; empty: they never change. A read that
+  // fails (or finds none) keeps the keys read before, and says why.
+  std::function<absl::StatusOr<std::vector<std::string>>()> reload;
+  std::chrono::milliseconds reload_every{1000};
+};
+
 class ZapHandler {
  public:
   static constexpr std::chrono::seconds kLogEvery{10};
@@ -42,7 +58,7 @@ class ZapHandler {
   // Binds the ZAP endpoint of `context` (one handler per context) and
   // starts answering.
   static absl::StatusOr<std::unique_ptr<ZapHandler>> Start(
-      zmq::context_t& context, const std::vector<std::string>& authorized_keys);
+      zmq::context_t& context, ZapHandlerOptions options);
   // Stops the thread and closes its sockets, so the context can terminate.
   ~ZapHandler();
 
@@ -56,14 +72,20 @@ class ZapHandler {
   void CountFailedHandshake(uint16_t event, uint32_t value);
 
  private:
-  ZapHandler(zmq::socket_t handler, std::set<std::string> authorized);
+  ZapHandler(zmq::socket_t handler, ZapHandlerOptions options);
   void Run();
   void Answer();
+  // Rereads the keys if options_.reload says how and reload_every passed.
+  void MaybeReload();
   // Logs `what` unless a denial was logged less than kLogEvery ago.
   void LogDenial(const std::string& what);
 
-  zmq::socket_t handler_;                   // REP at inproc://zeromq.zap.01
-  const std::set<std::string> authorized_;  // Z85 public keys
+  zmq::socket_t handler_;  // REP at inproc://zeromq.zap.01
+  const ZapHandlerOptions options_;
+  // Only the handler's thread uses these three after Start.
+  std::set<std::string> authorized_;  // Z85 public keys
+  std::chrono::steady_clock::time_point last_reload_;
+  std::string last_reload_error_;  // logged once until it changes
   std::atomic<bool> stop_{false};
   std::atomic<int64_t> accepted_{0};
   std::atomic<int64_t> denied_{0};

@@ -1,12 +1,14 @@
 // CURVE authentication with real `ponder` processes over loopback TCP:
 // keygen's files, a keyed run that admits only the peers holding the right
-// keys, the refusal to expose a keyless learner, and clear errors for bad
-// key files.
+// keys (reread as the operator changes them), the refusal to expose a keyless
+// learner, and clear errors for bad key files.
 #include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "absl/strings/numbers.h"
@@ -171,6 +173,45 @@ TEST(CurveAuthTest, AKeyedLearnerAdmitsOnlyPeersWithTheRightKeys) {
   // The stranger was denied by key; the keyless actor and probe and the
   // actor holding the wrong learner key failed the handshake.
   ExpectRefusals(cluster.LearnerLog(), summary, 1, 3);
+}
+
+TEST(CurveAuthTest, KeysAddedAndRemovedTakeEffectWithoutARestart) {
+  Keys keys("reload_keys");
+  Cluster cluster("reload");
+  cluster.StartLearner(
+      Join({"--actors=1", "--budget=2s", "--n_mcts=4"}, keys.Learner()));
+  ASSERT_FALSE(cluster.endpoint().empty());
+  const std::vector<std::string> quick = {"--n_mcts=4", "--connect_timeout=3s"};
+  const int early =
+      cluster.StartActor(Join(quick, keys.Peer("other/stranger")));
+  EXPECT_EQ(cluster.WaitActor(early, 60), 1) << cluster.ActorLog(early);
+  EXPECT_TRUE(
+      Contains(cluster.ActorLog(early), "is not in its --authorized_keys"))
+      << cluster.ActorLog(early);
+
+  // The operator admits the stranger and revokes the actor's key. The
+  // learner rereads the directory at most once a second, when a peer
+  // arrives: wait that second out.
+  std::filesystem::copy_file(keys.dir() + "/other/stranger.pub",
+                             keys.dir() + "/clients/stranger.pub");
+  std::filesystem::remove(keys.dir() + "/clients/actor.pub");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  const int revoked = cluster.StartActor(Join(quick, keys.Peer()));
+  EXPECT_EQ(cluster.WaitActor(revoked, 60), 1) << cluster.ActorLog(revoked);
+  EXPECT_TRUE(
+      Contains(cluster.ActorLog(revoked), "is not in its --authorized_keys"))
+      << cluster.ActorLog(revoked);
+  const int admitted =
+      cluster.StartActor(Join({"--n_mcts=4"}, keys.Peer("other/stranger")));
+  ASSERT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(admitted), 0) << cluster.ActorLog(admitted);
+  Json summary = cluster.ReadJson("summary.json");
+  EXPECT_EQ(summary["finished"], true);
+  EXPECT_GT(summary["episodes"].get<double>(), 0);
+  EXPECT_TRUE(Contains(cluster.LearnerLog(),
+                       "--authorized_keys changed: 1 key(s) added, 1 removed"))
+      << cluster.LearnerLog();
+  ExpectRefusals(cluster.LearnerLog(), summary, 2, 0);
 }
 
 TEST(CurveAuthTest, AnExposedBindNeedsKeysOrInsecure) {

@@ -22,11 +22,15 @@ class ZapHandlerTest : public ::testing::Test {
     allowed_ = *GenerateCurveKeyPair();
     stranger_ = *GenerateCurveKeyPair();
     absl::StatusOr<std::unique_ptr<ZapHandler>> zap =
-        ZapHandler::Start(context_, {allowed_.public_key});
+        ZapHandler::Start(context_, Options());
     ASSERT_TRUE(zap.ok()) << zap.status();
     zap_ = *std::move(zap);
     client_.set(zmq::sockopt::linger, 0);
     client_.connect("inproc://zeromq.zap.01");
+  }
+
+  virtual ZapHandlerOptions Options() {
+    return {.authorized_keys = {allowed_.public_key}};
   }
 
   // Sends `frames` and returns the reply's frames.
@@ -106,7 +110,7 @@ TEST_F(ZapHandlerTest, RefusesOtherMechanismsAndMalformedRequests) {
 
 TEST_F(ZapHandlerTest, OneHandlerPerContext) {
   absl::StatusOr<std::unique_ptr<ZapHandler>> second =
-      ZapHandler::Start(context_, {allowed_.public_key});
+      ZapHandler::Start(context_, Options());
   ASSERT_FALSE(second.ok());
   EXPECT_NE(second.status().message().find("another one is running"),
             std::string::npos)
@@ -119,6 +123,38 @@ TEST_F(ZapHandlerTest, StopsSoItsContextCanEnd) {
   // With a socket left open this would block forever.
   context_.close();
   SUCCEED();
+}
+
+// The keys are reread before every request (reload_every 0): what the
+// directory holds now decides.
+class ZapHandlerReloadTest : public ZapHandlerTest {
+ protected:
+  ZapHandlerOptions Options() override {
+    return {.authorized_keys = {allowed_.public_key},
+            .reload = [this] { return keys_now_; },
+            .reload_every = std::chrono::milliseconds(0)};
+  }
+  // Written by the test, read on the handler's thread between requests
+  // (each Ask waits for its reply).
+  absl::StatusOr<std::vector<std::string>> keys_now_;
+};
+
+TEST_F(ZapHandlerReloadTest, AnAddedKeyIsAdmittedAndARemovedOneRefused) {
+  keys_now_ = std::vector<std::string>{allowed_.public_key};
+  EXPECT_EQ(AskCurve(stranger_.public_key)[2], "400");
+  keys_now_ = std::vector<std::string>{stranger_.public_key};
+  EXPECT_EQ(AskCurve(stranger_.public_key)[2], "200");
+  EXPECT_EQ(AskCurve(allowed_.public_key)[2], "400");
+  EXPECT_EQ(zap_->accepted(), 1);
+  EXPECT_EQ(zap_->denied(), 2);
+}
+
+TEST_F(ZapHandlerReloadTest, AFailedRereadKeepsTheKeysReadBefore) {
+  keys_now_ = std::vector<std::string>{stranger_.public_key};
+  EXPECT_EQ(AskCurve(stranger_.public_key)[2], "200");
+  keys_now_ = absl::FailedPreconditionError("a half-copied key file");
+  EXPECT_EQ(AskCurve(stranger_.public_key)[2], "200");
+  EXPECT_EQ(AskCurve(allowed_.public_key)[2], "400");
 }
 
 }  // namespace
