@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `docker-compose up` of the compose cluster with three actors runs a short
 # experiment to its budget: the learner exits 0, summary.json in the `runs`
-# volume says finished with the budget spent, episodes.csv has episodes of
-# all three actors, and the files belong to the image's user (uid 10001).
+# volume says finished with the budget spent and no message refused,
+# episodes.csv has episodes of all three actors, and the files belong to
+# the image's user (uid 10001).
 #
 #   compose_run_test.sh SOURCE_DIR IMAGE
 #
@@ -11,7 +12,7 @@ set -euo pipefail
 source "$(dirname "$0")/harness.sh" compose_run "$@"
 
 export ACTORS=3
-write_flags --budget=20s
+write_flags --budget=30s
 # As the compose file's header says: name the services, so that the one-shot
 # `keys` service exiting does not stop the others.
 status=0
@@ -26,6 +27,11 @@ budget=$(run_file budget.json)
 # Spent to the budget (the overshoot bound as in tests/e2e/crash_test.cc).
 json "$budget" 'd["elapsed_s"] >= d["budget_s"] and d["overshoot_s"] < 3' |
   grep -qx True || fail "the budget was not spent as set: $(cat "$budget")"
+# Honest actors' messages are never refused: with three async actors the
+# search's values drift past the learner's value bound within 30 s, and
+# the actors clamp them before sending (actor/episode_targets.h).
+[[ $(json "$summary" 'd["bad_messages"]') == 0 ]] ||
+  fail "the learner refused $(json "$summary" 'd["bad_messages"]') honest message(s)"
 actors=$(python3 -c 'import csv, sys; print(len({r["actor"] for r in csv.DictReader(open(sys.argv[1]))}))' \
   "$(run_file episodes.csv)")
 ((actors == 3)) || fail "episodes.csv has episodes of $actors actors, not 3"
