@@ -144,12 +144,13 @@ absl::StatusOr<std::optional<std::string>> AwaitEndpoint(
   const std::string path = RunDirectory(options.out_dir).endpoint();
   const double give_up = MonotonicSeconds() + options.endpoint_timeout_s;
   while (!InterruptRequested()) {
+    // Polled before the file is read, so that a learner that published and
+    // then ended (at once: a resumed run with nothing left) has published.
+    const std::optional<int> code = learner.Poll();
     // The learner replaces the file atomically: present means complete.
     absl::StatusOr<std::string> endpoint = ReadEndpoint(options.out_dir);
     if (endpoint.ok() && !endpoint->empty()) return *std::move(endpoint);
-    if (std::optional<int> code = learner.Poll(); code.has_value()) {
-      return ChildFailed(learner, *code);
-    }
+    if (code.has_value()) return ChildFailed(learner, *code);
     if (MonotonicSeconds() >= give_up) {
       return absl::DeadlineExceededError(absl::StrCat(
           "the learner wrote no endpoint to ", path, " within ",
