@@ -145,7 +145,7 @@ absl::StatusOr<std::optional<std::string>> AwaitEndpoint(
   const double give_up = MonotonicSeconds() + options.endpoint_timeout_s;
   while (!InterruptRequested()) {
     // Polled before the file is read, so that a learner that published and
-    // then ended (at once: a resumed run with nothing left) has published.
+    // then ended before this look has published.
     const std::optional<int> code = learner.Poll();
     // The learner replaces the file atomically: present means complete.
     absl::StatusOr<std::string> endpoint = ReadEndpoint(options.out_dir);
