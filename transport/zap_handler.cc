@@ -55,9 +55,10 @@ absl::StatusOr<std::unique_ptr<ZapHandler>> ZapHandler::Start(
 
 ZapHandler::ZapHandler(zmq::socket_t handler, ZapHandlerOptions options)
     : handler_(std::move(handler)),
-      options_(std::move(options)),
-      authorized_(options_.authorized_keys.begin(),
-                  options_.authorized_keys.end()),
+      reload_(std::move(options.reload)),
+      reload_every_(options.reload_every),
+      authorized_(options.authorized_keys.begin(),
+                  options.authorized_keys.end()),
       last_reload_(std::chrono::steady_clock::now()) {}
 
 ZapHandler::~ZapHandler() {
@@ -146,9 +147,9 @@ void ZapHandler::Answer() {
 
 void ZapHandler::MaybeReload() {
   const auto now = std::chrono::steady_clock::now();
-  if (!options_.reload || now - last_reload_ < options_.reload_every) return;
+  if (!reload_ || now - last_reload_ < reload_every_) return;
   last_reload_ = now;
-  absl::StatusOr<std::vector<std::string>> keys = options_.reload();
+  absl::StatusOr<std::vector<std::string>> keys = reload_();
   if (!keys.ok()) {
     const std::string error(keys.status().message());
     if (error != last_reload_error_) {

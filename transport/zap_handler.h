@@ -44,10 +44,10 @@
 namespace ponder {
 
 struct ZapHandlerOptions {
-  std::vector<std::string> authorized_keys;  // Z85 public keys admitted
+  std::vector<std::string> authorized_keys = {};  // Z85 public keys admitted
   // Reads the authorized keys again; empty: they never change. A read that
   // fails (or finds none) keeps the keys read before, and says why.
-  std::function<absl::StatusOr<std::vector<std::string>>()> reload;
+  std::function<absl::StatusOr<std::vector<std::string>>()> reload = {};
   std::chrono::milliseconds reload_every{1000};
 };
 
@@ -75,13 +75,14 @@ class ZapHandler {
   ZapHandler(zmq::socket_t handler, ZapHandlerOptions options);
   void Run();
   void Answer();
-  // Rereads the keys if options_.reload says how and reload_every passed.
+  // Rereads the keys if reload_ says how and reload_every_ has passed.
   void MaybeReload();
   // Logs `what` unless a denial was logged less than kLogEvery ago.
   void LogDenial(const std::string& what);
 
   zmq::socket_t handler_;  // REP at inproc://zeromq.zap.01
-  const ZapHandlerOptions options_;
+  const std::function<absl::StatusOr<std::vector<std::string>>()> reload_;
+  const std::chrono::milliseconds reload_every_;
   // Only the handler's thread uses these three after Start.
   std::set<std::string> authorized_;  // Z85 public keys
   std::chrono::steady_clock::time_point last_reload_;
