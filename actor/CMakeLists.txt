@@ -10,9 +10,11 @@ target_link_libraries(ponder_actor
   PRIVATE absl::strings)
 
 # The actor process (`ponder actor`).
-add_library(ponder_actor_process actor_process.cc learner_link.cc)
-# learner_link.h speaks the wire protocol over a transport Socket.
+add_library(ponder_actor_process actor_process.cc learner_link.cc
+  player_resume_wire.cc)
+# learner_link.h speaks the wire protocol over a transport Socket;
+# player_resume_wire.h carries the player's resume point in it.
 target_link_libraries(ponder_actor_process
   PUBLIC ponder_base ponder_common ponder_transport ponder_costs ponder_proto
-  absl::function_ref absl::status
-  PRIVATE ponder_actor ponder_mcts ponder_planning ponder_net absl::strings)
+  ponder_actor absl::function_ref absl::status
+  PRIVATE ponder_mcts ponder_planning ponder_net absl::strings)

@@ -17,6 +17,7 @@
 #include "actor/episode_player.h"
 #include "actor/episode_targets.h"
 #include "actor/learner_link.h"
+#include "actor/player_resume_wire.h"
 #include "common/clock.h"
 #include "common/log.h"
 #include "common/operation_counts.h"

@@ -8,9 +8,9 @@ add_library(ponder_transport
   wire_shape.cc
   zap_handler.cc
 )
-# The headers carry protobuf messages, zmq sockets, cost profiles, network
-# shapes and episode players' resume points.
+# The headers carry protobuf messages, zmq sockets, cost profiles and
+# network shapes.
 target_link_libraries(ponder_transport
   PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_envs
-  ponder_net ponder_actor cppzmq absl::status absl::statusor absl::strings
+  ponder_net cppzmq absl::status absl::statusor absl::strings
   PRIVATE absl::time)

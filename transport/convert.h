@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "actor/episode_player.h"
 #include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/sample.h"
@@ -24,7 +23,7 @@
 namespace ponder {
 
 // `version` replaces parameters.version: on the wire a weights version
-// counts publications, not training steps.
+// counts publications, not updates.
 proto::Weights ToProto(const Parameters& parameters, uint64_t version);
 Parameters FromProto(const proto::Weights& weights);
 
@@ -41,9 +40,6 @@ void ToProto(const OperationCounts& counts, proto::OperationCounts* out);
 OperationCounts FromProto(const proto::OperationCounts& counts);
 void ToProto(const ChargeRates& rates, proto::ChargeRates* out);
 ChargeRates FromProto(const proto::ChargeRates& rates);
-// EpisodePlayer::Resume checks the point.
-void ToProto(const PlayerResumePoint& point, proto::PlayerResume* out);
-PlayerResumePoint FromProto(const proto::PlayerResume& resume);
 
 proto::Schedule ToProto(Schedule schedule);
 // kSync for anything but SCHEDULE_ASYNC (validation refuses the rest).

@@ -1,8 +1,9 @@
 ponder_test(actor_test
   episode_player_test.cc
   episode_targets_test.cc
-  LIBS ponder_actor ponder_mcts ponder_net ponder_envs ponder_common
-  ponder_paper_defaults ponder_testing_toy_mdp)
+  player_resume_wire_test.cc
+  LIBS ponder_actor ponder_actor_process ponder_mcts ponder_net ponder_envs
+  ponder_common ponder_paper_defaults ponder_testing_toy_mdp)
 # The actor's link to its learner, over inproc:// with a simulated clock.
 ponder_test(learner_link_test
   learner_link_test.cc

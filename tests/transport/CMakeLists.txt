@@ -1,5 +1,4 @@
 ponder_test(transport_test
-  convert_test.cc
   curve_keys_test.cc
   sample_batch_test.cc
   socket_test.cc

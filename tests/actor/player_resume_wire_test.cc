@@ -1,12 +1,12 @@
-// Conversions that carry state across processes must lose nothing.
-#include "transport/convert.h"
+// A resume point carried to another process must lose nothing.
+#include "actor/player_resume_wire.h"
 
 #include "gtest/gtest.h"
 
 namespace ponder {
 namespace {
 
-TEST(Convert, PlayerResumeRoundTripsExactly) {
+TEST(PlayerResumeWire, RoundTripsExactly) {
   PlayerResumePoint point;
   point.next_episode = 41;
   point.total_real_steps = 8123;
