@@ -1,7 +1,8 @@
 # One folder per module, one GoogleTest executable per folder, named after
 # it (tests/net/ builds net_test); shared helpers in testing/; suites that
 # start the real `ponder` binary or several processes in e2e/, one
-# executable per suite; checks of the deployment files in deploy/. Every
+# executable per suite; checks of the deployment files in deploy/, of the
+# includes against the layer order in architecture/. Every
 # test is labelled with its folder: `ctest -L e2e`, `ctest -LE e2e`.
 include(GoogleTest)
 
@@ -48,5 +49,6 @@ add_subdirectory(learner)
 add_subdirectory(agent)
 add_subdirectory(experiment)
 
+add_subdirectory(architecture)
 add_subdirectory(deploy)
 add_subdirectory(e2e)
