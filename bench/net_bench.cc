@@ -5,7 +5,7 @@
 // (pct_of_peak; peaks from ../shared/spec/toolchain.md).
 //
 // FLOPs counted: 2 * in * out per dense layer per sample for a forward pass;
-// a training step adds 2 * in * out for the weight gradient of every layer
+// an update adds 2 * in * out for the weight gradient of every layer
 // and 2 * in * out for the input gradient of every layer but the first.
 // Activations, softmax, loss and the Adam update are not counted.
 //

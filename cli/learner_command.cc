@@ -1,4 +1,4 @@
-// `ponder learner`: the learner process of one experiment (see
+// `ponder learner`: the learner process of one run (see
 // learner/learner_process.h). Binds --bind, waits for --actors actors and
 // writes the run directory --out. SIGTERM/SIGINT end the run cleanly. An
 // address other hosts reach needs CURVE keys (cli/key_flags.h) or

@@ -1,4 +1,4 @@
-// `ponder run`: one experiment, a learner and --actors actors on loopback,
+// `ponder run`: one run, a learner and --actors actors on loopback,
 // with live progress and the summary at the end (experiment/run_launcher.h);
 // --resume continues one that stopped unfinished. Exits 0 only if the run
 // finished, 130 if interrupted, 2 for bad flags, 1 otherwise.

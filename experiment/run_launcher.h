@@ -1,4 +1,4 @@
-// Starts one experiment as a learner and N actors on loopback, shows its
+// Starts one run as a learner and N actors on loopback, shows its
 // progress and waits for it: the engine behind `ponder run`.
 //
 //   RunLaunchOptions options;

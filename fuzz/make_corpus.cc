@@ -7,7 +7,7 @@
 //
 // envelope/: one valid message of every kind for each side and each
 // environment (tests/testing/valid_envelopes.h); checkpoint/: a checkpoint
-// of the first environment's network after one training step;
+// of the first environment's network after one update;
 // run_files/: a run directory as a learner leaves it (rundir/run_writer.h).
 #include <cstdio>
 #include <filesystem>

@@ -200,23 +200,23 @@ absl::Status Mcts::RunTrace(int first_action, double c) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<int> Mcts::Search(int n_traces, double c,
+absl::StatusOr<int> Mcts::Search(int traces, double c,
                                  absl::FunctionRef<bool()> should_stop) {
-  return RunTraces(/*first_action=*/-1, n_traces, c, should_stop);
+  return RunTraces(/*first_action=*/-1, traces, c, should_stop);
 }
 
-absl::StatusOr<int> Mcts::SearchThrough(int action, int n_traces, double c,
+absl::StatusOr<int> Mcts::SearchThrough(int action, int traces, double c,
                                         absl::FunctionRef<bool()> should_stop) {
   PONDER_RETURN_IF_ERROR(CheckAction(action));
-  return RunTraces(action, n_traces, c, should_stop);
+  return RunTraces(action, traces, c, should_stop);
 }
 
-absl::StatusOr<int> Mcts::RunTraces(int first_action, int n_traces, double c,
+absl::StatusOr<int> Mcts::RunTraces(int first_action, int traces, double c,
                                     absl::FunctionRef<bool()> should_stop) {
   PONDER_RETURN_IF_ERROR(CheckReady());
-  if (n_traces < 0) {
+  if (traces < 0) {
     return absl::InvalidArgumentError(
-        absl::StrCat("mcts: n_traces must be >= 0, got ", n_traces));
+        absl::StrCat("mcts: traces must be >= 0, got ", traces));
   }
   if (!std::isfinite(c) || c < 0.0) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -228,12 +228,12 @@ absl::StatusOr<int> Mcts::RunTraces(int first_action, int n_traces, double c,
   }
   // Reserved up front, so that the traces themselves allocate nothing here;
   // doubling keeps a rule that searches in small chunks linear.
-  const size_t needed = step_returns_.size() + n_traces;
+  const size_t needed = step_returns_.size() + traces;
   if (step_returns_.capacity() < needed) {
     step_returns_.reserve(std::max(needed, 2 * step_returns_.capacity()));
   }
   int ran = 0;
-  while (ran < n_traces && !should_stop()) {
+  while (ran < traces && !should_stop()) {
     PONDER_RETURN_IF_ERROR(RunTrace(first_action, c));
     ++ran;
   }

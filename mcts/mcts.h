@@ -91,19 +91,19 @@ class Mcts {
   // episode replaces them (beta = 1 at t = 0).
   absl::Status StartEpisode(const Snapshot& root_state);
 
-  // Runs up to `n_traces` new traces from the root with exploration constant
+  // Runs up to `traces` new traces from the root with exploration constant
   // `c`, calling `should_stop` before each; returns the number run. Errors:
-  // no episode started, a terminal root, n_traces < 0, c negative or not
+  // no episode started, a terminal root, traces < 0, c negative or not
   // finite, or a model/evaluator failure (the tree is then as it was before
   // the failing trace).
-  absl::StatusOr<int> Search(int n_traces, double c,
+  absl::StatusOr<int> Search(int traces, double c,
                              absl::FunctionRef<bool()> should_stop);
   // The same, with the first action of every trace forced to `action` (the
   // root's child is expanded by the first trace if it has none); below it
   // selection is as in Search. For rules that choose the root's actions
   // themselves (planning/gumbel_root.h). An action out of range is an error
   // too.
-  absl::StatusOr<int> SearchThrough(int action, int n_traces, double c,
+  absl::StatusOr<int> SearchThrough(int action, int traces, double c,
                                     absl::FunctionRef<bool()> should_stop);
 
   // pi and V_hat at the root. Before any trace: uniform pi and the root's
@@ -194,7 +194,7 @@ class Mcts {
   int Select(const Node& node, double c);
   absl::StatusOr<int32_t> Expand(int32_t parent, int action);
   // Search and SearchThrough; `first_action` -1 selects at the root too.
-  absl::StatusOr<int> RunTraces(int first_action, int n_traces, double c,
+  absl::StatusOr<int> RunTraces(int first_action, int traces, double c,
                                 absl::FunctionRef<bool()> should_stop);
   absl::Status RunTrace(int first_action, double c);
   void UpdateNormalization();

@@ -72,7 +72,7 @@ class PolicyValueNetwork final : public Evaluator {
   const Layout& layout() const { return layout_; }
   size_t parameter_count() const { return layout_.parameter_count; }
   // A copy of the weights and their version, refreshed on demand after
-  // training steps.
+  // updates.
   const Parameters& parameters() const;
 
   // Replaces the weights and the version. A buffer of the wrong size or with

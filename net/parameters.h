@@ -23,7 +23,7 @@ namespace ponder {
 uint64_t ContentHashOf(absl::Span<const float> values);
 
 struct Parameters {
-  uint64_t version = 0;       // bumped by every training step
+  uint64_t version = 0;       // bumped by every update
   std::vector<float> values;  // layout: see net/network.h
 
   // ContentHashOf(values). `version` is not included: equal weights hash
