@@ -47,19 +47,21 @@ class CheckIncludesTest(unittest.TestCase):
     def check(self):
         return check_includes.check(self.root)
 
+    def assert_one_problem(self, starting):
+        problems = self.check()
+        self.assertEqual(len(problems), 1, problems)
+        self.assertTrue(problems[0].startswith(starting), problems[0])
+
     def test_a_tree_that_follows_the_order_passes(self):
         self.assertEqual(self.check(), [])
 
     def test_an_upward_include_is_named_with_file_and_line(self):
         self.write("mid/b.cc", '#include "mid/b.h"\n\n#include "top/d.h"\n')
-        problems = self.check()
-        self.assertEqual(len(problems), 1)
-        self.assertTrue(problems[0].startswith('mid/b.cc:3: #include "top/d.h"'),
-                        problems[0])
+        self.assert_one_problem('mid/b.cc:3: #include "top/d.h"')
 
     def test_a_sibling_not_given_is_refused(self):
         self.write("mid/e.h", '#include "side/c.h"\n')
-        self.assertEqual(len(self.check()), 1)
+        self.assert_one_problem('mid/e.h:1: #include "side/c.h"')
 
     def test_what_a_used_module_may_use_is_allowed(self):
         self.write("top/f.h", '#include "base/a.h"\n#include "side/c.h"\n')
@@ -67,13 +69,11 @@ class CheckIncludesTest(unittest.TestCase):
 
     def test_templates_are_read_too(self):
         self.write("base/g.cc.in", '#include "mid/b.h"\n')
-        self.assertEqual(len(self.check()), 1)
+        self.assert_one_problem("base/g.cc.in:1:")
 
     def test_a_folder_of_code_without_a_row_fails(self):
         self.write("extra/h.cc", '#include "base/a.h"\n')
-        problems = self.check()
-        self.assertEqual(len(problems), 1)
-        self.assertIn("extra/", problems[0])
+        self.assert_one_problem("extra/: holds C++ code (extra/h.cc)")
 
     def test_folders_without_code_and_build_trees_are_not_modules(self):
         self.write("docs/notes.md", "text\n")
@@ -88,9 +88,7 @@ class CheckIncludesTest(unittest.TestCase):
                    "# branch x\ninclude mid/b.cc top/d.h\n")
         self.assertEqual(self.check(), [])
         self.write("mid/b.cc", '#include "base/a.h"\n')
-        problems = self.check()
-        self.assertEqual(len(problems), 1)
-        self.assertIn("known_violations_until_merged.txt:2", problems[0])
+        self.assert_one_problem(check_includes.KNOWN_FILE + ":2:")
 
     def test_a_folder_counted_as_another_module_until_it_moves(self):
         self.write("old/i.cc", '#include "mid/b.h"\n')
@@ -100,7 +98,7 @@ class CheckIncludesTest(unittest.TestCase):
                    "as old/i top\nas old/ base\n")
         self.assertEqual(self.check(), [])
         self.write("old/j.cc", '#include "mid/b.h"\n')  # base may not
-        self.assertEqual(len(self.check()), 1)
+        self.assert_one_problem('old/j.cc:1: #include "mid/b.h": base/ may not')
 
     def test_an_order_that_points_upward_is_refused(self):
         self.write(check_includes.ORDER_DOC,
