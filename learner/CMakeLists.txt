@@ -11,15 +11,21 @@ target_link_libraries(ponder_learner
 # training schedule and the records it leaves in the run directory. Its
 # headers take a transport Socket, a RunWriter and the network.
 add_library(ponder_learner_process
+  actor_admission.cc
+  actor_outbox.cc
   actor_roster.cc
   claim_checks.cc
   episode_assembler.cc
   learner_messages.cc
   learner_process.cc
   learner_session.cc
+  learner_training.cc
   resume_point.cc
+  run_checkpoints.cc
+  run_finishing.cc
   run_report.cc
   run_statistics.cc
+  sample_intake.cc
   training_schedule.cc
   training_state_file.cc
 )

@@ -101,6 +101,10 @@ ActorRoster::Admission ActorRoster::Admit(const std::string& peer,
 }
 
 ActorEntry* ActorRoster::Find(const std::string& peer) {
+  return const_cast<ActorEntry*>(std::as_const(*this).Find(peer));
+}
+
+const ActorEntry* ActorRoster::Find(const std::string& peer) const {
   auto known = slot_by_peer_.find(peer);
   return known == slot_by_peer_.end() ? nullptr : &slots_[known->second];
 }

@@ -84,6 +84,7 @@ class ActorRoster {
 
   // The slot held by `peer`; null for anyone else.
   ActorEntry* Find(const std::string& peer);
+  const ActorEntry* Find(const std::string& peer) const;
 
   // Marks heard-from; a departed slot's process that speaks again (it was
   // only slow) gets its slot back while nobody replaced it.

@@ -1,7 +1,7 @@
 // The learner process: owns the replay buffer and the network, trains, ships
 // weights to actors and keeps the run's global time budget.
 //
-//   LearnerOptions options;  // learner/learner_session.h
+//   LearnerOptions options;  // learner/learner_parts.h
 //   options.bind = "tcp://127.0.0.1:5555";
 //   options.out_dir = "runs/cartpole-8";
 //   absl::Status status = RunLearner(config, options, [] { return false; });
@@ -20,7 +20,7 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "learner/learner_session.h"
+#include "learner/learner_parts.h"
 
 namespace ponder {
 

@@ -12,7 +12,7 @@
 #include "common/experiment_config.h"
 #include "common/time_ledger.h"
 #include "learner/actor_roster.h"
-#include "learner/learner_session.h"
+#include "learner/learner_parts.h"
 #include "learner/run_statistics.h"
 #include "rundir/records.h"
 

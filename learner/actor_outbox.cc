@@ -1,0 +1,26 @@
+#include "learner/actor_outbox.h"
+
+#include "absl/strings/str_cat.h"
+#include "common/log.h"
+
+namespace ponder {
+
+ActorOutbox::ActorOutbox(Socket* socket, const ActorRoster& roster,
+                         const proto::RunState& state)
+    : socket_(socket), roster_(roster), state_(state) {}
+
+absl::Status ActorOutbox::SendTo(const std::string& peer,
+                                 const proto::Envelope& envelope) {
+  absl::Status status = socket_->SendTo(peer, envelope);
+  const ActorEntry* actor = roster_.Find(peer);
+  const bool expected = state_ == proto::RUN_STATE_FINISHING ||
+                        actor == nullptr || actor->final_report ||
+                        actor->departed;
+  if (!status.ok() && !expected) {
+    Log("learner",
+        absl::StrCat("could not send to ", peer, ": ", status.message()));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace ponder

@@ -1,0 +1,169 @@
+#include "learner/run_checkpoints.h"
+
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "common/log.h"
+#include "common/status_macros.h"
+#include "learner/resume_point.h"
+#include "transport/convert.h"
+
+namespace ponder {
+namespace {
+
+constexpr char kWho[] = "learner";
+
+}  // namespace
+
+RunCheckpoints::RunCheckpoints(const ExperimentConfig& config,
+                               const LearnerParts& parts,
+                               const proto::RunState& state, TimeLedger* ledger,
+                               GlobalBudget* budget, const ActorRoster& roster,
+                               const RunStatistics& stats,
+                               LearnerTraining* training)
+    : config_(config),
+      parts_(parts),
+      state_(state),
+      ledger_(ledger),
+      budget_(budget),
+      roster_(roster),
+      stats_(stats),
+      training_(training) {}
+
+void RunCheckpoints::Restore(const proto::SessionState& state) {
+  learner_carried_.wall = FromProto(state.learner_wall());
+  learner_carried_.cpu = FromProto(state.learner_cpu());
+  next_checkpoint_ = state.next_checkpoint_s();
+  checkpoint_failures_ = state.checkpoint_failures();
+  refused_before_resume_ = state.refused_connections();
+  resume_points_ = state.number();
+  resumed_ = state;
+  Log(kWho, absl::StrCat("resuming at ", state.budget_used_s(),
+                         " s into the budget: weights version ",
+                         training_->weights_version(), ", ", stats_.episodes(),
+                         " episodes so far"));
+}
+
+int64_t RunCheckpoints::RefusedConnections() const {
+  return refused_before_resume_ + parts_.socket->refused_connections();
+}
+
+LedgerTotals RunCheckpoints::LearnerLedger() const {
+  LedgerTotals total = learner_carried_;
+  const LedgerTotals own = ledger_->Totals();
+  total.wall += own.wall;
+  total.cpu += own.cpu;
+  return total;
+}
+
+double RunCheckpoints::SpentBefore() const {
+  double spent_before = 0.0;
+  if (resumed_.has_value()) {
+    spent_before = config_.budget_kind == BudgetKind::kWall
+                       ? resumed_->budget_used_s()
+                       : learner_carried_.cpu.Total();
+  }
+  return spent_before;
+}
+
+void RunCheckpoints::OnBudgetStarted() {
+  if (resumed_.has_value()) {
+    // The slots' earlier processes stay charged.
+    for (const ActorEntry& slot : roster_.slots()) {
+      budget_->ReportPeer(slot.index,
+                          modeled() ? parts_.rates.Seconds(slot.TotalCounts())
+                                    : slot.TotalLedger().cpu.Total());
+    }
+    training_->ChargeTraining();
+  } else {
+    next_checkpoint_ = config_.ResolvedCheckpointEvery();
+  }
+}
+
+absl::Status RunCheckpoints::MaybeCheckpoint() {
+  if (!running() || budget_->Used() < next_checkpoint_) {
+    return absl::OkStatus();
+  }
+  const int64_t seconds = std::llround(next_checkpoint_);
+  const double every = config_.ResolvedCheckpointEvery();
+  next_checkpoint_ += every;
+  if (seconds <= 0) return absl::OkStatus();
+  LedgerScope scope(ledger_, TimeCategory::kOther);
+  absl::Status status = WriteCheckpoint(seconds);
+  if (!status.ok()) {
+    // A full disk or a flaky volume must not end a run that can still
+    // finish: the final checkpoint and reports may yet be written.
+    ++checkpoint_failures_;
+    next_checkpoint_ = budget_->Used() + every / 10.0;
+    Log(kWho, absl::StrCat(
+                  "the checkpoint at ", seconds, " s failed (trying again at ",
+                  std::llround(next_checkpoint_), " s): ", status.message()));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status RunCheckpoints::WriteFinal(bool resume_point) {
+  const absl::Status checkpoint = parts_.training->SaveCheckpoint(
+      parts_.writer->directory().final_checkpoint());
+  if (!checkpoint.ok()) {
+    ++checkpoint_failures_;
+    Log(kWho,
+        absl::StrCat("the final checkpoint failed: ", checkpoint.message()));
+  }
+  if (resume_point) {
+    absl::Status resume = WriteResumePoint();
+    if (!resume.ok()) {
+      ++checkpoint_failures_;
+      Log(kWho, absl::StrCat("the resume point failed: ", resume.message()));
+    }
+  }
+  return checkpoint;
+}
+
+absl::Status RunCheckpoints::WriteCheckpoint(int64_t seconds) {
+  const CheckpointFile checkpoint =
+      parts_.writer->directory().IntermediateCheckpoint(seconds);
+  PONDER_RETURN_IF_ERROR(parts_.training->SaveCheckpoint(checkpoint.path));
+  const ReplayBuffer& buffer = parts_.training->buffer();
+  std::vector<const Sample*> states;
+  states.reserve(buffer.size());
+  for (size_t i = 0; i < buffer.size(); ++i) states.push_back(&buffer.at(i));
+  PONDER_RETURN_IF_ERROR(
+      parts_.writer->WriteStates(checkpoint.states_path, states));
+  return WriteResumePoint();
+}
+
+absl::Status RunCheckpoints::WriteResumePoint() {
+  const RunDirectory& directory = parts_.writer->directory();
+  const int64_t number = resume_points_ + 1;
+  PONDER_RETURN_IF_ERROR(
+      parts_.training->SaveState(directory.ResumeTraining(number)));
+  proto::SessionState state;
+  state.set_number(number);
+  state.set_weights_version(training_->weights_version());
+  state.set_budget_used_s(budget_->Used());
+  const LedgerTotals learner = LearnerLedger();
+  ToProto(learner.wall, state.mutable_learner_wall());
+  ToProto(learner.cpu, state.mutable_learner_cpu());
+  roster_.SaveTo(state.mutable_slots());
+  *state.mutable_statistics() = stats_.State();
+  state.set_episode_rows(parts_.writer->episode_rows());
+  state.set_learner_rows(parts_.writer->learner_rows());
+  state.set_next_checkpoint_s(next_checkpoint_);
+  state.set_departures(roster_.departures());
+  state.set_checkpoint_failures(checkpoint_failures_);
+  state.set_refused_connections(RefusedConnections());
+  PONDER_RETURN_IF_ERROR(
+      ponder::WriteResumePoint(directory.resume_state(), state));
+  // The point written names its own training state; the previous one's
+  // is no longer needed.
+  std::error_code ignored;
+  std::filesystem::remove(directory.ResumeTraining(resume_points_), ignored);
+  resume_points_ = number;
+  return absl::OkStatus();
+}
+
+}  // namespace ponder

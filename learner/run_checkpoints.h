@@ -1,0 +1,93 @@
+// A learner session's checkpoints and resume points, and what a resumed run
+// carries over from its earlier learner processes: the intermediate
+// checkpoints on the budget clock (each with a resume point,
+// learner/resume_point.h), the final checkpoint, and the time, connections
+// and checkpoint failures counted before the resume.
+//
+//   RunCheckpoints checkpoints(config, parts, state, ...);
+//   checkpoints.Restore(state);  // a resumed run, before the budget starts
+//   budget.Start(checkpoints.SpentBefore());
+//   checkpoints.OnBudgetStarted();
+//   PONDER_RETURN_IF_ERROR(checkpoints.MaybeCheckpoint());  // each turn
+//
+// A checkpoint that fails is counted and retried; it never ends a run that
+// can still finish.
+#ifndef PONDER_LEARNER_RUN_CHECKPOINTS_H_
+#define PONDER_LEARNER_RUN_CHECKPOINTS_H_
+
+#include <cstdint>
+#include <optional>
+
+#include "absl/status/status.h"
+#include "common/experiment_config.h"
+#include "common/global_budget.h"
+#include "common/time_ledger.h"
+#include "learner/actor_roster.h"
+#include "learner/learner_parts.h"
+#include "learner/learner_training.h"
+#include "learner/run_statistics.h"
+#include "proto/ponder.pb.h"
+#include "proto/resume_point.pb.h"
+
+namespace ponder {
+
+class RunCheckpoints {
+ public:
+  // All must outlive it; `state` is the run's, as it changes. `ledger` is
+  // this learner process's own.
+  RunCheckpoints(const ExperimentConfig& config, const LearnerParts& parts,
+                 const proto::RunState& state, TimeLedger* ledger,
+                 GlobalBudget* budget, const ActorRoster& roster,
+                 const RunStatistics& stats, LearnerTraining* training);
+
+  // A resumed run: what its earlier learner processes spent and where its
+  // checkpoints stand. The roster, statistics and weights version are
+  // restored (by their owners) before.
+  void Restore(const proto::SessionState& state);
+  bool resumed() const { return resumed_.has_value(); }
+
+  // The budget seconds spent before this process: 0 for a new run.
+  double SpentBefore() const;
+  // The budget has started: a resumed run charges the slots' earlier
+  // processes and the learner's training; a new one schedules its first
+  // checkpoint.
+  void OnBudgetStarted();
+  // While running: the checkpoint that is due, if any.
+  absl::Status MaybeCheckpoint();
+  // The final checkpoint, and with `resume_point` also a resume point (a
+  // stopped run resumes from there); returns the checkpoint's status.
+  absl::Status WriteFinal(bool resume_point);
+
+  // The learner's own ledger, earlier processes' included.
+  LedgerTotals LearnerLedger() const;
+  // Connections refused at the CURVE handshake, earlier processes' included.
+  int64_t RefusedConnections() const;
+  int64_t checkpoint_failures() const { return checkpoint_failures_; }
+
+ private:
+  absl::Status WriteCheckpoint(int64_t seconds);
+  // The training state and the session's, for `ponder learner --resume`.
+  absl::Status WriteResumePoint();
+  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
+  bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
+
+  const ExperimentConfig& config_;
+  const LearnerParts& parts_;
+  const proto::RunState& state_;
+  TimeLedger* ledger_;
+  GlobalBudget* budget_;
+  const ActorRoster& roster_;
+  const RunStatistics& stats_;
+  LearnerTraining* training_;
+  double next_checkpoint_ = 0.0;
+  int64_t checkpoint_failures_ = 0;
+  int64_t refused_before_resume_ = 0;  // by the learners before a resume
+  int64_t resume_points_ = 0;
+  // A resumed run: what its earlier learner processes spent.
+  std::optional<proto::SessionState> resumed_;
+  LedgerTotals learner_carried_;
+};
+
+}  // namespace ponder
+
+#endif  // PONDER_LEARNER_RUN_CHECKPOINTS_H_
