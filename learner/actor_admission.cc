@@ -8,12 +8,6 @@
 #include "learner/learner_messages.h"
 
 namespace ponder {
-namespace {
-
-constexpr char kWho[] = "learner";
-
-}  // namespace
-
 ActorAdmission::ActorAdmission(const ExperimentConfig& config,
                                const LearnerParts& parts,
                                const proto::RunState& state, uint64_t run_id,
@@ -57,8 +51,9 @@ absl::Status ActorAdmission::OnHello(const std::string& peer,
       roster_->Admit(peer, hello, parts_.clock->WallSeconds());
   if (admission.refusal.has_value()) {
     // Rate limited: a stranger may say Hello a million times.
-    refusal_log_.Record(kWho, absl::StrCat("refused ", hello.actor_name(), ": ",
-                                           admission.refusal->reason()));
+    refusal_log_.Record(kLearnerLog,
+                        absl::StrCat("refused ", hello.actor_name(), ": ",
+                                     admission.refusal->reason()));
     return outbox_->SendTo(peer, RefusalMessage(*admission.refusal));
   }
   ActorEntry* actor = admission.actor;
@@ -67,7 +62,7 @@ absl::Status ActorAdmission::OnHello(const std::string& peer,
   // A repeated Hello gets the Welcome again and nothing else: the weights
   // go only after the previous ones were acknowledged.
   if (!admission.is_new) return outbox_->SendTo(peer, welcome);
-  Log(kWho,
+  Log(kLearnerLog,
       absl::StrCat(
           admission.replacement ? "a replacement took " : "welcomed ",
           hello.actor_name(), " as ", actor->name,
@@ -93,12 +88,13 @@ absl::Status ActorAdmission::OnPing(const std::string& peer, uint64_t nonce,
 absl::Status ActorAdmission::RefuseOtherProtocol(const RawMessage& raw) {
   std::optional<proto::Envelope> refusal = OtherProtocolRefusal(raw);
   if (!refusal.has_value()) return absl::OkStatus();
-  Log(kWho, absl::StrCat("refused a peer: ", refusal->refusal().reason()));
+  Log(kLearnerLog,
+      absl::StrCat("refused a peer: ", refusal->refusal().reason()));
   return outbox_->SendTo(raw.peer, *refusal);
 }
 
 absl::Status ActorAdmission::RefuseReplaced(const std::string& peer) {
-  refusal_log_.Record(kWho, "refused a replaced actor that spoke again");
+  refusal_log_.Record(kLearnerLog, "refused a replaced actor that spoke again");
   proto::Refusal refusal;
   refusal.set_reason(
       "this actor fell silent and its slot was given to a replacement");
@@ -110,8 +106,8 @@ bool ActorAdmission::QuorumReached() const {
 }
 
 absl::Status ActorAdmission::AnnounceStart(bool resumed) {
-  Log(kWho, absl::StrCat("all actors hold weights: the budget ",
-                         resumed ? "goes on" : "starts"));
+  Log(kLearnerLog, absl::StrCat("all actors hold weights: the budget ",
+                                resumed ? "goes on" : "starts"));
   const proto::Envelope start = Start();
   for (const ActorEntry& slot : roster_->slots()) {
     if (!slot.departed)

@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/log.h"
+#include "learner/learner_parts.h"
 
 namespace ponder {
 
@@ -17,7 +18,7 @@ absl::Status ActorOutbox::SendTo(const std::string& peer,
                         actor == nullptr || actor->final_report ||
                         actor->departed;
   if (!status.ok() && !expected) {
-    Log("learner",
+    Log(kLearnerLog,
         absl::StrCat("could not send to ", peer, ": ", status.message()));
   }
   return absl::OkStatus();

@@ -20,6 +20,9 @@
 
 namespace ponder {
 
+// The process name on the learner's log lines (common/log.h).
+inline constexpr char kLearnerLog[] = "learner";
+
 struct LearnerOptions {
   std::string bind;     // required, e.g. "tcp://127.0.0.1:5555"
   std::string out_dir;  // required: the run directory

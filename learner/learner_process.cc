@@ -28,8 +28,6 @@
 namespace ponder {
 namespace {
 
-constexpr char kWho[] = "learner";
-
 // Every setting as in force: the schedule, checkpoint interval and updates
 // per sample resolved, so that the settings read back as the configuration
 // of this run.
@@ -125,7 +123,7 @@ absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
   } else if (!absl::IsNotFound(state.status())) {
     return state.status();
   } else {
-    Log(kWho, "the run has no resume point yet: it starts again");
+    Log(kLearnerLog, "the run has no resume point yet: it starts again");
   }
   // The reports of the earlier process would describe a run that goes on.
   std::filesystem::remove(directory.summary(), error);
@@ -178,13 +176,13 @@ absl::Status RunLearner(const ExperimentConfig& config,
   if (status.ok()) status = session.Begin();
   while (status.ok() && !session.done()) status = session.Step();
   if (!status.ok()) {
-    Log(kWho, absl::StrCat("failed: ", status.message()));
+    Log(kLearnerLog, absl::StrCat("failed: ", status.message()));
     session.Fail();
     return status;
   }
   PONDER_RETURN_IF_ERROR(session.Finish());
   const RunStatistics& stats = session.statistics();
-  Log(kWho,
+  Log(kLearnerLog,
       absl::StrCat(
           "done: ", stats.episodes(), " episodes, ", training->updates(),
           " updates, weights version ", session.weights_version(),

@@ -11,7 +11,6 @@
 namespace ponder {
 namespace {
 
-constexpr char kWho[] = "learner";
 // Messages handled per turn before the budget is looked at again.
 constexpr int kMessagesPerStep = 64;
 // How long an idle turn waits for a message.
@@ -60,12 +59,13 @@ absl::Status LearnerSession::Restore(const proto::SessionState& state) {
 }
 
 absl::Status LearnerSession::Begin() {
-  Log(kWho, absl::StrCat("listening on ", parts_.socket->endpoint(),
-                         ", waiting for ", config_.actors, " actor(s); ",
-                         config_.env.Canonical(), " n_mcts=", config_.n_mcts,
-                         " budget ", config_.budget_seconds, " s ",
-                         BudgetKindName(config_.budget_kind), ", schedule ",
-                         ScheduleName(parts_.training->schedule())));
+  Log(kLearnerLog,
+      absl::StrCat("listening on ", parts_.socket->endpoint(), ", waiting for ",
+                   config_.actors, " actor(s); ", config_.env.Canonical(),
+                   " n_mcts=", config_.n_mcts, " budget ",
+                   config_.budget_seconds, " s ",
+                   BudgetKindName(config_.budget_kind), ", schedule ",
+                   ScheduleName(parts_.training->schedule())));
   return finishing_.WriteProgress(state_);
 }
 

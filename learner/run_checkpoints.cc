@@ -12,12 +12,6 @@
 #include "transport/convert.h"
 
 namespace ponder {
-namespace {
-
-constexpr char kWho[] = "learner";
-
-}  // namespace
-
 RunCheckpoints::RunCheckpoints(const ExperimentConfig& config,
                                const LearnerParts& parts,
                                const proto::RunState& state, TimeLedger* ledger,
@@ -41,10 +35,10 @@ void RunCheckpoints::Restore(const proto::SessionState& state) {
   refused_before_resume_ = state.refused_connections();
   resume_points_ = state.number();
   resumed_ = state;
-  Log(kWho, absl::StrCat("resuming at ", state.budget_used_s(),
-                         " s into the budget: weights version ",
-                         training_->weights_version(), ", ", stats_.episodes(),
-                         " episodes so far"));
+  Log(kLearnerLog, absl::StrCat("resuming at ", state.budget_used_s(),
+                                " s into the budget: weights version ",
+                                training_->weights_version(), ", ",
+                                stats_.episodes(), " episodes so far"));
 }
 
 int64_t RunCheckpoints::RefusedConnections() const {
@@ -98,9 +92,10 @@ absl::Status RunCheckpoints::MaybeCheckpoint() {
     // finish: the final checkpoint and reports may yet be written.
     ++checkpoint_failures_;
     next_checkpoint_ = budget_->Used() + every / 10.0;
-    Log(kWho, absl::StrCat(
-                  "the checkpoint at ", seconds, " s failed (trying again at ",
-                  std::llround(next_checkpoint_), " s): ", status.message()));
+    Log(kLearnerLog, absl::StrCat("the checkpoint at ", seconds,
+                                  " s failed (trying again at ",
+                                  std::llround(next_checkpoint_),
+                                  " s): ", status.message()));
   }
   return absl::OkStatus();
 }
@@ -110,14 +105,15 @@ absl::Status RunCheckpoints::WriteFinal(bool resume_point) {
       parts_.writer->directory().final_checkpoint());
   if (!checkpoint.ok()) {
     ++checkpoint_failures_;
-    Log(kWho,
+    Log(kLearnerLog,
         absl::StrCat("the final checkpoint failed: ", checkpoint.message()));
   }
   if (resume_point) {
     absl::Status resume = WriteResumePoint();
     if (!resume.ok()) {
       ++checkpoint_failures_;
-      Log(kWho, absl::StrCat("the resume point failed: ", resume.message()));
+      Log(kLearnerLog,
+          absl::StrCat("the resume point failed: ", resume.message()));
     }
   }
   return checkpoint;

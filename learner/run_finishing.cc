@@ -11,12 +11,6 @@
 #include "rundir/records.h"
 
 namespace ponder {
-namespace {
-
-constexpr char kWho[] = "learner";
-
-}  // namespace
-
 RunFinishing::RunFinishing(const ExperimentConfig& config,
                            const LearnerOptions& options,
                            const LearnerParts& parts,
@@ -38,7 +32,7 @@ RunFinishing::RunFinishing(const ExperimentConfig& config,
       outbox_(outbox) {}
 
 void RunFinishing::Begin(const std::string& reason) {
-  Log(kWho, absl::StrCat("stopping: ", reason));
+  Log(kLearnerLog, absl::StrCat("stopping: ", reason));
   finishing_since_ = parts_.clock->WallSeconds();
   used_at_finishing_ = budget_.Used();
   const proto::Envelope stop = StopMessage(reason);
@@ -62,16 +56,17 @@ void RunFinishing::DepartLostActors() {
     }
     ActorEntry* actor = roster_->Find(peer);
     if (actor != nullptr && roster_->Depart(actor)) {
-      Log(kWho, absl::StrCat(actor->name,
-                             "'s connection dropped: it departed; "
-                             "its slot awaits a replacement"));
+      Log(kLearnerLog, absl::StrCat(actor->name,
+                                    "'s connection dropped: it departed; "
+                                    "its slot awaits a replacement"));
     }
   }
   for (const ActorEntry* actor : roster_->DepartSilent(
            parts_.clock->WallSeconds(), options_.actor_timeout_s)) {
-    Log(kWho, absl::StrCat(actor->name, " has been silent for ",
-                           options_.actor_timeout_s,
-                           " s: it departed; its slot awaits a replacement"));
+    Log(kLearnerLog,
+        absl::StrCat(actor->name, " has been silent for ",
+                     options_.actor_timeout_s,
+                     " s: it departed; its slot awaits a replacement"));
   }
 }
 
@@ -79,10 +74,11 @@ void RunFinishing::DepartDroppedUnreported() {
   for (const std::string& peer : dropped_while_finishing_) {
     ActorEntry* actor = roster_->Find(peer);
     if (actor != nullptr && roster_->Depart(actor)) {
-      Log(kWho, absl::StrCat(actor->name,
-                             "'s connection dropped while the run finished "
-                             "and it never sent its final report: it "
-                             "departed"));
+      Log(kLearnerLog,
+          absl::StrCat(actor->name,
+                       "'s connection dropped while the run finished "
+                       "and it never sent its final report: it "
+                       "departed"));
     }
   }
 }
@@ -94,10 +90,10 @@ void RunFinishing::OnLedgerReport(ActorEntry* actor,
   const bool run_goes_on =
       report.departing() && state_ != proto::RUN_STATE_FINISHING;
   roster_->FinalReport(actor, run_goes_on);
-  Log(kWho, absl::StrCat(actor->name, " has stopped",
-                         run_goes_on ? " before the run's end: its slot "
-                                       "awaits a replacement"
-                                     : ""));
+  Log(kLearnerLog, absl::StrCat(actor->name, " has stopped",
+                                run_goes_on ? " before the run's end: its slot "
+                                              "awaits a replacement"
+                                            : ""));
 }
 
 bool RunFinishing::Over(double now) {
@@ -106,7 +102,7 @@ bool RunFinishing::Over(double now) {
     return false;
   }
   if (!all_final) {
-    Log(kWho, "some actors did not report before the grace");
+    Log(kLearnerLog, "some actors did not report before the grace");
     DepartDroppedUnreported();
   }
   final_used_ = std::max(used_at_finishing_, used_at_last_final_);

@@ -39,8 +39,9 @@ SampleIntake::SampleIntake(const ExperimentConfig& config,
 void SampleIntake::DropBadMessage(const absl::Status& why) {
   stats_->AddBadMessage();
   bad_message_log_.Record(
-      "learner", absl::StrCat("dropped a bad message (", stats_->bad_messages(),
-                              " so far): ", why.message()));
+      kLearnerLog,
+      absl::StrCat("dropped a bad message (", stats_->bad_messages(),
+                   " so far): ", why.message()));
 }
 
 absl::Status SampleIntake::OnSamples(const std::string& peer, ActorEntry* actor,
