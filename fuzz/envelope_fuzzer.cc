@@ -40,7 +40,8 @@ const Shapes& AllShapes() {
   return *all;
 }
 
-// What the learner does with a message that passed (learner_session.cc).
+// What the learner does with a message that passed (learner/actor_admission.cc,
+// learner/sample_intake.cc).
 void AsLearner(const proto::Envelope& envelope,
                const std::vector<Setting>& agreed) {
   if (envelope.has_hello()) {
