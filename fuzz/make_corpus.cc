@@ -16,7 +16,6 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
 #include "fuzz/fuzz_configs.h"
@@ -63,11 +62,10 @@ absl::Status WriteCheckpoint(const std::string& dir) {
 }
 
 absl::Status WriteRunFiles(const std::string& dir) {
-  const ExperimentConfig config = FuzzConfigs().front();
-  Json config_json = Json::object();
-  config_json["settings"] = SettingsToJson(config);
+  RunConfig config;
+  config.settings = FuzzConfigs().front();
   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
-                          RunWriter::Create(dir, config_json));
+                          RunWriter::Create(dir, config));
   for (int i = 0; i < 3; ++i) {
     EpisodeRow episode;
     episode.time_s = 0.5 + i;

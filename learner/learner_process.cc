@@ -8,10 +8,8 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "common/build_info.h"
 #include "common/clock.h"
 #include "common/experiment_settings.h"
-#include "common/file_util.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -30,68 +28,40 @@ namespace {
 
 constexpr char kWho[] = "learner";
 
-// Every setting as in force: the schedule, checkpoint interval and updates
-// per sample resolved, so that the settings read back as the configuration
-// of this run.
-Json SettingsInForce(const ExperimentConfig& config,
-                     double updates_per_sample) {
-  ExperimentConfig in_force = config;
-  in_force.schedule = config.ResolvedSchedule();
-  in_force.checkpoint_every_seconds = config.ResolvedCheckpointEvery();
-  in_force.updates_per_sample = updates_per_sample;
-  return SettingsToJson(in_force);
-}
-
-// config.json: the settings in force, the cost profile, the network and the
-// build.
-Json RunConfigJson(const ExperimentConfig& config, const WireShape& shape,
-                   const std::optional<CostProfile>& profile,
-                   double updates_per_sample) {
-  Json json = Json::object();
-  json["settings"] = SettingsInForce(config, updates_per_sample);
-  json["settings_hash"] =
-      absl::StrCat(absl::Hex(config.SettingsHash(), absl::kZeroPad16));
-  json["cost_profile"] = profile.has_value() ? profile->json() : Json();
-  json["network"] = shape.network.ShapeString();
-  json["parameter_count"] = shape.parameter_count;
-#ifdef NDEBUG
-  constexpr bool kAssertions = false;
-#else
-  constexpr bool kAssertions = true;
-#endif
-  json["build"] = {{"compiler", __VERSION__},
-                   {"flags", build_info::kCompilerFlags},
-                   {"build_type", build_info::kBuildType},
-                   {"git_revision", build_info::kGitRevision},
-                   {"assertions", kAssertions}};
-  json["versions"] = {
-      {"ponder", build_info::kVersion},
-      {"protocol", static_cast<int>(proto::PROTOCOL_VERSION_CURRENT)},
-      {"protobuf", GOOGLE_PROTOBUF_VERSION},
-      {"zeromq", absl::StrCat(ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".",
-                              ZMQ_VERSION_PATCH)}};
-  return json;
+// config.json's record: the settings in force (the schedule, checkpoint
+// interval and updates per sample resolved, so that they read back as the
+// configuration of this run), the cost profile and the network.
+RunConfig RunConfigOf(const ExperimentConfig& config, const WireShape& shape,
+                      const std::optional<CostProfile>& profile,
+                      double updates_per_sample) {
+  RunConfig record;
+  record.settings = config;
+  record.settings.schedule = config.ResolvedSchedule();
+  record.settings.checkpoint_every_seconds = config.ResolvedCheckpointEvery();
+  record.settings.updates_per_sample = updates_per_sample;
+  record.settings_hash = config.SettingsHash();
+  if (profile.has_value()) record.cost_profile = profile->json();
+  record.network = shape.network.ShapeString();
+  record.parameter_count = shape.parameter_count;
+  record.zeromq_version = absl::StrCat(
+      ZMQ_VERSION_MAJOR, ".", ZMQ_VERSION_MINOR, ".", ZMQ_VERSION_PATCH);
+  return record;
 }
 
 // A resumed run must be the same experiment: its settings agree with those
-// config.json recorded, and it has not finished.
+// the run recorded, and it has not finished.
 absl::Status CheckResumable(const RunDirectory& directory,
-                            const Json& settings) {
+                            const ExperimentConfig& settings) {
   if (RunFinished(directory.dir())) {
     return absl::FailedPreconditionError(
         absl::StrCat("the run in --out=", directory.dir(),
                      " has finished; there is nothing to resume"));
   }
-  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(directory.config()));
-  absl::StatusOr<Json> recorded = ParseJson(text);
-  if (!recorded.ok()) {
-    return absl::DataLossError(absl::StrCat(
-        directory.config(), " does not parse: ", recorded.status().message()));
-  }
-  PONDER_ASSIGN_OR_RETURN(const Json* recorded_settings,
-                          JsonGetObject(*recorded, "settings"));
-  for (const auto& [name, value] : settings.items()) {
-    absl::StatusOr<const Json*> found = JsonFind(*recorded_settings, name);
+  PONDER_ASSIGN_OR_RETURN(const Json recorded_settings,
+                          ReadRecordedSettings(directory.dir()));
+  const Json wanted = SettingsToJson(settings);
+  for (const auto& [name, value] : wanted.items()) {
+    absl::StatusOr<const Json*> found = JsonFind(recorded_settings, name);
     const Json* before = found.ok() ? *found : nullptr;
     if (before == nullptr || *before != value) {
       return absl::FailedPreconditionError(absl::StrCat(
@@ -108,14 +78,14 @@ absl::Status CheckResumable(const RunDirectory& directory,
 // Opens the run directory: a new run, or with --resume an existing one
 // continued from its resume point (none yet: from the start).
 absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
-    const LearnerOptions& options, const Json& config_json,
+    const LearnerOptions& options, const RunConfig& run_config,
     TrainingSchedule* training, std::optional<proto::SessionState>* resumed) {
   const RunDirectory directory(options.out_dir);
   std::error_code error;
   if (!options.resume || !std::filesystem::exists(directory.config(), error)) {
-    return RunWriter::Create(options.out_dir, config_json);
+    return RunWriter::Create(options.out_dir, run_config);
   }
-  PONDER_RETURN_IF_ERROR(CheckResumable(directory, config_json["settings"]));
+  PONDER_RETURN_IF_ERROR(CheckResumable(directory, run_config.settings));
   absl::StatusOr<proto::SessionState> state =
       ReadResumePoint(directory.resume_state());
   if (state.ok()) {
@@ -165,8 +135,8 @@ absl::Status RunLearner(const ExperimentConfig& config,
   std::optional<proto::SessionState> resumed;
   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
                           OpenRun(options,
-                                  RunConfigJson(config, parts.shape, profile,
-                                                training->updates_per_sample()),
+                                  RunConfigOf(config, parts.shape, profile,
+                                              training->updates_per_sample()),
                                   training.get(), &resumed));
   parts.writer = writer.get();
   // A launcher that bound "*" learns the port from here.

@@ -7,6 +7,8 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "common/build_info.h"
+#include "common/experiment_settings.h"
 #include "common/status_macros.h"
 
 namespace ponder {
@@ -343,6 +345,32 @@ absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name) {
   }
   return absl::InvalidArgumentError(
       absl::StrCat("unknown run state '", name, "'"));
+}
+
+Json ToJson(const RunConfig& config) {
+  Json json = Json::object();
+  json["settings"] = SettingsToJson(config.settings);
+  json["settings_hash"] =
+      absl::StrCat(absl::Hex(config.settings_hash, absl::kZeroPad16));
+  json["cost_profile"] = config.cost_profile.value_or(Json());
+  json["network"] = config.network;
+  json["parameter_count"] = config.parameter_count;
+#ifdef NDEBUG
+  constexpr bool kAssertions = false;
+#else
+  constexpr bool kAssertions = true;
+#endif
+  json["build"] = {{"compiler", __VERSION__},
+                   {"flags", build_info::kCompilerFlags},
+                   {"build_type", build_info::kBuildType},
+                   {"git_revision", build_info::kGitRevision},
+                   {"assertions", kAssertions}};
+  json["versions"] = {
+      {"ponder", build_info::kVersion},
+      {"protocol", static_cast<int>(proto::PROTOCOL_VERSION_CURRENT)},
+      {"protobuf", GOOGLE_PROTOBUF_VERSION},
+      {"zeromq", config.zeromq_version}};
+  return json;
 }
 
 Json ToJson(const RunProgress& progress) {

@@ -1,6 +1,7 @@
 // The records of a run directory (docs/run_directory.md), each with the one
-// function that writes it and the one that reads it back: progress.json,
-// summary.json, budget.json, and the rows of episodes.csv and learner.csv.
+// function that writes it and the one that reads it back: config.json,
+// progress.json, summary.json, budget.json, and the rows of episodes.csv and
+// learner.csv.
 //
 //   RunSummary summary;
 //   summary.episodes = 40;
@@ -37,6 +38,24 @@ std::string ThisHost();
 // "waiting_for_actors", "running", "finishing", "done", "failed".
 const char* RunStateName(proto::RunState state);
 absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name);
+
+// config.json: written once, when the run starts. What the run is (its
+// settings, which read back as its configuration: ReadRunConfig,
+// rundir/run_reader.h) and what ran it (its network, and the build and
+// library versions of this binary, which ToJson adds).
+struct RunConfig {
+  // Every setting as in force: the schedule, checkpoint interval and updates
+  // per sample resolved, so that the settings run the same again.
+  ExperimentConfig settings;
+  uint64_t settings_hash = 0;  // ExperimentConfig::SettingsHash(), for actors
+  // A modeled budget's cost profile as loaded, so the run records the prices
+  // it was charged at; none otherwise.
+  std::optional<Json> cost_profile;
+  std::string network;  // NetworkConfig::ShapeString(), e.g. "4-256x2-2"
+  int64_t parameter_count = 0;
+  // "4.3.4": the ZeroMQ of transport/, which this library does not link.
+  std::string zeromq_version;
+};
 
 // progress.json: rewritten about twice a second while the learner runs.
 struct RunProgress {
@@ -152,6 +171,7 @@ struct EpisodeRow {
   double replay_terminated_share = 0.0;
 };
 
+Json ToJson(const RunConfig& config);
 Json ToJson(const RunProgress& progress);
 Json ToJson(const RunSummary& summary);
 Json ToJson(const BudgetReport& budget);

@@ -72,15 +72,22 @@ absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
                                            ParseLearnerCsv);
 }
 
-absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir) {
+absl::StatusOr<Json> ReadRecordedSettings(const std::string& run_dir) {
   const std::string path = RunDirectory(run_dir).config();
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
   absl::StatusOr<Json> json = ParseJson(text);
   if (!json.ok()) return InFile(path, json.status());
   absl::StatusOr<const Json*> settings = JsonGetObject(*json, "settings");
   if (!settings.ok()) return InFile(path, settings.status());
-  absl::StatusOr<ExperimentConfig> config = SettingsFromJson(**settings);
-  if (!config.ok()) return InFile(path, config.status());
+  return **settings;
+}
+
+absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir) {
+  PONDER_ASSIGN_OR_RETURN(Json settings, ReadRecordedSettings(run_dir));
+  absl::StatusOr<ExperimentConfig> config = SettingsFromJson(settings);
+  if (!config.ok()) {
+    return InFile(RunDirectory(run_dir).config(), config.status());
+  }
   return config;
 }
 

@@ -17,6 +17,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/experiment_config.h"
+#include "common/json.h"
 #include "rundir/records.h"
 
 namespace ponder {
@@ -32,6 +33,10 @@ absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
 // config.json's "settings": the configuration the run had, as in force
 // (SettingsFromJson, common/experiment_settings.h).
 absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir);
+// The same settings as recorded, each under its key, read as JSON only: for
+// comparing them key by key with another run's, even when they would not
+// read as a configuration of this binary.
+absl::StatusOr<Json> ReadRecordedSettings(const std::string& run_dir);
 // The endpoint the learner published, without the newline.
 absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir);
 

@@ -61,7 +61,7 @@ absl::StatusOr<FILE*> TruncateCsv(const std::string& path, int64_t rows) {
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
-    const std::string& dir, const Json& config) {
+    const std::string& dir, const RunConfig& config) {
   const RunDirectory directory(dir);
   std::error_code error;
   if (std::filesystem::exists(directory.config(), error)) {
@@ -75,7 +75,7 @@ absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
     return absl::UnavailableError(absl::StrCat(
         "cannot create the run directory --out=", dir, ": ", error.message()));
   }
-  PONDER_RETURN_IF_ERROR(WriteJsonFile(directory.config(), config));
+  PONDER_RETURN_IF_ERROR(WriteJsonFile(directory.config(), ToJson(config)));
   PONDER_ASSIGN_OR_RETURN(FILE * episodes,
                           OpenCsv(directory.episodes(), EpisodeColumns()));
   absl::StatusOr<FILE*> learner =

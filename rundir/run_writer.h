@@ -3,7 +3,7 @@
 // appended and flushed row by row, so a killed run keeps what it recorded.
 //
 //   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
-//                           RunWriter::Create(dir, config_json));
+//                           RunWriter::Create(dir, run_config));
 //   PONDER_RETURN_IF_ERROR(writer->AppendEpisode(row));
 //   PONDER_RETURN_IF_ERROR(writer->WriteSummary(summary));
 #ifndef PONDER_RUNDIR_RUN_WRITER_H_
@@ -29,7 +29,7 @@ class RunWriter {
   // both CSVs with their headers. A `dir` that already holds a run
   // (config.json) is refused: runs are resumed (Reopen), never overwritten.
   static absl::StatusOr<std::unique_ptr<RunWriter>> Create(
-      const std::string& dir, const Json& config);
+      const std::string& dir, const RunConfig& config);
   // Continues the run in `dir` from a resume point: keeps the first
   // `episode_rows` rows of episodes.csv and `learner_rows` of learner.csv
   // (those recorded up to it), drops the rest and appends from there.

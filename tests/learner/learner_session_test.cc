@@ -50,7 +50,7 @@ class LearnerSessionTest : public testing::Test {
     dir_ = testing::TempDir() + "/session";
     std::filesystem::remove_all(dir_);
     absl::StatusOr<std::unique_ptr<RunWriter>> writer =
-        RunWriter::Create(dir_, Json::object());
+        RunWriter::Create(dir_, RunConfig());
     ASSERT_TRUE(writer.ok());
     writer_ = *std::move(writer);
     parts_.clock = &clock_;

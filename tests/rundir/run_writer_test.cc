@@ -9,7 +9,6 @@
 
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
-#include "common/experiment_settings.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
@@ -28,8 +27,8 @@ TEST(RunWriterTest, EveryRecordReadsBack) {
   ExperimentConfig settings;
   settings.seed = (uint64_t{1} << 63) + 1;
   settings.budget_seconds = 0.1;
-  Json config = Json::object();
-  config["settings"] = SettingsToJson(settings);
+  RunConfig config;
+  config.settings = settings;
   absl::StatusOr<std::unique_ptr<RunWriter>> writer =
       RunWriter::Create(dir, config);
   ASSERT_TRUE(writer.ok()) << writer.status();
@@ -135,7 +134,7 @@ TEST(RunWriterTest, CheckpointsAreListedByTimeWithTheirStates) {
 TEST(RunWriterTest, StatesAreOneObservationPerLine) {
   const std::string dir = FreshDir("states");
   absl::StatusOr<std::unique_ptr<RunWriter>> writer =
-      RunWriter::Create(dir, Json::object());
+      RunWriter::Create(dir, RunConfig());
   ASSERT_TRUE(writer.ok());
   Sample a{{0.5f, -1.0f}, {1.0f}, 0.0f};
   Sample b{{2.0f, 0.25f}, {1.0f}, 0.0f};
