@@ -1,6 +1,7 @@
 // `ponder sweep`: every (rule, n_mcts, seed) triple of the grid as a `ponder
-// run`, resumable, then sweep.csv, results.md and the figures
-// (experiment/sweep_runner.h, sweep_report.h, figures.h). Or one part of
+// run`, resumable, then sweep.csv, results.md (its table printed too) and the
+// figures (experiment/sweep_runner.h, sweep_report.h, figures.h; the sweep
+// directory's names and files are sweepdir/'s). Or one part of
 // that: --only_index=I does run I of the grid alone (one Kubernetes pod of
 // --emit=k8s, experiment/sweep_manifests.h), --aggregate=DIR only the
 // tables and figures of the runs DIR holds.
@@ -30,11 +31,14 @@
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
-#include "experiment/sweep_lock.h"
 #include "experiment/sweep_manifests.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
 #include "experiment/sweep_spec.h"
+#include "sweepdir/sweep_directory.h"
+#include "sweepdir/sweep_lock.h"
+#include "sweepdir/sweep_spec_file.h"
+#include "sweepdir/sweep_tables.h"
 
 ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
 ABSL_FLAG(std::string, parallel, "auto",
@@ -210,14 +214,11 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
 }
 
 // Whether `dir` holds nothing but what sweeps that have not yet written
-// sweep.json leave: the locks, and sweep.json's drafts of processes writing
-// it right now.
+// their spec leave.
 bool EmptyButLocks(const std::string& dir) {
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    const std::string name = entry.path().filename().string();
-    if (name != kSweepLockFile && name != kRunLocksDir &&
-        !name.starts_with("sweep.json.")) {
+    if (!SweepDirectory::LeftBeforeSpec(entry.path().filename().string())) {
       return false;
     }
   }
@@ -234,9 +235,8 @@ absl::Status MakeSweepDir(const std::string& dir) {
   if (std::filesystem::exists(dir, error)) {
     if (!EmptyButLocks(dir) && absl::IsNotFound(ReadSweepSpec(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--out=", dir,
-          " exists, is not empty and holds no sweep.json: not a sweep "
-          "directory; choose another --out"));
+          "--out=", dir, " exists, is not empty and holds no ", kSweepSpecFile,
+          ": not a sweep directory; choose another --out"));
     }
     return absl::OkStatus();
   }
@@ -265,7 +265,7 @@ absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
 }
 
 // The same for run `run` of the grid alone: other runs may be under way in
-// `dir`, so sweep.json is written only if absent and must hold this grid.
+// `dir`, so its spec is written only if absent and must hold this grid.
 absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
                                         const SweepSpec& spec,
                                         const SweepRun& run) {
@@ -281,21 +281,26 @@ absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
   return lock;
 }
 
+// Writes the tables and prints results.md's table of final performance.
 // `finish_hint` tells how to finish an incomplete sweep.
 absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
                          const std::string& note,
                          const std::string& finish_hint) {
   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
                           CollectFinishedRuns(dir, spec));
-  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir + "/sweep.csv", runs));
+  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir, runs));
   std::vector<std::string> notes = {note};
   const int expected = static_cast<int>(spec.Runs().size());
   if (static_cast<int>(runs.size()) < expected) {
     notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
                                  expected, " runs finished; ", finish_hint));
   }
-  return WriteResultsMarkdown(dir + "/results.md", spec,
-                              AggregateByBudget(runs), runs, notes);
+  const std::vector<BudgetRow> rows = AggregateByBudget(runs);
+  PONDER_RETURN_IF_ERROR(WriteResultsMarkdown(dir, spec, rows, runs, notes));
+  const SweepDirectory sweep(dir);
+  std::printf("\n%s\nresults: %s, %s\n", ResultsTable(rows).c_str(),
+              sweep.results().c_str(), sweep.sweep_csv().c_str());
+  return absl::OkStatus();
 }
 
 int Fail(const absl::Status& status, int code) {
@@ -310,8 +315,8 @@ int WriteFigures(const std::string& dir) {
   absl::StatusOr<std::vector<std::string>> figures =
       MakeFigures(dir, FigureOptions());
   if (!figures.ok()) return Fail(figures.status(), 1);
-  std::printf("figures: %s/figures/ (%zu files)\n", dir.c_str(),
-              figures->size());
+  std::printf("figures: %s/ (%zu files)\n",
+              SweepDirectory(dir).figures().c_str(), figures->size());
   return 0;
 }
 
@@ -363,7 +368,7 @@ int RunOneIndex(const std::string& dir, const ValidatedSweep& sweep,
   return 0;
 }
 
-// --emit=k8s: sweep.json and the manifests in `dir`, nothing run.
+// --emit=k8s: the spec and the manifests in `dir`, nothing run.
 int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
   const size_t runs = sweep.spec.Runs().size();
   SweepManifestOptions options;
@@ -385,12 +390,13 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
     return Fail(written, 1);
   }
   std::printf(
-      "%s: sweep.json and the manifests of %zu runs, %d pods at a time\n"
+      "%s: %s and the manifests of %zu runs, %d pods at a time\n"
       "run:       kubectl apply -k %s\n"
       "then:      kubectl wait --for=condition=complete --timeout=24h "
       "job/sweep\n"
-      "aggregate: kubectl apply -k %s/aggregate\n",
-      dir.c_str(), runs, options.parallelism, dir.c_str(), dir.c_str());
+      "aggregate: kubectl apply -k %s\n",
+      dir.c_str(), kSweepSpecFile, runs, options.parallelism, dir.c_str(),
+      SweepDirectory(dir).aggregate().c_str());
   return 0;
 }
 
@@ -398,9 +404,9 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
 int Aggregate(const std::string& dir) {
   absl::StatusOr<SweepSpec> spec = ReadSweepSpec(dir);
   if (absl::IsNotFound(spec.status())) {
-    return Fail(absl::NotFoundError(absl::StrCat(
-                    "--aggregate=", dir,
-                    " holds no sweep.json: not a sweep directory")),
+    return Fail(absl::NotFoundError(absl::StrCat("--aggregate=", dir,
+                                                 " holds no ", kSweepSpecFile,
+                                                 ": not a sweep directory")),
                 2);
   }
   if (!spec.ok()) return Fail(spec.status(), 2);
@@ -436,8 +442,6 @@ int Aggregate(const std::string& dir) {
       !written.ok()) {
     return Fail(written, 1);
   }
-  std::printf("results: %s/results.md, %s/sweep.csv\n", dir.c_str(),
-              dir.c_str());
   return WriteFigures(dir);
 }
 
@@ -506,8 +510,6 @@ int SweepMain(const std::vector<char*>& args) {
       !written.ok()) {
     return Fail(written, 1);
   }
-  std::printf("results: %s/results.md, %s/sweep.csv\n", dir.c_str(),
-              dir.c_str());
   if (report->interrupted) return 130;
   if (int code = WriteFigures(dir); code != 0) return code;
   if (!report->failures.empty()) {

@@ -1,14 +1,17 @@
 # Running experiments: child processes, `ponder run`'s launcher and progress
 # display, sweeps over n_mcts and seeds, their tables and figures.
 
-# plot/plot_sweep.py and plot/run_files.py are compiled in, so `ponder plot`
-# needs no source tree.
+# plot/plot_sweep.py and the modules it imports, plot/run_files.py and
+# plot/sweep_files.py, are compiled in, so `ponder plot` needs no source tree.
 set(PONDER_PLOT_SCRIPT_SOURCE ${CMAKE_SOURCE_DIR}/plot/plot_sweep.py)
 set(PONDER_RUN_FILES_SOURCE ${CMAKE_SOURCE_DIR}/plot/run_files.py)
+set(PONDER_SWEEP_FILES_SOURCE ${CMAKE_SOURCE_DIR}/plot/sweep_files.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PONDER_PLOT_SCRIPT_SOURCE} ${PONDER_RUN_FILES_SOURCE})
+             ${PONDER_PLOT_SCRIPT_SOURCE} ${PONDER_RUN_FILES_SOURCE}
+             ${PONDER_SWEEP_FILES_SOURCE})
 file(READ ${PONDER_PLOT_SCRIPT_SOURCE} PONDER_PLOT_SCRIPT)
 file(READ ${PONDER_RUN_FILES_SOURCE} PONDER_RUN_FILES_MODULE)
+file(READ ${PONDER_SWEEP_FILES_SOURCE} PONDER_SWEEP_FILES_MODULE)
 configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
                @ONLY)
 
@@ -26,7 +29,6 @@ add_library(ponder_experiment
   progress_view.cc
   status_line.cc
   run_launcher.cc
-  sweep_lock.cc
   sweep_manifests.cc
   sweep_report.cc
   sweep_runner.cc
@@ -35,5 +37,5 @@ add_library(ponder_experiment
 )
 # net/ is an implementation detail: policy_entropy.cc reads checkpoints.
 target_link_libraries(ponder_experiment
-  PUBLIC ponder_base ponder_common ponder_rundir absl::status absl::statusor
+  PUBLIC ponder_base ponder_common ponder_rundir ponder_sweepdir absl::status absl::statusor
   PRIVATE ponder_net ponder_paper_defaults absl::strings absl::str_format)

@@ -14,9 +14,11 @@
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/plot_script.h"
-#include "experiment/sweep_spec.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "sweepdir/sweep_directory.h"
+#include "sweepdir/sweep_records.h"
+#include "sweepdir/sweep_spec_file.h"
 
 namespace ponder {
 namespace {
@@ -39,7 +41,8 @@ std::vector<T> Spread(const std::vector<T>& all, int count) {
 absl::Status WriteEntropyGrids(const std::string& sweep_dir,
                                const SweepSpec& spec,
                                const FigureOptions& options) {
-  const std::string data_dir = sweep_dir + "/figures/data";
+  const SweepDirectory sweep(sweep_dir);
+  const std::string data_dir = sweep.figure_data();
   std::error_code error;
   fs::create_directories(data_dir, error);
   if (error) {
@@ -55,8 +58,7 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
     }
     // The first finished seed: one run's network per budget.
     for (int seed = 1; seed <= spec.seeds; ++seed) {
-      const std::string run_dir =
-          sweep_dir + "/runs/" + SweepRun{n_mcts, seed}.Name();
+      const std::string run_dir = sweep.Run(SweepRun{n_mcts, seed}.Name());
       if (!RunFinished(run_dir)) continue;
       for (const CheckpointFile& checkpoint :
            Spread(RunDirectory(run_dir).ListCheckpoints(),
@@ -66,19 +68,18 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
             EntropyGrid grid,
             ComputeEntropyGrid(checkpoint.path, options.grid));
         const std::string file =
-            absl::StrFormat("entropy_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
+            SweepDirectory::EntropyGridFile(n_mcts, seed, seconds);
         PONDER_RETURN_IF_ERROR(
-            WriteFileAtomically(data_dir + "/" + file, EntropyGridCsv(grid)));
+            WriteFileAtomically(sweep.FigureData(file), EntropyGridCsv(grid)));
         // The states visited up to this checkpoint, when the learner kept
         // them.
         std::string states_file;
         if (absl::StatusOr<std::string> states =
                 ReadFile(checkpoint.states_path);
             states.ok()) {
-          states_file =
-              absl::StrFormat("states_n%d_s%d_t%g.csv", n_mcts, seed, seconds);
+          states_file = SweepDirectory::StatesFile(n_mcts, seed, seconds);
           PONDER_RETURN_IF_ERROR(
-              WriteFileAtomically(data_dir + "/" + states_file, *states));
+              WriteFileAtomically(sweep.FigureData(states_file), *states));
         }
         absl::StrAppend(
             &index,
@@ -88,7 +89,7 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
       break;
     }
   }
-  return WriteFileAtomically(data_dir + "/entropy_index.csv", index);
+  return WriteFileAtomically(sweep.entropy_index(), index);
 }
 
 }  // namespace
@@ -96,14 +97,16 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
 absl::StatusOr<std::vector<std::string>> MakeFigures(
     const std::string& sweep_dir, const FigureOptions& options) {
   PONDER_ASSIGN_OR_RETURN(SweepSpec spec, ReadSweepSpec(sweep_dir));
+  const SweepDirectory sweep(sweep_dir);
   std::error_code error;
-  if (!fs::exists(sweep_dir + "/sweep.csv", error)) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        sweep_dir, " has no sweep.csv yet: `ponder sweep` writes it"));
+  if (!fs::exists(sweep.sweep_csv(), error)) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(sweep_dir, " has no ", kSweepCsvFile,
+                     " yet: `ponder sweep` writes it"));
   }
-  const std::string figures = sweep_dir + "/figures";
+  const std::string figures = sweep.figures();
   fs::create_directories(figures, error);
-  fs::create_directories(sweep_dir + "/logs", error);
+  fs::create_directories(sweep.logs(), error);
   if (error) {
     return absl::InternalError(
         absl::StrCat("cannot create ", figures, ": ", error.message()));
@@ -112,11 +115,14 @@ absl::StatusOr<std::vector<std::string>> MakeFigures(
       env != spec.settings.end() && env->second == "racecar") {
     PONDER_RETURN_IF_ERROR(WriteEntropyGrids(sweep_dir, spec, options));
   }
-  const std::string script = figures + "/plot_sweep.py";
+  // The script beside the modules it imports.
+  const std::string script = sweep.FigureScript("plot_sweep.py");
   PONDER_RETURN_IF_ERROR(WriteFileAtomically(script, kPlotSweepScript));
   PONDER_RETURN_IF_ERROR(
-      WriteFileAtomically(figures + "/run_files.py", kRunFilesModule));
-  const std::string log = sweep_dir + "/logs/plot.log";
+      WriteFileAtomically(sweep.FigureScript("run_files.py"), kRunFilesModule));
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(
+      sweep.FigureScript("sweep_files.py"), kSweepFilesModule));
+  const std::string log = sweep.plot_log();
   PONDER_ASSIGN_OR_RETURN(
       ChildProcess python,
       ChildProcess::Spawn({.argv = {options.python, script, sweep_dir},

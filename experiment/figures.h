@@ -3,12 +3,13 @@
 //   PONDER_ASSIGN_OR_RETURN(std::vector<std::string> files,
 //                           MakeFigures("sweeps/cartpole", FigureOptions()));
 //
-// Needs DIR/sweep.json and DIR/sweep.csv (written by the sweep). For RaceCar
-// it first evaluates the policy network of kept checkpoints on a grid of
-// ball positions (policy_entropy.h) and writes the grids to
-// DIR/figures/data/. Then it writes plot/plot_sweep.py to
-// DIR/figures/plot_sweep.py and runs it with matplotlib, logging to
-// DIR/logs/plot.log. FailedPrecondition if matplotlib is missing.
+// Needs the sweep directory's spec and sweep.csv (written by the sweep;
+// sweepdir/sweep_directory.h names every file here). For RaceCar it first
+// evaluates the policy network of kept checkpoints on a grid of ball
+// positions (policy_entropy.h) and writes the grids to the figures' data
+// folder. Then it writes plot/plot_sweep.py, with the modules it imports,
+// into the figures folder and runs it with matplotlib, logging to the
+// sweep's plot log. FailedPrecondition if matplotlib is missing.
 #ifndef PONDER_EXPERIMENT_FIGURES_H_
 #define PONDER_EXPERIMENT_FIGURES_H_
 

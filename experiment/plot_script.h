@@ -1,7 +1,8 @@
-// The figure script plot/plot_sweep.py and the module of run-directory names
-// it imports (plot/run_files.py), compiled into the binary so that `ponder
-// plot` works from any copy of `ponder` (experiment/figures.h writes both
-// next to the figures it makes and runs the script).
+// The figure script plot/plot_sweep.py and the modules of run- and
+// sweep-directory names it imports (plot/run_files.py, plot/sweep_files.py),
+// compiled into the binary so that `ponder plot` works from any copy of
+// `ponder` (experiment/figures.h writes all three next to the figures it
+// makes and runs the script).
 #ifndef PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 #define PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 
@@ -9,6 +10,7 @@ namespace ponder {
 
 extern const char kPlotSweepScript[];
 extern const char kRunFilesModule[];
+extern const char kSweepFilesModule[];
 
 }  // namespace ponder
 

@@ -10,6 +10,7 @@
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
 namespace {
@@ -77,7 +78,8 @@ std::string SweepJobYaml(const SweepManifestOptions& options) {
     absl::StrAppend(&args, "            - ", DumpJson(Json(arg)), "\n");
   }
   return absl::StrCat(
-      "# Written by `ponder sweep --emit=k8s`: the sweep of sweep.json, one\n"
+      "# Written by `ponder sweep --emit=k8s`: the sweep of ", kSweepSpecFile,
+      ", one\n"
       "# pod per run (deploy/README.md, \"A sweep over Kubernetes\").\n"
       "# Every pod mounts the claim at the sweep directory, so it must be\n"
       "# ReadWriteMany (NFS, CephFS, a cloud file store).\n",
@@ -131,7 +133,9 @@ std::string SweepJobYaml(const SweepManifestOptions& options) {
 std::string AggregateJobYaml(const SweepManifestOptions& options) {
   return absl::StrCat(
       "# Written by `ponder sweep --emit=k8s`: once the Job `sweep` is\n"
-      "# complete, results.md and sweep.csv of its runs on the claim `sweep`;\n"
+      "# complete, ",
+      kResultsFile, " and ", kSweepCsvFile,
+      " of its runs on the claim `sweep`;\n"
       "# the pod stays up for `kubectl cp` (deploy/README.md).\n",
       ObjectHeader("batch/v1", "Job", "sweep-aggregate"),
       "spec:\n"
@@ -194,11 +198,12 @@ std::vector<std::string> IndexRunArgs(const SweepSpec& spec,
 
 absl::Status WriteSweepManifests(const std::string& dir,
                                  const SweepManifestOptions& options) {
+  const SweepDirectory sweep(dir);
   std::error_code error;
-  std::filesystem::create_directories(dir + "/aggregate", error);
+  std::filesystem::create_directories(sweep.aggregate(), error);
   if (error) {
-    return absl::InternalError(
-        absl::StrCat("cannot create ", dir, "/aggregate: ", error.message()));
+    return absl::InternalError(absl::StrCat("cannot create ", sweep.aggregate(),
+                                            ": ", error.message()));
   }
   const char* run_note =
       "# `kubectl apply -k DIR`: the sweep's runs, one pod each "
@@ -206,18 +211,17 @@ absl::Status WriteSweepManifests(const std::string& dir,
   const char* aggregate_note =
       "# `kubectl apply -k DIR/aggregate` once the Job `sweep` is complete "
       "(deploy/README.md).\n";
-  PONDER_RETURN_IF_ERROR(
-      WriteFileAtomically(dir + "/kustomization.yaml",
-                          absl::StrCat(run_note, kKustomizationHead,
-                                       "resources:\n  - sweep-job.yaml\n")));
-  PONDER_RETURN_IF_ERROR(
-      WriteFileAtomically(dir + "/sweep-job.yaml", SweepJobYaml(options)));
   PONDER_RETURN_IF_ERROR(WriteFileAtomically(
-      dir + "/aggregate/kustomization.yaml",
-      absl::StrCat(aggregate_note, kKustomizationHead,
-                   "resources:\n  - aggregate-job.yaml\n")));
-  return WriteFileAtomically(dir + "/aggregate/aggregate-job.yaml",
-                             AggregateJobYaml(options));
+      sweep.kustomization(),
+      absl::StrCat(run_note, kKustomizationHead, "resources:\n  - ",
+                   kSweepJobFile, "\n")));
+  PONDER_RETURN_IF_ERROR(
+      WriteFileAtomically(sweep.sweep_job(), SweepJobYaml(options)));
+  PONDER_RETURN_IF_ERROR(WriteFileAtomically(
+      sweep.aggregate_kustomization(),
+      absl::StrCat(aggregate_note, kKustomizationHead, "resources:\n  - ",
+                   kAggregateJobFile, "\n")));
+  return WriteFileAtomically(sweep.aggregate_job(), AggregateJobYaml(options));
 }
 
 }  // namespace ponder

@@ -3,11 +3,12 @@
 // "A sweep over Kubernetes").
 //
 //   SweepManifestOptions options;
-//   options.spec = spec;  // the grid, also written to DIR/sweep.json
+//   options.spec = spec;  // the grid, also written to the sweep's spec
 //   options.parallelism = 8;
 //   PONDER_RETURN_IF_ERROR(WriteSweepManifests("k8s/cartpole", options));
 //
-// DIR/kustomization.yaml renders sweep-job.yaml: the claim `sweep` (a volume
+// Its files are named by sweepdir/sweep_directory.h. DIR/kustomization.yaml
+// renders sweep-job.yaml: the claim `sweep` (a volume
 // every pod mounts at the sweep directory, so ReadWriteMany) and an Indexed
 // Job `sweep` with one completion index per run of the grid; pod I runs
 // `ponder sweep --only_index=env` (the index from JOB_COMPLETION_INDEX) with
@@ -23,7 +24,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "experiment/sweep_spec.h"
+#include "sweepdir/sweep_records.h"
 
 namespace ponder {
 

@@ -25,6 +25,7 @@
 #include "experiment/progress_view.h"
 #include "experiment/status_line.h"
 #include "rundir/run_reader.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
 namespace {
@@ -54,10 +55,10 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
   if (options.parallel < 1) {
     return absl::InvalidArgumentError("--parallel must be at least 1");
   }
-  const std::string logs = options.out_dir + "/logs";
+  const SweepDirectory sweep(options.out_dir);
   std::error_code error;
-  std::filesystem::create_directories(options.out_dir + "/runs", error);
-  if (!error) std::filesystem::create_directories(logs, error);
+  std::filesystem::create_directories(sweep.runs(), error);
+  if (!error) std::filesystem::create_directories(sweep.logs(), error);
   if (error) {
     return absl::InternalError(absl::StrCat(
         "cannot create folders in ", options.out_dir, ": ", error.message()));
@@ -66,7 +67,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
   SweepRunnerReport report;
   std::deque<SweepRun> pending;
   for (const SweepRun& run : options.runs) {
-    const std::string dir = options.out_dir + "/runs/" + run.Name();
+    const std::string dir = sweep.Run(run.Name());
     if (RunFinished(dir)) {
       ++report.skipped;
     } else {
@@ -97,7 +98,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
     for (std::string& arg : ToFlagArgs(config)) {
       argv.push_back(std::move(arg));
     }
-    const std::string log = logs + "/" + run.Name() + ".log";
+    const std::string log = sweep.RunLog(run.Name());
     std::filesystem::remove(log, remove_error);
     PONDER_ASSIGN_OR_RETURN(
         ChildProcess child,
@@ -116,7 +117,7 @@ absl::StatusOr<SweepRunnerReport> RunSweep(const SweepRunnerOptions& options) {
          --left) {
       SweepRun run = pending.front();
       pending.pop_front();
-      const std::string dir = options.out_dir + "/runs/" + run.Name();
+      const std::string dir = sweep.Run(run.Name());
       const RunLiveness liveness = RunLivenessNow(dir);
       if (liveness.liveness == Liveness::kFinished) {
         ++report.skipped;

@@ -10,20 +10,20 @@
 //   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
 //
 // Run r is `BINARY run --out=DIR ToFlagArgs(*r.ConfigFrom(base))`
-// (common/experiment_settings.h), in DIR = out_dir/runs/<r.Name()>; it logs
-// its own output (plain progress lines and its summary) to
-// out_dir/logs/<r.Name()>.log. A run counts as done iff its summary.json
-// says finished; any other folder left by an earlier invocation is cleared
-// and the run redone from the start (not resumed: a rerun of the same seed
-// is the same run, where a resumed one would join two processes' halves),
-// but only once its learner's heartbeat says it is no longer live
-// (rundir/run_reader.h): the learner of a sweep killed a moment ago may
-// still be writing its report. A failed run does not stop the sweep: it is
-// reported and redone by the next invocation. The caller holds the sweep's
-// lock (sweep_lock.h) for the runs it gives, so no other sweep works on
-// them meanwhile.
-// On SIGINT/SIGTERM the running children get SIGINT (they stop cleanly and
-// keep what they recorded) and RunSweep returns with `interrupted` set.
+// (common/experiment_settings.h), in DIR = SweepDirectory(out_dir).Run(
+// r.Name()) (sweepdir/sweep_directory.h); it logs its own output (plain
+// progress lines and its summary) to the sweep directory's RunLog(r.Name()). A
+// run counts as done iff its summary.json says finished; any other folder left
+// by an earlier invocation is cleared and the run redone from the start (not
+// resumed: a rerun of the same seed is the same run, where a resumed one would
+// join two processes' halves), but only once its learner's heartbeat says it is
+// no longer live (rundir/run_reader.h): the learner of a sweep killed a moment
+// ago may still be writing its report. A failed run does not stop the sweep: it
+// is reported and redone by the next invocation. The caller holds the sweep's
+// lock (sweepdir/sweep_lock.h) for the runs it gives, so no other sweep works
+// on them meanwhile. On SIGINT/SIGTERM the running children get SIGINT (they
+// stop cleanly and keep what they recorded) and RunSweep returns with
+// `interrupted` set.
 #ifndef PONDER_EXPERIMENT_SWEEP_RUNNER_H_
 #define PONDER_EXPERIMENT_SWEEP_RUNNER_H_
 
@@ -33,7 +33,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/experiment_config.h"
-#include "experiment/sweep_spec.h"
+#include "sweepdir/sweep_records.h"
 
 namespace ponder {
 

@@ -1,11 +1,6 @@
 #include "experiment/sweep_spec.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstdint>
-#include <cstring>
 #include <map>
 #include <utility>
 
@@ -15,36 +10,11 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "common/experiment_settings.h"
-#include "common/file_util.h"
 #include "common/status_macros.h"
 #include "experiment/paper_defaults.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
-
-std::string SweepRun::Name() const {
-  if (planning == kPaperPlanning) return absl::StrCat("paper-s", seed);
-  const std::string name = absl::StrCat("n", n_mcts, "-s", seed);
-  return planning == kFixedPlanning ? name : absl::StrCat(planning, "-", name);
-}
-
-absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
-    const ExperimentConfig& base) const {
-  ExperimentConfig config = base;
-  if (n_mcts > 0) config.n_mcts = n_mcts;
-  config.seed = static_cast<uint64_t>(seed);
-  // A fixed run sets no rule, so it is the run it was before rules existed.
-  if (planning != kFixedPlanning) {
-    if (absl::Status applied =
-            ApplySettingTexts({{"planning", planning}}, &config);
-        !applied.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--planning=", planning, ": this binary cannot run it (",
-                       applied.message(), ")"));
-    }
-  }
-  return config;
-}
-
 namespace {
 
 // The texts of `config` a sweep's runs share.
@@ -65,103 +35,6 @@ SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
           .seeds = seeds,
           .planning = std::move(planning),
           .settings = SharedSettings(base)};
-}
-
-std::vector<SweepRun> SweepSpec::Runs() const {
-  std::vector<SweepRun> runs;
-  for (const std::string& rule : planning) {
-    if (rule == kPaperPlanning) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({0, seed, rule});
-      continue;
-    }
-    for (int n : n_mcts) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed, rule});
-    }
-  }
-  return runs;
-}
-
-std::vector<std::string> SweepSpec::SettingArgs() const {
-  std::vector<std::string> args;
-  for (const auto& [name, value] : settings) {
-    args.push_back(absl::StrCat("--", name, "=", value));
-  }
-  return args;
-}
-
-Json SweepSpec::ToJson() const {
-  return {{"n_mcts", n_mcts},
-          {"seeds", seeds},
-          {"planning", planning},
-          {"settings", settings}};
-}
-
-absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
-  SweepSpec spec;
-  PONDER_ASSIGN_OR_RETURN(const Json* grid, JsonGetArray(json, "n_mcts"));
-  for (const Json& n : *grid) {
-    const int value = JsonAs<int>(n, "n_mcts").value_or(0);
-    if (value < 1) {
-      return absl::InvalidArgumentError("'n_mcts' must hold integers >= 1");
-    }
-    spec.n_mcts.push_back(value);
-  }
-  PONDER_ASSIGN_OR_RETURN(spec.seeds, JsonGet<int>(json, "seeds"));
-  if (json.contains("planning")) {
-    PONDER_ASSIGN_OR_RETURN(const Json* rules, JsonGetArray(json, "planning"));
-    spec.planning.clear();
-    for (const Json& rule : *rules) {
-      PONDER_ASSIGN_OR_RETURN(std::string name,
-                              JsonAs<std::string>(rule, "'planning'"));
-      spec.planning.push_back(std::move(name));
-    }
-  }
-  PONDER_ASSIGN_OR_RETURN(const Json* shared, JsonGetObject(json, "settings"));
-  for (const auto& [name, value] : shared->items()) {
-    if (!value.is_string()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("setting '", name, "' is not a string"));
-    }
-    spec.settings[name] = value.get<std::string>();
-  }
-  return spec;
-}
-
-absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
-  const std::string path = sweep_dir + "/sweep.json";
-  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  absl::StatusOr<Json> json = ParseJson(text);
-  absl::StatusOr<SweepSpec> spec =
-      json.ok() ? SweepSpec::FromJson(*json) : json.status();
-  if (!spec.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(path, ": ", spec.status().message()));
-  }
-  return spec;
-}
-
-absl::Status WriteSweepSpec(const std::string& sweep_dir,
-                            const SweepSpec& spec) {
-  return WriteFileAtomically(sweep_dir + "/sweep.json",
-                             DumpJson(spec.ToJson()) + "\n");
-}
-
-absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
-                                            const SweepSpec& spec) {
-  const std::string path = sweep_dir + "/sweep.json";
-  // Unique per process on any node: every pod's pid may be 1.
-  char host[256] = {};
-  gethostname(host, sizeof(host) - 1);
-  const std::string draft = absl::StrCat(path, ".", host, ".", getpid());
-  PONDER_RETURN_IF_ERROR(
-      WriteFileAtomically(draft, DumpJson(spec.ToJson()) + "\n"));
-  const int linked = link(draft.c_str(), path.c_str());
-  const int error = errno;
-  unlink(draft.c_str());
-  if (linked == 0) return true;
-  if (error == EEXIST) return false;
-  return absl::InternalError(
-      absl::StrCat("cannot create ", path, ": ", std::strerror(error)));
 }
 
 absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
@@ -213,11 +86,11 @@ absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
       stored.seeds == current.seeds) {
     return absl::OkStatus();
   }
-  return absl::FailedPreconditionError(absl::StrCat(
-      "this sweep directory's grid is ", describe(stored),
-      " but this command's is ", describe(current),
-      "; an index names a run of one fixed grid: give the grid sweep.json "
-      "holds"));
+  return absl::FailedPreconditionError(
+      absl::StrCat("this sweep directory's grid is ", describe(stored),
+                   " but this command's is ", describe(current),
+                   "; an index names a run of one fixed grid: give the grid ",
+                   kSweepSpecFile, " holds"));
 }
 
 absl::Status CheckSameSettings(const SweepSpec& stored,

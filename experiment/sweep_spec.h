@@ -1,25 +1,19 @@
-// What a planning-budget sweep runs: a grid of planning rules times n_mcts
-// values times seeds 1..S, every run sharing the same other settings; and
-// the paper's presets.
+// What a planning-budget sweep runs: the grid of planning rules times n_mcts
+// values times seeds 1..S (sweepdir/sweep_records.h: SweepSpec, in the grid
+// order described there) over the same other settings, read from flags; the
+// checks that a sweep directory's spec and a command's agree; and the
+// paper's presets.
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<int> grid, ParseNmctsList("1,4,16"));
 //   PONDER_ASSIGN_OR_RETURN(std::vector<std::string> rules,
 //                           ParsePlanningList("fixed,kl"));
 //   SweepSpec spec = SweepSpecFor(base, grid, /*seeds=*/2, rules);
-//   for (const SweepRun& run : spec.Runs()) {  // the grid order, below
+//   for (const SweepRun& run : spec.Runs()) {  // in the grid order
 //     PONDER_ASSIGN_OR_RETURN(ExperimentConfig config, run.ConfigFrom(base));
 //   }
 //
-// The grid order, which `ponder sweep --only_index=I` indexes from 0: the
-// rules as --planning lists them; within a rule n_mcts ascending, then seed
-// ascending. The rule `paper` sets its own budget, so it has one run per
-// seed instead of one per (n_mcts, seed); every other rule takes n_mcts as
-// its target mean traces per step. E.g. --planning=fixed,paper,kl
-// --n_mcts=4,8 --seeds=2: n4-s1 n4-s2 n8-s1 n8-s2 paper-s1 paper-s2
-// kl-n4-s1 kl-n4-s2 kl-n8-s1 kl-n8-s2 (indexes 0..9).
-//
-// A sweep directory keeps its spec in sweep.json, the shared settings as
-// flag texts. Rerunning a sweep compares the settings with
+// A sweep directory keeps its spec (sweepdir/sweep_spec_file.h), the shared
+// settings as flag texts. Rerunning a sweep compares the settings with
 // CheckSameSettings(), so runs made under different settings are never
 // mixed into one table; the rules, the grid and the number of seeds may grow
 // between invocations (each run is its own (rule, n_mcts, seed) triple, and
@@ -36,65 +30,15 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/experiment_config.h"
-#include "common/json.h"
+#include "sweepdir/sweep_records.h"
 
 namespace ponder {
-
-// The planning rule of today's fixed n_mcts, and the original's rule, which
-// sets its own budget (the values of the run setting --planning).
-inline constexpr char kFixedPlanning[] = "fixed";
-inline constexpr char kPaperPlanning[] = "paper";
-
-struct SweepRun {
-  int n_mcts = 0;  // 0 for the rule `paper`, which ignores it
-  int seed = 0;
-  std::string planning = kFixedPlanning;
-  // Folder under the sweep's runs/: "n8-s1" for a fixed run, "paper-s1",
-  // "kl-n8-s1" for the other rules.
-  std::string Name() const;
-  // The run's configuration in a sweep over `base`: base with this run's
-  // n_mcts, seed and, unless fixed, its --planning (an error naming the
-  // rule if the binary has no such rule).
-  absl::StatusOr<ExperimentConfig> ConfigFrom(
-      const ExperimentConfig& base) const;
-};
-
-struct SweepSpec {
-  std::vector<int> n_mcts;  // ascending, distinct, each >= 1
-  int seeds = 3;            // runs use seeds 1..seeds
-  // Rules in --planning's order, distinct; sweep.json without the key
-  // (written before rules existed) means fixed only.
-  std::vector<std::string> planning = {kFixedPlanning};
-  // Flag name -> text shared by every run (everything but n_mcts, seed and
-  // planning).
-  std::map<std::string, std::string> settings;
-
-  // In the grid order (above).
-  std::vector<SweepRun> Runs() const;
-  // "--name=value" for every setting.
-  std::vector<std::string> SettingArgs() const;
-
-  Json ToJson() const;
-  // Errors name the key of sweep.json at fault.
-  static absl::StatusOr<SweepSpec> FromJson(const Json& json);
-};
 
 // The sweep over `base`: its settings are ToFlagArgs(base)'s but n_mcts,
 // seed and planning, which each run sets.
 SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
                        int seeds,
                        std::vector<std::string> planning = {kFixedPlanning});
-
-// `sweep_dir`/sweep.json: NotFound if there is none (not a sweep yet),
-// InvalidArgument naming the file if it does not parse.
-absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir);
-absl::Status WriteSweepSpec(const std::string& sweep_dir,
-                            const SweepSpec& spec);
-// Writes sweep.json only if there is none, atomically even against other
-// processes doing the same on a shared volume (a hard link, which fails if
-// the name exists): true if this call wrote it.
-absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
-                                            const SweepSpec& spec);
 
 // "1,2,4,8" -> {1, 2, 4, 8}, sorted and without duplicates. An empty list,
 // a non-integer or a value below 1 is InvalidArgument naming --n_mcts.

@@ -1,9 +1,11 @@
 """Figures of a Ponder sweep: `ponder plot DIR` runs this (embedded in the
-binary) as `/usr/bin/python3 DIR/figures/plot_sweep.py DIR`.
+binary, written to DIR's figures folder with the modules it imports) as
+`/usr/bin/python3 plot_sweep.py DIR`.
 
-Reads DIR/sweep.csv, every run's episodes.csv and, for RaceCar, the entropy
-grids `ponder plot` computed from the runs' checkpoints
-(DIR/figures/data/entropy_index.csv). Writes PNG and SVG into DIR/figures/:
+Reads the sweep's table of runs and every run's episodes.csv, and for
+RaceCar the entropy grids `ponder plot` computed from the runs' checkpoints,
+through sweep_files.py and run_files.py. Writes PNG and SVG into the
+sweep's figures folder:
   learning_curves  return vs time into the budget, mean over seeds +- s.e.
   tradeoff         final performance vs n_mcts (log2 axis), +- s.e., of
                    the fixed runs, with each adaptive planning rule as a
@@ -21,6 +23,7 @@ import os
 import sys
 
 import run_files
+import sweep_files
 
 try:
     import matplotlib
@@ -47,6 +50,14 @@ def read_csv(path):
             return list(csv.DictReader(f))
     except OSError as e:
         fail("cannot read %s: %s" % (path, e))
+
+
+def read_runs(sweep_dir):
+    """The sweep's table of finished runs (sweep_files.read_runs)."""
+    try:
+        return sweep_files.read_runs(sweep_dir)
+    except (OSError, ValueError) as e:
+        fail("cannot read the runs of %s: %s" % (sweep_dir, e))
 
 
 def mean_and_error(values):
@@ -116,7 +127,7 @@ def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
         curves = []
         for row in rows:
             episodes = run_files.read_episodes(
-                os.path.join(sweep_dir, row["dir"]))
+                sweep_files.run_dir(sweep_dir, row))
             points = [(float(e["time_s"]), float(e["return"]))
                       for e in episodes]
             curves.append(smoothed_curve(points, budget, grid))
@@ -225,7 +236,8 @@ def read_grid(path):
 
 
 def policy_entropy(sweep_dir, env, out_dir, written):
-    index_path = os.path.join(out_dir, "data", "entropy_index.csv")
+    index_path = sweep_files.figure_data(sweep_dir,
+                                         sweep_files.ENTROPY_INDEX_FILE)
     if not os.path.exists(index_path):
         return
     index = read_csv(index_path)
@@ -250,14 +262,14 @@ def policy_entropy(sweep_dir, env, out_dir, written):
             t = times[n_mcts][col]
             entry = [r for r in index if int(r["n_mcts"]) == n_mcts
                      and float(r["time_s"]) == t][0]
-            xs, ys, values = read_grid(os.path.join(out_dir, "data",
-                                                    entry["file"]))
+            xs, ys, values = read_grid(
+                sweep_files.figure_data(sweep_dir, entry["file"]))
             image = axes.imshow(values, origin="lower", aspect="equal",
                                 extent=(xs[0], xs[-1], ys[0], ys[-1]),
                                 vmin=0, vmax=max_entropy, cmap="magma")
             if entry.get("states"):
-                states = read_csv(os.path.join(out_dir, "data",
-                                               entry["states"]))
+                states = read_csv(
+                    sweep_files.figure_data(sweep_dir, entry["states"]))
                 step = max(1, len(states) // 1500)
                 axes.scatter([float(r["o0"]) for r in states[::step]],
                              [float(r["o1"]) for r in states[::step]],
@@ -293,7 +305,7 @@ def policy_entropy(sweep_dir, env, out_dir, written):
 
 def read_env(sweep_dir, row):
     try:
-        summary = run_files.read_summary(os.path.join(sweep_dir, row["dir"]))
+        summary = run_files.read_summary(sweep_files.run_dir(sweep_dir, row))
         return summary.get("env", "?").split(":")[0]
     except (OSError, ValueError):
         return "?"
@@ -303,10 +315,10 @@ def main():
     if len(sys.argv) != 2:
         fail("usage: plot_sweep.py SWEEP_DIR")
     sweep_dir = sys.argv[1]
-    rows = read_csv(os.path.join(sweep_dir, "sweep.csv"))
+    rows = read_runs(sweep_dir)
     if not rows:
-        fail("%s/sweep.csv has no finished runs to plot" % sweep_dir)
-    out_dir = os.path.join(sweep_dir, "figures")
+        fail("%s has no finished runs to plot" % sweep_dir)
+    out_dir = sweep_files.figures_dir(sweep_dir)
     os.makedirs(out_dir, exist_ok=True)
     summary_env = read_env(sweep_dir, rows[0])
     kind = rows[0]["budget_kind"]

@@ -1,4 +1,4 @@
-#include "experiment/sweep_lock.h"
+#include "sweepdir/sweep_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -15,6 +15,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
 namespace {
@@ -48,7 +49,7 @@ std::string Holder(const std::string& path) {
 }  // namespace
 
 absl::StatusOr<SweepLock> SweepLock::Acquire(const std::string& dir) {
-  const std::string path = absl::StrCat(dir, "/", kSweepLockFile);
+  const std::string path = SweepDirectory(dir).lock();
   absl::StatusOr<int> fd = LockFile(path, LOCK_EX);
   if (absl::IsUnavailable(fd.status())) {
     // Shared holders are runs of single indexes; they leave the pid alone.
@@ -76,7 +77,8 @@ absl::StatusOr<SweepLock> SweepLock::Acquire(const std::string& dir) {
 
 absl::StatusOr<SweepLock> SweepLock::AcquireRun(const std::string& dir,
                                                 const std::string& run_name) {
-  const std::string sweep_path = absl::StrCat(dir, "/", kSweepLockFile);
+  const SweepDirectory directory(dir);
+  const std::string sweep_path = directory.lock();
   absl::StatusOr<int> shared = LockFile(sweep_path, LOCK_SH);
   if (absl::IsUnavailable(shared.status())) {
     return absl::FailedPreconditionError(absl::StrCat(
@@ -85,14 +87,14 @@ absl::StatusOr<SweepLock> SweepLock::AcquireRun(const std::string& dir,
   }
   if (!shared.ok()) return shared.status();
   SweepLock lock({*shared});
-  const std::string locks = absl::StrCat(dir, "/", kRunLocksDir);
+  const std::string locks = directory.run_locks();
   std::error_code error;
   std::filesystem::create_directories(locks, error);
   if (error) {
     return absl::InternalError(
         absl::StrCat("cannot create ", locks, ": ", error.message()));
   }
-  const std::string run_path = absl::StrCat(locks, "/", run_name, ".lock");
+  const std::string run_path = directory.RunLock(run_name);
   absl::StatusOr<int> run = LockFile(run_path, LOCK_EX);
   if (absl::IsUnavailable(run.status())) {
     return absl::FailedPreconditionError(absl::StrCat(

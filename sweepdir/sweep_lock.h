@@ -3,21 +3,21 @@
 // in `ponder sweep`) and released by the kernel however the process ends,
 // even by SIGKILL.
 //
-// A whole sweep holds DIR/sweep.lock exclusively: it is the only sweep in
-// DIR. A process doing one run of the grid (`ponder sweep --only_index`, one
-// per Kubernetes pod) holds DIR/sweep.lock shared, so any number of them work
-// side by side but never beside a whole sweep, and DIR/locks/<run>.lock
-// exclusively, so no two do the same run (a retried pod whose predecessor
-// still runs). On a shared volume the locks need a file system whose flock
-// reaches across nodes (NFSv4, CephFS); the run directory's heartbeat
-// (rundir/run_reader.h) is the second guard either way.
+// A whole sweep holds DIR/sweep.lock (SweepDirectory::lock()) exclusively: it
+// is the only sweep in DIR. A process doing one run of the grid (`ponder sweep
+// --only_index`, one per Kubernetes pod) holds DIR/sweep.lock shared, so any
+// number of them work side by side but never beside a whole sweep, and
+// DIR/locks/<run>.lock exclusively, so no two do the same run (a retried pod
+// whose predecessor still runs). On a shared volume the locks need a file
+// system whose flock reaches across nodes (NFSv4, CephFS); the run directory's
+// heartbeat (rundir/run_reader.h) is the second guard either way.
 //
 //   PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
 //   PONDER_ASSIGN_OR_RETURN(SweepLock one, SweepLock::AcquireRun(dir, name));
 //
 // Not inherited by children: they would hold it after their parent died.
-#ifndef PONDER_EXPERIMENT_SWEEP_LOCK_H_
-#define PONDER_EXPERIMENT_SWEEP_LOCK_H_
+#ifndef PONDER_SWEEPDIR_SWEEP_LOCK_H_
+#define PONDER_SWEEPDIR_SWEEP_LOCK_H_
 
 #include <string>
 #include <vector>
@@ -52,11 +52,6 @@ class SweepLock {
   std::vector<int> fds_;
 };
 
-// The lock file's name inside a sweep directory, and the folder of the
-// per-run locks.
-inline constexpr char kSweepLockFile[] = "sweep.lock";
-inline constexpr char kRunLocksDir[] = "locks";
-
 }  // namespace ponder
 
-#endif  // PONDER_EXPERIMENT_SWEEP_LOCK_H_
+#endif  // PONDER_SWEEPDIR_SWEEP_LOCK_H_

@@ -7,16 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "common/file_util.h"
 #include "experiment/child_process.h"
-#include "experiment/sweep_lock.h"
 #include "experiment/sweep_report.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "sweepdir/sweep_directory.h"
+#include "sweepdir/sweep_lock.h"
 #include "tests/testing/ponder_process.h"
 
 namespace ponder {
@@ -36,7 +39,8 @@ std::vector<std::string> SweepArgs(const std::string& out,
 }
 
 fs::file_time_type SummaryTime(const std::string& sweep, const char* run) {
-  return fs::last_write_time(sweep + "/runs/" + run + "/summary.json");
+  return fs::last_write_time(
+      RunDirectory(SweepDirectory(sweep).Run(run)).summary());
 }
 
 class SweepCliTest : public ::testing::Test {
@@ -62,7 +66,8 @@ PonderResult* SweepCliTest::first_ = nullptr;
 TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
   ASSERT_EQ(first_->exit_code, 0) << first_->output;
   EXPECT_THAT(first_->output, HasSubstr("2 at a time"));
-  absl::StatusOr<std::string> csv = ReadFile(*sweep_ + "/sweep.csv");
+  absl::StatusOr<std::string> csv =
+      ReadFile(SweepDirectory(*sweep_).sweep_csv());
   ASSERT_TRUE(csv.ok());
   std::vector<std::string> lines =
       absl::StrSplit(*csv, '\n', absl::SkipEmpty());
@@ -91,7 +96,8 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
   }
   // results.md: each budget's row shows the mean and standard error of its
   // runs' final performance.
-  absl::StatusOr<std::string> results = ReadFile(*sweep_ + "/results.md");
+  absl::StatusOr<std::string> results =
+      ReadFile(SweepDirectory(*sweep_).results());
   ASSERT_TRUE(results.ok());
   for (const auto& [n_mcts, values] : finals) {
     const std::string prefix = "| fixed | " + std::to_string(n_mcts) + " | ";
@@ -122,6 +128,36 @@ TEST_F(SweepCliTest, TablesEqualWhatTheRunsSummariesSay) {
   EXPECT_THAT(*results, HasSubstr("Where the time went"));
 }
 
+// The lines of the first Markdown table in `text` whose header begins
+// `header`, from the header to the last row.
+std::vector<std::string> TableLines(const std::string& text,
+                                    const std::string& header) {
+  std::vector<std::string> table;
+  for (absl::string_view line : absl::StrSplit(text, '\n')) {
+    if (absl::StartsWith(line, table.empty() ? header : "|")) {
+      table.emplace_back(line);
+    } else if (!table.empty()) {
+      break;
+    }
+  }
+  return table;
+}
+
+// `ponder sweep` prints results.md's table of final performance when it
+// finishes, row for row, so nobody needs to parse results.md to see it.
+TEST_F(SweepCliTest, PrintsTheResultsTable) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  absl::StatusOr<std::string> results =
+      ReadFile(SweepDirectory(*sweep_).results());
+  ASSERT_TRUE(results.ok()) << results.status();
+  const std::string header = "| planning | n_mcts | runs |";
+  const std::vector<std::string> written = TableLines(*results, header);
+  ASSERT_EQ(written.size(), 4u);  // header, separator, n_mcts 1 and 8
+  EXPECT_TRUE(written[2].starts_with("| fixed | 1 | 2 |")) << written[2];
+  EXPECT_TRUE(written[3].starts_with("| fixed | 8 | 2 |")) << written[3];
+  EXPECT_EQ(TableLines(first_->output, header), written) << first_->output;
+}
+
 TEST_F(SweepCliTest, RerunSkipsFinishedRunsAndRedoesADeletedOne) {
   ASSERT_EQ(first_->exit_code, 0) << first_->output;
   const auto kept = SummaryTime(*sweep_, "n8-s1");
@@ -130,11 +166,11 @@ TEST_F(SweepCliTest, RerunSkipsFinishedRunsAndRedoesADeletedOne) {
   EXPECT_THAT(again.output, HasSubstr("4 already finished, 0 to run"));
   EXPECT_EQ(SummaryTime(*sweep_, "n8-s1"), kept);
 
-  fs::remove_all(*sweep_ + "/runs/n1-s2");
+  fs::remove_all(SweepDirectory(*sweep_).Run("n1-s2"));
   PonderResult redo = RunPonder(SweepArgs(*sweep_, "2s"), *dir_);
   ASSERT_EQ(redo.exit_code, 0) << redo.output;
   EXPECT_THAT(redo.output, HasSubstr("3 already finished, 1 to run"));
-  EXPECT_TRUE(RunFinished(*sweep_ + "/runs/n1-s2"));
+  EXPECT_TRUE(RunFinished(SweepDirectory(*sweep_).Run("n1-s2")));
   EXPECT_EQ(SummaryTime(*sweep_, "n8-s1"), kept);
 }
 
@@ -173,7 +209,8 @@ TEST_F(SweepCliTest, PlotMakesEveryFigure) {
   ASSERT_EQ(plot.exit_code, 0) << plot.output;
   for (const char* figure : {"learning_curves", "tradeoff", "time_split"}) {
     for (const char* extension : {".png", ".svg"}) {
-      const std::string path = *sweep_ + "/figures/" + figure + extension;
+      const std::string path =
+          SweepDirectory(*sweep_).figures() + "/" + figure + extension;
       EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 0) << path;
     }
   }
@@ -192,14 +229,14 @@ TEST(RaceCarPlotTest, PolicyEntropyMapsFromCheckpoints) {
                 dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   for (const char* extension : {".png", ".svg"}) {
-    EXPECT_TRUE(
-        fs::exists(sweep + "/figures/policy_entropy" + std::string(extension)));
+    EXPECT_TRUE(fs::exists(SweepDirectory(sweep).figures() + "/policy_entropy" +
+                           std::string(extension)));
   }
   // Beside every checkpoint the learner keeps the states visited (the replay
   // buffer's ball positions), and each map's index row points at a copy.
   int checkpoints = 0;
-  for (const fs::directory_entry& entry :
-       fs::directory_iterator(sweep + "/runs/n2-s1/checkpoints")) {
+  for (const fs::directory_entry& entry : fs::directory_iterator(
+           RunDirectory(SweepDirectory(sweep).Run("n2-s1")).checkpoints())) {
     const std::string path = entry.path().string();
     if (!path.ends_with(".bin")) continue;
     ++checkpoints;
@@ -211,7 +248,7 @@ TEST(RaceCarPlotTest, PolicyEntropyMapsFromCheckpoints) {
   }
   EXPECT_GT(checkpoints, 0);
   absl::StatusOr<std::string> index =
-      ReadFile(sweep + "/figures/data/entropy_index.csv");
+      ReadFile(SweepDirectory(sweep).entropy_index());
   ASSERT_TRUE(index.ok()) << index.status();
   std::vector<std::string> rows =
       absl::StrSplit(*index, '\n', absl::SkipEmpty());
@@ -220,7 +257,7 @@ TEST(RaceCarPlotTest, PolicyEntropyMapsFromCheckpoints) {
   for (size_t i = 1; i < rows.size(); ++i) {
     const std::string states_file = rows[i].substr(rows[i].rfind(',') + 1);
     ASSERT_FALSE(states_file.empty()) << rows[i];
-    EXPECT_TRUE(fs::exists(sweep + "/figures/data/" + states_file));
+    EXPECT_TRUE(fs::exists(SweepDirectory(sweep).FigureData(states_file)));
   }
 }
 
@@ -248,7 +285,8 @@ TEST(SweepPresetTest, ThePresetsModeledBudgetGivesWayToAGivenKind) {
     if (!flag.empty()) args.push_back(flag);
     PonderResult result = RunPonder(args, dir);
     ASSERT_EQ(result.exit_code, 0) << result.output;
-    absl::StatusOr<RunSummary> summary = ReadRunSummary(out + "/runs/n2-s1");
+    absl::StatusOr<RunSummary> summary =
+        ReadRunSummary(SweepDirectory(out).Run("n2-s1"));
     ASSERT_TRUE(summary.ok()) << summary.status();
     EXPECT_EQ(BudgetKindName(summary->budget_kind), kind);
     EXPECT_DOUBLE_EQ(summary->budget_s, 1.0);  // 500 s x 0.002
@@ -314,19 +352,23 @@ TEST(SweepFanOutTest, EveryIndexAsItsOwnProcessAggregatesToTheSameSweep) {
   }
   // Each index did its run alone and wrote no tables.
   for (const std::string& name : names) {
-    EXPECT_TRUE(RunFinished(fanned + "/runs/" + name)) << name;
+    EXPECT_TRUE(RunFinished(SweepDirectory(fanned).Run(name))) << name;
   }
-  EXPECT_FALSE(fs::exists(fanned + "/sweep.csv"));
+  EXPECT_FALSE(fs::exists(SweepDirectory(fanned).sweep_csv()));
 
   PonderResult aggregate =
       RunPonder({"sweep", "--aggregate=" + fanned, "--noplot"}, dir);
   ASSERT_EQ(aggregate.exit_code, 0) << aggregate.output;
-  absl::StatusOr<std::string> whole_csv = ReadFile(whole + "/sweep.csv");
-  absl::StatusOr<std::string> fanned_csv = ReadFile(fanned + "/sweep.csv");
+  absl::StatusOr<std::string> whole_csv =
+      ReadFile(SweepDirectory(whole).sweep_csv());
+  absl::StatusOr<std::string> fanned_csv =
+      ReadFile(SweepDirectory(fanned).sweep_csv());
   ASSERT_TRUE(whole_csv.ok() && fanned_csv.ok());
   EXPECT_EQ(*fanned_csv, *whole_csv);
-  EXPECT_THAT(ReadFile(fanned + "/results.md").value_or(""),
+  EXPECT_THAT(ReadFile(SweepDirectory(fanned).results()).value_or(""),
               HasSubstr("Aggregated by `ponder sweep --aggregate`"));
+  // --aggregate prints the table too.
+  EXPECT_THAT(aggregate.output, HasSubstr("\n| fixed | 4 | 2 | "));
 
   // A finished index is not redone; an index beyond the grid is refused.
   const auto kept = SummaryTime(fanned, "n4-s1");
@@ -347,19 +389,20 @@ TEST(SweepFanOutTest, EveryIndexAsItsOwnProcessAggregatesToTheSameSweep) {
 
   // A missing run: named, non-zero, nothing written; --allow_missing
   // aggregates the rest.
-  fs::remove_all(fanned + "/runs/n1-s2");
-  fs::remove(fanned + "/sweep.csv");
+  fs::remove_all(SweepDirectory(fanned).Run("n1-s2"));
+  fs::remove(SweepDirectory(fanned).sweep_csv());
   PonderResult missing =
       RunPonder({"sweep", "--aggregate=" + fanned, "--noplot"}, dir);
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_THAT(missing.output, HasSubstr("1 n1-s2"));
-  EXPECT_FALSE(fs::exists(fanned + "/sweep.csv"));
+  EXPECT_FALSE(fs::exists(SweepDirectory(fanned).sweep_csv()));
   PonderResult allowed = RunPonder(
       {"sweep", "--aggregate=" + fanned, "--allow_missing", "--noplot"}, dir);
   EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_THAT(allowed.output, HasSubstr("1 n1-s2"));
-  std::vector<std::string> rows = absl::StrSplit(
-      ReadFile(fanned + "/sweep.csv").value_or(""), '\n', absl::SkipEmpty());
+  std::vector<std::string> rows =
+      absl::StrSplit(ReadFile(SweepDirectory(fanned).sweep_csv()).value_or(""),
+                     '\n', absl::SkipEmpty());
   EXPECT_EQ(rows.size(), 4u);  // header + 3 runs
 }
 
@@ -375,7 +418,7 @@ TEST(SweepFanOutTest, AnIndexRefusesADirectoryAWholeSweepHolds) {
   PonderResult refused = RunPonder(args, dir);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_THAT(refused.output, HasSubstr("a whole `ponder sweep` works in"));
-  EXPECT_FALSE(fs::exists(sweep + "/runs"));
+  EXPECT_FALSE(fs::exists(SweepDirectory(sweep).runs()));
 }
 
 }  // namespace

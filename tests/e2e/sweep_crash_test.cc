@@ -20,6 +20,7 @@
 #include "rundir/records.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "sweepdir/sweep_directory.h"
 #include "tests/testing/ponder_process.h"
 #include "tests/testing/processes.h"
 
@@ -38,7 +39,7 @@ std::vector<std::string> SweepArgs(const std::string& out,
 TEST(SweepCrashTest, OneSweepPerDirectoryAndNoneOfItsProcessesOutlivesIt) {
   const std::string dir = FreshDir("sweep_crash");
   const std::string sweep = dir + "/sweep";
-  const std::string run = sweep + "/runs/n2-s1";
+  const std::string run = SweepDirectory(sweep).Run("n2-s1");
   absl::StatusOr<ChildProcess> first =
       ChildProcess::Spawn({.argv = SweepArgs(sweep, "120s"),
                            .log_path = dir + "/first.log",
@@ -54,7 +55,7 @@ TEST(SweepCrashTest, OneSweepPerDirectoryAndNoneOfItsProcessesOutlivesIt) {
   PonderResult refused = RunPonder(second, dir);
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_THAT(refused.output, HasSubstr(absl::StrCat("pid ", first->pid())));
-  EXPECT_THAT(refused.output, HasSubstr("sweep.lock"));
+  EXPECT_THAT(refused.output, HasSubstr(SweepDirectory(sweep).lock()));
 
   // `ponder run`, its learner and its actor.
   const std::vector<pid_t> family = DescendantsOf(first->pid());
@@ -71,7 +72,7 @@ TEST(SweepCrashTest, OneSweepPerDirectoryAndNoneOfItsProcessesOutlivesIt) {
 TEST(SweepCrashTest, TheNextSweepWaitsForARunThatIsStillLive) {
   const std::string dir = FreshDir("sweep_live_run");
   const std::string sweep = dir + "/sweep";
-  const std::string run = sweep + "/runs/n2-s1";
+  const std::string run = SweepDirectory(sweep).Run("n2-s1");
   std::vector<std::string> args = SweepArgs(sweep, "1s");
   args.erase(args.begin());
   PonderResult done = RunPonder(args, dir);

@@ -9,6 +9,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
 namespace {
@@ -106,7 +107,7 @@ class RuleSweepReportTest : public ::testing::Test {
 
   void WriteRun(const SweepRun& run, double final_value,
                 std::optional<double> traces_per_step) {
-    const RunDirectory files(dir_ + "/runs/" + run.Name());
+    const RunDirectory files(SweepDirectory(dir_).Run(run.Name()));
     std::filesystem::create_directories(files.dir());
     RunSummary summary;
     summary.env = "cartpole";
@@ -153,8 +154,8 @@ TEST_F(RuleSweepReportTest, RowsPerRuleAndBudgetWithTheFixedCurveAtTheirMean) {
   EXPECT_EQ(rows[4].runs, 1);
   EXPECT_TRUE(rows[4].best);
 
-  const std::string csv_path = dir_ + "/sweep.csv";
-  ASSERT_TRUE(WriteSweepCsv(csv_path, *runs).ok());
+  const std::string csv_path = SweepDirectory(dir_).sweep_csv();
+  ASSERT_TRUE(WriteSweepCsv(dir_, *runs).ok());
   std::vector<std::string> lines =
       absl::StrSplit(*ReadFile(csv_path), '\n', absl::SkipEmpty());
   ASSERT_EQ(lines.size(), 10u);
@@ -165,8 +166,8 @@ TEST_F(RuleSweepReportTest, RowsPerRuleAndBudgetWithTheFixedCurveAtTheirMean) {
   EXPECT_THAT(lines[5], HasSubstr(",runs/paper-s1"));
   EXPECT_TRUE(lines[7].starts_with("kl,4,1,21,")) << lines[7];
 
-  const std::string md_path = dir_ + "/results.md";
-  ASSERT_TRUE(WriteResultsMarkdown(md_path, spec_, rows, *runs, {}).ok());
+  const std::string md_path = SweepDirectory(dir_).results();
+  ASSERT_TRUE(WriteResultsMarkdown(dir_, spec_, rows, *runs, {}).ok());
   const std::string results = *ReadFile(md_path);
   EXPECT_THAT(results,
               HasSubstr("| kl | 4 | 2 | 22.00 | 1.00 | 8.0 | 21.50 | +0.50 |"));

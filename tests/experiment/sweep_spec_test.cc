@@ -1,6 +1,5 @@
 #include "experiment/sweep_spec.h"
 
-#include <filesystem>
 #include <string>
 
 #include "common/experiment_settings.h"
@@ -146,25 +145,6 @@ TEST(CheckSameGridTest, AnIndexNeedsTheSameGrid) {
   current.planning = {"fixed", "kl"};
   EXPECT_THAT(CheckSameGrid(stored, current).message(),
               HasSubstr("--planning=fixed,kl"));
-}
-
-TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
-  const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  SweepSpec first{.n_mcts = {2}, .seeds = 1};
-  SweepSpec second{.n_mcts = {4}, .seeds = 1};
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, first).value_or(false), true);
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, second).value_or(true), false);
-  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
-  ASSERT_TRUE(stored.ok()) << stored.status();
-  EXPECT_THAT(stored->n_mcts, ElementsAre(2));
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry :
-       std::filesystem::directory_iterator(dir)) {
-    ++files;
-  }
-  EXPECT_EQ(files, 1);
 }
 
 // A sweep.json written before the settings were one table holds the flags'

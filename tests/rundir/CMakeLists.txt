@@ -6,6 +6,6 @@ ponder_test(rundir_test
   records_test.cc
   run_liveness_test.cc
   run_writer_test.cc
-  LIBS ponder_rundir)
+  LIBS ponder_rundir ponder_testing_python_names)
 target_compile_definitions(rundir_test PRIVATE
   PONDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,37 +1,26 @@
-// plot/run_files.py must name the same columns as rundir/csv_rows.h: the
+// plot/run_files.py must name the same files and columns as rundir/: the
 // Python scripts read run directories through it.
-#include <fstream>
-#include <regex>
+#include "tests/testing/python_names.h"
+
 #include <string>
-#include <vector>
 
 #include "gtest/gtest.h"
 #include "rundir/csv_rows.h"
+#include "rundir/run_directory.h"
 
 namespace ponder {
 namespace {
 
-// The strings of the Python list assigned to `name`.
-std::vector<std::string> PythonList(const std::string& source,
-                                    const std::string& name) {
-  const std::regex list(name + R"(\s*=\s*\[([^\]]*)\])");
-  std::smatch match;
-  if (!std::regex_search(source, match, list)) return {};
-  const std::string body = match[1];
-  const std::regex item(R"re("([^"]*)")re");
-  std::vector<std::string> items;
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), item);
-       it != std::sregex_iterator(); ++it) {
-    items.push_back((*it)[1]);
-  }
-  return items;
-}
-
-TEST(PythonNamesTest, RunFilesModuleMatchesTheCppColumns) {
-  std::ifstream in(std::string(PONDER_SOURCE_DIR) + "/plot/run_files.py");
-  ASSERT_TRUE(in.good());
-  const std::string source((std::istreambuf_iterator<char>(in)),
-                           std::istreambuf_iterator<char>());
+TEST(PythonNamesTest, RunFilesModuleMatchesTheCppNames) {
+  const std::string source = PythonSource("plot/run_files.py");
+  ASSERT_FALSE(source.empty());
+  const RunDirectory run("D");
+  EXPECT_EQ("D/" + PythonString(source, "CONFIG_JSON"), run.config());
+  EXPECT_EQ("D/" + PythonString(source, "PROGRESS_JSON"), run.progress());
+  EXPECT_EQ("D/" + PythonString(source, "EPISODES_CSV"), run.episodes());
+  EXPECT_EQ("D/" + PythonString(source, "LEARNER_CSV"), run.learner());
+  EXPECT_EQ("D/" + PythonString(source, "BUDGET_JSON"), run.budget());
+  EXPECT_EQ("D/" + PythonString(source, "SUMMARY_JSON"), run.summary());
   EXPECT_EQ(PythonList(source, "EPISODE_COLUMNS"), EpisodeColumns());
   EXPECT_EQ(PythonList(source, "LEARNER_COLUMNS"), LearnerColumns());
 }

@@ -1,8 +1,11 @@
 // One whole-sweep SweepLock per sweep directory at a time, or any number of
 // one-run locks of different runs; released when destroyed, and never held
 // by a child the holder started.
-#include "experiment/sweep_lock.h"
+#include "sweepdir/sweep_lock.h"
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,9 +13,9 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/file_util.h"
-#include "experiment/child_process.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "sweepdir/sweep_directory.h"
 
 namespace ponder {
 namespace {
@@ -30,7 +33,7 @@ TEST(SweepLockTest, ASecondLockIsRefusedNamingTheHolder) {
   const std::string dir = FreshDir("second");
   absl::StatusOr<SweepLock> first = SweepLock::Acquire(dir);
   ASSERT_TRUE(first.ok()) << first.status();
-  EXPECT_EQ(ReadFile(dir + "/sweep.lock").value_or(""),
+  EXPECT_EQ(ReadFile(SweepDirectory(dir).lock()).value_or(""),
             absl::StrCat(getpid(), "\n"));
   // flock locks belong to the open file, so even this process is refused.
   absl::StatusOr<SweepLock> second = SweepLock::Acquire(dir);
@@ -43,20 +46,19 @@ TEST(SweepLockTest, ASecondLockIsRefusedNamingTheHolder) {
 
 TEST(SweepLockTest, ReleasedWhenDestroyedEvenWhileItsChildrenRun) {
   const std::string dir = FreshDir("released");
-  std::optional<ChildProcess> child;
+  pid_t child = 0;
   {
     absl::StatusOr<SweepLock> lock = SweepLock::Acquire(dir);
     ASSERT_TRUE(lock.ok()) << lock.status();
-    absl::StatusOr<ChildProcess> sleeper =
-        ChildProcess::Spawn({.argv = {"/bin/sleep", "100"},
-                             .log_path = dir + "/sleep.log",
-                             .name = "sleeper"});
-    ASSERT_TRUE(sleeper.ok()) << sleeper.status();
-    child = *std::move(sleeper);
+    char sleep[] = "/bin/sleep";
+    char seconds[] = "100";
+    char* argv[] = {sleep, seconds, nullptr};
+    ASSERT_EQ(posix_spawn(&child, sleep, nullptr, nullptr, argv, environ), 0);
   }
   absl::StatusOr<SweepLock> again = SweepLock::Acquire(dir);
   EXPECT_TRUE(again.ok()) << again.status();
-  child->Stop(5.0);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
 }
 
 TEST(SweepLockTest, RunsOfOneSweepShareItButNotARunOrAWholeSweep) {

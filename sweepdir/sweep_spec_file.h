@@ -1,0 +1,33 @@
+// sweep.json, the sweep directory's record of what the sweep is
+// (sweep_records.h: SweepSpec): written by `ponder sweep` when it first
+// works in a directory, read by every later invocation, --aggregate and
+// `ponder plot`.
+//
+//   absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+//   if (absl::IsNotFound(stored.status())) ...  // not a sweep yet
+//   PONDER_RETURN_IF_ERROR(WriteSweepSpec(dir, spec));
+#ifndef PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
+#define PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
+
+#include <string>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "sweepdir/sweep_records.h"
+
+namespace ponder {
+
+// `sweep_dir`/sweep.json: NotFound if there is none (not a sweep yet),
+// InvalidArgument naming the file if it does not parse.
+absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir);
+absl::Status WriteSweepSpec(const std::string& sweep_dir,
+                            const SweepSpec& spec);
+// Writes sweep.json only if there is none, atomically even against other
+// processes doing the same on a shared volume (a hard link, which fails if
+// the name exists): true if this call wrote it.
+absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
+                                            const SweepSpec& spec);
+
+}  // namespace ponder
+
+#endif  // PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
