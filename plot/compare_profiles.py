@@ -3,7 +3,7 @@ the cost structure.
 
   /usr/bin/python3 plot/compare_profiles.py OUT_DIR LABEL=SWEEP_DIR ...
 
-Reads each SWEEP_DIR/sweep.csv (a Ponder sweep, e.g. under
+Reads each SWEEP_DIR's table of runs (a Ponder sweep, e.g. under
 --budget_kind=modeled with --cost_profile=LABEL), prints a Markdown table
 (final performance per n_mcts, mean +- s.e. over seeds, per profile, the
 best marked) and writes OUT_DIR/profile_tradeoff.png and .svg: final
@@ -14,16 +14,16 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_sweep import (by_budget, fail, mean_and_error, plt, read_csv,  # noqa: E402
+from plot_sweep import (by_budget, fail, mean_and_error, plt, read_runs,  # noqa: E402
                         save)
 
 
 def finals_by_budget(sweep_dir):
     """{n_mcts: (mean, standard error, runs)} of the sweep's final
     performances."""
-    rows = read_csv(os.path.join(sweep_dir, "sweep.csv"))
+    rows = read_runs(sweep_dir)
     if not rows:
-        fail("%s/sweep.csv holds no finished run" % sweep_dir)
+        fail("%s holds no finished run" % sweep_dir)
     table = {}
     for n_mcts, group in by_budget(rows).items():
         finals = [float(r["final_performance"]) for r in group

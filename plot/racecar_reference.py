@@ -17,6 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_sweep import mean_and_error, plt, smoothed_curve  # noqa: E402
 import run_files  # noqa: E402
+import sweep_files  # noqa: E402
 
 ORIGINAL_BUDGET_S = 16200.0
 FINAL_WINDOW = 0.15
@@ -43,14 +44,12 @@ def original_runs(path):
 
 def ponder_runs(sweep_dir):
     runs, budgets = {}, {}
-    with open(os.path.join(sweep_dir, "sweep.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            key = (int(row["n_mcts"]), row["seed"])
-            episodes = run_files.read_episodes(
-                os.path.join(sweep_dir, row["dir"]))
-            runs[key] = [(float(x["time_s"]), float(x["return"]))
-                         for x in episodes]
-            budgets[key] = float(row["budget_s"])
+    for row in sweep_files.read_runs(sweep_dir):
+        key = (int(row["n_mcts"]), row["seed"])
+        episodes = run_files.read_episodes(sweep_files.run_dir(sweep_dir, row))
+        runs[key] = [(float(x["time_s"]), float(x["return"]))
+                     for x in episodes]
+        budgets[key] = float(row["budget_s"])
     return runs, budgets
 
 
@@ -88,8 +87,7 @@ def main():
     figure, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     cmap = plt.get_cmap("viridis")
     budgets = sorted(set(original) | set(ponder))
-    with open(os.path.join(sweep_dir, "sweep.csv"), newline="") as f:
-        first = next(csv.DictReader(f))
+    first = sweep_files.read_runs(sweep_dir)[0]
     ponder_title = "Ponder (Bullet car), %g s %s" % (float(first["budget_s"]),
                                                      first["budget_kind"])
     for ax, table, title in ((axes[0], original,

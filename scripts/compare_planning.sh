@@ -10,29 +10,31 @@
 # PONDER names the binary (default build/cli/ponder). A sweep's grid is
 # rules x n_mcts, so the fixed grid and the rules at one n_mcts are two
 # sweeps of one directory; OUT-combined/ links both sets of runs under a
-# sweep.json naming their union and aggregates what is there
+# spec naming their union (plot/sweep_files.py) and aggregates what is there
 # (--allow_missing: the rules at the other n_mcts were never run).
 set -euo pipefail
 preset=$1 n_bar=$2 out=$3
 ponder=${PONDER:-build/cli/ponder}
+plot="$(dirname "$0")/../plot"
 seeds=${SEEDS:-5}
 rules=paper,visit_cap,kl,pcr,gumbel
 "$ponder" sweep --preset="$preset" --seeds="$seeds" --plot=false --out="$out"
-cp "$out/sweep.json" "$out/fixed-sweep.json"
+fixed_spec=$(python3 "$plot/sweep_files.py" spec "$out")
 "$ponder" sweep --preset="$preset" --seeds="$seeds" --planning=$rules \
   --n_mcts="$n_bar" --plot=false --out="$out"
 combined=$out-combined
-rm -rf "$combined" && mkdir -p "$combined/runs"
-for run in "$out"/runs/*; do ln -s "$(realpath "$run")" "$combined/runs/"; done
-python3 - "$out" "$combined" <<'PY'
+rm -rf "$combined"
+python3 - "$plot" "$out" "$combined" "$fixed_spec" <<'PY'
 import json, sys
-out, combined = sys.argv[1:]
-fixed = json.load(open(f"{out}/fixed-sweep.json"))
-rules = json.load(open(f"{out}/sweep.json"))
+sys.path.insert(0, sys.argv[1])
+import sweep_files
+out, combined, fixed = sys.argv[2], sys.argv[3], json.loads(sys.argv[4])
+rules = sweep_files.read_spec(out)
 union = dict(fixed)
 union["planning"] = ["fixed"] + rules["planning"]
 union["n_mcts"] = sorted(set(fixed["n_mcts"]) | set(rules["n_mcts"]))
-json.dump(union, open(f"{combined}/sweep.json", "w"), indent=2)
+sweep_files.link_runs(out, combined)
+sweep_files.write_spec(combined, union)
 PY
 "$ponder" sweep --aggregate="$combined" --allow_missing --noplot
 "$ponder" plot "$combined"

@@ -50,6 +50,10 @@ from pathlib import Path
 import numpy as np
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO_ROOT / "plot"))
+import run_files  # noqa: E402
+import sweep_files  # noqa: E402
+
 DEFAULT_TIMINGS = REPO_ROOT / ".." / "shared" / "reference" / "paper_racecar_timings.csv"
 
 FIXED_N_MCTS = (16, 32, 64, 128)
@@ -183,17 +187,17 @@ def fit_acting(rows, depth_of, free_intercept):
 
 def depth_rows(path):
     """(n_mcts, episode, mean_depth) rows from a CSV n_mcts,episode,mean_depth
-    or from a Ponder sweep folder (runs/n<N>-s<S>/episodes.csv)."""
+    or from a Ponder sweep folder (the episodes of its finished fixed runs)."""
     if not path.is_dir():
         with open(path, newline="") as f:
             for raw in csv.DictReader(f):
                 yield int(raw["n_mcts"]), int(raw["episode"]), float(raw["mean_depth"])
         return
-    for episodes in sorted(path.glob("runs/n*-s*/episodes.csv")):
-        n_mcts = int(episodes.parent.name[1:].split("-")[0])
-        with open(episodes, newline="") as f:
-            for raw in csv.DictReader(f):
-                yield n_mcts, int(raw["episode"]), float(raw["mean_depth"])
+    for run in sweep_files.read_runs(path):
+        if run.get("planning", "fixed") != "fixed":
+            continue
+        for raw in run_files.read_episodes(sweep_files.run_dir(path, run)):
+            yield int(run["n_mcts"]), int(raw["episode"]), float(raw["mean_depth"])
 
 
 def load_depth_table(path):

@@ -68,12 +68,13 @@ done
 /usr/bin/python3 plot/compare_profiles.py "$out/figures-sensitivity" \
   "evaluation x0.25=$out/cartpole-evaluation-x0.25" \
   paper2019="$out/cartpole-paper2019" "evaluation x4=$out/cartpole-evaluation-x4"
+run_dir() { /usr/bin/python3 plot/sweep_files.py run_dir "$@"; }
 runs=()
 for seed in 1 2 3; do
-  runs+=("search targets (paper)=$out/mountaincar-paper2019/runs/n32-s$seed")
+  runs+=("search targets (paper)=$(run_dir "$out/mountaincar-paper2019" n32-s$seed)")
 done
 for seed in 1 2 3; do
-  runs+=("return targets=$out/mountaincar-return/runs/n32-s$seed")
+  runs+=("return targets=$(run_dir "$out/mountaincar-return" n32-s$seed)")
 done
 /usr/bin/python3 plot/mountaincar_diagnosis.py "$out/figures" "${runs[@]}"
 /usr/bin/python3 plot/racecar_reference.py \

@@ -2,7 +2,7 @@
 
 Emits a small sweep with the real binary, renders both kustomizations with
 `kubectl kustomize` and checks: one Indexed Job whose completions are the
-grid's runs (as sweep.json, written beside it, counts them) and whose
+grid's runs (as the sweep's spec, written beside it, counts them) and whose
 parallelism is --parallel; every pod runs `ponder sweep --only_index=env`
 with flags the binary accepts, JOB_COMPLETION_INDEX from the pod's index,
 and --out on the ReadWriteMany claim mounted there; the aggregation Job
@@ -15,6 +15,7 @@ grace period everywhere; the image that of deploy/.
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
 from deploy_files import (DeployFiles, Failures, ToolMissing, arguments,
@@ -25,7 +26,7 @@ SWEEP_FLAGS = ["--env=cartpole", "--n_mcts=1,4,16", "--seeds=3",
 
 
 def grid_runs(spec):
-    """The number of runs of sweep.json's grid (experiment/sweep_spec.h)."""
+    """The number of runs of the spec's grid (sweepdir/sweep_records.h)."""
     per_rule = {"paper": 1}
     return sum(per_rule.get(rule, len(spec["n_mcts"])) * spec["seeds"]
                for rule in spec.get("planning", ["fixed"]))
@@ -67,6 +68,8 @@ def check_pod(failures, job, claim_paths):
 def main():
     args = arguments()
     files = DeployFiles(args.source, args.ponder)
+    sys.path.insert(0, os.path.join(args.source, "plot"))
+    import sweep_files
     failures = Failures()
     try:
         with tempfile.TemporaryDirectory() as tmp:
@@ -78,12 +81,13 @@ def main():
                                    f"exited {emitted.returncode}: "
                                    f"{emitted.stderr.strip()}"):
                 failures.exit("sweep_job_test")
-            with open(os.path.join(out, "sweep.json")) as f:
-                spec = json.load(f)
-            failures.expect(not os.path.exists(os.path.join(out, "runs")),
-                            "--emit=k8s ran something")
+            spec = sweep_files.read_spec(out)
+            failures.expect(
+                not os.path.exists(os.path.join(out, sweep_files.RUNS)),
+                "--emit=k8s ran something")
             sweep = files.kustomize(out)
-            aggregate = files.kustomize(os.path.join(out, "aggregate"))
+            aggregate = files.kustomize(
+                os.path.join(out, sweep_files.AGGREGATE_MANIFESTS))
         image = {c["image"] for o in files.kustomize() if "template" in
                  o.get("spec", {}) for c in
                  o["spec"]["template"]["spec"]["containers"]}
