@@ -17,6 +17,8 @@
 #ifndef PONDER_COMMON_CLOCK_H_
 #define PONDER_COMMON_CLOCK_H_
 
+#include <atomic>
+
 namespace ponder {
 
 // Seconds on CLOCK_MONOTONIC since an arbitrary origin: never jumps with the
@@ -45,22 +47,29 @@ class RealClock final : public Clock {
   static RealClock* Get();
 };
 
-// A clock that only moves when told to. Not thread-safe.
+// A clock that only moves when told to. A test may move it while the code
+// under test reads it on another thread.
 class SimulatedClock final : public Clock {
  public:
-  double WallSeconds() const override { return wall_; }
-  double CpuSeconds() const override { return cpu_; }
-  void AdvanceWall(double seconds) { wall_ += seconds; }
-  void AdvanceCpu(double seconds) { cpu_ += seconds; }
+  double WallSeconds() const override { return wall_.load(); }
+  double CpuSeconds() const override { return cpu_.load(); }
+  void AdvanceWall(double seconds) { Add(seconds, &wall_); }
+  void AdvanceCpu(double seconds) { Add(seconds, &cpu_); }
   // Advances both, as a busy single-threaded process would.
   void Advance(double seconds) {
-    wall_ += seconds;
-    cpu_ += seconds;
+    AdvanceWall(seconds);
+    AdvanceCpu(seconds);
   }
 
  private:
-  double wall_ = 0.0;
-  double cpu_ = 0.0;
+  static void Add(double seconds, std::atomic<double>* reading) {
+    double before = reading->load();
+    while (!reading->compare_exchange_weak(before, before + seconds)) {
+    }
+  }
+
+  std::atomic<double> wall_{0.0};
+  std::atomic<double> cpu_{0.0};
 };
 
 }  // namespace ponder
