@@ -5,7 +5,7 @@ add_library(ponder_actor
 )
 target_link_libraries(ponder_actor
   PUBLIC ponder_base ponder_mcts ponder_planning ponder_envs ponder_net
-  ponder_common
+  ponder_common ponder_budget
   absl::function_ref absl::statusor
   PRIVATE absl::strings)
 
@@ -13,6 +13,6 @@ target_link_libraries(ponder_actor
 add_library(ponder_actor_process actor_process.cc learner_link.cc)
 # learner_link.h speaks the wire protocol over a transport Socket.
 target_link_libraries(ponder_actor_process
-  PUBLIC ponder_base ponder_common ponder_transport ponder_costs ponder_proto
+  PUBLIC ponder_base ponder_common ponder_transport ponder_budget ponder_proto
   absl::function_ref absl::status
   PRIVATE ponder_actor ponder_mcts ponder_planning ponder_net absl::strings)

@@ -17,13 +17,13 @@
 #include "actor/episode_player.h"
 #include "actor/episode_targets.h"
 #include "actor/learner_link.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/clock.h"
 #include "common/log.h"
-#include "common/operation_counts.h"
 #include "common/rate_limited_log.h"
 #include "common/seed_mix.h"
 #include "common/status_macros.h"
-#include "common/time_ledger.h"
 #include "net/network.h"
 #include "planning/planning_budget.h"
 #include "planning/planning_rules.h"
@@ -66,21 +66,17 @@ class ActorSession {
   // Called by the search before every trace.
   bool ShouldStop();
   bool Stopping() const {
-    return link_->stopped() || interrupted_() || link_->deadline().Passed() ||
-           (link_->rates().has_value() &&
-            link_->rates()->check == BudgetCheck::kEveryCharge &&
-            ModeledSpent());
+    return link_->stopped() || interrupted_() ||
+           (link_->budget().ChecksWithinEpisodes() && ShareSpent());
   }
-  // Whether this actor's modeled charges have used up what the learner last
-  // said was left (never, for other budget kinds).
-  bool ModeledSpent() const {
-    return link_->rates().has_value() &&
-           link_->rates()->Seconds(player_->counts()) >= link_->modeled_limit();
+  // Whether this actor's share of the budget is spent: its deadline passed,
+  // or its modeled charges used up what the learner last said was left
+  // (never, for a CPU budget).
+  bool ShareSpent() const {
+    return link_->budget().ShareSpent(player_->counts());
   }
   double ModeledSeconds() const {
-    return link_->rates().has_value()
-               ? link_->rates()->Seconds(player_->counts())
-               : 0.0;
+    return link_->budget().Charged(player_->counts());
   }
 
   const ExperimentConfig& config_;
@@ -197,9 +193,9 @@ bool ActorSession::ShouldStop() {
   next_poll_ = now + options_.poll_every_s;
   absl::Status status = link_->Pump(0.0, /*in_search=*/true);
   if (status.ok() && now >= next_report_) {
-    next_report_ = now + (config_.budget_kind == BudgetKind::kCpu
-                              ? options_.report_every_cpu_s
-                              : options_.report_every_wall_s);
+    next_report_ =
+        now + (link_->budget().ChargesLedgers() ? options_.report_every_cpu_s
+                                                : options_.report_every_wall_s);
     status = link_->SendLedger(player_->counts(), /*final=*/false,
                                /*in_search=*/true);
   }
@@ -264,8 +260,8 @@ absl::Status ActorSession::PlayEpisodes() {
       PONDER_RETURN_IF_ERROR(link_->Pump(0.05));
       PONDER_RETURN_IF_ERROR(ApplyNewestWeights());
     }
-    // A modeled budget checked only between episodes stops here.
-    if (Stopping() || ModeledSpent()) break;
+    // A share checked only between episodes stops here.
+    if (Stopping() || ShareSpent()) break;
     ledger_.Switch(TimeCategory::kOther);
     poll_seconds_ = 0.0;
     const OperationCounts before = player_->counts();
@@ -308,12 +304,10 @@ void ActorSession::Finish() {
   const std::string why =
       link_->stopped()
           ? absl::StrCat("the learner's stop (", link_->stop_reason(), ")")
-      : interrupted_()             ? "a signal"
-      : link_->deadline().Passed() ? "the deadline"
-      : ModeledSpent()             ? "the modeled budget"
-                                   : "an error";
-  const bool departing =
-      !link_->stopped() && !link_->deadline().Passed() && !ModeledSpent();
+      : interrupted_() ? "a signal"
+      : ShareSpent()   ? link_->budget().share_end()
+                       : "an error";
+  const bool departing = !link_->stopped() && !ShareSpent();
   absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true,
                                           /*in_search=*/false, departing);
   // Give the last batch and report time to leave.

@@ -24,8 +24,8 @@
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/statusor.h"
+#include "budget/operation_counts.h"
 #include "common/clock.h"
-#include "common/operation_counts.h"
 #include "common/sample.h"
 #include "envs/environment.h"
 #include "mcts/exploration.h"

@@ -20,7 +20,9 @@ LearnerLink::LearnerLink(const LearnerLinkOptions& options,
       shape_(shape),
       socket_(socket),
       clock_(clock),
-      ledger_(ledger) {}
+      ledger_(ledger),
+      budget_(BudgetMeter::Make(config.budget_kind, config.budget_seconds,
+                                clock)) {}
 
 absl::Status LearnerLink::Send(const proto::Envelope& envelope,
                                bool in_search) {
@@ -162,9 +164,7 @@ absl::Status LearnerLink::Handle(const RawMessage& raw) {
       auto sent = unacked_.find(ack.sequence());
       if (sent != unacked_.end()) {
         // The learner's figure counts this actor as of that batch.
-        if (rates_.has_value()) {
-          modeled_limit_ = sent->second + ack.remaining_seconds();
-        }
+        budget_->UpdateShare(sent->second, ack.remaining_seconds());
         unacked_.erase(sent);
       }
       required_version_ = std::max(required_version_, ack.weights_version());
@@ -185,20 +185,18 @@ absl::Status LearnerLink::Handle(const RawMessage& raw) {
 void LearnerLink::OnStart(const proto::Start& start) {
   started_ = true;
   ledger_->Restart();
-  const BudgetKind kind = FromProto(start.budget_kind());
-  if (kind == BudgetKind::kWall) {
-    deadline_ = Deadline::In(clock_, start.remaining_seconds());
-  } else if (kind == BudgetKind::kModeled) {
-    // Nothing is played before Start, so all that is left is this actor's,
-    // beyond what its slot's earlier processes charged.
-    rates_ = FromProto(start.rates());
-    modeled_limit_ = start.remaining_seconds();
-    if (welcome_->has_resume()) {
-      modeled_limit_ += rates_->Seconds(FromProto(welcome_->resume().counts()));
-    }
-  }
-  Log(who_, absl::StrCat("budget started, ", start.remaining_seconds(),
-                         " s remaining (", BudgetKindName(kind), ")"));
+  // The learner's kind rules, whatever this actor's settings say.
+  Prices prices;
+  prices.rates = FromProto(start.rates());
+  budget_ = BudgetMeter::Make(FromProto(start.budget_kind()),
+                              config_.budget_seconds, clock_, prices);
+  budget_->StartShare(start.remaining_seconds(),
+                      welcome_->has_resume()
+                          ? FromProto(welcome_->resume().counts())
+                          : OperationCounts());
+  Log(who_,
+      absl::StrCat("budget started, ", start.remaining_seconds(),
+                   " s remaining (", BudgetKindName(budget_->kind()), ")"));
 }
 
 std::optional<proto::Weights> LearnerLink::TakeNewestWeights() {

@@ -17,18 +17,18 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
+#include "budget/budget_meter.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/clock.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "common/operation_counts.h"
 #include "common/rate_limited_log.h"
-#include "common/time_ledger.h"
-#include "costs/cost_profile.h"
 #include "proto/ponder.pb.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
@@ -86,11 +86,10 @@ class LearnerLink {
   // Set by Stop; the learner's reason.
   bool stopped() const { return stop_.has_value(); }
   const std::string& stop_reason() const { return *stop_; }
-  const Deadline& deadline() const { return deadline_; }
-  // Modeled budgets: the learner's price list, and the modeled seconds of
-  // this actor's own counts at which the budget last reported runs out.
-  const std::optional<ChargeRates>& rates() const { return rates_; }
-  double modeled_limit() const { return modeled_limit_; }
+  // The budget as the learner's Start announced it, and this actor's share
+  // of it as the learner's SampleAcks update it; before Start, a share that
+  // is never spent.
+  const BudgetMeter& budget() const { return *budget_; }
   // Sync: the weights version the actor must hold before playing on.
   uint64_t required_version() const { return required_version_; }
   int unacked_batches() const { return static_cast<int>(unacked_.size()); }
@@ -113,9 +112,7 @@ class LearnerLink {
   std::optional<proto::Weights> newest_weights_;
   bool started_ = false;
   std::optional<std::string> stop_;
-  Deadline deadline_;
-  std::optional<ChargeRates> rates_;
-  double modeled_limit_ = 0.0;
+  std::unique_ptr<BudgetMeter> budget_;
   uint64_t required_version_ = 0;
   // Unacknowledged batches -> this actor's modeled seconds when sent.
   std::map<uint64_t, double> unacked_;

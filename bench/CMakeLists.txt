@@ -12,7 +12,7 @@ target_link_libraries(net_bench PRIVATE ponder_net ponder_common)
 
 ponder_benchmark(search_bench search_bench.cc)
 target_link_libraries(search_bench PRIVATE ponder_agent ponder_actor ponder_mcts
-  ponder_costs ponder_envs ponder_net ponder_common ponder_paper_defaults)
+  ponder_budget ponder_envs ponder_net ponder_common ponder_paper_defaults)
 
 # Not a benchmark: the racecar's errors against the PyBullet reference for a
 # trial calibration (see racecar_fit.cc).

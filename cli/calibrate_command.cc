@@ -1,5 +1,5 @@
 // `ponder calibrate`: measures this build's operation costs and writes them
-// as the "native" cost profile (costs/calibration.h), for
+// as the "native" cost profile (calibration/calibration.h), for
 // --budget_kind=modeled --cost_profile=FILE. Run it on a quiet machine:
 //
 //   ponder calibrate --out=native.json
@@ -10,12 +10,12 @@
 
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
+#include "budget/cost_profile.h"
+#include "calibration/calibration.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
 #include "common/file_util.h"
 #include "common/json.h"
-#include "costs/calibration.h"
-#include "costs/cost_profile.h"
 
 ABSL_FLAG(double, batch_seconds, 0.1,
           "CPU seconds of each measurement batch (the median of --batches "

@@ -11,9 +11,9 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "budget/budget_meter.h"
 #include "cli/flag_values.h"
 #include "common/status_macros.h"
-#include "costs/cost_profile.h"
 #include "envs/registry.h"
 #include "experiment/paper_defaults.h"
 
@@ -147,9 +147,8 @@ absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
   }
   PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
                           ExperimentConfigFromTexts(texts));
-  if (config.budget_kind == BudgetKind::kModeled) {
-    PONDER_RETURN_IF_ERROR(CostProfile::Load(config.cost_profile).status());
-  }
+  PONDER_RETURN_IF_ERROR(
+      CostProfileFor(config.budget_kind, config.cost_profile).status());
   return config;
 }
 

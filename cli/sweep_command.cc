@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -23,6 +24,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/time/time.h"
+#include "budget/budget_meter.h"
 #include "cli/experiment_flags.h"
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
@@ -154,13 +156,19 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
       SweepSpecFor(base, std::move(n_mcts), seeds, std::move(planning)), base};
 }
 
+// What the runs' budget charges (a meter that counts nothing here).
+std::unique_ptr<BudgetMeter> RunsBudget(const ExperimentConfig& config) {
+  return BudgetMeter::Make(config.budget_kind, config.budget_seconds,
+                           /*clock=*/nullptr);
+}
+
 // --parallel as a number of runs at a time.
 absl::StatusOr<int> ResolveParallel(const std::string& text,
                                     const ExperimentConfig& config) {
   if (text == "auto") {
-    return config.budget_kind == BudgetKind::kModeled
-               ? static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)))
-               : 1;
+    return RunsBudget(config)->ChargesMachineTime()
+               ? 1
+               : static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   }
   int parallel = 0;
   if (!absl::SimpleAtoi(text, &parallel) || parallel < 1) {
@@ -175,7 +183,8 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
                                          const ExperimentConfig& config) {
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   const int processes = config.actors + 1;
-  if (config.budget_kind == BudgetKind::kModeled) {
+  const std::unique_ptr<BudgetMeter> budget = RunsBudget(config);
+  if (!budget->ChargesMachineTime()) {
     return absl::StrFormat(
         "Runs went %d at a time under a modeled budget (cost profile %s): "
         "every run is charged what its operations cost under the profile, "
@@ -188,7 +197,7 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
         "Runs went one at a time, so no two runs of this sweep competed for "
         "the machine.");
   }
-  if (config.budget_kind == BudgetKind::kCpu) {
+  if (!budget->ChargesOthersLoad()) {
     return absl::StrFormat(
         "Runs went %d at a time under a CPU budget, which charges each run "
         "its own processes' CPU seconds, so sharing the machine's %d cores "
@@ -494,9 +503,9 @@ int SweepMain(const std::vector<char*>& args) {
   // too: in the sync schedule one process computes at a time); a modeled
   // run's real length has no such guess. Measured durations replace this
   // as runs finish.
-  options.expected_run_s = sweep->base.budget_kind == BudgetKind::kModeled
-                               ? 30.0
-                               : sweep->base.budget_seconds + 3.0;
+  options.expected_run_s = RunsBudget(sweep->base)->ChargesMachineTime()
+                               ? sweep->base.budget_seconds + 3.0
+                               : 30.0;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
   if (!report.ok()) return Fail(report.status(), 1);

@@ -4,7 +4,7 @@
 // `SimulatedClock` instead of sleeping:
 //
 //   SimulatedClock clock;
-//   Deadline deadline(&clock, clock.WallSeconds() + 5.0);
+//   Deadline deadline = Deadline::In(&clock, 5.0);  // budget/deadline.h
 //   clock.AdvanceWall(6.0);
 //   EXPECT_TRUE(deadline.Passed());
 //

@@ -79,7 +79,7 @@ absl::Status ExperimentConfig::Validate() const {
   for (const ExperimentSetting& setting : ExperimentSettings()) {
     PONDER_RETURN_IF_ERROR(setting.check(*this));
   }
-  if (budget_kind == BudgetKind::kModeled && cost_profile.empty()) {
+  if (IsPriced(budget_kind) && cost_profile.empty()) {
     return absl::InvalidArgumentError(
         "--cost_profile must name a profile or file for a modeled budget");
   }

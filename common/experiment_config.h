@@ -25,8 +25,8 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "budget/budget_kind.h"
 #include "common/env_config.h"
-#include "common/global_budget.h"
 #include "planning/planning_options.h"
 
 namespace ponder {
@@ -66,7 +66,7 @@ struct ExperimentConfig {
   double budget_seconds = 60.0;  // --budget, > 0
   BudgetKind budget_kind = BudgetKind::kWall;  // --budget_kind
   // --cost_profile: a built-in profile's name or a profile file, for
-  // modeled budgets (costs/cost_profile.h); unused by the other kinds.
+  // modeled budgets (budget/cost_profile.h); unused by the other kinds.
   std::string cost_profile = "paper2019";
   // --schedule; unset means sync with one actor and async with more.
   std::optional<Schedule> schedule;

@@ -36,4 +36,4 @@ add_library(ponder_experiment
 # net/ is an implementation detail: policy_entropy.cc reads checkpoints.
 target_link_libraries(ponder_experiment
   PUBLIC ponder_base ponder_common ponder_rundir absl::status absl::statusor
-  PRIVATE ponder_net ponder_paper_defaults absl::strings absl::str_format)
+  PRIVATE ponder_budget ponder_net ponder_paper_defaults absl::strings absl::str_format)

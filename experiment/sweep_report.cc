@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "budget/budget_meter.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
@@ -30,14 +31,9 @@ void AddSplit(const CategorySeconds& from, double weight, CategorySeconds* to) {
 
 // The run's total ledger in the clock its budget charges.
 CategorySeconds ChargedSplit(const BudgetReport& budget) {
-  switch (budget.kind) {
-    case BudgetKind::kCpu:
-      return budget.total.cpu;
-    case BudgetKind::kModeled:
-      return budget.total.modeled.value_or(CategorySeconds());
-    default:
-      return budget.total.wall;
-  }
+  return BudgetMeter::Make(budget.kind, budget.budget_s, /*clock=*/nullptr)
+      ->ChargedSplit({budget.total.wall, budget.total.cpu},
+                     budget.total.modeled);
 }
 
 // summary.json's traces_per_step.mean (written by runs of a binary with

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/time_ledger.h"
+#include "budget/time_ledger.h"
 #include "experiment/sweep_spec.h"
 #include "rundir/records.h"
 

@@ -4,7 +4,7 @@ add_library(ponder_learner
   training_pass.cc
 )
 target_link_libraries(ponder_learner
-  PUBLIC ponder_base ponder_net ponder_common absl::statusor absl::span
+  PUBLIC ponder_base ponder_net ponder_common ponder_budget absl::statusor absl::span
   PRIVATE absl::strings)
 
 # The learner process (`ponder learner`): its session with the actors, the
@@ -25,6 +25,6 @@ add_library(ponder_learner_process
 )
 target_link_libraries(ponder_learner_process
   PUBLIC ponder_base ponder_learner ponder_common ponder_rundir
-  ponder_transport ponder_costs ponder_net ponder_proto absl::function_ref
+  ponder_transport ponder_budget ponder_net ponder_proto absl::function_ref
   absl::status absl::statusor
   PRIVATE absl::strings absl::str_format)

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/experiment_config.h"
-#include "common/operation_counts.h"
-#include "common/time_ledger.h"
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
 

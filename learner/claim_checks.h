@@ -8,8 +8,8 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"
+#include "budget/operation_counts.h"
 #include "common/experiment_config.h"
-#include "common/operation_counts.h"
 #include "learner/actor_roster.h"
 #include "proto/ponder.pb.h"
 

@@ -27,12 +27,14 @@ proto::Envelope WelcomeMessage(const ActorEntry& slot, Schedule schedule,
   });
 }
 
-proto::Envelope StartMessage(BudgetKind kind, double remaining_seconds,
-                             const ChargeRates* rates) {
+proto::Envelope StartMessage(const BudgetMeter& budget) {
   return MakeEnvelope([&](proto::Envelope* e) {
-    e->mutable_start()->set_budget_kind(ToProto(kind));
-    e->mutable_start()->set_remaining_seconds(remaining_seconds);
-    if (rates != nullptr) ToProto(*rates, e->mutable_start()->mutable_rates());
+    proto::Start* start = e->mutable_start();
+    start->set_budget_kind(ToProto(budget.kind()));
+    start->set_remaining_seconds(budget.Remaining());
+    if (const Prices* prices = budget.prices()) {
+      ToProto(prices->rates, start->mutable_rates());
+    }
   });
 }
 

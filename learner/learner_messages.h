@@ -11,9 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "budget/budget_meter.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "costs/cost_profile.h"
 #include "learner/actor_roster.h"
 #include "net/parameters.h"
 #include "proto/ponder.pb.h"
@@ -26,9 +25,9 @@ proto::Envelope WeightsMessage(const Parameters& parameters, uint64_t version);
 // Says where the slot's play continues if it was played before.
 proto::Envelope WelcomeMessage(const ActorEntry& slot, Schedule schedule,
                                const WireShape& shape, uint64_t run_id);
-// `rates` only for a modeled budget.
-proto::Envelope StartMessage(BudgetKind kind, double remaining_seconds,
-                             const ChargeRates* rates);
+// What the actors are told when the budget runs: its kind, what is left and
+// the prices they charge themselves at (modeled budgets).
+proto::Envelope StartMessage(const BudgetMeter& budget);
 proto::Envelope SampleAckMessage(uint64_t sequence, uint64_t weights_version,
                                  double remaining_seconds);
 proto::Envelope StopMessage(const std::string& reason);

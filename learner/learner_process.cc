@@ -8,6 +8,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "budget/budget_meter.h"
 #include "common/build_info.h"
 #include "common/clock.h"
 #include "common/experiment_settings.h"
@@ -15,7 +16,6 @@
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
-#include "costs/cost_profile.h"
 #include "learner/learner_session.h"
 #include "learner/resume_point.h"
 #include "learner/training_schedule.h"
@@ -148,12 +148,14 @@ absl::Status RunLearner(const ExperimentConfig& config,
       TrainingSchedule::Create(config, parts.shape.network,
                                parts.shape.max_episode_steps));
   parts.training = training.get();
-  std::optional<CostProfile> profile;
-  if (config.budget_kind == BudgetKind::kModeled) {
-    PONDER_ASSIGN_OR_RETURN(profile, CostProfile::Load(config.cost_profile));
-    parts.cost_profile = profile->name();
-    parts.rates = profile->RatesFor(
-        config.env.name, Layout::For(parts.shape.network).ForwardFlops());
+  PONDER_ASSIGN_OR_RETURN(
+      std::optional<CostProfile> profile,
+      CostProfileFor(config.budget_kind, config.cost_profile));
+  if (profile.has_value()) {
+    parts.prices = Prices{
+        profile->name(),
+        profile->RatesFor(config.env.name,
+                          Layout::For(parts.shape.network).ForwardFlops())};
   }
   // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(

@@ -48,7 +48,8 @@ LearnerSession::LearnerSession(const ExperimentConfig& config,
       parts_(parts),
       interrupted_(interrupted),
       ledger_(parts.clock),
-      budget_(config.budget_kind, config.budget_seconds, parts.clock),
+      budget_(BudgetMeter::Make(config.budget_kind, config.budget_seconds,
+                                parts.clock, parts.prices)),
       roster_(config),
       run_id_(NewRunId()),
       began_s_(parts.clock->WallSeconds()) {
@@ -119,10 +120,7 @@ absl::Status LearnerSession::SendTo(const std::string& peer,
   return absl::OkStatus();
 }
 
-proto::Envelope LearnerSession::Start() const {
-  return StartMessage(config_.budget_kind, budget_.Remaining(),
-                      modeled() ? &parts_.rates : nullptr);
-}
+proto::Envelope LearnerSession::Start() const { return StartMessage(*budget_); }
 
 proto::Envelope LearnerSession::Pong(uint64_t nonce, bool reveal_state) const {
   proto::Pong pong;
@@ -132,7 +130,7 @@ proto::Envelope LearnerSession::Pong(uint64_t nonce, bool reveal_state) const {
   pong.set_state(state_);
   pong.set_actors_joined(roster_.size());
   pong.set_actors_expected(config_.actors);
-  pong.set_time_s(budget_.Used());
+  pong.set_time_s(budget_->Used());
   pong.set_budget_s(config_.budget_seconds);
   pong.set_weights_version(weights_version_);
   pong.set_episodes(stats_.episodes());
@@ -198,7 +196,7 @@ absl::Status LearnerSession::Publish() {
   }
   const LossMeans losses = parts_.training->TakeLossesSincePublish();
   LearnerRow row;
-  row.time_s = budget_.Used();
+  row.time_s = budget_->Used();
   row.updates = parts_.training->updates();
   row.loss = losses.Mean(losses.loss);
   row.value_loss = losses.Mean(losses.value_loss);
@@ -211,9 +209,7 @@ absl::Status LearnerSession::Publish() {
 }
 
 void LearnerSession::ChargeTraining() {
-  if (modeled()) {
-    budget_.SetOwnModeled(parts_.rates.Seconds(parts_.training->counts()));
-  }
+  budget_->ChargeLearner(parts_.training->counts());
 }
 
 absl::Status LearnerSession::TrainOnEpisode() {
@@ -265,15 +261,12 @@ absl::Status LearnerSession::OnSamples(const std::string& peer,
       actor->resume_point = whole.resume_point();
       actor->resume_point.set_next_episode(whole.episode() + 1);
       *actor->resume_point.mutable_counts() = whole.counts();
-      if (modeled()) {
-        budget_.ReportPeer(actor->index,
-                           parts_.rates.Seconds(actor->TotalCounts()));
-      }
+      budget_->ChargePeerCounts(actor->index, actor->TotalCounts());
       PONDER_RETURN_IF_ERROR(OnEpisode(actor, whole));
     }
   }
   return SendTo(peer, SampleAckMessage(part.sequence(), weights_version_,
-                                       budget_.Remaining()));
+                                       budget_->Remaining()));
 }
 
 absl::Status LearnerSession::OnEpisode(ActorEntry* actor,
@@ -283,7 +276,7 @@ absl::Status LearnerSession::OnEpisode(ActorEntry* actor,
   const proto::EpisodeResult& result = batch.result();
   if (result.finished() && state_ != proto::RUN_STATE_WAITING_FOR_ACTORS) {
     EpisodeRow row;
-    row.time_s = budget_.Used();
+    row.time_s = budget_->Used();
     row.actor = actor->name;
     row.episode = batch.episode();
     row.weights_version = batch.weights_version();
@@ -295,7 +288,7 @@ absl::Status LearnerSession::OnEpisode(ActorEntry* actor,
     stats_.AddUnfinishedEpisode();
   }
   if (parts_.training->sync() && result.finished() && running() &&
-      !budget_.Exhausted()) {
+      !budget_->Exhausted()) {
     return TrainOnEpisode();
   }
   return absl::OkStatus();
@@ -306,19 +299,16 @@ void LearnerSession::OnLedgerReport(ActorEntry* actor,
   actor->ledger.wall = FromProto(report.wall());
   actor->ledger.cpu = FromProto(report.cpu());
   actor->bad_messages = report.bad_messages();
-  if (config_.budget_kind == BudgetKind::kCpu) {
-    budget_.ReportPeer(actor->index, actor->TotalLedger().cpu.Total());
-  }
-  // A modeled budget charges an actor at its batches and its final report
-  // only: those are deterministic points, so a sync run stops at the same
-  // place however its periodic reports are timed.
+  budget_->ChargePeerLedger(actor->index, actor->TotalLedger());
+  // An actor's counts are exact at its batches and its final report, not
+  // at a periodic report: so a sync run stops at the same place however its
+  // reports are timed.
   actor->counts = FromProto(report.counts());
-  if (report.final() && modeled()) {
-    budget_.ReportPeer(actor->index,
-                       parts_.rates.Seconds(actor->TotalCounts()));
+  if (report.final()) {
+    budget_->ChargePeerCounts(actor->index, actor->TotalCounts());
   }
   if (report.final() && !actor->final_report) {
-    used_at_last_final_ = budget_.Used();
+    used_at_last_final_ = budget_->Used();
     const bool run_goes_on =
         report.departing() && state_ != proto::RUN_STATE_FINISHING;
     roster_.FinalReport(actor, run_goes_on);
@@ -425,7 +415,7 @@ void LearnerSession::BeginFinishing(const std::string& reason) {
   Log(kWho, absl::StrCat("stopping: ", reason));
   state_ = proto::RUN_STATE_FINISHING;
   finishing_since_ = parts_.clock->WallSeconds();
-  used_at_finishing_ = budget_.Used();
+  used_at_finishing_ = budget_->Used();
   const proto::Envelope stop = StopMessage(reason);
   for (const ActorEntry& slot : roster_.slots()) {
     if (!slot.final_report && !slot.departed) {
@@ -477,21 +467,15 @@ absl::Status LearnerSession::MaybeStartBudget() {
       roster_.ready() < config_.actors) {
     return absl::OkStatus();
   }
-  double spent_before = 0.0;
-  if (resumed_.has_value()) {
-    spent_before = config_.budget_kind == BudgetKind::kWall
-                       ? resumed_->budget_used_s()
-                       : learner_carried_.cpu.Total();
-  }
-  budget_.Start(spent_before);
+  budget_->Start(resumed_.has_value() ? resumed_->budget_used_s() : 0.0,
+                 learner_carried_);
   ledger_.Restart();
   state_ = proto::RUN_STATE_RUNNING;
   if (resumed_.has_value()) {
     // The slots' earlier processes stay charged.
     for (const ActorEntry& slot : roster_.slots()) {
-      budget_.ReportPeer(slot.index,
-                         modeled() ? parts_.rates.Seconds(slot.TotalCounts())
-                                   : slot.TotalLedger().cpu.Total());
+      budget_->ChargePeerLedger(slot.index, slot.TotalLedger());
+      budget_->ChargePeerCounts(slot.index, slot.TotalCounts());
     }
     ChargeTraining();
   } else {
@@ -507,7 +491,7 @@ absl::Status LearnerSession::MaybeStartBudget() {
 }
 
 absl::Status LearnerSession::MaybeCheckpoint() {
-  if (!running() || budget_.Used() < next_checkpoint_) {
+  if (!running() || budget_->Used() < next_checkpoint_) {
     return absl::OkStatus();
   }
   const int64_t seconds = std::llround(next_checkpoint_);
@@ -520,7 +504,7 @@ absl::Status LearnerSession::MaybeCheckpoint() {
     // A full disk or a flaky volume must not end a run that can still
     // finish: the final checkpoint and reports may yet be written.
     ++checkpoint_failures_;
-    next_checkpoint_ = budget_.Used() + every / 10.0;
+    next_checkpoint_ = budget_->Used() + every / 10.0;
     Log(kWho, absl::StrCat(
                   "the checkpoint at ", seconds, " s failed (trying again at ",
                   std::llround(next_checkpoint_), " s): ", status.message()));
@@ -549,7 +533,7 @@ absl::Status LearnerSession::WriteResumePoint() {
   proto::SessionState state;
   state.set_number(number);
   state.set_weights_version(weights_version_);
-  state.set_budget_used_s(budget_.Used());
+  state.set_budget_used_s(budget_->Used());
   const LedgerTotals learner = LearnerLedger();
   ToProto(learner.wall, state.mutable_learner_wall());
   ToProto(learner.cpu, state.mutable_learner_cpu());
@@ -572,14 +556,14 @@ absl::Status LearnerSession::WriteResumePoint() {
 }
 
 absl::Status LearnerSession::WriteProgress(proto::RunState state) {
-  const double used = std::max(budget_.Used(), 1e-9);
+  const double used = std::max(budget_->Used(), 1e-9);
   RunProgress progress;
-  progress.time_s = budget_.Used();
+  progress.time_s = budget_->Used();
   progress.budget_s = config_.budget_seconds;
   progress.budget_kind = config_.budget_kind;
   progress.episodes = stats_.episodes();
   progress.recent_mean_return = stats_.RecentMeanReturn();
-  if (budget_.started()) {
+  if (budget_->started()) {
     progress.traces_per_s = stats_.traces() / used;
     progress.updates_per_s = parts_.training->updates() / used;
   }
@@ -623,7 +607,7 @@ absl::Status LearnerSession::Step() {
   if (running()) {
     PONDER_RETURN_IF_ERROR(TrainAsync());
     PONDER_RETURN_IF_ERROR(MaybeCheckpoint());
-    if (budget_.Exhausted()) BeginFinishing("the budget is spent");
+    if (budget_->Exhausted()) BeginFinishing("the budget is spent");
   }
   const double now = parts_.clock->WallSeconds();
   if (now >= next_progress_) {
@@ -655,7 +639,7 @@ absl::Status LearnerSession::Finish() {
     Log(kWho,
         absl::StrCat("the final checkpoint failed: ", checkpoint.message()));
   }
-  if (interrupted_run_ && budget_.started()) {
+  if (interrupted_run_ && budget_->started()) {
     // A stopped run (SIGTERM: a preempted pod, Ctrl-C) resumes from here.
     absl::Status resume = WriteResumePoint();
     if (!resume.ok()) {
@@ -665,6 +649,7 @@ absl::Status LearnerSession::Finish() {
   }
   RunReportInputs inputs{.config = config_,
                          .parts = parts_,
+                         .budget = *budget_,
                          .ledger = LearnerLedger(),
                          .roster = roster_,
                          .stats = stats_,
@@ -674,7 +659,7 @@ absl::Status LearnerSession::Finish() {
                          .refused_connections = RefusedConnections()};
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudget(MakeBudgetReport(inputs)));
   RunSummary summary = MakeRunSummary(inputs);
-  summary.finished = !interrupted_run_ && budget_.started();
+  summary.finished = !interrupted_run_ && budget_->started();
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteSummary(summary));
   PONDER_RETURN_IF_ERROR(WriteProgress(proto::RUN_STATE_DONE));
   return checkpoint;

@@ -17,18 +17,18 @@
 #ifndef PONDER_LEARNER_LEARNER_SESSION_H_
 #define PONDER_LEARNER_LEARNER_SESSION_H_
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "common/clock.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
 #include "common/rate_limited_log.h"
-#include "common/time_ledger.h"
-#include "costs/cost_profile.h"
 #include "learner/actor_roster.h"
 #include "learner/episode_assembler.h"
 #include "learner/run_statistics.h"
@@ -66,9 +66,8 @@ struct LearnerParts {
   RunWriter* writer = nullptr;
   TrainingSchedule* training = nullptr;
   WireShape shape;
-  // Modeled budgets: the profile's name and its rates for this run.
-  std::optional<std::string> cost_profile;
-  ChargeRates rates;
+  // Modeled budgets: what the run charges at.
+  std::optional<Prices> prices;
   // Whether the socket admits only authenticated peers (CURVE): then any
   // peer's Ping learns the run's state, not only an admitted actor's.
   bool peers_authenticated = false;
@@ -140,7 +139,6 @@ class LearnerSession {
   absl::Status WriteProgress(proto::RunState state);
   proto::Envelope Start() const;
   proto::Envelope Pong(uint64_t nonce, bool reveal_state) const;
-  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
   const ExperimentConfig& config_;
@@ -148,7 +146,7 @@ class LearnerSession {
   LearnerParts parts_;
   absl::FunctionRef<bool()> interrupted_;
   TimeLedger ledger_;
-  GlobalBudget budget_;
+  std::unique_ptr<BudgetMeter> budget_;
   ActorRoster roster_;
   RunStatistics stats_;
   EpisodeAssembler assembler_{parts_.shape};

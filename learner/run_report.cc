@@ -14,18 +14,20 @@ double Overshoot(const RunReportInputs& in) {
 }  // namespace
 
 BudgetReport MakeBudgetReport(const RunReportInputs& in) {
-  const bool modeled = in.config.budget_kind == BudgetKind::kModeled;
+  // A modeled budget's report says what it charged at, and what each
+  // process's operations cost.
+  const Prices* prices = in.budget.prices();
   BudgetReport report;
   report.kind = in.config.budget_kind;
-  if (modeled) {
-    report.cost_profile = in.parts.cost_profile;
-    report.budget_check = BudgetCheckName(in.parts.rates.check);
+  if (prices != nullptr) {
+    report.cost_profile = prices->cost_profile;
+    report.budget_check = BudgetCheckName(prices->rates.check);
   }
   report.budget_s = in.config.budget_seconds;
   report.elapsed_s = in.elapsed_s;
   report.overshoot_s = Overshoot(in);
   report.total.name = "total";
-  if (modeled) report.total.modeled.emplace();
+  if (prices != nullptr) report.total.modeled.emplace();
   auto add = [&](const std::string& name, const LedgerTotals& ledger,
                  const OperationCounts& counts) -> ProcessBudget& {
     ProcessBudget& process = report.processes.emplace_back();
@@ -36,8 +38,8 @@ BudgetReport MakeBudgetReport(const RunReportInputs& in) {
     report.total.wall += ledger.wall;
     report.total.cpu += ledger.cpu;
     report.total.operations += counts;
-    if (modeled) {
-      process.modeled = in.parts.rates.Charge(counts);
+    if (prices != nullptr) {
+      process.modeled = prices->rates.Charge(counts);
       *report.total.modeled += *process.modeled;
     }
     return process;
@@ -59,8 +61,8 @@ RunSummary MakeRunSummary(const RunReportInputs& in) {
   summary.schedule = in.parts.training->schedule();
   summary.budget_s = in.config.budget_seconds;
   summary.budget_kind = in.config.budget_kind;
-  if (in.config.budget_kind == BudgetKind::kModeled) {
-    summary.cost_profile = in.parts.cost_profile;
+  if (const Prices* prices = in.budget.prices()) {
+    summary.cost_profile = prices->cost_profile;
   }
   std::tie(summary.final_performance, summary.final_window_episodes) =
       in.stats.FinalPerformance(in.config.budget_seconds);

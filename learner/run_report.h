@@ -9,8 +9,9 @@
 
 #include <cstdint>
 
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "common/experiment_config.h"
-#include "common/time_ledger.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_session.h"
 #include "learner/run_statistics.h"
@@ -21,6 +22,7 @@ namespace ponder {
 struct RunReportInputs {
   const ExperimentConfig& config;
   const LearnerParts& parts;
+  const BudgetMeter& budget;
   LedgerTotals ledger;  // the learner's own
   const ActorRoster& roster;
   const RunStatistics& stats;

@@ -23,8 +23,8 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "budget/operation_counts.h"
 #include "common/experiment_config.h"
-#include "common/operation_counts.h"
 #include "common/sample.h"
 #include "learner/replay_buffer.h"
 #include "learner/replay_composition.h"

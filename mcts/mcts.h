@@ -40,7 +40,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
-#include "common/operation_counts.h"
+#include "budget/operation_counts.h"
 #include "envs/environment.h"
 #include "net/evaluator.h"
 

@@ -22,11 +22,11 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "budget/budget_kind.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
 #include "common/json.h"
-#include "common/operation_counts.h"
-#include "common/time_ledger.h"
 #include "proto/ponder.pb.h"
 
 namespace ponder {

@@ -3,7 +3,7 @@
 # planning-budget sweep that shows the trade-off between thinking (traces per
 # real step) and acting/learning under a fixed time budget, and point at the
 # table and the figures. The budget is the paper's 500 s on the modeled clock
-# of the original implementation's costs (costs/profiles/paper2019.json), so
+# of the original implementation's costs (budget/profiles/paper2019.json), so
 # the table is the same on every machine and load; the runs use every core.
 # Under a minute on 2 cores after the build.
 #

@@ -32,7 +32,7 @@ sweep, which gives the shipped profile:
   build/cli/ponder sweep --env=racecar --n_mcts=16,32,64,128 --seeds=1 \
     --budget=16200s --budget_kind=modeled --plot=false --out=sweeps/racecar-depths
   /usr/bin/python3 scripts/fit_paper2019.py --depths sweeps/racecar-depths \
-    --write costs/profiles/paper2019.json
+    --write budget/profiles/paper2019.json
 """
 
 import argparse

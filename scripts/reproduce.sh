@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The reproduction of docs/reproduction.md: the paper's three experiments at
 # the paper's full budgets on the modeled clock of the original
-# implementation's costs (costs/profiles/paper2019.json), then the CartPole
+# implementation's costs (budget/profiles/paper2019.json), then the CartPole
 # sweep under the native and flops profiles and under paper2019 with its
 # least certain cost (evaluation_s) scaled by 1/4 and 4, and the MountainCar
 # investigation. Modeled runs do not depend on the machine or its load, so
@@ -49,7 +49,7 @@ for scale in 0.25 4; do
   /usr/bin/python3 - "$scale" "$profile" <<'PY'
 import json, sys
 scale, path = float(sys.argv[1]), sys.argv[2]
-profile = json.load(open("costs/profiles/paper2019.json"))
+profile = json.load(open("budget/profiles/paper2019.json"))
 profile["name"] = "paper2019-evaluation-x%g" % scale
 profile["description"] = ("paper2019 with evaluation_s x%g, for the "
                           "sensitivity of the optimum (docs/reproduction.md)"

@@ -153,27 +153,4 @@ Schedule FromProto(proto::Schedule schedule) {
   return schedule == proto::SCHEDULE_ASYNC ? Schedule::kAsync : Schedule::kSync;
 }
 
-proto::BudgetKind ToProto(BudgetKind kind) {
-  switch (kind) {
-    case BudgetKind::kWall:
-      return proto::BUDGET_KIND_WALL;
-    case BudgetKind::kCpu:
-      return proto::BUDGET_KIND_CPU;
-    case BudgetKind::kModeled:
-      return proto::BUDGET_KIND_MODELED;
-  }
-  return proto::BUDGET_KIND_UNSPECIFIED;
-}
-
-BudgetKind FromProto(proto::BudgetKind kind) {
-  switch (kind) {
-    case proto::BUDGET_KIND_CPU:
-      return BudgetKind::kCpu;
-    case proto::BUDGET_KIND_MODELED:
-      return BudgetKind::kModeled;
-    default:
-      return BudgetKind::kWall;
-  }
-}
-
 }  // namespace ponder

@@ -1,4 +1,5 @@
-// Conversions between Ponder's types and their wire messages.
+// Conversions between Ponder's types and their wire messages (the budget
+// kind's are in budget/budget_kind.h, beside its other names).
 //
 //   proto::Weights message = ToProto(parameters, version);
 //   Parameters received = FromProto(message);
@@ -12,11 +13,12 @@
 #include <vector>
 
 #include "actor/episode_player.h"
+#include "budget/budget_kind.h"
+#include "budget/cost_profile.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/experiment_config.h"
-#include "common/operation_counts.h"
 #include "common/sample.h"
-#include "common/time_ledger.h"
-#include "costs/cost_profile.h"
 #include "net/parameters.h"
 #include "proto/checkpoint.pb.h"
 #include "proto/ponder.pb.h"
@@ -48,9 +50,6 @@ PlayerResumePoint FromProto(const proto::PlayerResume& resume);
 proto::Schedule ToProto(Schedule schedule);
 // kSync for anything but SCHEDULE_ASYNC (validation refuses the rest).
 Schedule FromProto(proto::Schedule schedule);
-proto::BudgetKind ToProto(BudgetKind kind);
-// kWall for anything unknown (validation refuses it).
-BudgetKind FromProto(proto::BudgetKind kind);
 
 // The envelope around `body`, stamped with the current protocol version.
 template <typename Fill>

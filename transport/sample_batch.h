@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/operation_counts.h"
+#include "budget/operation_counts.h"
 #include "common/sample.h"
 #include "proto/ponder.pb.h"
 

@@ -17,6 +17,12 @@
 namespace ponder {
 namespace {
 
+OperationCounts Traces(int64_t traces) {
+  OperationCounts counts;
+  counts.traces = traces;
+  return counts;
+}
+
 class LearnerLinkTest : public testing::Test {
  protected:
   void SetUp() override {
@@ -125,9 +131,12 @@ TEST_F(LearnerLinkTest, StartAcksAndStopAreRecorded) {
   }));
   ASSERT_TRUE(link_->Pump(0.5).ok());
   ASSERT_TRUE(link_->started());
-  ASSERT_TRUE(link_->rates().has_value());
-  EXPECT_EQ(link_->rates()->trace, 0.5);
-  EXPECT_EQ(link_->modeled_limit(), 100.0);
+  EXPECT_EQ(link_->budget().kind(), BudgetKind::kModeled);
+  ASSERT_NE(link_->budget().prices(), nullptr);
+  EXPECT_EQ(link_->budget().prices()->rates.trace, 0.5);
+  // 100 s left, at 0.5 s a trace.
+  EXPECT_FALSE(link_->budget().ShareSpent(Traces(199)));
+  EXPECT_TRUE(link_->budget().ShareSpent(Traces(200)));
 
   SampleBatchBuilder builder({.sequence = 1});
   ASSERT_TRUE(link_->SendBatch(builder.Finish({}), /*modeled=*/30.0).ok());
@@ -142,13 +151,29 @@ TEST_F(LearnerLinkTest, StartAcksAndStopAreRecorded) {
   EXPECT_EQ(link_->unacked_batches(), 0);
   EXPECT_EQ(link_->required_version(), 4u);
   // The learner counted this actor as of the batch: 30 s then, 50 s left.
-  EXPECT_EQ(link_->modeled_limit(), 80.0);
+  EXPECT_FALSE(link_->budget().ShareSpent(Traces(159)));
+  EXPECT_TRUE(link_->budget().ShareSpent(Traces(160)));
 
   LearnerSends(MakeEnvelope(
       [](proto::Envelope* e) { e->mutable_stop()->set_reason("done"); }));
   ASSERT_TRUE(link_->Pump(0.5).ok());
   ASSERT_TRUE(link_->stopped());
   EXPECT_EQ(link_->stop_reason(), "done");
+}
+
+TEST_F(LearnerLinkTest, AWallStartIsADeadlineOnTheActorsClock) {
+  ASSERT_TRUE(HandshakeAnswered(Welcome(0)).ok());
+  EXPECT_FALSE(link_->budget().ShareSpent(Traces(0)));  // not started
+  LearnerSends(MakeEnvelope([&](proto::Envelope* e) {
+    e->mutable_start()->set_budget_kind(proto::BUDGET_KIND_WALL);
+    e->mutable_start()->set_remaining_seconds(5.0);
+  }));
+  ASSERT_TRUE(link_->Pump(0.5).ok());
+  ASSERT_TRUE(link_->started());
+  EXPECT_EQ(link_->budget().prices(), nullptr);
+  EXPECT_FALSE(link_->budget().ShareSpent(Traces(1000000)));
+  clock_.AdvanceWall(5.0);
+  EXPECT_TRUE(link_->budget().ShareSpent(Traces(0)));
 }
 
 TEST_F(LearnerLinkTest, ASilentLearnerIsPingedThenGivenUp) {

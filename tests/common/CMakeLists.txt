@@ -4,9 +4,7 @@ ponder_test(common_test
   experiment_config_test.cc
   experiment_settings_test.cc
   file_util_test.cc
-  global_budget_test.cc
   json_test.cc
   rate_limited_log_test.cc
   shortest_decimal_test.cc
-  time_ledger_test.cc
   LIBS ponder_common absl::strings)

@@ -29,5 +29,5 @@ add_library(ponder_testing_envelopes
 )
 target_link_libraries(ponder_testing_envelopes
   PUBLIC ponder_base ponder_common ponder_proto absl::statusor
-  PRIVATE ponder_envs ponder_costs ponder_net ponder_transport
+  PRIVATE ponder_envs ponder_budget ponder_net ponder_transport
   ponder_learner_process absl::strings)

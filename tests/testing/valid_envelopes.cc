@@ -5,8 +5,8 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "budget/budget_meter.h"
 #include "common/status_macros.h"
-#include "costs/cost_profile.h"
 #include "envs/registry.h"
 #include "learner/learner_messages.h"
 #include "net/layout.h"
@@ -125,11 +125,15 @@ absl::StatusOr<ValidEnvelopes> MakeValidEnvelopes(
   valid.to_actor.push_back(WeightsMessage(network.parameters(), 1));
   PONDER_ASSIGN_OR_RETURN(const CostProfile profile,
                           CostProfile::Load(config.cost_profile));
-  const ChargeRates rates = profile.RatesFor(
-      config.env.name, Layout::For(shape.network).ForwardFlops());
-  valid.to_actor.push_back(StartMessage(BudgetKind::kWall, 60.0, nullptr));
-  valid.to_actor.push_back(StartMessage(BudgetKind::kCpu, 60.0, nullptr));
-  valid.to_actor.push_back(StartMessage(BudgetKind::kModeled, 60.0, &rates));
+  const Prices prices{
+      profile.name(),
+      profile.RatesFor(config.env.name,
+                       Layout::For(shape.network).ForwardFlops())};
+  for (BudgetKind kind :
+       {BudgetKind::kWall, BudgetKind::kCpu, BudgetKind::kModeled}) {
+    valid.to_actor.push_back(StartMessage(
+        *BudgetMeter::Make(kind, 60.0, /*clock=*/nullptr, prices)));
+  }
   valid.to_actor.push_back(SampleAckMessage(1, 2, 59.5));
   valid.to_actor.push_back(StopMessage("the budget is spent"));
   proto::Refusal refusal;

@@ -12,8 +12,8 @@
 //
 // Work whose parts are timed elsewhere (an episode's plan and act seconds)
 // is charged with ChargeSplit(). Not thread-safe.
-#ifndef PONDER_COMMON_TIME_LEDGER_H_
-#define PONDER_COMMON_TIME_LEDGER_H_
+#ifndef PONDER_BUDGET_TIME_LEDGER_H_
+#define PONDER_BUDGET_TIME_LEDGER_H_
 
 #include <array>
 #include <string_view>
@@ -95,4 +95,4 @@ class LedgerScope {
 
 }  // namespace ponder
 
-#endif  // PONDER_COMMON_TIME_LEDGER_H_
+#endif  // PONDER_BUDGET_TIME_LEDGER_H_

@@ -1,4 +1,4 @@
-#include "common/time_ledger.h"
+#include "budget/time_ledger.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "costs/cost_profile.h"
+#include "budget/cost_profile.h"
 
 #include <algorithm>
 #include <set>
@@ -7,9 +7,9 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "budget/builtin_profiles.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
-#include "costs/builtin_profiles.h"
 #include "envs/registry.h"
 
 namespace ponder {

@@ -7,8 +7,8 @@
 //   OperationCounts counts = player.counts();      // search and acting
 //   counts.updates += report.updates;               // training
 //   CategorySeconds modeled = rates.Charge(counts);
-#ifndef PONDER_COMMON_OPERATION_COUNTS_H_
-#define PONDER_COMMON_OPERATION_COUNTS_H_
+#ifndef PONDER_BUDGET_OPERATION_COUNTS_H_
+#define PONDER_BUDGET_OPERATION_COUNTS_H_
 
 #include <cstdint>
 
@@ -53,4 +53,4 @@ struct OperationCounts {
 
 }  // namespace ponder
 
-#endif  // PONDER_COMMON_OPERATION_COUNTS_H_
+#endif  // PONDER_BUDGET_OPERATION_COUNTS_H_

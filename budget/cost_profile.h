@@ -3,17 +3,17 @@
 // A `--budget_kind=modeled` run charges every search trace, environment
 // step, network evaluation, real step, episode and training update the
 // seconds its cost profile says, instead of reading a clock. The counts are
-// exact (common/operation_counts.h), so a modeled budget means the same on
+// exact (budget/operation_counts.h), so a modeled budget means the same on
 // every machine and a sync run is reproducible byte for byte. Profiles are
 // small JSON files with their provenance written in them
-// (costs/profiles/*.json, documented in docs/modeled_clock.md); the built-in
+// (budget/profiles/*.json, documented in docs/modeled_clock.md); the built-in
 // ones are compiled into the binary, any other is read from a file:
 //
 //   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
 //   ChargeRates rates = profile->RatesFor("cartpole", forward_flops);
 //   double seconds = rates.Seconds(counts);
-#ifndef PONDER_COSTS_COST_PROFILE_H_
-#define PONDER_COSTS_COST_PROFILE_H_
+#ifndef PONDER_BUDGET_COST_PROFILE_H_
+#define PONDER_BUDGET_COST_PROFILE_H_
 
 #include <map>
 #include <string>
@@ -21,9 +21,9 @@
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "budget/operation_counts.h"
+#include "budget/time_ledger.h"
 #include "common/json.h"
-#include "common/operation_counts.h"
-#include "common/time_ledger.h"
 
 namespace ponder {
 
@@ -95,4 +95,4 @@ class CostProfile {
 
 }  // namespace ponder
 
-#endif  // PONDER_COSTS_COST_PROFILE_H_
+#endif  // PONDER_BUDGET_COST_PROFILE_H_

@@ -1,4 +1,4 @@
-#include "costs/calibration.h"
+#include "calibration/calibration.h"
 
 #include <algorithm>
 #include <fstream>

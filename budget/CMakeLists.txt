@@ -1,3 +1,10 @@
+# The kind alone, for common/experiment_config.h (which holds it) without
+# the meters.
+add_library(ponder_budget_kind budget_kind.cc)
+target_link_libraries(ponder_budget_kind
+  PUBLIC ponder_base absl::statusor absl::strings
+  PRIVATE ponder_proto absl::status)
+
 # The built-in cost profiles become string constants, so the binary carries
 # them; editing a profile re-runs this step.
 file(GLOB PONDER_PROFILE_FILES CONFIGURE_DEPENDS
@@ -14,18 +21,17 @@ endforeach()
 configure_file(builtin_profiles.cc.in
                ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cc @ONLY)
 
-add_library(ponder_costs
+# The global budget (one meter per kind), the time ledger, operation counts
+# and the modeled clock's cost profiles.
+add_library(ponder_budget
+  budget_meter.cc
   cost_profile.cc
+  deadline.cc
+  time_ledger.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cc
 )
-target_link_libraries(ponder_costs
-  PUBLIC ponder_base ponder_common absl::statusor absl::strings
+# cost_profile.cc checks a profile's environment sections against envs/.
+target_link_libraries(ponder_budget
+  PUBLIC ponder_base ponder_budget_kind ponder_common absl::statusor
+  absl::strings
   PRIVATE ponder_envs absl::status)
-
-# `ponder calibrate`: measures this build's costs with its real search,
-# network and training code.
-add_library(ponder_calibration calibration.cc)
-target_link_libraries(ponder_calibration
-  PUBLIC ponder_base ponder_common absl::statusor
-  PRIVATE ponder_actor ponder_mcts ponder_learner ponder_net ponder_envs
-  absl::status absl::strings absl::str_format)

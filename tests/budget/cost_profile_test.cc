@@ -1,13 +1,11 @@
 // The modeled clock's charging rules and cost-profile validation.
-#include "costs/cost_profile.h"
+#include "budget/cost_profile.h"
 
 #include <fstream>
 #include <string>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
-#include "common/clock.h"
-#include "common/global_budget.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -105,22 +103,6 @@ TEST(ChargeRatesTest, ATraceOfDepthDCostsDSearchStepsWhenReplaying) {
   EXPECT_DOUBLE_EQ(replaying.Seconds(counts), 3 * 1 + 6 * 10 + 4 * 100);
   const ChargeRates stored = HandProfile().RatesFor("racecar", 0.0);
   EXPECT_DOUBLE_EQ(stored.Seconds(counts), 3 * 1 + 3 * 20 + 4 * 100);
-}
-
-TEST(GlobalBudgetTest, ModeledSumsTheLearnersAndEveryPeersCharges) {
-  SimulatedClock clock;
-  GlobalBudget budget(BudgetKind::kModeled, 100.0, &clock);
-  budget.Start();
-  clock.Advance(1000.0);  // real time does not count
-  budget.SetOwnModeled(30.0);
-  budget.ReportPeer(0, 50.0);
-  budget.ReportPeer(1, 15.0);
-  budget.ReportPeer(0, 40.0);  // older than the last figure: ignored
-  EXPECT_DOUBLE_EQ(budget.Used(), 95.0);
-  EXPECT_FALSE(budget.Exhausted());
-  budget.ReportPeer(1, 25.0);
-  EXPECT_TRUE(budget.Exhausted());
-  EXPECT_DOUBLE_EQ(budget.Overshoot(), 5.0);
 }
 
 // Each broken profile is refused with an error naming what is wrong.

@@ -1,5 +1,5 @@
 // `ponder calibrate`: this build's own operation costs, measured, as a cost
-// profile (costs/cost_profile.h) named "native".
+// profile (budget/cost_profile.h) named "native".
 //
 // Each cost is the median over several batches of the CPU seconds per
 // operation of this build's real code: a network evaluation of one state,
@@ -12,8 +12,8 @@
 //   CalibrationOptions options;
 //   PONDER_ASSIGN_OR_RETURN(Json profile, CalibrateNativeProfile(options));
 //   WriteFileAtomically("native.json", DumpJson(profile));
-#ifndef PONDER_COSTS_CALIBRATION_H_
-#define PONDER_COSTS_CALIBRATION_H_
+#ifndef PONDER_CALIBRATION_CALIBRATION_H_
+#define PONDER_CALIBRATION_CALIBRATION_H_
 
 #include <cstdint>
 
@@ -39,4 +39,4 @@ absl::StatusOr<Json> CalibrateNativeProfile(const CalibrationOptions& options);
 
 }  // namespace ponder
 
-#endif  // PONDER_COSTS_CALIBRATION_H_
+#endif  // PONDER_CALIBRATION_CALIBRATION_H_
