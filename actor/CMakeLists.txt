@@ -6,7 +6,7 @@ add_library(ponder_actor
 )
 target_link_libraries(ponder_actor
   PUBLIC ponder_base ponder_mcts ponder_planning ponder_envs ponder_net
-  ponder_common
+  ponder_common ponder_budget
   absl::function_ref absl::statusor
   PRIVATE absl::strings)
 
@@ -21,7 +21,7 @@ add_library(ponder_actor_process
 # actor_session.h plays with ponder_actor's episode player;
 # player_resume_wire.h carries the player's resume point in the protocol.
 target_link_libraries(ponder_actor_process
-  PUBLIC ponder_base ponder_common ponder_transport ponder_costs ponder_proto
+  PUBLIC ponder_base ponder_common ponder_transport ponder_budget ponder_proto
   ponder_actor ponder_net
   absl::function_ref absl::status
   PRIVATE ponder_mcts ponder_planning absl::strings)

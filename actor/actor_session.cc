@@ -98,9 +98,9 @@ bool ActorSession::ShouldStop() {
   next_poll_ = now + options_.poll_every_s;
   absl::Status status = link_->Pump(0.0, /*in_search=*/true);
   if (status.ok() && now >= next_report_) {
-    next_report_ = now + (config_.budget_kind == BudgetKind::kCpu
-                              ? options_.report_every_cpu_s
-                              : options_.report_every_wall_s);
+    next_report_ =
+        now + (link_->budget().ChargesLedgers() ? options_.report_every_cpu_s
+                                                : options_.report_every_wall_s);
     status = link_->SendLedger(player_->counts(), /*final=*/false,
                                /*in_search=*/true);
   }
@@ -165,8 +165,8 @@ absl::Status ActorSession::PlayEpisodes() {
       PONDER_RETURN_IF_ERROR(link_->Pump(0.05));
       PONDER_RETURN_IF_ERROR(ApplyNewestWeights());
     }
-    // A modeled budget checked only between episodes stops here.
-    if (Stopping() || ModeledSpent()) break;
+    // A share checked only between episodes stops here.
+    if (Stopping() || ShareSpent()) break;
     ledger_.Switch(TimeCategory::kOther);
     poll_seconds_ = 0.0;
     const OperationCounts before = player_->counts();
@@ -210,12 +210,10 @@ void ActorSession::Finish() {
   const std::string why =
       link_->stopped()
           ? absl::StrCat("the learner's stop (", link_->stop_reason(), ")")
-      : interrupted_()             ? "a signal"
-      : link_->deadline().Passed() ? "the deadline"
-      : ModeledSpent()             ? "the modeled budget"
-                                   : "an error";
-  const bool departing =
-      !link_->stopped() && !link_->deadline().Passed() && !ModeledSpent();
+      : interrupted_() ? "a signal"
+      : ShareSpent()   ? link_->budget().share_end()
+                       : "an error";
+  const bool departing = !link_->stopped() && !ShareSpent();
   absl::Status status = link_->SendLedger(player_->counts(), /*final=*/true,
                                           /*in_search=*/false, departing);
   // Give the last batch and report time to leave.

@@ -36,10 +36,10 @@
 #include "actor/slot_player_factory.h"
 #include "common/clock.h"
 #include "common/experiment_config.h"
-#include "common/operation_counts.h"
+#include "budget/operation_counts.h"
 #include "common/rate_limited_log.h"
-#include "common/time_ledger.h"
-#include "costs/cost_profile.h"
+#include "budget/time_ledger.h"
+#include "budget/cost_profile.h"
 #include "net/network.h"
 #include "proto/ponder.pb.h"
 #include "transport/socket.h"
@@ -97,21 +97,17 @@ class ActorSession {
   // Called by the search before every trace.
   bool ShouldStop();
   bool Stopping() const {
-    return link_->stopped() || interrupted_() || link_->deadline().Passed() ||
-           (link_->rates().has_value() &&
-            link_->rates()->check == BudgetCheck::kEveryCharge &&
-            ModeledSpent());
+    return link_->stopped() || interrupted_() ||
+           (link_->budget().ChecksWithinEpisodes() && ShareSpent());
   }
-  // Whether this actor's modeled charges have used up what the learner last
-  // said was left (never, for other budget kinds).
-  bool ModeledSpent() const {
-    return link_->rates().has_value() &&
-           link_->rates()->Seconds(player_->counts()) >= link_->modeled_limit();
+  // Whether this actor's share of the budget is spent: its deadline passed,
+  // or its modeled charges used up what the learner last said was left
+  // (never, for a CPU budget).
+  bool ShareSpent() const {
+    return link_->budget().ShareSpent(player_->counts());
   }
   double ModeledSeconds() const {
-    return link_->rates().has_value()
-               ? link_->rates()->Seconds(player_->counts())
-               : 0.0;
+    return link_->budget().Charged(player_->counts());
   }
 
   const ExperimentConfig& config_;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "budget/time_ledger.h"
 #include "sweepdir/sweep_records.h"
 #include "sweepdir/sweep_tables.h"
 

@@ -11,7 +11,7 @@ namespace ponder {
 ActorAdmission::ActorAdmission(const ExperimentConfig& config,
                                const LearnerParts& parts,
                                const proto::RunState& state, uint64_t run_id,
-                               const GlobalBudget& budget, ActorRoster* roster,
+                               const BudgetMeter& budget, ActorRoster* roster,
                                const RunStatistics& stats,
                                LearnerTraining* training, ActorOutbox* outbox)
     : config_(config),
@@ -26,8 +26,7 @@ ActorAdmission::ActorAdmission(const ExperimentConfig& config,
       refusal_log_(parts.clock) {}
 
 proto::Envelope ActorAdmission::Start() const {
-  return StartMessage(config_.budget_kind, budget_.Remaining(),
-                      modeled() ? &parts_.rates : nullptr);
+  return StartMessage(budget_);
 }
 
 proto::Envelope ActorAdmission::Pong(uint64_t nonce, bool reveal_state) const {

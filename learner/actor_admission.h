@@ -16,7 +16,7 @@
 
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
+#include "budget/budget_meter.h"
 #include "common/rate_limited_log.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
@@ -33,7 +33,7 @@ class ActorAdmission {
   // All must outlive it; `state` is the run's, as it changes.
   ActorAdmission(const ExperimentConfig& config, const LearnerParts& parts,
                  const proto::RunState& state, uint64_t run_id,
-                 const GlobalBudget& budget, ActorRoster* roster,
+                 const BudgetMeter& budget, ActorRoster* roster,
                  const RunStatistics& stats, LearnerTraining* training,
                  ActorOutbox* outbox);
 
@@ -58,14 +58,13 @@ class ActorAdmission {
  private:
   proto::Envelope Start() const;
   proto::Envelope Pong(uint64_t nonce, bool reveal_state) const;
-  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
   const ExperimentConfig& config_;
   const LearnerParts& parts_;
   const proto::RunState& state_;
   const uint64_t run_id_;
-  const GlobalBudget& budget_;
+  const BudgetMeter& budget_;
   ActorRoster* roster_;
   const RunStatistics& stats_;
   LearnerTraining* training_;

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "common/clock.h"
-#include "costs/cost_profile.h"
+#include "budget/budget_meter.h"
 #include "learner/training_schedule.h"
 #include "rundir/run_writer.h"
 #include "transport/socket.h"
@@ -48,9 +48,8 @@ struct LearnerParts {
   RunWriter* writer = nullptr;
   TrainingSchedule* training = nullptr;
   WireShape shape;
-  // Modeled budgets: the profile's name and its rates for this run.
-  std::optional<std::string> cost_profile;
-  ChargeRates rates;
+  // Modeled budgets: what the run charges at.
+  std::optional<Prices> prices;
   // Whether the socket admits only authenticated peers (CURVE): then any
   // peer's Ping learns the run's state, not only an admitted actor's.
   bool peers_authenticated = false;

@@ -34,18 +34,19 @@ LearnerSession::LearnerSession(const ExperimentConfig& config,
       interrupted_(interrupted),
       run_id_(NewRunId()),
       ledger_(parts.clock),
-      budget_(config.budget_kind, config.budget_seconds, parts.clock),
+      budget_(BudgetMeter::Make(config.budget_kind, config.budget_seconds,
+                                parts.clock, parts.prices)),
       roster_(config),
       outbox_(parts.socket, roster_, state_),
-      training_(config, options, parts_, state_, &ledger_, &budget_, &roster_,
+      training_(config, options, parts_, state_, &ledger_, budget_.get(), &roster_,
                 stats_, &outbox_),
-      checkpoints_(config, parts_, state_, &ledger_, &budget_, roster_, stats_,
+      checkpoints_(config, parts_, state_, &ledger_, budget_.get(), roster_, stats_,
                    &training_),
-      admission_(config, parts_, state_, run_id_, budget_, &roster_, stats_,
+      admission_(config, parts_, state_, run_id_, *budget_, &roster_, stats_,
                  &training_, &outbox_),
-      intake_(config, parts_, state_, run_id_, &budget_, &stats_, &training_,
+      intake_(config, parts_, state_, run_id_, budget_.get(), &stats_, &training_,
               &outbox_),
-      finishing_(config, options, parts_, state_, &ledger_, budget_, &roster_,
+      finishing_(config, options, parts_, state_, &ledger_, *budget_, &roster_,
                  stats_, training_, &checkpoints_, &outbox_) {
   parts_.socket->StampRunId(run_id_);
 }
@@ -121,7 +122,7 @@ absl::Status LearnerSession::MaybeStartBudget() {
       !admission_.QuorumReached()) {
     return absl::OkStatus();
   }
-  budget_.Start(checkpoints_.SpentBefore());
+  checkpoints_.StartBudget();
   ledger_.Restart();
   state_ = proto::RUN_STATE_RUNNING;
   checkpoints_.OnBudgetStarted();
@@ -162,7 +163,7 @@ absl::Status LearnerSession::Step() {
   if (running()) {
     PONDER_RETURN_IF_ERROR(training_.TrainAsync());
     PONDER_RETURN_IF_ERROR(checkpoints_.MaybeCheckpoint());
-    if (budget_.Exhausted()) BeginFinishing("the budget is spent");
+    if (budget_->Exhausted()) BeginFinishing("the budget is spent");
   }
   const double now = parts_.clock->WallSeconds();
   PONDER_RETURN_IF_ERROR(finishing_.WriteProgressIfDue(now));

@@ -31,8 +31,8 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "common/time_ledger.h"
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "learner/actor_admission.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
@@ -89,7 +89,7 @@ class LearnerSession {
   const uint64_t run_id_;
   proto::RunState state_ = proto::RUN_STATE_WAITING_FOR_ACTORS;
   TimeLedger ledger_;  // the learner process's own
-  GlobalBudget budget_;
+  std::unique_ptr<BudgetMeter> budget_;
   ActorRoster roster_;
   RunStatistics stats_;  // counted by intake_, read by the others
   ActorOutbox outbox_;

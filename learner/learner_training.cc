@@ -9,7 +9,7 @@ namespace ponder {
 LearnerTraining::LearnerTraining(
     const ExperimentConfig& config, const LearnerOptions& options,
     const LearnerParts& parts, const proto::RunState& state, TimeLedger* ledger,
-    GlobalBudget* budget, ActorRoster* roster, const RunStatistics& stats,
+    BudgetMeter* budget, ActorRoster* roster, const RunStatistics& stats,
     ActorOutbox* outbox)
     : config_(config),
       options_(options),
@@ -69,9 +69,7 @@ absl::Status LearnerTraining::Publish() {
 }
 
 void LearnerTraining::ChargeTraining() {
-  if (modeled()) {
-    budget_->SetOwnModeled(parts_.rates.Seconds(parts_.training->counts()));
-  }
+  budget_->ChargeLearner(parts_.training->counts());
 }
 
 absl::Status LearnerTraining::TrainOnEpisode() {

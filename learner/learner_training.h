@@ -17,8 +17,8 @@
 
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "common/time_ledger.h"
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
@@ -33,7 +33,7 @@ class LearnerTraining {
   // read for learner.csv's sample counts.
   LearnerTraining(const ExperimentConfig& config, const LearnerOptions& options,
                   const LearnerParts& parts, const proto::RunState& state,
-                  TimeLedger* ledger, GlobalBudget* budget, ActorRoster* roster,
+                  TimeLedger* ledger, BudgetMeter* budget, ActorRoster* roster,
                   const RunStatistics& stats, ActorOutbox* outbox);
 
   // A resumed run goes on from its weights version, whose parameters
@@ -60,7 +60,6 @@ class LearnerTraining {
   // A new weights version: to every actor that may have it, and a row of
   // learner.csv.
   absl::Status Publish();
-  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
   const ExperimentConfig& config_;
@@ -68,7 +67,7 @@ class LearnerTraining {
   const LearnerParts& parts_;
   const proto::RunState& state_;
   TimeLedger* ledger_;
-  GlobalBudget* budget_;
+  BudgetMeter* budget_;
   ActorRoster* roster_;
   const RunStatistics& stats_;
   ActorOutbox* outbox_;

@@ -15,7 +15,7 @@ namespace ponder {
 RunCheckpoints::RunCheckpoints(const ExperimentConfig& config,
                                const LearnerParts& parts,
                                const proto::RunState& state, TimeLedger* ledger,
-                               GlobalBudget* budget, const ActorRoster& roster,
+                               BudgetMeter* budget, const ActorRoster& roster,
                                const RunStatistics& stats,
                                LearnerTraining* training)
     : config_(config),
@@ -53,23 +53,17 @@ LedgerTotals RunCheckpoints::LearnerLedger() const {
   return total;
 }
 
-double RunCheckpoints::SpentBefore() const {
-  double spent_before = 0.0;
-  if (resumed_.has_value()) {
-    spent_before = config_.budget_kind == BudgetKind::kWall
-                       ? resumed_->budget_used_s()
-                       : learner_carried_.cpu.Total();
-  }
-  return spent_before;
+void RunCheckpoints::StartBudget() {
+  budget_->Start(resumed_.has_value() ? resumed_->budget_used_s() : 0.0,
+                 learner_carried_);
 }
 
 void RunCheckpoints::OnBudgetStarted() {
   if (resumed_.has_value()) {
     // The slots' earlier processes stay charged.
     for (const ActorEntry& slot : roster_.slots()) {
-      budget_->ReportPeer(slot.index,
-                          modeled() ? parts_.rates.Seconds(slot.TotalCounts())
-                                    : slot.TotalLedger().cpu.Total());
+      budget_->ChargePeerLedger(slot.index, slot.TotalLedger());
+      budget_->ChargePeerCounts(slot.index, slot.TotalCounts());
     }
     training_->ChargeTraining();
   } else {

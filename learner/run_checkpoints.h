@@ -6,7 +6,7 @@
 //
 //   RunCheckpoints checkpoints(config, parts, state, ...);
 //   checkpoints.Restore(state);  // a resumed run, before the budget starts
-//   budget.Start(checkpoints.SpentBefore());
+//   checkpoints.StartBudget();
 //   checkpoints.OnBudgetStarted();
 //   PONDER_RETURN_IF_ERROR(checkpoints.MaybeCheckpoint());  // each turn
 //
@@ -20,8 +20,8 @@
 
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "common/time_ledger.h"
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
 #include "learner/learner_training.h"
@@ -37,7 +37,7 @@ class RunCheckpoints {
   // this learner process's own.
   RunCheckpoints(const ExperimentConfig& config, const LearnerParts& parts,
                  const proto::RunState& state, TimeLedger* ledger,
-                 GlobalBudget* budget, const ActorRoster& roster,
+                 BudgetMeter* budget, const ActorRoster& roster,
                  const RunStatistics& stats, LearnerTraining* training);
 
   // A resumed run: what its earlier learner processes spent and where its
@@ -46,8 +46,9 @@ class RunCheckpoints {
   void Restore(const proto::SessionState& state);
   bool resumed() const { return resumed_.has_value(); }
 
-  // The budget seconds spent before this process: 0 for a new run.
-  double SpentBefore() const;
+  // Starts the budget with what the run's earlier processes spent (nothing,
+  // for a new run).
+  void StartBudget();
   // The budget has started: a resumed run charges the slots' earlier
   // processes and the learner's training; a new one schedules its first
   // checkpoint.
@@ -68,14 +69,13 @@ class RunCheckpoints {
   absl::Status WriteCheckpoint(int64_t seconds);
   // The training state and the session's, for `ponder learner --resume`.
   absl::Status WriteResumePoint();
-  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
   const ExperimentConfig& config_;
   const LearnerParts& parts_;
   const proto::RunState& state_;
   TimeLedger* ledger_;
-  GlobalBudget* budget_;
+  BudgetMeter* budget_;
   const ActorRoster& roster_;
   const RunStatistics& stats_;
   LearnerTraining* training_;

@@ -15,7 +15,7 @@ RunFinishing::RunFinishing(const ExperimentConfig& config,
                            const LearnerOptions& options,
                            const LearnerParts& parts,
                            const proto::RunState& state, TimeLedger* ledger,
-                           const GlobalBudget& budget, ActorRoster* roster,
+                           const BudgetMeter& budget, ActorRoster* roster,
                            const RunStatistics& stats,
                            const LearnerTraining& training,
                            RunCheckpoints* checkpoints, ActorOutbox* outbox)
@@ -148,6 +148,7 @@ absl::Status RunFinishing::Finish() {
   RunReportInputs inputs{
       .config = config_,
       .parts = parts_,
+      .budget = budget_,
       .ledger = checkpoints_->LearnerLedger(),
       .roster = *roster_,
       .stats = stats_,

@@ -18,8 +18,8 @@
 
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
-#include "common/time_ledger.h"
+#include "budget/budget_meter.h"
+#include "budget/time_ledger.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
@@ -35,7 +35,7 @@ class RunFinishing {
   // All must outlive it; `state` is the run's, as it changes.
   RunFinishing(const ExperimentConfig& config, const LearnerOptions& options,
                const LearnerParts& parts, const proto::RunState& state,
-               TimeLedger* ledger, const GlobalBudget& budget,
+               TimeLedger* ledger, const BudgetMeter& budget,
                ActorRoster* roster, const RunStatistics& stats,
                const LearnerTraining& training, RunCheckpoints* checkpoints,
                ActorOutbox* outbox);
@@ -73,7 +73,7 @@ class RunFinishing {
   const LearnerParts& parts_;
   const proto::RunState& state_;
   TimeLedger* ledger_;
-  const GlobalBudget& budget_;
+  const BudgetMeter& budget_;
   ActorRoster* roster_;
   const RunStatistics& stats_;
   const LearnerTraining& training_;

@@ -22,7 +22,7 @@ constexpr double kLedgerSlack_s = 2.0;
 SampleIntake::SampleIntake(const ExperimentConfig& config,
                            const LearnerParts& parts,
                            const proto::RunState& state, uint64_t run_id,
-                           GlobalBudget* budget, RunStatistics* stats,
+                           BudgetMeter* budget, RunStatistics* stats,
                            LearnerTraining* training, ActorOutbox* outbox)
     : config_(config),
       parts_(parts),
@@ -68,10 +68,7 @@ absl::Status SampleIntake::OnSamples(const std::string& peer, ActorEntry* actor,
       actor->resume_point = whole.resume_point();
       actor->resume_point.set_next_episode(whole.episode() + 1);
       *actor->resume_point.mutable_counts() = whole.counts();
-      if (modeled()) {
-        budget_->ReportPeer(actor->index,
-                            parts_.rates.Seconds(actor->TotalCounts()));
-      }
+      budget_->ChargePeerCounts(actor->index, actor->TotalCounts());
       PONDER_RETURN_IF_ERROR(OnEpisode(actor, whole));
     }
   }
@@ -111,16 +108,13 @@ void SampleIntake::OnLedgerReport(ActorEntry* actor,
   actor->ledger.wall = FromProto(report.wall());
   actor->ledger.cpu = FromProto(report.cpu());
   actor->bad_messages = report.bad_messages();
-  if (config_.budget_kind == BudgetKind::kCpu) {
-    budget_->ReportPeer(actor->index, actor->TotalLedger().cpu.Total());
-  }
-  // A modeled budget charges an actor at its batches and its final report
-  // only: those are deterministic points, so a sync run stops at the same
-  // place however its periodic reports are timed.
+  budget_->ChargePeerLedger(actor->index, actor->TotalLedger());
+  // An actor's counts are exact at its batches and its final report, not
+  // at a periodic report: so a sync run stops at the same place however its
+  // reports are timed.
   actor->counts = FromProto(report.counts());
-  if (report.final() && modeled()) {
-    budget_->ReportPeer(actor->index,
-                        parts_.rates.Seconds(actor->TotalCounts()));
+  if (report.final()) {
+    budget_->ChargePeerCounts(actor->index, actor->TotalCounts());
   }
 }
 

@@ -20,7 +20,7 @@
 
 #include "absl/status/status.h"
 #include "common/experiment_config.h"
-#include "common/global_budget.h"
+#include "budget/budget_meter.h"
 #include "common/rate_limited_log.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
@@ -38,7 +38,7 @@ class SampleIntake {
   // what counts into `stats`.
   SampleIntake(const ExperimentConfig& config, const LearnerParts& parts,
                const proto::RunState& state, uint64_t run_id,
-               GlobalBudget* budget, RunStatistics* stats,
+               BudgetMeter* budget, RunStatistics* stats,
                LearnerTraining* training, ActorOutbox* outbox);
 
   // The checks that need the conversation so far; `actor` is the sender's
@@ -57,14 +57,13 @@ class SampleIntake {
 
  private:
   absl::Status OnEpisode(ActorEntry* actor, const proto::SampleBatch& batch);
-  bool modeled() const { return config_.budget_kind == BudgetKind::kModeled; }
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
 
   const ExperimentConfig& config_;
   const LearnerParts& parts_;
   const proto::RunState& state_;
   const uint64_t run_id_;
-  GlobalBudget* budget_;
+  BudgetMeter* budget_;
   RunStatistics* stats_;
   LearnerTraining* training_;
   ActorOutbox* outbox_;

@@ -4,7 +4,7 @@
 # real step) and acting/learning under a fixed time budget; `ponder sweep`
 # prints the results table and where the tables and figures are. The budget
 # is the paper's 500 s on the modeled clock of the original implementation's
-# costs (costs/profiles/paper2019.json), so the table is the same on every
+# costs (budget/profiles/paper2019.json), so the table is the same on every
 # machine and load; the runs use every core.
 # Under a minute on 2 cores after the build.
 #

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "common/time_ledger.h"
+#include "budget/time_ledger.h"
 #include "rundir/records.h"
 #include "sweepdir/sweep_records.h"
 
