@@ -25,7 +25,7 @@
 #include "common/status_macros.h"
 #include "common/time_ledger.h"
 #include "net/network.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 #include "planning/planning_rules.h"
 #include "transport/convert.h"
 #include "transport/sample_batch.h"
@@ -96,7 +96,7 @@ class ActorSession {
   std::unique_ptr<LearnerLink> link_;
   EpisodeEnvironments envs_;
   std::optional<PolicyValueNetwork> network_;
-  std::unique_ptr<PlanningBudget> budget_;
+  std::unique_ptr<PlanningRule> budget_;
   std::unique_ptr<EpisodePlayer> player_;
 
   std::optional<uint64_t> held_version_;
@@ -149,8 +149,8 @@ absl::Status ActorSession::MakePlayer() {
   player_options.exploration = {config_.c_start, config_.c_end,
                                 config_.c_decay_steps};
   PONDER_ASSIGN_OR_RETURN(budget_,
-                          MakePlanningBudget(config_.planning, config_.n_mcts,
-                                             envs_.real->num_actions()));
+                          MakePlanningRule(config_.planning, config_.n_mcts,
+                                           envs_.real->num_actions()));
   // Actor `index` draws its search from stream 2 * index and its episode
   // resets from stream 2 * index + 1, so no two actors share a stream.
   player_ = std::make_unique<EpisodePlayer>(

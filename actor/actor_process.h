@@ -21,7 +21,7 @@
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "transport/socket.h"
 
 namespace ponder {

@@ -20,11 +20,11 @@ constexpr uint64_t kPlanningStream = uint64_t{1} << 61;
 
 EpisodePlayer::EpisodePlayer(const EpisodePlayerOptions& options,
                              Environment* real, Environment* model,
-                             Evaluator* evaluator, PlanningBudget* budget,
+                             Evaluator* evaluator, PlanningRule* rule,
                              const Clock* clock, const PlayerSeeds& seeds)
     : options_(options),
       real_(real),
-      budget_(budget),
+      rule_(rule),
       clock_(clock),
       seeds_(seeds),
       search_(options.mcts, model, evaluator, seeds.search) {}
@@ -92,9 +92,10 @@ absl::Status EpisodePlayer::ApplyPlan(StepPlan plan, int t,
 
 absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
     absl::FunctionRef<bool()> should_stop) {
-  if (real_ == nullptr || budget_ == nullptr || clock_ == nullptr) {
+  if (real_ == nullptr || rule_ == nullptr || clock_ == nullptr) {
     return absl::InvalidArgumentError(
-        "episode player: real environment, budget and clock are required");
+        "episode player: real environment, planning rule and clock are "
+        "required");
   }
   PONDER_RETURN_IF_ERROR(options_.exploration.Validate());
   if (options_.time_limit < 0) {
@@ -108,7 +109,7 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
   const uint64_t episode = static_cast<uint64_t>(next_episode_++);
   real_->Reset(seeds_.reset + episode);
   search_.Reseed(MixSeed(seeds_.search, episode));
-  budget_->StartEpisode(
+  rule_->StartEpisode(
       MixSeed(MixSeed(seeds_.search, kPlanningStream), episode));
   ++acting_counts_.episodes;
   PONDER_RETURN_IF_ERROR(search_.StartEpisode(real_->Save()));
@@ -119,7 +120,7 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
     result.exploration_c = options_.exploration.At(total_steps);
     MctsRootSearch search(&search_, result.exploration_c, should_stop);
     PONDER_ASSIGN_OR_RETURN(StepPlan plan,
-                            budget_->PlanStep({total_steps, t}, &search));
+                            rule_->PlanStep({total_steps, t}, &search));
     if (search.stopped()) return result;  // finished stays false
     if (search.traces() < 1) {
       return absl::InvalidArgumentError(absl::StrCat(
@@ -164,7 +165,7 @@ OperationCounts EpisodePlayer::counts() const {
 
 PlayerResumePoint EpisodePlayer::resume_point() const {
   return {next_episode_, total_real_steps_, counts(), search_.normalization(),
-          budget_ != nullptr ? budget_->State() : std::vector<double>()};
+          rule_ != nullptr ? rule_->State() : std::vector<double>()};
 }
 
 absl::Status EpisodePlayer::Resume(const PlayerResumePoint& point) {
@@ -185,12 +186,12 @@ absl::Status EpisodePlayer::Resume(const PlayerResumePoint& point) {
         ", eta ", n.eta, ", sigma ", n.sigma,
         " (all must be finite, sigma > 0)"));
   }
-  if (budget_ == nullptr && !point.planning_state.empty()) {
+  if (rule_ == nullptr && !point.planning_state.empty()) {
     return absl::InvalidArgumentError(
-        "episode player: a planning state to restore but no budget");
+        "episode player: a planning state to restore but no planning rule");
   }
-  if (budget_ != nullptr) {
-    if (absl::Status restored = budget_->Restore(point.planning_state);
+  if (rule_ != nullptr) {
+    if (absl::Status restored = rule_->Restore(point.planning_state);
         !restored.ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("episode player: cannot resume the planning rule: ",

@@ -1,6 +1,6 @@
 // Plays one real episode with the search: plan, record the target, act.
 //
-// At every real step the player hands its PlanningBudget the step's search
+// At every real step the player hands its PlanningRule the step's search
 // (planning/mcts_root_search.h, with the exploration constant of the schedule
 // at the total number of real steps so far); the rule runs the traces and
 // returns a StepPlan. The player records the root targets as a Sample (the
@@ -10,7 +10,7 @@
 // one episode to the next, so keep one player per actor; a new process
 // continues an earlier one's episodes by resuming at its PlayerResumePoint.
 //
-//   EpisodePlayer player(options, real, model, &network, &budget,
+//   EpisodePlayer player(options, real, model, &network, &rule,
 //                        RealClock::Get(), {.search = 1, .reset = 2});
 //   PONDER_RETURN_IF_ERROR(player.Resume(point));  // optional, before Play
 //   auto stop = [&] { return deadline.Passed(); };
@@ -31,7 +31,7 @@
 #include "mcts/exploration.h"
 #include "mcts/mcts.h"
 #include "net/evaluator.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 
 namespace ponder {
 
@@ -84,7 +84,7 @@ struct PlayerResumePoint {
   int64_t total_real_steps = 0;  // real steps in them; drives the decay of c
   OperationCounts counts;        // counts() after them
   ReturnNormalization normalization;   // the search's
-  std::vector<double> planning_state;  // the budget's State()
+  std::vector<double> planning_state;  // the planning rule's State()
 };
 
 class EpisodePlayer {
@@ -93,15 +93,14 @@ class EpisodePlayer {
   // environment with the same resolved options, for the search. The pointers
   // must outlive the player.
   EpisodePlayer(const EpisodePlayerOptions& options, Environment* real,
-                Environment* model, Evaluator* evaluator,
-                PlanningBudget* budget, const Clock* clock,
-                const PlayerSeeds& seeds);
+                Environment* model, Evaluator* evaluator, PlanningRule* rule,
+                const Clock* clock, const PlayerSeeds& seeds);
 
   // Plays the next episode until it terminates or reaches the time limit.
   // `should_stop` is checked before every trace, so a deadline ends the
   // episode within one trace; the result then has finished = false and the
-  // steps completed so far. Errors: invalid options, a budget that ran no
-  // trace or planned a policy or action that does not fit the root, an
+  // steps completed so far. Errors: invalid options, a planning rule that ran
+  // no trace or planned a policy or action that does not fit the root, an
   // environment or search failure, or a model whose prediction differs from
   // the real step (search needs exact snapshots).
   absl::StatusOr<EpisodeResult> Play(absl::FunctionRef<bool()> should_stop);
@@ -118,7 +117,7 @@ class EpisodePlayer {
   // Continues from `point` instead of episode 0. Only before the first
   // Play (FailedPrecondition after); InvalidArgument for a negative episode
   // or step count, a normalisation that is not finite or has sigma <= 0, or
-  // a planning state the budget refuses to Restore.
+  // a planning state the rule refuses to Restore.
   absl::Status Resume(const PlayerResumePoint& point);
 
  private:
@@ -129,7 +128,7 @@ class EpisodePlayer {
 
   EpisodePlayerOptions options_;
   Environment* real_;
-  PlanningBudget* budget_;
+  PlanningRule* rule_;
   const Clock* clock_;
   PlayerSeeds seeds_;
   Mcts search_;

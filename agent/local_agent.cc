@@ -13,7 +13,7 @@
 #include "envs/registry.h"
 #include "experiment/paper_defaults.h"
 #include "learner/replay_buffer.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 #include "planning/planning_rules.h"
 
 namespace ponder {
@@ -73,11 +73,11 @@ absl::StatusOr<std::vector<LocalEpisodeSummary>> TrainLocalAgent(
                             PaperExploration(options.env.name));
   }
   Trainer trainer(options.trainer, network);
-  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<PlanningBudget> budget,
-                          MakePlanningBudget(options.planning, options.n_mcts,
-                                             envs.real->num_actions()));
+  PONDER_ASSIGN_OR_RETURN(std::unique_ptr<PlanningRule> rule,
+                          MakePlanningRule(options.planning, options.n_mcts,
+                                           envs.real->num_actions()));
   EpisodePlayer player(player_options, envs.real.get(), envs.model.get(),
-                       network, budget.get(), RealClock::Get(),
+                       network, rule.get(), RealClock::Get(),
                        {.search = MixSeed(options.seed, kSearch),
                         .reset = MixSeed(options.seed, kEpisodes)});
   ReplayBuffer buffer(options.replay_capacity);

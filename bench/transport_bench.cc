@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
-#include "common/experiment_config.h"
 #include "learner/replay_buffer.h"
 #include "net/network.h"
+#include "settings/experiment_config.h"
 #include "transport/convert.h"
 #include "transport/curve_keys.h"
 #include "transport/sample_batch.h"

@@ -3,8 +3,8 @@
 #include "absl/status/status.h"
 #include "cli/flag_values.h"
 #include "cli/subcommand.h"
-#include "common/experiment_settings.h"
 #include "common/status_macros.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder::cli {
 

@@ -1,6 +1,6 @@
 // The experiment settings as flags, shared by `ponder run`, `sweep`,
 // `learner` and `actor`: one typed flag per row of the table in
-// common/experiment_settings.h, which gives its name, default and help, read
+// settings/experiment_settings.h, which gives its name, default and help, read
 // into one validated ExperimentConfig.
 //
 //   Subcommand{..., .flags = ExperimentFlagNames({"bind", "out"}), ...};
@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_config.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder::cli {
 

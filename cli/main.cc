@@ -12,8 +12,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
-#include "common/experiment_config.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_config.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder::cli {
 

@@ -1,6 +1,6 @@
 // The one 64-bit checksum of the tree: weights messages and checkpoints
 // (net/), the settings an actor must share with its learner
-// (common/experiment_config.h) and snapshot owner tags (envs/options.h).
+// (settings/experiment_config.h) and snapshot owner tags (envs/options.h).
 //
 //   uint64_t sum = Checksum64(bytes);  // a span of bytes or a string_view
 //

@@ -12,7 +12,6 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/clock.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
@@ -21,6 +20,7 @@
 #include "experiment/status_line.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {

@@ -9,7 +9,7 @@
 // The caller validates the configuration first and makes sure out_dir does
 // not hold a run; LaunchRun creates out_dir and out_dir/logs, starts `BINARY
 // learner --bind=tcp://127.0.0.1:* --out=DIR ARGS` with ARGS =
-// ToFlagArgs(config) (common/experiment_settings.h), waits for the learner to
+// ToFlagArgs(config) (settings/experiment_settings.h), waits for the learner to
 // write the endpoint it was given to DIR/endpoint (docs/run_directory.md),
 // then starts config.actors x `BINARY actor --connect=ENDPOINT
 // --actor_name=actor-i ARGS`, each logging to out_dir/logs/<name>.log. The
@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -16,13 +16,13 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
 #include "fuzz/fuzz_configs.h"
 #include "net/network.h"
 #include "net/trainer.h"
 #include "rundir/run_writer.h"
+#include "settings/experiment_settings.h"
 #include "tests/testing/valid_envelopes.h"
 #include "transport/wire_shape.h"
 

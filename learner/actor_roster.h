@@ -24,11 +24,11 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/time_ledger.h"
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "planning/planning_rules.h"
 #include "transport/convert.h"
 
 namespace ponder {

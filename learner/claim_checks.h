@@ -8,15 +8,15 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"
-#include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "learner/actor_roster.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
 // The most traces one real step may report: the planning rule's most
-// (planning/planning_options.h PlanningMaxTraces), and never below
+// (planning/planning_rules.h PlanningMaxTraces), and never below
 // 4 * max(n_mcts, 16).
 int MaxTracesPerStep(const ExperimentConfig& config);
 

@@ -11,12 +11,12 @@
 #include <optional>
 #include <string>
 
-#include "common/experiment_config.h"
 #include "common/global_budget.h"
 #include "costs/cost_profile.h"
 #include "learner/actor_roster.h"
 #include "net/parameters.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
 

@@ -10,7 +10,6 @@
 #include "absl/strings/str_format.h"
 #include "common/build_info.h"
 #include "common/clock.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/log.h"
@@ -22,6 +21,7 @@
 #include "net/layout.h"
 #include "rundir/run_reader.h"
 #include "rundir/run_writer.h"
+#include "settings/experiment_settings.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
 

@@ -19,8 +19,8 @@
 
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
-#include "common/experiment_config.h"
 #include "learner/learner_session.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

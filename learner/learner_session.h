@@ -24,7 +24,6 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
 #include "common/clock.h"
-#include "common/experiment_config.h"
 #include "common/global_budget.h"
 #include "common/rate_limited_log.h"
 #include "common/time_ledger.h"
@@ -36,6 +35,7 @@
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
 #include "rundir/run_writer.h"
+#include "settings/experiment_config.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
 

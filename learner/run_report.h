@@ -9,12 +9,12 @@
 
 #include <cstdint>
 
-#include "common/experiment_config.h"
 #include "common/time_ledger.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_session.h"
 #include "learner/run_statistics.h"
 #include "rundir/records.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -23,7 +23,6 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/sample.h"
 #include "learner/replay_buffer.h"
@@ -31,6 +30,7 @@
 #include "net/network.h"
 #include "net/trainer.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -101,7 +101,7 @@ class Mcts {
   // The same, with the first action of every trace forced to `action` (the
   // root's child is expanded by the first trace if it has none); below it
   // selection is as in Search. For rules that choose the root's actions
-  // themselves (planning/gumbel_root.h). An action out of range is an error
+  // themselves (planning/gumbel_rule.h). An action out of range is an error
   // too.
   absl::StatusOr<int> SearchThrough(int action, int n_traces, double c,
                                     absl::FunctionRef<bool()> should_stop);
@@ -142,7 +142,7 @@ class Mcts {
   float root_value() const;
   // The raw returns the traces since the last StartEpisode or Advance backed
   // up through the root, oldest first: what a planning rule reads of the
-  // step's search (planning/planning_budget.h).
+  // step's search (planning/planning_rule.h).
   absl::Span<const double> step_returns() const { return step_returns_; }
   // The root's visits at the last StartEpisode or Advance: those its subtree
   // kept from earlier steps.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "common/status_macros.h"
 
@@ -16,6 +17,36 @@ void RootVisits(const RootSearch& search, std::vector<double>* out) {
 }
 
 }  // namespace
+
+const RuleRegistration& KlRule::Registration() {
+  static const auto* const registration = new RuleRegistration{
+      .name = "kl",
+      .summary =
+          "stop when the root's visits settle, paced to a mean of --n_mcts",
+      .options =
+          {{"kl_threshold",
+            "--planning=kl: the starting stop threshold on KL(old || new) of "
+            "the root visits per trace; the rule paces it.",
+            Field(&PlanningOptions::kl_threshold, FinitePositive())},
+           {"kl_pace",
+            "--planning=kl: how fast the log threshold follows a step's "
+            "relative excess over --n_mcts.",
+            Field(&PlanningOptions::kl_pace, FinitePositive())},
+           {"kl_bank",
+            "--planning=kl: saved traces a step may spend, as a multiple of "
+            "--n_mcts; no step runs more than (1 + kl_bank) * n_mcts.",
+            Field(&PlanningOptions::kl_bank, FiniteAtLeast(0))}},
+      .max_traces = &KlRule::MaxTraces,
+      .make = [](const PlanningOptions& options, int n_bar) {
+        return std::make_unique<KlRule>(n_bar, options);
+      }};
+  return *registration;
+}
+
+int KlRule::MaxTraces(const PlanningOptions& options, int n_bar) {
+  return static_cast<int>(
+      std::min(1e9, std::floor((1.0 + options.kl_bank) * n_bar)));
+}
 
 double VisitKl(absl::Span<const double> old_visits,
                absl::Span<const double> new_visits) {
@@ -37,11 +68,11 @@ KlRule::KlRule(int n_bar, const PlanningOptions& options)
     : n_bar_(n_bar),
       pace_(options.kl_pace),
       bank_cap_(options.kl_bank * n_bar),
-      max_traces_(PlanningMaxTraces(options, n_bar)),
+      max_traces_(MaxTraces(options, n_bar)),
       log_threshold_(
           std::clamp(std::log(options.kl_threshold), kMinLogThreshold, 0.0)) {}
 
-absl::StatusOr<StepPlan> KlRule::PlanStep(const BudgetContext& context,
+absl::StatusOr<StepPlan> KlRule::PlanStep(const StepContext& context,
                                           RootSearch* search) {
   const int actions = search->num_actions();
   const int allowance =

@@ -7,7 +7,7 @@
 // Zero's KL-gain stopper), so the minimum is |A| + 1 traces. A step may run
 // at most n_bar plus the bank, the traces earlier steps saved by stopping
 // below n_bar; the bank holds at most bank_share * n_bar, so no step runs
-// more than PlanningMaxTraces (planning/planning_options.h) and the run's
+// more than MaxTraces and the run's
 // mean never exceeds n_bar. After each step the log threshold moves by
 // pace * (traces - n_bar) / n_bar (clamped to [kMinLogThreshold, 0]): steps
 // above n_bar make the next ones stop sooner, steps below let them run
@@ -22,20 +22,26 @@
 
 #include <vector>
 
-#include "planning/planning_budget.h"
 #include "planning/planning_options.h"
+#include "planning/planning_rule.h"
+#include "planning/rule_registration.h"
 
 namespace ponder {
 
-class KlRule final : public PlanningBudget {
+class KlRule final : public PlanningRule {
  public:
+  static const RuleRegistration& Registration();
+
   // The lowest log threshold: below it no step of any real search stops
   // early, so the pace has nothing left to gain.
   static constexpr double kMinLogThreshold = -40.0;
 
   KlRule(int n_bar, const PlanningOptions& options);
 
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  // (1 + kl_bank) * n_bar, rounded down.
+  static int MaxTraces(const PlanningOptions& options, int n_bar);
+
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
   std::vector<double> State() const override;
   absl::Status Restore(absl::Span<const double> state) override;

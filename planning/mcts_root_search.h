@@ -4,7 +4,7 @@
 // the run's should_stop says so, and counts what ran:
 //
 //   MctsRootSearch root(&mcts, /*c=*/0.8, should_stop);
-//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, budget->PlanStep(context, &root));
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule->PlanStep(context, &root));
 //   if (root.stopped()) ...  // the step is abandoned
 //   int traces = root.traces();
 //
@@ -19,7 +19,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "mcts/mcts.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 
 namespace ponder {
 

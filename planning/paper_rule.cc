@@ -3,13 +3,48 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 
 namespace ponder {
 
-absl::StatusOr<StepPlan> PaperRule::PlanStep(const BudgetContext& context,
+const RuleRegistration& PaperRule::Registration() {
+  static const auto* const registration = new RuleRegistration{
+      .name = "paper",
+      .summary = "the original's variance rule",
+      .options =
+          {{"paper_base",
+            "--planning=paper: traces every step runs before the rule looks "
+            "at their returns' variance.",
+            Field(&PlanningOptions::paper_base, AtLeast(1))},
+           {"paper_min",
+            "--planning=paper: N_min; more traces are run only if the rule "
+            "asks for more than this.",
+            Field(&PlanningOptions::paper_min, AtLeast(1))},
+           {"paper_max",
+            "--planning=paper: N_max, the most traces run after the first "
+            "--paper_base.",
+            Field(&PlanningOptions::paper_max, AtLeast(1))}},
+      .uses_n_mcts = false,
+      .check_together = [](const PlanningOptions& options) -> absl::Status {
+        if (options.paper_max >= options.paper_min) return absl::OkStatus();
+        return absl::InvalidArgumentError(
+            absl::StrCat("--paper_max (", options.paper_max,
+                         ") must be >= --paper_min (", options.paper_min, ")"));
+      },
+      .max_traces = [](const PlanningOptions& options,
+                       int) { return options.paper_base + options.paper_max; },
+      .make =
+          [](const PlanningOptions& options, int) {
+            return std::make_unique<PaperRule>(
+                options.paper_base, options.paper_min, options.paper_max);
+          }};
+  return *registration;
+}
+
+absl::StatusOr<StepPlan> PaperRule::PlanStep(const StepContext& context,
                                              RootSearch* search) {
   PONDER_RETURN_IF_ERROR(search->Run(base_).status());
   if (search->stopped()) return StepPlan();

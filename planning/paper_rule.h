@@ -1,4 +1,4 @@
-// The original code's adaptive budget (`--planning=paper`), exactly.
+// The original code's adaptive rule (`--planning=paper`), exactly.
 //
 // Every step runs `base` traces; ratio = the population variance of their
 // raw root returns / the running mean of that variance over the run's steps
@@ -11,22 +11,27 @@
 //   PaperRule rule(/*base=*/16, /*min=*/9, /*max=*/64);
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
 //
-// State() is {running mean, steps in it}.
+// The rule sets its own traces and ignores n_mcts. Its options are
+// --paper_base, --paper_min and --paper_max (>= --paper_min). State() is
+// {running mean, steps in it}.
 #ifndef PONDER_PLANNING_PAPER_RULE_H_
 #define PONDER_PLANNING_PAPER_RULE_H_
 
 #include <cstdint>
 #include <vector>
 
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
+#include "planning/rule_registration.h"
 
 namespace ponder {
 
-class PaperRule final : public PlanningBudget {
+class PaperRule final : public PlanningRule {
  public:
+  static const RuleRegistration& Registration();
+
   PaperRule(int base, int min, int max) : base_(base), min_(min), max_(max) {}
 
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
   std::vector<double> State() const override;
   absl::Status Restore(absl::Span<const double> state) override;

@@ -1,66 +1,74 @@
 #include "planning/planning_rules.h"
 
-#include <cmath>
-
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "common/status_macros.h"
-#include "planning/gumbel_root.h"
+#include "planning/fixed_rule.h"
+#include "planning/gumbel_rule.h"
 #include "planning/kl_rule.h"
 #include "planning/paper_rule.h"
-#include "planning/playout_cap.h"
+#include "planning/pcr_rule.h"
 #include "planning/visit_cap_rule.h"
 
 namespace ponder {
-namespace {
 
-// The ranges the settings table checks, again: a caller may build options
-// in code.
-absl::Status CheckRanges(const PlanningOptions& o, int n_bar, int num_actions) {
-  const auto bad = [](const char* flag, const auto& value, const char* need) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--", flag, " must be ", need, " (got ", value, ")"));
+const std::vector<const RuleRegistration*>& PlanningRules() {
+  static const auto* const rules = new std::vector<const RuleRegistration*>{
+      &FixedRule::Registration(),    &PaperRule::Registration(),
+      &VisitCapRule::Registration(), &KlRule::Registration(),
+      &PcrRule::Registration(),      &GumbelRule::Registration(),
   };
-  if (n_bar < 1) return bad("n_mcts", n_bar, ">= 1");
+  return *rules;
+}
+
+const RuleRegistration* FindPlanningRule(std::string_view name) {
+  for (const RuleRegistration* rule : PlanningRules()) {
+    if (rule->name == name) return rule;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> PlanningRuleNames() {
+  std::vector<std::string> names;
+  for (const RuleRegistration* rule : PlanningRules()) {
+    names.push_back(rule->name);
+  }
+  return names;
+}
+
+absl::StatusOr<std::unique_ptr<PlanningRule>> MakePlanningRule(
+    const PlanningOptions& options, int n_bar, int num_actions) {
+  if (n_bar < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--n_mcts must be >= 1 (got '", n_bar, "')"));
+  }
   if (num_actions < 1) {
     return absl::InvalidArgumentError(
         absl::StrCat("planning: a task of ", num_actions, " actions"));
   }
-  if (o.paper_base < 1) return bad("paper_base", o.paper_base, ">= 1");
-  if (o.paper_min < 1) return bad("paper_min", o.paper_min, ">= 1");
-  if (o.visit_cap_min < 1) return bad("visit_cap_min", o.visit_cap_min, ">= 1");
-  if (!std::isfinite(o.kl_threshold) || o.kl_threshold <= 0.0) {
-    return bad("kl_threshold", o.kl_threshold, "finite and > 0");
+  const RuleRegistration* rule = FindPlanningRule(options.rule);
+  if (rule == nullptr) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--planning must be one of ", absl::StrJoin(PlanningRuleNames(), ", "),
+        " (got '", options.rule, "')"));
   }
-  if (!std::isfinite(o.kl_pace) || o.kl_pace <= 0.0) {
-    return bad("kl_pace", o.kl_pace, "finite and > 0");
-  }
-  if (!std::isfinite(o.kl_bank) || o.kl_bank < 0.0) {
-    return bad("kl_bank", o.kl_bank, "finite and >= 0");
-  }
-  return o.Validate();
+  PONDER_RETURN_IF_ERROR(CheckRuleOptions(*rule, options));
+  return rule->make(options, n_bar);
 }
 
-}  // namespace
-
-absl::StatusOr<std::unique_ptr<PlanningBudget>> MakePlanningBudget(
-    const PlanningOptions& options, int n_bar, int num_actions) {
-  PONDER_RETURN_IF_ERROR(CheckRanges(options, n_bar, num_actions));
-  switch (options.rule) {
-    case PlanningRule::kFixed:
-      return std::make_unique<FixedBudget>(n_bar);
-    case PlanningRule::kPaper:
-      return std::make_unique<PaperRule>(options.paper_base, options.paper_min,
-                                         options.paper_max);
-    case PlanningRule::kVisitCap:
-      return std::make_unique<VisitCapRule>(n_bar, options.visit_cap_min);
-    case PlanningRule::kKl:
-      return std::make_unique<KlRule>(n_bar, options);
-    case PlanningRule::kPcr:
-      return PlayoutCapBudget::Create(options.pcr, n_bar);
-    case PlanningRule::kGumbel:
-      return GumbelBudget::Create(options.gumbel, n_bar);
+absl::Status CheckRulesTogether(const PlanningOptions& options) {
+  for (const RuleRegistration* rule : PlanningRules()) {
+    if (rule->check_together) {
+      PONDER_RETURN_IF_ERROR(rule->check_together(options));
+    }
   }
-  return absl::InvalidArgumentError("planning: an unknown rule");
+  return absl::OkStatus();
+}
+
+int PlanningMaxTraces(const PlanningOptions& options, int n_bar) {
+  const RuleRegistration* rule = FindPlanningRule(options.rule);
+  if (rule == nullptr || !rule->max_traces) return n_bar;
+  return rule->max_traces(options, n_bar);
 }
 
 }  // namespace ponder

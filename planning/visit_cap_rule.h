@@ -3,21 +3,25 @@
 // A step runs max(min, n_bar - reused) new traces, where reused are the
 // root's visits kept from the previous step, so the root holds about n_bar
 // visits at every step instead of n_bar new ones on top of the kept ones.
+// min is --visit_cap_min.
 //
 //   VisitCapRule rule(/*n_bar=*/16, /*min=*/1);
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
 #ifndef PONDER_PLANNING_VISIT_CAP_RULE_H_
 #define PONDER_PLANNING_VISIT_CAP_RULE_H_
 
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
+#include "planning/rule_registration.h"
 
 namespace ponder {
 
-class VisitCapRule final : public PlanningBudget {
+class VisitCapRule final : public PlanningRule {
  public:
+  static const RuleRegistration& Registration();
+
   VisitCapRule(int n_bar, int min) : n_bar_(n_bar), min_(min) {}
 
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
 
  private:

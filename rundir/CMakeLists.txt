@@ -7,5 +7,5 @@ add_library(ponder_rundir
   run_reader.cc
   run_writer.cc
 )
-target_link_libraries(ponder_rundir PUBLIC ponder_base ponder_common ponder_proto
+target_link_libraries(ponder_rundir PUBLIC ponder_base ponder_common ponder_settings ponder_proto
   absl::status absl::statusor absl::strings absl::str_format absl::time)

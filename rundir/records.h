@@ -22,12 +22,12 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
-#include "common/experiment_config.h"
 #include "common/global_budget.h"
 #include "common/json.h"
 #include "common/operation_counts.h"
 #include "common/time_ledger.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -11,12 +11,12 @@
 #include "absl/strings/str_format.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "common/status_macros.h"
 #include "rundir/csv_rows.h"
 #include "rundir/run_directory.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
 #include "rundir/records.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -30,7 +30,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(
 absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
     const std::string& run_dir);
 // config.json's "settings": the configuration the run had, as in force
-// (SettingsFromJson, common/experiment_settings.h).
+// (SettingsFromJson, settings/experiment_settings.h).
 absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir);
 // The endpoint the learner published, without the newline.
 absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir);

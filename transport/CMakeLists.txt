@@ -11,6 +11,6 @@ add_library(ponder_transport
 # The headers carry protobuf messages, zmq sockets, cost profiles, network
 # shapes and episode players' resume points.
 target_link_libraries(ponder_transport
-  PUBLIC ponder_base ponder_proto ponder_common ponder_costs ponder_envs
+  PUBLIC ponder_base ponder_proto ponder_common ponder_settings ponder_costs ponder_envs
   ponder_net ponder_actor cppzmq absl::status absl::statusor absl::strings
   PRIVATE absl::time)

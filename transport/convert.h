@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "actor/episode_player.h"
-#include "common/experiment_config.h"
 #include "common/operation_counts.h"
 #include "common/sample.h"
 #include "common/time_ledger.h"
@@ -20,6 +19,7 @@
 #include "net/parameters.h"
 #include "proto/checkpoint.pb.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

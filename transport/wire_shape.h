@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
 #include "envs/environment.h"
 #include "net/network.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

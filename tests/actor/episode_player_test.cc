@@ -15,7 +15,7 @@
 #include "gtest/gtest.h"
 #include "mcts/exploration.h"
 #include "net/network.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 #include "planning/planning_rules.h"
 #include "tests/testing/toy_mdp.h"
 
@@ -26,12 +26,12 @@ constexpr auto kNeverStop = [] { return false; };
 
 // Records what the player asked for, runs a fixed number of traces and
 // plans what it was given.
-class RecordingBudget final : public PlanningBudget {
+class RecordingBudget final : public PlanningRule {
  public:
   explicit RecordingBudget(int traces, StepPlan plan = {})
       : traces_(traces), plan_(std::move(plan)) {}
   void StartEpisode(uint64_t seed) override { seeds.push_back(seed); }
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override {
     contexts.push_back(context);
     reused.push_back(search->reused_visits());
@@ -40,7 +40,7 @@ class RecordingBudget final : public PlanningBudget {
     return plan_;
   }
   std::vector<uint64_t> seeds;
-  std::vector<BudgetContext> contexts;
+  std::vector<StepContext> contexts;
   std::vector<int> reused;
 
  private:
@@ -57,7 +57,7 @@ EpisodePlayerOptions ToyOptions(int time_limit = 0) {
 
 // A player acting in `real` and planning in `model`, with uniform priors.
 struct ToyPlayer {
-  ToyPlayer(ToyMdp real_mdp, ToyMdp model_mdp, PlanningBudget* budget,
+  ToyPlayer(ToyMdp real_mdp, ToyMdp model_mdp, PlanningRule* budget,
             int time_limit = 0, uint64_t seed = 1)
       : real(std::move(real_mdp)),
         model(std::move(model_mdp)),
@@ -76,7 +76,7 @@ struct ToyPlayer {
 };
 
 TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
-  FixedBudget budget(60);
+  FixedRule budget(60);
   ToyPlayer toy(ChainMdp(4), ChainMdp(4), &budget);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
@@ -101,7 +101,7 @@ TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
 }
 
 TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
-  FixedBudget budget(4);
+  FixedRule budget(4);
   ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 7);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
@@ -111,7 +111,7 @@ TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
 
 TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
   // The search's model has no limit, so deep traces never see it.
-  FixedBudget budget(30);
+  FixedRule budget(30);
   ToyPlayer toy(ToyMdp({{{0, 1.0}, {0, 1.0}}}, /*time_limit=*/5), EndlessMdp(2),
                 &budget);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
@@ -202,7 +202,7 @@ TEST(EpisodePlayer, GivesTheRuleOneSeedPerEpisode) {
 }
 
 TEST(EpisodePlayer, StopsMidSearchWhenTold) {
-  FixedBudget budget(10);
+  FixedRule budget(10);
   ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 50);
   int calls = 0;
   absl::StatusOr<EpisodeResult> episode =
@@ -213,13 +213,13 @@ TEST(EpisodePlayer, StopsMidSearchWhenTold) {
 }
 
 TEST(EpisodePlayer, RefusesAnEmptyBudget) {
-  FixedBudget budget(0);
+  FixedRule budget(0);
   ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 5);
   EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(EpisodePlayer, DetectsAModelThatDisagreesWithTheWorld) {
-  FixedBudget budget(200);
+  FixedRule budget(200);
   ToyPlayer toy(ChainMdp(4),
                 ToyMdp({{{-1, 0.0}, {0, 0.0}, {3, 0.0}},  // "right" jumps ahead
                         {{-1, 0.0}, {0, 0.0}, {2, 0.0}},
@@ -232,7 +232,7 @@ TEST(EpisodePlayer, DetectsAModelThatDisagreesWithTheWorld) {
 TEST(EpisodePlayer, SameSeedsSameEpisode) {
   std::vector<std::vector<int>> actions(2);
   for (int run = 0; run < 2; ++run) {
-    FixedBudget budget(20);
+    FixedRule budget(20);
     ToyPlayer toy(ChainMdp(6), ChainMdp(6), &budget, /*time_limit=*/30,
                   /*seed=*/5);
     for (int episode = 0; episode < 3; ++episode) {
@@ -254,7 +254,7 @@ TEST(EpisodePlayer, PlaysCartPoleWithTheNetwork) {
   absl::StatusOr<PolicyValueNetwork> network =
       PolicyValueNetwork::Create({.observation_size = 4, .num_actions = 2}, 1);
   ASSERT_TRUE(network.ok());
-  FixedBudget budget(8);
+  FixedRule budget(8);
   EpisodePlayerOptions options;
   options.exploration = {0.8, 0.05, 500};
   options.time_limit = envs->time_limit;
@@ -280,7 +280,7 @@ TEST(EpisodePlayer, PlaysEveryRegisteredEnvironment) {
     ASSERT_TRUE(envs.ok()) << envs.status();
     UniformEvaluator evaluator(envs->real->observation_size(),
                                envs->real->num_actions());
-    FixedBudget budget(4);
+    FixedRule budget(4);
     EpisodePlayerOptions options;
     options.exploration = PaperExploration(name).value();
     options.time_limit = envs->time_limit;
@@ -302,7 +302,7 @@ struct CartPolePlayer {
         network(PolicyValueNetwork::Create(
                     {.observation_size = 4, .num_actions = 2}, 7)
                     .value()),
-        budget(MakePlanningBudget(planning, 12, 2).value()),
+        budget(MakePlanningRule(planning, 12, 2).value()),
         player(Options(), envs.real.get(), envs.model.get(), &network,
                budget.get(), RealClock::Get(), {.search = 11, .reset = 23}) {}
   static EpisodePlayerOptions Options() {
@@ -314,7 +314,7 @@ struct CartPolePlayer {
 
   EpisodeEnvironments envs;
   PolicyValueNetwork network;
-  std::unique_ptr<PlanningBudget> budget;
+  std::unique_ptr<PlanningRule> budget;
   EpisodePlayer player;
 };
 
@@ -417,7 +417,7 @@ TEST(EpisodePlayer, ResumedPlayerPlaysOnExactlyAsTheOriginal) {
 TEST(EpisodePlayer, ResumedPlayerContinuesItsPlanningRuleExactly) {
   constexpr int kBefore = 2, kAfter = 2;
   PlanningOptions paper;
-  paper.rule = PlanningRule::kPaper;
+  paper.rule = "paper";
   CartPolePlayer original(paper);
   ASSERT_EQ(PlayEpisodes(original.player, kBefore).size(), kBefore);
   const PlayerResumePoint point = original.player.resume_point();

@@ -1,8 +1,6 @@
 ponder_test(common_test
   checksum_test.cc
   clock_test.cc
-  experiment_config_test.cc
-  experiment_settings_test.cc
   file_util_test.cc
   global_budget_test.cc
   json_test.cc

@@ -13,9 +13,9 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "absl/time/clock.h"
-#include "common/experiment_config.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 #include "tests/e2e/cluster.h"
 
 namespace ponder {

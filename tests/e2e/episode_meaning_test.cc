@@ -10,10 +10,10 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "actor/actor_process.h"
-#include "common/experiment_config.h"
-#include "common/experiment_settings.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
+#include "settings/experiment_settings.h"
 #include "tests/e2e/cluster.h"
 
 namespace ponder {

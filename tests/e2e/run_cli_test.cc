@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "experiment/child_process.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 #include "tests/testing/ponder_process.h"
 
 namespace ponder {

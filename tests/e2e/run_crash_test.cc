@@ -13,7 +13,6 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "experiment/child_process.h"
@@ -22,6 +21,7 @@
 #include "rundir/records.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 #include "tests/testing/ponder_process.h"
 #include "tests/testing/processes.h"
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "common/experiment_config.h"
 #include "gtest/gtest.h"
+#include "settings/experiment_config.h"
 #include "transport/sample_batch.h"
 #include "transport/validation.h"
 

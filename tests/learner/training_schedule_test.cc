@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "common/experiment_config.h"
 #include "gtest/gtest.h"
+#include "settings/experiment_config.h"
 #include "transport/sample_batch.h"
 
 namespace ponder {

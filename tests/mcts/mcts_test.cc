@@ -78,7 +78,7 @@ TEST_F(SearchOn, ChainFindsTheFarReward) {
 }
 
 // A planning rule reads each step's returns and the visits kept from the
-// step before (planning/planning_budget.h).
+// step before (planning/planning_rule.h).
 TEST_F(SearchOn, KeepsTheStepsReturnsAndTheReusedVisits) {
   Start(TrapMdp());
   EXPECT_EQ(search_->reused_visits(), 0);

@@ -17,7 +17,7 @@ namespace {
 
 PlanningOptions KlOptions(double threshold = 1e-3) {
   PlanningOptions options;
-  options.rule = PlanningRule::kKl;
+  options.rule = "kl";
   options.kl_threshold = threshold;
   options.kl_pace = 0.1;
   options.kl_bank = 2.0;

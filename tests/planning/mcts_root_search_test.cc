@@ -1,4 +1,4 @@
-// The player's RootSearch over a real Mcts, and the fixed budget through it.
+// The player's RootSearch over a real Mcts, and the fixed rule through it.
 #include "planning/mcts_root_search.h"
 
 #include <memory>
@@ -6,7 +6,8 @@
 
 #include "gtest/gtest.h"
 #include "net/evaluator.h"
-#include "planning/planning_budget.h"
+#include "planning/fixed_rule.h"
+#include "planning/planning_rule.h"
 #include "tests/testing/toy_mdp.h"
 
 namespace ponder {
@@ -76,17 +77,17 @@ TEST(MctsRootSearch, SeesTheVisitsKeptFromTheLastStep) {
   EXPECT_TRUE(search.step_returns().empty());
 }
 
-TEST(FixedBudget, RunsTheSameTracesEveryStep) {
+TEST(FixedRule, RunsTheSameTracesEveryStep) {
   ToyMdp mdp = EndlessMdp(3);
   UniformEvaluator evaluator(1, mdp.num_actions());
   Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/1);
   mdp.Reset(0);
   ASSERT_TRUE(mcts.StartEpisode(mdp.Save()).ok());
-  FixedBudget budget(8);
+  FixedRule rule(8);
   auto never = [] { return false; };
   for (int t = 0; t < 3; ++t) {
     MctsRootSearch search(&mcts, 1.0, never);
-    absl::StatusOr<StepPlan> plan = budget.PlanStep({t, t}, &search);
+    absl::StatusOr<StepPlan> plan = rule.PlanStep({t, t}, &search);
     ASSERT_TRUE(plan.ok()) << plan.status();
     EXPECT_EQ(search.traces(), 8);
     EXPECT_TRUE(plan->policy.empty());
@@ -94,9 +95,9 @@ TEST(FixedBudget, RunsTheSameTracesEveryStep) {
     EXPECT_EQ(plan->policy_weight, 1.0f);
     ASSERT_TRUE(mcts.Advance(0).ok());
   }
-  EXPECT_TRUE(budget.State().empty());
-  EXPECT_TRUE(budget.Restore({}).ok());
-  EXPECT_FALSE(budget.Restore({1.0}).ok());
+  EXPECT_TRUE(rule.State().empty());
+  EXPECT_TRUE(rule.Restore({}).ok());
+  EXPECT_FALSE(rule.Restore({1.0}).ok());
 }
 
 }  // namespace

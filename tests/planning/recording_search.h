@@ -12,7 +12,7 @@
 
 #include "mcts/mcts.h"
 #include "planning/mcts_root_search.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 
 namespace ponder {
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 
 namespace ponder {
 

@@ -9,10 +9,10 @@
 
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
-#include "common/experiment_settings.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {

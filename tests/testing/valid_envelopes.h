@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -4,10 +4,10 @@
 #include <limits>
 #include <string>
 
-#include "common/experiment_config.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "net/network.h"
+#include "settings/experiment_config.h"
 #include "transport/convert.h"
 
 namespace ponder {

@@ -23,43 +23,42 @@
 //   v_mix = (v + N / sum_{b: N(b)>0} pi(b) * sum_{a: N(a)>0} pi(a) q(a))
 //           / (1 + N),  N = sum_b N(b), v the network's root value.
 //
-//   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<GumbelBudget> gumbel,
-//                           GumbelBudget::Create(GumbelOptions(), 16));
-//   gumbel->StartEpisode(seed);
-//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, gumbel->PlanStep(context, &search));
+//   GumbelRule gumbel(GumbelOptions(), /*n_bar=*/16);
+//   gumbel.StartEpisode(seed);
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, gumbel.PlanStep(context, &search));
 //   // plan.action and plan.policy are set
 //
-// The noise comes only from the seed of StartEpisode; no state is carried
-// across episodes (State() is empty).
-#ifndef PONDER_PLANNING_GUMBEL_ROOT_H_
-#define PONDER_PLANNING_GUMBEL_ROOT_H_
+// Options: --gumbel_considered_actions (>= 1), --gumbel_c_visit (>= 0) and
+// --gumbel_c_scale (> 0). The noise comes only from the seed of StartEpisode;
+// no state is carried across episodes (State() is empty).
+#ifndef PONDER_PLANNING_GUMBEL_RULE_H_
+#define PONDER_PLANNING_GUMBEL_RULE_H_
 
 #include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
 
-#include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "planning/planning_budget.h"
 #include "planning/planning_options.h"
+#include "planning/planning_rule.h"
+#include "planning/rule_registration.h"
 
 namespace ponder {
 
-class GumbelBudget final : public PlanningBudget {
+class GumbelRule final : public PlanningRule {
  public:
-  // Invalid options or n_bar < 1 are InvalidArgument naming the setting.
-  static absl::StatusOr<std::unique_ptr<GumbelBudget>> Create(
-      const GumbelOptions& options, int n_bar);
+  static const RuleRegistration& Registration();
+
+  // `options` in their registered ranges, n_bar >= 1.
+  GumbelRule(const GumbelOptions& options, int n_bar)
+      : options_(options), n_bar_(n_bar) {}
 
   void StartEpisode(uint64_t seed) override { rng_.seed(seed); }
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
 
  private:
-  GumbelBudget(const GumbelOptions& options, int n_bar)
-      : options_(options), n_bar_(n_bar) {}
-
   // g + l + sigma(q_hat) for every action, from the root as it is now.
   void Score(const RootSearch& search);
 
@@ -78,4 +77,4 @@ class GumbelBudget final : public PlanningBudget {
 
 }  // namespace ponder
 
-#endif  // PONDER_PLANNING_GUMBEL_ROOT_H_
+#endif  // PONDER_PLANNING_GUMBEL_RULE_H_

@@ -1,4 +1,4 @@
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Every setting of one experiment, as plain values.
 //
-// Shared by `ponder run`, `ponder sweep`, the learner and the actors. Each
-// field is one row of the table in common/experiment_settings.h, which gives
+// Shared by `ponder run`, `ponder sweep`, the learner and the actors; above
+// the modules whose settings it gathers (envs/, planning/). Each
+// field is one row of the table in settings/experiment_settings.h, which gives
 // its flag, its text (ToFlagArgs() hands a configuration to a child process)
 // and its value in config.json. Validate() checks ranges and names the flag
 // at fault. AgreedSettings() lists, in table order, what an actor and its
@@ -13,8 +14,8 @@
 //   config.n_mcts = 8;
 //   PONDER_RETURN_IF_ERROR(config.Validate());
 //   uint64_t hash = config.SettingsHash();
-#ifndef PONDER_COMMON_EXPERIMENT_CONFIG_H_
-#define PONDER_COMMON_EXPERIMENT_CONFIG_H_
+#ifndef PONDER_SETTINGS_EXPERIMENT_CONFIG_H_
+#define PONDER_SETTINGS_EXPERIMENT_CONFIG_H_
 
 #include <cstdint>
 #include <optional>
@@ -62,7 +63,7 @@ struct ExperimentConfig {
   // --n_mcts: traces per real step, >= 1; the target mean of an adaptive
   // planning rule.
   int n_mcts = 8;
-  PlanningOptions planning;      // --planning and its rules' settings
+  PlanningOptions planning;      // --planning and its rules' options
   double budget_seconds = 60.0;  // --budget, > 0
   BudgetKind budget_kind = BudgetKind::kWall;  // --budget_kind
   // --cost_profile: a built-in profile's name or a profile file, for
@@ -141,4 +142,4 @@ std::optional<SettingDifference> FirstDifference(
 
 }  // namespace ponder
 
-#endif  // PONDER_COMMON_EXPERIMENT_CONFIG_H_
+#endif  // PONDER_SETTINGS_EXPERIMENT_CONFIG_H_

@@ -1,6 +1,6 @@
 // Playout-cap randomisation on a real search: its trace counts, weights,
 // the realised mean and its determinism.
-#include "planning/playout_cap.h"
+#include "planning/pcr_rule.h"
 
 #include <cmath>
 #include <memory>
@@ -10,6 +10,7 @@
 #include "gtest/gtest.h"
 #include "mcts/mcts.h"
 #include "net/evaluator.h"
+#include "planning/planning_rules.h"
 #include "tests/planning/recording_search.h"
 #include "tests/testing/toy_mdp.h"
 
@@ -18,11 +19,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::unique_ptr<PlayoutCapBudget> Make(const PcrOptions& options, int n_bar) {
-  absl::StatusOr<std::unique_ptr<PlayoutCapBudget>> budget =
-      PlayoutCapBudget::Create(options, n_bar);
-  EXPECT_TRUE(budget.ok()) << budget.status();
-  return budget.ok() ? *std::move(budget) : nullptr;
+std::unique_ptr<PcrRule> Make(const PcrOptions& options, int n_bar) {
+  return std::make_unique<PcrRule>(options, n_bar);
 }
 
 struct Step {
@@ -32,18 +30,17 @@ struct Step {
 
 // `steps` real steps, each a fresh search of its own (as at an episode's
 // first step), under one episode seed.
-std::vector<Step> Play(PlayoutCapBudget& budget, uint64_t seed, int steps) {
+std::vector<Step> Play(PcrRule& rule, uint64_t seed, int steps) {
   ToyMdp model = EndlessMdp(2);
   UniformEvaluator evaluator(1, 2);
   Mcts mcts(MctsOptions(), &model, &evaluator, /*seed=*/1);
-  budget.StartEpisode(seed);
+  rule.StartEpisode(seed);
   std::vector<Step> out;
   for (int t = 0; t < steps; ++t) {
     model.Reset(0);
     EXPECT_TRUE(mcts.StartEpisode(model.Save()).ok());
     RecordingSearch search(&mcts);
-    absl::StatusOr<StepPlan> plan =
-        budget.PlanStep({.episode_step = t}, &search);
+    absl::StatusOr<StepPlan> plan = rule.PlanStep({.episode_step = t}, &search);
     EXPECT_TRUE(plan.ok()) << plan.status();
     EXPECT_EQ(mcts.root_visits(), search.traces());
     out.push_back({search.traces(), plan.value_or(StepPlan())});
@@ -54,16 +51,16 @@ std::vector<Step> Play(PlayoutCapBudget& budget, uint64_t seed, int steps) {
 TEST(PlayoutCap, TraceCountsFollowFromTheProbabilityAndTheRatio) {
   // KataGo's p = 0.25 and 100/600: n_full = 8 / (0.25 + 0.75 / 6) = 21.3,
   // n_cheap = round(3.56) = 4, and n_full = (8 - 0.75 * 4) / 0.25 = 20.
-  std::unique_ptr<PlayoutCapBudget> katago = Make(PcrOptions(), 8);
+  std::unique_ptr<PcrRule> katago = Make(PcrOptions(), 8);
   EXPECT_EQ(katago->cheap_traces(), 4);
   EXPECT_DOUBLE_EQ(katago->full_traces(), 20.0);
   // round(0.25 * 10 / 0.55) = 5; (10 - 0.6 * 5) / 0.4 = 17.5.
-  std::unique_ptr<PlayoutCapBudget> odd =
+  std::unique_ptr<PcrRule> odd =
       Make({.full_probability = 0.4, .cheap_ratio = 0.25}, 10);
   EXPECT_EQ(odd->cheap_traces(), 5);
   EXPECT_DOUBLE_EQ(odd->full_traces(), 17.5);
   // A cheap search runs at least one trace.
-  std::unique_ptr<PlayoutCapBudget> one = Make(PcrOptions(), 1);
+  std::unique_ptr<PcrRule> one = Make(PcrOptions(), 1);
   EXPECT_EQ(one->cheap_traces(), 1);
   EXPECT_DOUBLE_EQ(one->full_traces(), 1.0);
 }
@@ -72,12 +69,12 @@ TEST(PlayoutCap, TraceCountsFollowFromTheProbabilityAndTheRatio) {
 // both; the full share is p and the mean traces per step n_bar, the
 // fractional n_full rounded both ways.
 TEST(PlayoutCap, RealisedMeanConvergesToTheTargetWithTheWeights) {
-  std::unique_ptr<PlayoutCapBudget> budget = Make({.full_probability = 0.4,
-                                                   .cheap_ratio = 0.25,
-                                                   .cheap_value_weight = 0.5f},
-                                                  10);
+  std::unique_ptr<PcrRule> rule = Make({.full_probability = 0.4,
+                                        .cheap_ratio = 0.25,
+                                        .cheap_value_weight = 0.5f},
+                                       10);
   constexpr int kSteps = 4000;
-  const std::vector<Step> steps = Play(*budget, /*seed=*/7, kSteps);
+  const std::vector<Step> steps = Play(*rule, /*seed=*/7, kSteps);
   int full = 0, rounded_down = 0, rounded_up = 0;
   double traces = 0.0;
   for (const Step& step : steps) {
@@ -103,9 +100,8 @@ TEST(PlayoutCap, RealisedMeanConvergesToTheTargetWithTheWeights) {
 }
 
 TEST(PlayoutCap, OnlyFullSearchesAtProbabilityOneIsTheFixedBudget) {
-  std::unique_ptr<PlayoutCapBudget> budget =
-      Make({.full_probability = 1.0}, 12);
-  for (const Step& step : Play(*budget, 3, 50)) {
+  std::unique_ptr<PcrRule> rule = Make({.full_probability = 1.0}, 12);
+  for (const Step& step : Play(*rule, 3, 50)) {
     EXPECT_EQ(step.traces, 12);
     EXPECT_EQ(step.plan.policy_weight, 1.0f);
     EXPECT_EQ(step.plan.value_weight, 1.0f);
@@ -113,10 +109,10 @@ TEST(PlayoutCap, OnlyFullSearchesAtProbabilityOneIsTheFixedBudget) {
 }
 
 TEST(PlayoutCap, TheEpisodeSeedDecidesEveryDraw) {
-  std::unique_ptr<PlayoutCapBudget> budget = Make(PcrOptions(), 9);
+  std::unique_ptr<PcrRule> rule = Make(PcrOptions(), 9);
   auto trace_counts = [&](uint64_t seed) {
     std::vector<int> counts;
-    for (const Step& step : Play(*budget, seed, 64))
+    for (const Step& step : Play(*rule, seed, 64))
       counts.push_back(step.traces);
     return counts;
   };
@@ -132,21 +128,25 @@ TEST(PlayoutCap, BadSettingsAreRefusedByName) {
     const char* message;
   };
   const Case cases[] = {
-      {{.full_probability = 0.0}, 8, "full-search probability"},
-      {{.full_probability = 1.5}, 8, "full-search probability"},
-      {{.full_probability = NAN}, 8, "full-search probability"},
-      {{.cheap_ratio = 0.0}, 8, "cheap/full trace ratio"},
-      {{.cheap_ratio = 1.25}, 8, "cheap/full trace ratio"},
-      {{.cheap_value_weight = -0.5f}, 8, "value weight"},
-      {{.cheap_value_weight = NAN}, 8, "value weight"},
-      {PcrOptions(), 0, "mean traces"},
+      {{.full_probability = 0.0},
+       8,
+       "--pcr_full_probability must be in (0, 1]"},
+      {{.full_probability = 1.5}, 8, "--pcr_full_probability"},
+      {{.full_probability = NAN}, 8, "--pcr_full_probability"},
+      {{.cheap_ratio = 0.0}, 8, "--pcr_cheap_ratio must be in (0, 1]"},
+      {{.cheap_ratio = 1.25}, 8, "--pcr_cheap_ratio"},
+      {{.cheap_value_weight = -0.5f},
+       8,
+       "--pcr_cheap_value_weight must be in [0, 1]"},
+      {{.cheap_value_weight = NAN}, 8, "--pcr_cheap_value_weight"},
+      {PcrOptions(), 0, "--n_mcts must be >= 1"},
   };
   for (const Case& c : cases) {
-    absl::StatusOr<std::unique_ptr<PlayoutCapBudget>> budget =
-        PlayoutCapBudget::Create(c.options, c.n_bar);
-    EXPECT_EQ(budget.status().code(), absl::StatusCode::kInvalidArgument)
+    absl::StatusOr<std::unique_ptr<PlanningRule>> rule =
+        MakePlanningRule({.rule = "pcr", .pcr = c.options}, c.n_bar, 2);
+    EXPECT_EQ(rule.status().code(), absl::StatusCode::kInvalidArgument)
         << c.message;
-    EXPECT_THAT(budget.status().message(), HasSubstr(c.message));
+    EXPECT_THAT(rule.status().message(), HasSubstr(c.message));
   }
 }
 

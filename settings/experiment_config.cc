@@ -1,4 +1,4 @@
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 
 #include <map>
 #include <string>
@@ -6,8 +6,9 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/checksum.h"
-#include "common/experiment_settings.h"
 #include "common/status_macros.h"
+#include "planning/planning_rules.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 
@@ -83,7 +84,7 @@ absl::Status ExperimentConfig::Validate() const {
     return absl::InvalidArgumentError(
         "--cost_profile must name a profile or file for a modeled budget");
   }
-  PONDER_RETURN_IF_ERROR(planning.Validate());
+  PONDER_RETURN_IF_ERROR(CheckRulesTogether(planning));
   if (replay_capacity < batch_size) {
     return absl::InvalidArgumentError(
         absl::StrCat("--replay_capacity (", replay_capacity,

@@ -1,12 +1,12 @@
-#include "planning/gumbel_root.h"
+#include "planning/gumbel_rule.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numeric>
 
-#include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "planning/random_draws.h"
 
@@ -26,17 +26,30 @@ int Phases(int k) {
 
 }  // namespace
 
-absl::StatusOr<std::unique_ptr<GumbelBudget>> GumbelBudget::Create(
-    const GumbelOptions& options, int n_bar) {
-  PONDER_RETURN_IF_ERROR(options.Validate());
-  if (n_bar < 1) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("gumbel: the traces per step must be >= 1, got ", n_bar));
-  }
-  return std::unique_ptr<GumbelBudget>(new GumbelBudget(options, n_bar));
+const RuleRegistration& GumbelRule::Registration() {
+  static const auto* const registration = new RuleRegistration{
+      .name = "gumbel",
+      .options =
+          {{"gumbel_considered_actions",
+            "--planning=gumbel: root actions sampled for sequential halving "
+            "(at most the task's actions and --n_mcts).",
+            Field(&PlanningOptions::gumbel, &GumbelOptions::considered_actions,
+                  AtLeast(1))},
+           {"gumbel_c_visit",
+            "--planning=gumbel: c_visit of sigma(q) = (c_visit + max N) "
+            "c_scale q.",
+            Field(&PlanningOptions::gumbel, &GumbelOptions::c_visit,
+                  FiniteAtLeast(0))},
+           {"gumbel_c_scale", "--planning=gumbel: c_scale of sigma(q).",
+            Field(&PlanningOptions::gumbel, &GumbelOptions::c_scale,
+                  FinitePositive())}},
+      .make = [](const PlanningOptions& options, int n_bar) {
+        return std::make_unique<GumbelRule>(options.gumbel, n_bar);
+      }};
+  return *registration;
 }
 
-void GumbelBudget::Score(const RootSearch& search) {
+void GumbelRule::Score(const RootSearch& search) {
   const std::vector<ActionStats> stats = search.RootStats();
   const int actions = static_cast<int>(stats.size());
   double visits = 0.0, max_visits = 0.0;
@@ -69,8 +82,8 @@ void GumbelBudget::Score(const RootSearch& search) {
   }
 }
 
-absl::StatusOr<StepPlan> GumbelBudget::PlanStep(const BudgetContext& context,
-                                                RootSearch* search) {
+absl::StatusOr<StepPlan> GumbelRule::PlanStep(const StepContext& context,
+                                              RootSearch* search) {
   const int actions = search->num_actions();
   const std::vector<ActionStats> stats = search->RootStats();
   logits_.resize(actions);

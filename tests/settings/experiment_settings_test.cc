@@ -1,4 +1,4 @@
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 
 #include <cstdint>
 #include <string>
@@ -26,7 +26,7 @@ ExperimentConfig EveryFieldChanged() {
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
   config.planning = {
-      .rule = PlanningRule::kKl,
+      .rule = "kl",
       .paper_base = 8,
       .paper_min = 4,
       .paper_max = 40,
@@ -164,6 +164,9 @@ TEST(ExperimentSettingsTest, BadTextsNameTheFlagAndWhatItTakes) {
       {{{"time_limit", "long"}}, "--time_limit must be an integer"},
       {{{"argmax_actions", "maybe"}}, "--argmax_actions must be true or false"},
       {{{"warp", "9"}}, "--warp is not an experiment setting"},
+      {{{"planning", "adaptive"}},
+       "--planning must be fixed, paper, visit_cap, kl, pcr or gumbel (got "
+       "'adaptive')"},
   };
   for (const auto& [texts, expected] : cases) {
     ExperimentConfig config;
@@ -174,6 +177,19 @@ TEST(ExperimentSettingsTest, BadTextsNameTheFlagAndWhatItTakes) {
   ExperimentConfig config;
   EXPECT_THAT(ApplyFlagArgs({"budget=1s"}, &config).message(),
               HasSubstr("--name=value"));
+}
+
+TEST(ExperimentSettingsTest, HelpListsTheRegisteredEnvironmentsAndRules) {
+  EXPECT_EQ(FindExperimentSetting("env")->help,
+            "Environment: cartpole, mountaincar or racecar.");
+  EXPECT_EQ(FindExperimentSetting("planning")->help,
+            "How many traces each real step gets: fixed (--n_mcts every "
+            "step), paper (the original's variance rule), visit_cap (--n_mcts "
+            "minus the visits the tree kept), kl (stop when the root's visits "
+            "settle, paced to a mean of --n_mcts), pcr or gumbel "
+            "(docs/planning.md).");
+  EXPECT_THAT(FindExperimentSetting("kl_bank")->help,
+              HasSubstr("--planning=kl: saved traces"));
 }
 
 TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {

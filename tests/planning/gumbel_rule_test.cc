@@ -1,7 +1,7 @@
 // The Gumbel root rule on real searches of small known trees: the trace
 // allocation of sequential halving, the completed-Q target and its
 // determinism.
-#include "planning/gumbel_root.h"
+#include "planning/gumbel_rule.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include "gtest/gtest.h"
 #include "mcts/mcts.h"
 #include "net/evaluator.h"
+#include "planning/planning_rules.h"
 #include "tests/planning/recording_search.h"
 #include "tests/testing/toy_mdp.h"
 
@@ -54,11 +55,8 @@ ToyMdp OneStep(const std::vector<double>& rewards) {
   return ToyMdp({row});
 }
 
-std::unique_ptr<GumbelBudget> Make(const GumbelOptions& options, int n_bar) {
-  absl::StatusOr<std::unique_ptr<GumbelBudget>> budget =
-      GumbelBudget::Create(options, n_bar);
-  EXPECT_TRUE(budget.ok()) << budget.status();
-  return budget.ok() ? *std::move(budget) : nullptr;
+std::unique_ptr<GumbelRule> Make(const GumbelOptions& options, int n_bar) {
+  return std::make_unique<GumbelRule>(options, n_bar);
 }
 
 struct Outcome {
@@ -73,10 +71,10 @@ Outcome PlanFirstStep(ToyMdp model, Evaluator& evaluator,
   Mcts mcts(MctsOptions(), &model, &evaluator, /*seed=*/1);
   model.Reset(0);
   EXPECT_TRUE(mcts.StartEpisode(model.Save()).ok());
-  std::unique_ptr<GumbelBudget> budget = Make(options, n_bar);
-  budget->StartEpisode(seed);
+  std::unique_ptr<GumbelRule> rule = Make(options, n_bar);
+  rule->StartEpisode(seed);
   RecordingSearch search(&mcts);
-  absl::StatusOr<StepPlan> plan = budget->PlanStep({}, &search);
+  absl::StatusOr<StepPlan> plan = rule->PlanStep({}, &search);
   EXPECT_TRUE(plan.ok()) << plan.status();
   EXPECT_EQ(search.traces(), n_bar);
   Outcome outcome{plan.value_or(StepPlan()), search.calls(), {}};
@@ -206,19 +204,21 @@ TEST(GumbelRoot, BadSettingsAreRefusedByName) {
     const char* message;
   };
   const Case cases[] = {
-      {{.considered_actions = 0}, 8, "considered actions"},
-      {{.c_visit = -1.0}, 8, "c_visit"},
-      {{.c_visit = INFINITY}, 8, "c_visit"},
-      {{.c_scale = 0.0}, 8, "c_scale"},
-      {{.c_scale = NAN}, 8, "c_scale"},
-      {GumbelOptions(), 0, "traces per step"},
+      {{.considered_actions = 0},
+       8,
+       "--gumbel_considered_actions must be >= 1"},
+      {{.c_visit = -1.0}, 8, "--gumbel_c_visit must be finite and >= 0"},
+      {{.c_visit = INFINITY}, 8, "--gumbel_c_visit"},
+      {{.c_scale = 0.0}, 8, "--gumbel_c_scale must be finite and > 0"},
+      {{.c_scale = NAN}, 8, "--gumbel_c_scale"},
+      {GumbelOptions(), 0, "--n_mcts must be >= 1"},
   };
   for (const Case& c : cases) {
-    absl::StatusOr<std::unique_ptr<GumbelBudget>> budget =
-        GumbelBudget::Create(c.options, c.n_bar);
-    EXPECT_EQ(budget.status().code(), absl::StatusCode::kInvalidArgument)
+    absl::StatusOr<std::unique_ptr<PlanningRule>> rule =
+        MakePlanningRule({.rule = "gumbel", .gumbel = c.options}, c.n_bar, 2);
+    EXPECT_EQ(rule.status().code(), absl::StatusCode::kInvalidArgument)
         << c.message;
-    EXPECT_THAT(budget.status().message(), HasSubstr(c.message));
+    EXPECT_THAT(rule.status().message(), HasSubstr(c.message));
   }
 }
 

@@ -10,35 +10,37 @@
 // so the mean traces per step is n_bar exactly in expectation whatever the
 // rounding of n_cheap.
 //
-//   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<PlayoutCapBudget> pcr,
-//                           PlayoutCapBudget::Create(PcrOptions(), 16));
-//   pcr->StartEpisode(seed);
-//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, pcr->PlanStep(context, &search));
+//   PcrRule pcr(PcrOptions(), /*n_bar=*/16);
+//   pcr.StartEpisode(seed);
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, pcr.PlanStep(context, &search));
 //
-// The draws come only from the seed of StartEpisode, so the rule keeps no
-// state across episodes (State() is empty).
-#ifndef PONDER_PLANNING_PLAYOUT_CAP_H_
-#define PONDER_PLANNING_PLAYOUT_CAP_H_
+// Options: --pcr_full_probability (p, in (0, 1]), --pcr_cheap_ratio (in
+// (0, 1]) and --pcr_cheap_value_weight (in [0, 1]). The draws come only from
+// the seed of StartEpisode, so the rule keeps no state across episodes
+// (State() is empty).
+#ifndef PONDER_PLANNING_PCR_RULE_H_
+#define PONDER_PLANNING_PCR_RULE_H_
 
 #include <cstdint>
 #include <memory>
 #include <random>
 
-#include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "planning/planning_budget.h"
 #include "planning/planning_options.h"
+#include "planning/planning_rule.h"
+#include "planning/rule_registration.h"
 
 namespace ponder {
 
-class PlayoutCapBudget final : public PlanningBudget {
+class PcrRule final : public PlanningRule {
  public:
-  // Invalid options or n_bar < 1 are InvalidArgument naming the setting.
-  static absl::StatusOr<std::unique_ptr<PlayoutCapBudget>> Create(
-      const PcrOptions& options, int n_bar);
+  static const RuleRegistration& Registration();
+
+  // `options` in their registered ranges, n_bar >= 1.
+  PcrRule(const PcrOptions& options, int n_bar);
 
   void StartEpisode(uint64_t seed) override { rng_.seed(seed); }
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
 
   int cheap_traces() const { return n_cheap_; }
@@ -46,8 +48,6 @@ class PlayoutCapBudget final : public PlanningBudget {
   double full_traces() const { return n_full_; }
 
  private:
-  PlayoutCapBudget(const PcrOptions& options, int n_bar);
-
   PcrOptions options_;
   int n_cheap_;
   double n_full_;
@@ -56,4 +56,4 @@ class PlayoutCapBudget final : public PlanningBudget {
 
 }  // namespace ponder
 
-#endif  // PONDER_PLANNING_PLAYOUT_CAP_H_
+#endif  // PONDER_PLANNING_PCR_RULE_H_

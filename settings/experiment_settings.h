@@ -1,4 +1,4 @@
-// The one table of ExperimentConfig's settings (common/experiment_config.h).
+// The one table of ExperimentConfig's settings (settings/experiment_config.h).
 //
 // Each row is one flag: its name, help and default; its text, what
 // "--name=TEXT" holds (the syntax of the flag's type, absl/flags/
@@ -9,7 +9,10 @@
 // What names, prints, reads or checks a setting goes through the table, so a
 // new setting is a field of ExperimentConfig, a row of ExperimentSettings()
 // and, because absl defines flags at compile time, a line in
-// cli/experiment_flags.cc giving its flag's type.
+// cli/experiment_flags.cc giving its flag's type. The rows of --planning and
+// of the rules' options come from the rules' registrations
+// (planning/planning_rules.h); --env's help lists the registry's
+// environments (envs/registry.h).
 //
 //   std::vector<std::string> args = ToFlagArgs(config);  // a child's flags
 //   ExperimentConfig back;
@@ -23,8 +26,8 @@
 // --c_end or --c_decay_steps keeps the value already in the configuration:
 // those flags default to the paper's schedule for the environment, which
 // experiment/paper_defaults.h fills in.
-#ifndef PONDER_COMMON_EXPERIMENT_SETTINGS_H_
-#define PONDER_COMMON_EXPERIMENT_SETTINGS_H_
+#ifndef PONDER_SETTINGS_EXPERIMENT_SETTINGS_H_
+#define PONDER_SETTINGS_EXPERIMENT_SETTINGS_H_
 
 #include <functional>
 #include <map>
@@ -34,8 +37,8 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
-#include "common/experiment_config.h"
 #include "common/json.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -92,4 +95,4 @@ absl::StatusOr<ExperimentConfig> SettingsFromJson(const Json& settings);
 
 }  // namespace ponder
 
-#endif  // PONDER_COMMON_EXPERIMENT_SETTINGS_H_
+#endif  // PONDER_SETTINGS_EXPERIMENT_SETTINGS_H_

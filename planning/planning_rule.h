@@ -1,6 +1,6 @@
 // How much to search before each real step, and what the step then trains.
 //
-// Before every real step the episode player hands its PlanningBudget the
+// Before every real step the episode player hands its PlanningRule the
 // step's search as a RootSearch. A rule runs traces in as many chunks as it
 // likes, reading the root between them (visit counts, the returns its traces
 // backed up, the visits reused from the previous step), and returns a
@@ -8,16 +8,18 @@
 // that changes the search's own targets (Gumbel), the policy target and the
 // action. The player counts the traces run; a rule must run at least one.
 //
-//   FixedBudget budget(/*n_mcts=*/8);
-//   budget.StartEpisode(episode_seed);
-//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, budget.PlanStep(context, &search));
+//   FixedRule rule(/*n_mcts=*/8);  // planning/fixed_rule.h
+//   rule.StartEpisode(episode_seed);
+//   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
 //   if (search.stopped()) ...  // the run is ending: the step is abandoned
 //
 // Rules keep state across steps and episodes (a running average, a pace);
 // State() and Restore() carry it through a resume point, so a resumed run
 // continues exactly. Randomness comes only from the seed of StartEpisode.
-#ifndef PONDER_PLANNING_PLANNING_BUDGET_H_
-#define PONDER_PLANNING_PLANNING_BUDGET_H_
+// Each rule registers its name, options and factory once
+// (planning/rule_registration.h); the settings name it (planning_rules.h).
+#ifndef PONDER_PLANNING_PLANNING_RULE_H_
+#define PONDER_PLANNING_PLANNING_RULE_H_
 
 #include <cstdint>
 #include <vector>
@@ -29,7 +31,7 @@
 
 namespace ponder {
 
-struct BudgetContext {
+struct StepContext {
   int64_t total_real_steps =
       0;                 // real steps taken before this one, all episodes
   int episode_step = 0;  // index of this step within its episode
@@ -74,15 +76,15 @@ struct StepPlan {
   int action = -1;
 };
 
-class PlanningBudget {
+class PlanningRule {
  public:
-  virtual ~PlanningBudget() = default;
+  virtual ~PlanningRule() = default;
 
   // Restarts the rule's randomness for an episode; the player passes a seed
   // drawn from (run seed, actor, episode).
   virtual void StartEpisode(uint64_t seed) {}
   // Runs the step's traces through `search` and says what the step trains.
-  virtual absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
+  virtual absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                             RootSearch* search) = 0;
 
   // What the rule carries from one episode to the next, and its restore:
@@ -95,21 +97,6 @@ class PlanningBudget {
   }
 };
 
-// The paper's budget: the same `n_mcts` traces at every step.
-class FixedBudget final : public PlanningBudget {
- public:
-  explicit FixedBudget(int n_mcts) : n_mcts_(n_mcts) {}
-  absl::StatusOr<StepPlan> PlanStep(const BudgetContext& context,
-                                    RootSearch* search) override {
-    absl::StatusOr<int> ran = search->Run(n_mcts_);
-    if (!ran.ok()) return ran.status();
-    return StepPlan();
-  }
-
- private:
-  int n_mcts_;
-};
-
 }  // namespace ponder
 
-#endif  // PONDER_PLANNING_PLANNING_BUDGET_H_
+#endif  // PONDER_PLANNING_PLANNING_RULE_H_

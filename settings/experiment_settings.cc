@@ -1,17 +1,23 @@
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 
 #include <cmath>
 #include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <variant>
+#include <vector>
 
 #include "absl/flags/marshalling.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/time/time.h"
+#include "common/requirement.h"
 #include "common/shortest_decimal.h"
 #include "common/status_macros.h"
+#include "envs/registry.h"
+#include "planning/planning_rules.h"
 
 namespace ponder {
 namespace {
@@ -40,9 +46,6 @@ absl::string_view Syntax(const std::optional<Schedule>*) {
   return "sync, async or auto";
 }
 absl::string_view Syntax(const ValueTarget*) { return "search or return"; }
-absl::string_view Syntax(const PlanningRule*) {
-  return "fixed, paper, visit_cap, kl, pcr or gumbel";
-}
 template <typename T>
 absl::string_view Syntax(const std::optional<T>*) {
   return Syntax(static_cast<const T*>(nullptr));
@@ -126,24 +129,22 @@ Accessor<T> Member(T Config::*member) {
           }};
 }
 
-// A setting of the planning rule (ExperimentConfig::planning).
-template <typename T>
-Accessor<T> Planning(T PlanningOptions::*member) {
-  return {[member](const Config& config) { return config.planning.*member; },
-          [member](T value, Config* config) {
-            config->planning.*member = std::move(value);
+// The planning rule's name (ExperimentConfig::planning).
+Accessor<std::string> PlanningRuleName() {
+  return {[](const Config& config) { return config.planning.rule; },
+          [](std::string name, Config* config) {
+            config->planning.rule = std::move(name);
           }};
 }
 
-// A setting of one rule's options within the planning rule's.
-template <typename Part, typename T>
-Accessor<T> Planning(Part PlanningOptions::*part, T Part::*member) {
-  return {[part, member](const Config& config) {
-            return config.planning.*part.*member;
-          },
-          [part, member](T value, Config* config) {
-            config->planning.*part.*member = std::move(value);
-          }};
+// A rule's option, as its registration places it in PlanningOptions.
+template <typename T>
+Accessor<T> PlanningOption(const OptionField<T>& field) {
+  return {
+      [get = field.get](const Config& config) { return get(config.planning); },
+      [set = field.set](T value, Config* config) {
+        set(value, &config->planning);
+      }};
 }
 
 // Seconds held as a double, given as a duration.
@@ -205,45 +206,6 @@ Accessor<std::optional<T>> EnvOption(std::string key) {
           }};
 }
 
-// What a setting's value must be, for "--name must be TEXT".
-template <typename T>
-struct Requirement {
-  std::string text;
-  std::function<bool(const T&)> met;
-};
-
-template <typename T>
-Requirement<T> AtLeast(T min) {
-  return {absl::StrCat(">= ", min),
-          [min](const T& value) { return value >= min; }};
-}
-
-template <typename T>
-Requirement<T> InRange(T min, T max) {
-  return {absl::StrCat("in [", min, ", ", max, "]"),
-          [min, max](const T& value) { return value >= min && value <= max; }};
-}
-
-Requirement<double> FiniteAtLeast(double min) {
-  return {absl::StrCat("finite and >= ", min), [min](const double& value) {
-            return std::isfinite(value) && value >= min;
-          }};
-}
-
-// A probability or weight: in [0, 1], or (0, 1] if zero is excluded.
-Requirement<double> UnitInterval(bool zero_allowed) {
-  return {zero_allowed ? "in [0, 1]" : "in (0, 1]",
-          [zero_allowed](const double& value) {
-            return (zero_allowed ? value >= 0.0 : value > 0.0) && value <= 1.0;
-          }};
-}
-
-Requirement<double> FinitePositive() {
-  return {"finite and > 0", [](const double& value) {
-            return std::isfinite(value) && value > 0.0;
-          }};
-}
-
 enum Agreement { kLocal, kAgreed };
 
 template <typename T>
@@ -295,15 +257,71 @@ ExperimentSetting Row(
   return setting;
 }
 
+// "a, b or c".
+std::string Alternatives(const std::vector<std::string>& names) {
+  if (names.size() < 2) return absl::StrJoin(names, "");
+  return absl::StrCat(absl::StrJoin(names.begin(), names.end() - 1, ", "),
+                      " or ", names.back());
+}
+
+// --planning: a registered rule's name, refused when parsed (as other flags'
+// syntax is), with the rules' summaries as its help.
+ExperimentSetting PlanningRow() {
+  std::vector<std::string> described;
+  for (const RuleRegistration* rule : PlanningRules()) {
+    described.push_back(
+        rule->summary.empty()
+            ? rule->name
+            : absl::StrCat(rule->name, " (", rule->summary, ")"));
+  }
+  ExperimentSetting row =
+      Row("planning", kAgreed, PlanningRuleName(), std::nullopt,
+          absl::StrCat("How many traces each real step gets: ",
+                       Alternatives(described), " (docs/planning.md)."));
+  auto named = [names = Alternatives(PlanningRuleNames())](
+                   absl::string_view what, const std::string& name,
+                   Config* config) -> absl::Status {
+    if (FindPlanningRule(name) == nullptr) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(what, " must be ", names, " (got '", name, "')"));
+    }
+    config->planning.rule = name;
+    return absl::OkStatus();
+  };
+  row.parse = [named](absl::string_view text, Config* config) {
+    return named("--planning", std::string(text), config);
+  };
+  row.from_json = [named, what = absl::StrCat("key '", row.json_key, "'")](
+                      const Json& json, Config* config) -> absl::Status {
+    PONDER_ASSIGN_OR_RETURN(std::string name, JsonAs<std::string>(json, what));
+    return named(what, name, config);
+  };
+  return row;
+}
+
+// A planning rule's option, checked as its registration says.
+ExperimentSetting RuleOptionRow(const RuleOption& option) {
+  ExperimentSetting row = std::visit(
+      [&option](const auto& field) {
+        return Row(option.name, kAgreed, PlanningOption(field), std::nullopt,
+                   option.help);
+      },
+      option.field);
+  row.check = [&option](const Config& config) {
+    return CheckOption(option, config.planning);
+  };
+  return row;
+}
+
 std::vector<ExperimentSetting> MakeTable() {
   ExperimentSetting env =
       Row("env", kAgreed, EnvName(),
           Requirement<std::string>{
               "an environment name",
               [](const std::string& name) { return !name.empty(); }},
-          "Environment: cartpole, mountaincar or racecar.");
+          absl::StrCat("Environment: ", Alternatives(EnvironmentNames()), "."));
   env.agreed_text = [](const Config& config) { return config.env.Canonical(); };
-  return {
+  std::vector<ExperimentSetting> rows = {
       std::move(env),
       Row("time_limit", kLocal, EnvOption<int>("time_limit"), std::nullopt,
           "Episode step limit (default: the environment's; cartpole 200 = "
@@ -320,149 +338,109 @@ std::vector<ExperimentSetting> MakeTable() {
       Row("n_mcts", kAgreed, Member(&Config::n_mcts), AtLeast(1),
           "Search traces per real step (`ponder sweep` takes a "
           "comma-separated list)."),
-      Row("planning", kAgreed, Planning(&PlanningOptions::rule), std::nullopt,
-          "How many traces each real step gets: fixed (--n_mcts every "
-          "step), paper (the original's variance rule), visit_cap (--n_mcts "
-          "minus the visits the tree kept), kl (stop when the root's visits "
-          "settle, paced to a mean of --n_mcts), pcr or gumbel "
-          "(docs/planning.md)."),
-      Row("paper_base", kAgreed, Planning(&PlanningOptions::paper_base),
-          AtLeast(1),
-          "--planning=paper: traces every step runs before the rule looks at "
-          "their returns' variance."),
-      Row("paper_min", kAgreed, Planning(&PlanningOptions::paper_min),
-          AtLeast(1),
-          "--planning=paper: N_min; more traces are run only if the rule asks "
-          "for more than this."),
-      Row("paper_max", kAgreed, Planning(&PlanningOptions::paper_max),
-          AtLeast(1),
-          "--planning=paper: N_max, the most traces run after the first "
-          "--paper_base."),
-      Row("visit_cap_min", kAgreed, Planning(&PlanningOptions::visit_cap_min),
-          AtLeast(1),
-          "--planning=visit_cap: the fewest new traces a step runs however "
-          "many visits its tree kept."),
-      Row("kl_threshold", kAgreed, Planning(&PlanningOptions::kl_threshold),
-          FinitePositive(),
-          "--planning=kl: the starting stop threshold on KL(old || new) of "
-          "the root visits per trace; the rule paces it."),
-      Row("kl_pace", kAgreed, Planning(&PlanningOptions::kl_pace),
-          FinitePositive(),
-          "--planning=kl: how fast the log threshold follows a step's "
-          "relative excess over --n_mcts."),
-      Row("kl_bank", kAgreed, Planning(&PlanningOptions::kl_bank),
-          FiniteAtLeast(0),
-          "--planning=kl: saved traces a step may spend, as a multiple of "
-          "--n_mcts; no step runs more than (1 + kl_bank) * n_mcts."),
-      Row("pcr_full_probability", kAgreed,
-          Planning(&PlanningOptions::pcr, &PcrOptions::full_probability),
-          UnitInterval(false),
-          "--planning=pcr: the share of steps that search fully and train "
-          "the policy (KataGo's 0.25)."),
-      Row("pcr_cheap_ratio", kAgreed,
-          Planning(&PlanningOptions::pcr, &PcrOptions::cheap_ratio),
-          UnitInterval(false),
-          "--planning=pcr: a cheap search's traces over a full one's "
-          "(KataGo's 100/600); both follow from it, the share and --n_mcts."),
-      Row("pcr_cheap_value_weight", kAgreed,
-          Planning(&PlanningOptions::pcr, &PcrOptions::cheap_value_weight),
-          UnitInterval(true),
-          "--planning=pcr: the loss weight of a cheap search's value target "
-          "(its policy target's is 0)."),
-      Row("gumbel_considered_actions", kAgreed,
-          Planning(&PlanningOptions::gumbel,
-                   &GumbelOptions::considered_actions),
-          AtLeast(1),
-          "--planning=gumbel: root actions sampled for sequential halving "
-          "(at most the task's actions and --n_mcts)."),
-      Row("gumbel_c_visit", kAgreed,
-          Planning(&PlanningOptions::gumbel, &GumbelOptions::c_visit),
-          FiniteAtLeast(0),
-          "--planning=gumbel: c_visit of sigma(q) = (c_visit + max N) "
-          "c_scale q."),
-      Row("gumbel_c_scale", kAgreed,
-          Planning(&PlanningOptions::gumbel, &GumbelOptions::c_scale),
-          FinitePositive(), "--planning=gumbel: c_scale of sigma(q)."),
-      Row("budget", kLocal, Seconds(&Config::budget_seconds),
-          Requirement<absl::Duration>{"a positive duration",
-                                      [](const absl::Duration& budget) {
-                                        return budget > absl::ZeroDuration() &&
-                                               budget !=
-                                                   absl::InfiniteDuration();
-                                      }},
-          "The run's global time budget, a duration such as 60s, 500s, 2m."),
-      Row("budget_kind", kLocal, Member(&Config::budget_kind), std::nullopt,
-          "wall: seconds on the learner's clock; cpu: CPU seconds of all "
-          "processes together; modeled: what every operation costs under "
-          "--cost_profile, summed over all processes (the same on every "
-          "machine)."),
-      Row("cost_profile", kLocal, Member(&Config::cost_profile), std::nullopt,
-          "For --budget_kind=modeled: a built-in cost profile (paper2019: the "
-          "original implementation's costs; native: this build's, measured "
-          "by `ponder calibrate`; flops: network FLOPs plus a stated cost per "
-          "environment step) or the path of a profile file."),
-      Row("schedule", kLocal, Member(&Config::schedule), std::nullopt,
-          "sync (the paper's: an actor waits for the training pass after "
-          "each episode), async (actors never wait) or auto (sync with one "
-          "actor, async with more)."),
-      Row("actors", kLocal, Member(&Config::actors), AtLeast(1),
-          "Actors the learner waits for before the budget starts."),
-      // The ceilings only keep the layout's arithmetic and memory small;
-      // what fits is the weights' message size (transport/wire_shape.h).
-      Row("hidden_units", kAgreed, Member(&Config::hidden_units),
-          InRange(1, 65536), "Units in each hidden layer of the network."),
-      Row("hidden_layers", kAgreed, Member(&Config::hidden_layers),
-          InRange(1, 1024), "Hidden layers of the network."),
-      Row("learning_rate", kLocal, Member(&Config::learning_rate),
-          FinitePositive(), "Adam's learning rate."),
-      Row("adam_epsilon", kLocal, Member(&Config::adam_epsilon),
-          FinitePositive(), "Adam's epsilon."),
-      Row("max_global_norm", kLocal, Member(&Config::max_global_norm),
-          FinitePositive(),
-          "Gradients are clipped to this global norm before each update."),
-      Row("batch_size", kLocal, Member(&Config::batch_size), AtLeast(1),
-          "Samples per training update."),
-      Row("replay_capacity", kLocal, Member(&Config::replay_capacity),
-          AtLeast(1),
-          "Samples the replay buffer keeps (first in, first out); at least "
-          "--batch_size."),
-      Row("c_start", kAgreed, ByEnvironment(&Config::c_start), FiniteAtLeast(0),
-          "Exploration constant at step 0 (default: the paper's for the "
-          "env)."),
-      Row("c_end", kAgreed, ByEnvironment(&Config::c_end), FiniteAtLeast(0),
-          "Exploration constant after the decay (default: the paper's)."),
-      Row("c_decay_steps", kAgreed, ByEnvironment(&Config::c_decay_steps),
-          AtLeast<int64_t>(0),
-          "Real steps over which c decays linearly (default: the paper's)."),
-      Row("argmax_actions", kAgreed, Member(&Config::argmax_actions),
-          std::nullopt,
-          "Act on the most visited root action instead of sampling from pi."),
-      Row("value_target", kAgreed, Member(&Config::value_target), std::nullopt,
-          "search: a step's value target is the search's root value (the "
-          "paper's); return: the undiscounted return the episode got from "
-          "that step on."),
-      Row("updates_per_sample", kLocal, Member(&Config::updates_per_sample),
-          FiniteAtLeast(0),
-          "Async: training updates per new sample (0: the ratio of the sync "
-          "schedule with a full buffer)."),
-      Row("publish_every", kLocal, Member(&Config::publish_every), AtLeast(1),
-          "Async: publish new weights every this many updates."),
-      Row("max_weights_lag", kLocal, Member(&Config::max_weights_lag),
-          AtLeast(0),
-          "Async: drop samples planned with weights more than this many "
-          "versions old."),
-      Row("checkpoint_every", kLocal,
-          SecondsOrDefault(&Config::checkpoint_every_seconds),
-          Requirement<std::optional<absl::Duration>>{
-              "a duration >= 0",
-              [](const std::optional<absl::Duration>& every) {
-                return !every.has_value() ||
-                       (*every >= absl::ZeroDuration() &&
-                        *every != absl::InfiniteDuration());
-              }},
-          "Budget time between intermediate checkpoints, a duration "
-          "(default: 10% of the budget)."),
   };
+  rows.push_back(PlanningRow());
+  for (const RuleRegistration* rule : PlanningRules()) {
+    for (const RuleOption& option : rule->options) {
+      rows.push_back(RuleOptionRow(option));
+    }
+  }
+  for (
+      ExperimentSetting& row : std::vector<ExperimentSetting>{
+          Row("budget", kLocal, Seconds(&Config::budget_seconds),
+              Requirement<absl::Duration>{"a positive duration",
+                                          [](const absl::Duration& budget) {
+                                            return budget >
+                                                       absl::ZeroDuration() &&
+                                                   budget !=
+                                                       absl::InfiniteDuration();
+                                          }},
+              "The run's global time budget, a duration such as 60s, 500s, "
+              "2m."),
+          Row("budget_kind", kLocal, Member(&Config::budget_kind), std::nullopt,
+              "wall: seconds on the learner's clock; cpu: CPU seconds of all "
+              "processes together; modeled: what every operation costs under "
+              "--cost_profile, summed over all processes (the same on every "
+              "machine)."),
+          Row("cost_profile", kLocal, Member(&Config::cost_profile),
+              std::nullopt,
+              "For --budget_kind=modeled: a built-in cost profile (paper2019: "
+              "the "
+              "original implementation's costs; native: this build's, measured "
+              "by `ponder calibrate`; flops: network FLOPs plus a stated cost "
+              "per "
+              "environment step) or the path of a profile file."),
+          Row("schedule", kLocal, Member(&Config::schedule), std::nullopt,
+              "sync (the paper's: an actor waits for the training pass after "
+              "each episode), async (actors never wait) or auto (sync with one "
+              "actor, async with more)."),
+          Row("actors", kLocal, Member(&Config::actors), AtLeast(1),
+              "Actors the learner waits for before the budget starts."),
+          // The ceilings only keep the layout's arithmetic and memory small;
+          // what fits is the weights' message size (transport/wire_shape.h).
+          Row("hidden_units", kAgreed, Member(&Config::hidden_units),
+              InRange(1, 65536), "Units in each hidden layer of the network."),
+          Row("hidden_layers", kAgreed, Member(&Config::hidden_layers),
+              InRange(1, 1024), "Hidden layers of the network."),
+          Row("learning_rate", kLocal, Member(&Config::learning_rate),
+              FinitePositive(), "Adam's learning rate."),
+          Row("adam_epsilon", kLocal, Member(&Config::adam_epsilon),
+              FinitePositive(), "Adam's epsilon."),
+          Row("max_global_norm", kLocal, Member(&Config::max_global_norm),
+              FinitePositive(),
+              "Gradients are clipped to this global norm before each update."),
+          Row("batch_size", kLocal, Member(&Config::batch_size), AtLeast(1),
+              "Samples per training update."),
+          Row("replay_capacity", kLocal, Member(&Config::replay_capacity),
+              AtLeast(1),
+              "Samples the replay buffer keeps (first in, first out); at least "
+              "--batch_size."),
+          Row("c_start", kAgreed, ByEnvironment(&Config::c_start),
+              FiniteAtLeast(0),
+              "Exploration constant at step 0 (default: the paper's for the "
+              "env)."),
+          Row("c_end", kAgreed, ByEnvironment(&Config::c_end), FiniteAtLeast(0),
+              "Exploration constant after the decay (default: the paper's)."),
+          Row("c_decay_steps", kAgreed, ByEnvironment(&Config::c_decay_steps),
+              AtLeast<int64_t>(0),
+              "Real steps over which c decays linearly (default: the "
+              "paper's)."),
+          Row("argmax_actions", kAgreed, Member(&Config::argmax_actions),
+              std::nullopt,
+              "Act on the most visited root action instead of sampling from "
+              "pi."),
+          Row("value_target", kAgreed, Member(&Config::value_target),
+              std::nullopt,
+              "search: a step's value target is the search's root value (the "
+              "paper's); return: the undiscounted return the episode got from "
+              "that step on."),
+          Row("updates_per_sample", kLocal, Member(&Config::updates_per_sample),
+              FiniteAtLeast(0),
+              "Async: training updates per new sample (0: the ratio of the "
+              "sync "
+              "schedule with a full buffer)."),
+          Row("publish_every", kLocal, Member(&Config::publish_every),
+              AtLeast(1),
+              "Async: publish new weights every this many updates."),
+          Row("max_weights_lag", kLocal, Member(&Config::max_weights_lag),
+              AtLeast(0),
+              "Async: drop samples planned with weights more than this many "
+              "versions old."),
+          Row("checkpoint_every", kLocal,
+              SecondsOrDefault(&Config::checkpoint_every_seconds),
+              Requirement<std::optional<absl::Duration>>{
+                  "a duration >= 0",
+                  [](const std::optional<absl::Duration>& every) {
+                    return !every.has_value() ||
+                           (*every >= absl::ZeroDuration() &&
+                            *every != absl::InfiniteDuration());
+                  }},
+              "Budget time between intermediate checkpoints, a duration "
+              "(default: 10% of the budget)."),
+      }) {
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace
