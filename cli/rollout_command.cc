@@ -25,6 +25,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "cli/env_flags.h"
 #include "cli/subcommand.h"
@@ -32,10 +33,29 @@
 #include "common/status_macros.h"
 #include "envs/registry.h"
 
-ABSL_FLAG(std::string, init_state, "",
-          "Comma-separated initial state (cartpole: x,x_dot,theta,theta_dot; "
-          "mountaincar: position,velocity; racecar: ball x,y). Without it the "
-          "environment resets from --seed; give one or the other.");
+namespace ponder::cli {
+namespace {
+
+// Each registered environment's state layout.
+const std::string& InitStateHelp() {
+  static const auto* const help = [] {
+    std::vector<std::string> layouts;
+    for (const EnvRegistration* environment : Environments()) {
+      layouts.push_back(
+          absl::StrCat(environment->name, ": ", environment->state_layout));
+    }
+    return new std::string(absl::StrCat(
+        "Comma-separated initial state (", absl::StrJoin(layouts, "; "),
+        "). Without it the environment resets from --seed; give one or the "
+        "other."));
+  }();
+  return *help;
+}
+
+}  // namespace
+}  // namespace ponder::cli
+
+ABSL_FLAG(std::string, init_state, "", ponder::cli::InitStateHelp());
 ABSL_FLAG(std::string, actions, "",
           "Comma-separated actions to apply, e.g. 0,1,1,0. Actions left when "
           "the episode ends are not applied (reported on stderr, exit 0).");

@@ -17,6 +17,7 @@
 #include "absl/status/statusor.h"
 #include "common/env_config.h"
 #include "envs/classic_control.h"
+#include "envs/env_registration.h"
 
 namespace ponder {
 
@@ -43,6 +44,13 @@ class CartPole final : public ClassicControlEnvironment<4> {
 absl::StatusOr<std::unique_ptr<Environment>> MakeCartPole(
     const EnvConfig& config);
 absl::StatusOr<EnvSpec> DescribeCartPole(const EnvConfig& config);
+
+inline constexpr EnvRegistration kCartPoleRegistration = {
+    .name = "cartpole",
+    .state_layout = "x,x_dot,theta,theta_dot",
+    .paper_exploration = {.c_start = 0.8, .c_end = 0.05, .c_decay_steps = 500},
+    .make = &MakeCartPole,
+    .describe = &DescribeCartPole};
 
 }  // namespace ponder
 

@@ -18,6 +18,7 @@
 #include "absl/status/statusor.h"
 #include "common/env_config.h"
 #include "envs/classic_control.h"
+#include "envs/env_registration.h"
 
 namespace ponder {
 
@@ -52,6 +53,13 @@ class MountainCar final : public ClassicControlEnvironment<2> {
 absl::StatusOr<std::unique_ptr<Environment>> MakeMountainCar(
     const EnvConfig& config);
 absl::StatusOr<EnvSpec> DescribeMountainCar(const EnvConfig& config);
+
+inline constexpr EnvRegistration kMountainCarRegistration = {
+    .name = "mountaincar",
+    .state_layout = "position,velocity",
+    .paper_exploration = {.c_start = 5.0, .c_end = 0.5, .c_decay_steps = 5000},
+    .make = &MakeMountainCar,
+    .describe = &DescribeMountainCar};
 
 }  // namespace ponder
 

@@ -27,6 +27,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "common/env_config.h"
+#include "envs/env_registration.h"
 #include "envs/environment.h"
 #include "envs/racecar_world.h"
 
@@ -91,6 +92,13 @@ class RaceCar final : public Environment {
 absl::StatusOr<std::unique_ptr<Environment>> MakeRaceCar(
     const EnvConfig& config);
 absl::StatusOr<EnvSpec> DescribeRaceCar(const EnvConfig& config);
+
+inline constexpr EnvRegistration kRaceCarRegistration = {
+    .name = "racecar",
+    .state_layout = "ball x,y",
+    .paper_exploration = {.c_start = 1.0, .c_end = 0.05, .c_decay_steps = 1500},
+    .make = &MakeRaceCar,
+    .describe = &DescribeRaceCar};
 
 }  // namespace ponder
 

@@ -1,6 +1,7 @@
 #include "envs/registry.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
@@ -11,51 +12,50 @@
 #include "envs/racecar.h"
 
 namespace ponder {
-namespace {
 
-using Factory =
-    absl::StatusOr<std::unique_ptr<Environment>> (*)(const EnvConfig&);
-using Description = absl::StatusOr<EnvSpec> (*)(const EnvConfig&);
+const std::vector<const EnvRegistration*>& Environments() {
+  static const auto* const environments = [] {
+    auto* list = new std::vector<const EnvRegistration*>{
+        &kCartPoleRegistration,
+        &kMountainCarRegistration,
+        &kRaceCarRegistration,
+    };
+    std::sort(list->begin(), list->end(),
+              [](const EnvRegistration* a, const EnvRegistration* b) {
+                return std::strcmp(a->name, b->name) < 0;
+              });
+    return list;
+  }();
+  return *environments;
+}
 
-struct Entry {
-  const char* name;
-  Factory make;
-  Description describe;
-};
-
-// Each factory and description checks its own options (see envs/options.h).
-constexpr Entry kEnvironments[] = {
-    {"cartpole", &MakeCartPole, &DescribeCartPole},
-    {"mountaincar", &MakeMountainCar, &DescribeMountainCar},
-    {"racecar", &MakeRaceCar, &DescribeRaceCar},
-};
-
-absl::StatusOr<const Entry*> Find(const std::string& name) {
-  for (const Entry& entry : kEnvironments) {
-    if (name == entry.name) return &entry;
+absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name) {
+  for (const EnvRegistration* environment : Environments()) {
+    if (name == environment->name) return environment;
   }
   return absl::InvalidArgumentError(
-      absl::StrCat("unknown environment '", name,
+      absl::StrCat("unknown environment '", std::string(name),
                    "' (known: ", absl::StrJoin(EnvironmentNames(), ", "), ")"));
 }
 
-}  // namespace
-
 absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
     const EnvConfig& config) {
-  PONDER_ASSIGN_OR_RETURN(const Entry* entry, Find(config.name));
-  return entry->make(config);
+  PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
+                          FindEnvironment(config.name));
+  return environment->make(config);
 }
 
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config) {
-  PONDER_ASSIGN_OR_RETURN(const Entry* entry, Find(config.name));
-  return entry->describe(config);
+  PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
+                          FindEnvironment(config.name));
+  return environment->describe(config);
 }
 
 std::vector<std::string> EnvironmentNames() {
   std::vector<std::string> names;
-  for (const Entry& entry : kEnvironments) names.emplace_back(entry.name);
-  std::sort(names.begin(), names.end());
+  for (const EnvRegistration* environment : Environments()) {
+    names.emplace_back(environment->name);
+  }
   return names;
 }
 

@@ -5,23 +5,26 @@
 //   absl::StatusOr<std::unique_ptr<Environment>> env = MakeEnvironment(config);
 //   absl::StatusOr<EnvSpec> spec = DescribeEnvironment(config);  // {2, 3, 200}
 //
-// Known names: cartpole, mountaincar, racecar. Options (all optional):
-//   time_limit=N       steps; cartpole 200 (v0) or e.g. 500 (v1); mountaincar
-//                      200; racecar 20 with episode=paper.
-//   reward=paper|classic       mountaincar only; default paper.
-//   episode=paper|upstream     racecar only; default paper.
-// An unknown name, an option that does not apply to the environment, or a
-// value out of range is an InvalidArgument error naming it; both functions
-// check options the same way and fail with the same error.
+// The known names are EnvironmentNames(); each environment's header lists
+// its options (all optional) beside its registration
+// (envs/env_registration.h). An unknown name, an option that does not apply
+// to the environment, or a value out of range is an InvalidArgument error
+// naming it; both functions check options the same way and fail with the
+// same error.
+//
+// Adding an environment: its files, with its registration, one line in
+// registry.cc's list and its source in envs/CMakeLists.txt.
 #ifndef PONDER_ENVS_REGISTRY_H_
 #define PONDER_ENVS_REGISTRY_H_
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "common/env_config.h"
+#include "envs/env_registration.h"
 #include "envs/environment.h"
 
 namespace ponder {
@@ -34,6 +37,11 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
 // would set up a physics world).
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config);
 
+// Every registration, sorted by name.
+const std::vector<const EnvRegistration*>& Environments();
+// The registration called `name`; InvalidArgument listing the known names
+// otherwise.
+absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name);
 // Names MakeEnvironment accepts, sorted.
 std::vector<std::string> EnvironmentNames();
 

@@ -2,10 +2,11 @@
 // experiment's configuration over them.
 //
 // The paper's code explores with a different schedule of c per environment
-// (PaperExploration). A configuration read from setting texts
-// (ExperimentConfigFromTexts: the flags of a command, the settings of a
-// sweep.json) takes it wherever --c_start, --c_end or --c_decay_steps is
-// empty or absent; every other setting defaults to ExperimentConfig's value.
+// (PaperExploration, from the environment's registration). A configuration read
+// from setting texts (ExperimentConfigFromTexts: the flags of a command, the
+// settings of a sweep.json) takes it wherever --c_start, --c_end or
+// --c_decay_steps is empty or absent; every other setting defaults to
+// ExperimentConfig's value.
 //
 //   PONDER_ASSIGN_OR_RETURN(
 //       ExperimentConfig config,
@@ -17,15 +18,15 @@
 #include <string_view>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
-#include "common/experiment_settings.h"
 #include "mcts/exploration.h"
+#include "settings/experiment_config.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 
-// The per-environment defaults of the paper's code: cartpole 0.8 -> 0.05 over
-// 500 steps, mountaincar 5 -> 0.5 over 5000, racecar 1.0 -> 0.05 over 1500.
-// Another name is InvalidArgument.
+// The per-environment defaults of the paper's code, as each environment
+// registers them (envs/env_registration.h), e.g. cartpole 0.8 -> 0.05 over
+// 500 steps. An unregistered name is InvalidArgument.
 absl::StatusOr<ExplorationSchedule> PaperExploration(std::string_view env_name);
 
 // The validated configuration `texts` give (ApplySettingTexts over the

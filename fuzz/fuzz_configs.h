@@ -1,21 +1,23 @@
 // The experiments whose wire shapes and files the fuzz targets and their
-// seed corpus use: one per environment, with a small network so that a
-// Weights message or a checkpoint is a few kilobytes and each fuzz run is
+// seed corpus use: one per registered environment, with a small network so that
+// a Weights message or a checkpoint is a few kilobytes and each fuzz run is
 // quick (the checks do not depend on the network's size).
 //
 //   for (const ExperimentConfig& config : FuzzConfigs()) ...
 #ifndef PONDER_FUZZ_FUZZ_CONFIGS_H_
 #define PONDER_FUZZ_FUZZ_CONFIGS_H_
 
+#include <string>
 #include <vector>
 
-#include "common/experiment_config.h"
+#include "envs/registry.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
 inline std::vector<ExperimentConfig> FuzzConfigs() {
   std::vector<ExperimentConfig> configs;
-  for (const char* env : {"cartpole", "mountaincar", "racecar"}) {
+  for (const std::string& env : EnvironmentNames()) {
     ExperimentConfig config;
     config.env.name = env;
     config.hidden_units = 8;
