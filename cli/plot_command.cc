@@ -6,7 +6,7 @@
 #include "absl/flags/flag.h"
 #include "cli/subcommand.h"
 #include "experiment/figures.h"
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 
 ABSL_FLAG(std::string, entropy_n_mcts, "",
           "RaceCar: the n_mcts values whose policy-entropy maps are drawn, "

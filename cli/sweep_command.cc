@@ -30,11 +30,12 @@
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
+#include "experiment/sweep_config.h"
 #include "experiment/sweep_lock.h"
 #include "experiment/sweep_manifests.h"
+#include "experiment/sweep_presets.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
-#include "experiment/sweep_spec.h"
 
 ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
 ABSL_FLAG(std::string, parallel, "auto",
@@ -92,7 +93,7 @@ std::vector<std::string_view> SweepFlagNames() {
 }
 
 struct ValidatedSweep {
-  SweepSpec spec;
+  SweepConfig spec;
   ExperimentConfig base;  // every run's configuration but rule, n_mcts, seed
 };
 
@@ -151,7 +152,8 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
     PONDER_RETURN_IF_ERROR(config.Validate());
   }
   return ValidatedSweep{
-      SweepSpecFor(base, std::move(n_mcts), seeds, std::move(planning)), base};
+      SweepConfigFor(base, std::move(n_mcts), seeds, std::move(planning)),
+      base};
 }
 
 // --parallel as a number of runs at a time.
@@ -232,7 +234,8 @@ absl::Status MakeSweepDir(const std::string& dir) {
   }
   std::error_code error;
   if (std::filesystem::exists(dir, error)) {
-    if (!EmptyButLocks(dir) && absl::IsNotFound(ReadSweepSpec(dir).status())) {
+    if (!EmptyButLocks(dir) &&
+        absl::IsNotFound(ReadSweepConfig(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
           "--out=", dir,
           " exists, is not empty and holds no sweep.json: not a sweep "
@@ -251,30 +254,30 @@ absl::Status MakeSweepDir(const std::string& dir) {
 // A new sweep directory, or one this sweep's settings have run in before,
 // locked for this process's lifetime.
 absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
-                                          const SweepSpec& spec) {
+                                          const SweepConfig& spec) {
   PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
   PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
-  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);
   if (stored.ok()) {
     PONDER_RETURN_IF_ERROR(CheckSameSettings(*stored, spec));
   } else if (!absl::IsNotFound(stored.status())) {
     return stored.status();
   }
-  PONDER_RETURN_IF_ERROR(WriteSweepSpec(dir, spec));
+  PONDER_RETURN_IF_ERROR(WriteSweepConfig(dir, spec));
   return lock;
 }
 
 // The same for run `run` of the grid alone: other runs may be under way in
 // `dir`, so sweep.json is written only if absent and must hold this grid.
 absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
-                                        const SweepSpec& spec,
+                                        const SweepConfig& spec,
                                         const SweepRun& run) {
   PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
   PONDER_ASSIGN_OR_RETURN(SweepLock lock,
                           SweepLock::AcquireRun(dir, run.Name()));
-  PONDER_ASSIGN_OR_RETURN(bool written, WriteSweepSpecIfAbsent(dir, spec));
+  PONDER_ASSIGN_OR_RETURN(bool written, WriteSweepConfigIfAbsent(dir, spec));
   if (!written) {
-    PONDER_ASSIGN_OR_RETURN(SweepSpec stored, ReadSweepSpec(dir));
+    PONDER_ASSIGN_OR_RETURN(SweepConfig stored, ReadSweepConfig(dir));
     PONDER_RETURN_IF_ERROR(CheckSameSettings(stored, spec));
     PONDER_RETURN_IF_ERROR(CheckSameGrid(stored, spec));
   }
@@ -282,7 +285,7 @@ absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
 }
 
 // `finish_hint` tells how to finish an incomplete sweep.
-absl::Status WriteTables(const std::string& dir, const SweepSpec& spec,
+absl::Status WriteTables(const std::string& dir, const SweepConfig& spec,
                          const std::string& note,
                          const std::string& finish_hint) {
   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
@@ -396,7 +399,7 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
 
 // --aggregate: the tables and figures of the runs `dir` holds.
 int Aggregate(const std::string& dir) {
-  absl::StatusOr<SweepSpec> spec = ReadSweepSpec(dir);
+  absl::StatusOr<SweepConfig> spec = ReadSweepConfig(dir);
   if (absl::IsNotFound(spec.status())) {
     return Fail(absl::NotFoundError(absl::StrCat(
                     "--aggregate=", dir,

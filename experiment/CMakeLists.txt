@@ -16,8 +16,9 @@ configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 # takes its exploration schedule from here too.
 add_library(ponder_paper_defaults paper_defaults.cc)
 target_link_libraries(ponder_paper_defaults
-  PUBLIC ponder_base ponder_common ponder_mcts absl::status absl::statusor
-  PRIVATE absl::strings)
+  PUBLIC ponder_base ponder_common ponder_settings ponder_mcts absl::status
+  absl::statusor
+  PRIVATE ponder_envs absl::strings)
 
 add_library(ponder_experiment
   child_process.cc
@@ -26,11 +27,12 @@ add_library(ponder_experiment
   progress_view.cc
   status_line.cc
   run_launcher.cc
+  sweep_config.cc
   sweep_lock.cc
   sweep_manifests.cc
+  sweep_presets.cc
   sweep_report.cc
   sweep_runner.cc
-  sweep_spec.cc
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 )
 # net/ is an implementation detail: policy_entropy.cc reads checkpoints.

@@ -14,7 +14,7 @@
 #include "common/status_macros.h"
 #include "experiment/child_process.h"
 #include "experiment/plot_script.h"
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
 
@@ -37,7 +37,7 @@ std::vector<T> Spread(const std::vector<T>& all, int count) {
 }
 
 absl::Status WriteEntropyGrids(const std::string& sweep_dir,
-                               const SweepSpec& spec,
+                               const SweepConfig& spec,
                                const FigureOptions& options) {
   const std::string data_dir = sweep_dir + "/figures/data";
   std::error_code error;
@@ -95,7 +95,7 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
 
 absl::StatusOr<std::vector<std::string>> MakeFigures(
     const std::string& sweep_dir, const FigureOptions& options) {
-  PONDER_ASSIGN_OR_RETURN(SweepSpec spec, ReadSweepSpec(sweep_dir));
+  PONDER_ASSIGN_OR_RETURN(SweepConfig spec, ReadSweepConfig(sweep_dir));
   std::error_code error;
   if (!fs::exists(sweep_dir + "/sweep.csv", error)) {
     return absl::FailedPreconditionError(absl::StrCat(

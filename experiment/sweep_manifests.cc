@@ -173,7 +173,7 @@ std::string AggregateJobYaml(const SweepManifestOptions& options) {
 
 }  // namespace
 
-std::vector<std::string> IndexRunArgs(const SweepSpec& spec,
+std::vector<std::string> IndexRunArgs(const SweepConfig& spec,
                                       const std::string& sweep_dir) {
   std::vector<std::string> args = {
       "sweep",

@@ -11,7 +11,7 @@
 // every pod mounts at the sweep directory, so ReadWriteMany) and an Indexed
 // Job `sweep` with one completion index per run of the grid; pod I runs
 // `ponder sweep --only_index=env` (the index from JOB_COMPLETION_INDEX) with
-// the sweep's flags, i.e. run I of the grid order (sweep_spec.h).
+// the sweep's flags, i.e. run I of the grid order (sweep_config.h).
 // DIR/aggregate/ renders the Job `sweep-aggregate` that runs `ponder sweep
 // --aggregate` on the claim once the runs are done, and keeps its pod up
 // for `kubectl cp`. Both kustomizations name the image `ponder`, rewritten by
@@ -23,12 +23,12 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 
 namespace ponder {
 
 struct SweepManifestOptions {
-  SweepSpec spec;        // required: the grid and its settings
+  SweepConfig spec;      // required: the grid and its settings
   int parallelism = 1;   // pods at a time, >= 1
   int cpus_per_run = 1;  // CPUs a pod requests: its learner and actors
   // Where every pod mounts the claim: the sweep directory.
@@ -37,7 +37,7 @@ struct SweepManifestOptions {
 
 // `ponder`'s arguments in the pod of any index: the sweep of `spec` in
 // `sweep_dir`, its run chosen by JOB_COMPLETION_INDEX.
-std::vector<std::string> IndexRunArgs(const SweepSpec& spec,
+std::vector<std::string> IndexRunArgs(const SweepConfig& spec,
                                       const std::string& sweep_dir);
 
 // Writes the files above into `dir` (which exists), replacing earlier ones.

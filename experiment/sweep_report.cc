@@ -80,7 +80,7 @@ std::string Share(double part, double total) {
 }  // namespace
 
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
-    const std::string& sweep_dir, const SweepSpec& spec) {
+    const std::string& sweep_dir, const SweepConfig& spec) {
   std::vector<RunRecord> records;
   for (const SweepRun& run : spec.Runs()) {
     const std::string dir = "runs/" + run.Name();
@@ -107,7 +107,7 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
 }
 
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
-                                        const SweepSpec& spec) {
+                                        const SweepConfig& spec) {
   std::vector<std::string> unfinished;
   const std::vector<SweepRun> runs = spec.Runs();
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -240,7 +240,7 @@ absl::Status WriteSweepCsv(const std::string& path,
 }
 
 absl::Status WriteResultsMarkdown(const std::string& path,
-                                  const SweepSpec& spec,
+                                  const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,
                                   const std::vector<RunRecord>& runs,
                                   const std::vector<std::string>& notes) {

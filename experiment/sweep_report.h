@@ -19,7 +19,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/time_ledger.h"
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 #include "rundir/records.h"
 
 namespace ponder {
@@ -65,13 +65,13 @@ struct BudgetRow {
 // The index and name ("3 n8-s2") of every run of `spec` without a finished
 // summary under `sweep_dir`/runs, in grid order.
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
-                                        const SweepSpec& spec);
+                                        const SweepConfig& spec);
 
 // The finished runs of `spec` under `sweep_dir`/runs, in spec order. A run
 // without a finished summary is left out; a finished run whose files do not
 // parse is an error naming the file.
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
-    const std::string& sweep_dir, const SweepSpec& spec);
+    const std::string& sweep_dir, const SweepConfig& spec);
 
 // One row per (rule, n_mcts) present in `runs`: rules in the order they
 // first appear, n_mcts ascending; marks the best and fills in
@@ -99,7 +99,7 @@ absl::Status WriteSweepCsv(const std::string& path,
 // `notes` are printed under the title (e.g. how the runs shared the
 // machine).
 absl::Status WriteResultsMarkdown(const std::string& path,
-                                  const SweepSpec& spec,
+                                  const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,
                                   const std::vector<RunRecord>& runs,
                                   const std::vector<std::string>& notes);

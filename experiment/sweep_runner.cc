@@ -17,7 +17,6 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/clock.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
@@ -25,6 +24,7 @@
 #include "experiment/progress_view.h"
 #include "experiment/status_line.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {

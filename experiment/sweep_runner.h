@@ -6,11 +6,11 @@
 //   SweepRunnerOptions options;
 //   options.out_dir = "sweeps/cartpole";
 //   options.base = base;
-//   options.runs = SweepSpecFor(base, grid, seeds).Runs();
+//   options.runs = SweepConfigFor(base, grid, seeds).Runs();
 //   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
 //
 // Run r is `BINARY run --out=DIR ToFlagArgs(*r.ConfigFrom(base))`
-// (common/experiment_settings.h), in DIR = out_dir/runs/<r.Name()>; it logs
+// (settings/experiment_settings.h), in DIR = out_dir/runs/<r.Name()>; it logs
 // its own output (plain progress lines and its summary) to
 // out_dir/logs/<r.Name()>.log. A run counts as done iff its summary.json
 // says finished; any other folder left by an earlier invocation is cleared
@@ -32,8 +32,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

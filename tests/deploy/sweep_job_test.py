@@ -25,7 +25,7 @@ SWEEP_FLAGS = ["--env=cartpole", "--n_mcts=1,4,16", "--seeds=3",
 
 
 def grid_runs(spec):
-    """The number of runs of sweep.json's grid (experiment/sweep_spec.h)."""
+    """The number of runs of sweep.json's grid (experiment/sweep_config.h)."""
     per_rule = {"paper": 1}
     return sum(per_rule.get(rule, len(spec["n_mcts"])) * spec["seeds"]
                for rule in spec.get("planning", ["fixed"]))

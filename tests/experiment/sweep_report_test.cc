@@ -128,7 +128,7 @@ class RuleSweepReportTest : public ::testing::Test {
   }
 
   std::string dir_;
-  SweepSpec spec_;
+  SweepConfig spec_;
 };
 
 TEST_F(RuleSweepReportTest, RowsPerRuleAndBudgetWithTheFixedCurveAtTheirMean) {

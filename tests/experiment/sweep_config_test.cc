@@ -1,11 +1,12 @@
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 
 #include <filesystem>
 #include <string>
 
-#include "common/experiment_settings.h"
+#include "experiment/sweep_presets.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {
@@ -27,8 +28,8 @@ TEST(ParseNmctsListTest, RefusesBadEntriesNamingTheFlag) {
   }
 }
 
-TEST(SweepSpecTest, RunsCoverTheGridInOrder) {
-  SweepSpec spec;
+TEST(SweepConfigTest, RunsCoverTheGridInOrder) {
+  SweepConfig spec;
   spec.n_mcts = {2, 8};
   spec.seeds = 2;
   std::vector<std::string> names;
@@ -36,14 +37,14 @@ TEST(SweepSpecTest, RunsCoverTheGridInOrder) {
   EXPECT_THAT(names, ElementsAre("n2-s1", "n2-s2", "n8-s1", "n8-s2"));
 }
 
-TEST(SweepSpecTest, JsonRoundTrip) {
-  SweepSpec spec{.n_mcts = {1, 4},
-                 .seeds = 3,
-                 .settings = {{"env", "cartpole"}, {"budget", "20s"}}};
+TEST(SweepConfigTest, JsonRoundTrip) {
+  SweepConfig spec{.n_mcts = {1, 4},
+                   .seeds = 3,
+                   .settings = {{"env", "cartpole"}, {"budget", "20s"}}};
   // SettingArgs() lists them for results.md.
   absl::StatusOr<Json> parsed = ParseJson(DumpJson(spec.ToJson()));
   ASSERT_TRUE(parsed.ok());
-  absl::StatusOr<SweepSpec> back = SweepSpec::FromJson(*parsed);
+  absl::StatusOr<SweepConfig> back = SweepConfig::FromJson(*parsed);
   ASSERT_TRUE(back.ok()) << back.status();
   EXPECT_EQ(back->n_mcts, spec.n_mcts);
   EXPECT_EQ(back->seeds, spec.seeds);
@@ -53,9 +54,9 @@ TEST(SweepSpecTest, JsonRoundTrip) {
 }
 
 TEST(CheckSameSettingsTest, NamesTheDifferingSetting) {
-  SweepSpec stored;
+  SweepConfig stored;
   stored.settings = {{"env", "cartpole"}, {"budget", "20s"}};
-  SweepSpec current = stored;
+  SweepConfig current = stored;
   EXPECT_TRUE(CheckSameSettings(stored, current).ok());
   current.n_mcts = {1, 2, 3};  // the grid may grow
   current.seeds = 7;
@@ -72,11 +73,11 @@ TEST(CheckSameSettingsTest, NamesTheDifferingSetting) {
               HasSubstr("--reward=classic"));
 }
 
-TEST(SweepSpecTest, RunsShareTheBaseButNmctsAndSeed) {
+TEST(SweepConfigTest, RunsShareTheBaseButNmctsAndSeed) {
   ExperimentConfig base;
   base.env = {"mountaincar", {}};
   base.budget_seconds = 20;
-  const SweepSpec spec = SweepSpecFor(base, {2, 8}, 3);
+  const SweepConfig spec = SweepConfigFor(base, {2, 8}, 3);
   EXPECT_THAT(spec.n_mcts, ElementsAre(2, 8));
   EXPECT_EQ(spec.seeds, 3);
   EXPECT_EQ(spec.settings.at("env"), "mountaincar");
@@ -92,34 +93,34 @@ TEST(SweepSpecTest, RunsShareTheBaseButNmctsAndSeed) {
             ToFlagArgs(*SweepRun{8, 3, "fixed"}.ConfigFrom(base)));
 }
 
-TEST(SweepSpecTest, TheGridOrderIsRulesThenNmctsThenSeeds) {
-  SweepSpec spec;
+TEST(SweepConfigTest, TheGridOrderIsRulesThenNmctsThenSeeds) {
+  SweepConfig spec;
   spec.n_mcts = {4, 8};
   spec.seeds = 2;
   spec.planning = {"fixed", "paper", "kl"};
   std::vector<std::string> names;
   for (const SweepRun& run : spec.Runs()) names.push_back(run.Name());
-  // The example of sweep_spec.h, which documents the order.
+  // The example of sweep_config.h, which documents the order.
   EXPECT_THAT(names, ElementsAre("n4-s1", "n4-s2", "n8-s1", "n8-s2", "paper-s1",
                                  "paper-s2", "kl-n4-s1", "kl-n4-s2", "kl-n8-s1",
                                  "kl-n8-s2"));
-  EXPECT_EQ(spec.Runs()[4].n_mcts, 0);  // paper sets its own budget
+  EXPECT_EQ(spec.Runs()[4].n_mcts, 0);  // paper sets its own traces
   EXPECT_EQ(spec.Runs()[9].planning, "kl");
 }
 
-TEST(SweepSpecTest, AnOlderSweepJsonWithoutRulesIsFixedOnly) {
+TEST(SweepConfigTest, AnOlderSweepJsonWithoutRulesIsFixedOnly) {
   absl::StatusOr<Json> json =
       ParseJson(R"({"n_mcts": [1, 8], "seeds": 2, "settings": {}})");
   ASSERT_TRUE(json.ok());
-  absl::StatusOr<SweepSpec> spec = SweepSpec::FromJson(*json);
+  absl::StatusOr<SweepConfig> spec = SweepConfig::FromJson(*json);
   ASSERT_TRUE(spec.ok()) << spec.status();
   EXPECT_THAT(spec->planning, ElementsAre("fixed"));
   EXPECT_EQ(spec->Runs()[0].Name(), "n1-s1");
 
-  SweepSpec rules = *spec;
+  SweepConfig rules = *spec;
   rules.planning = {"fixed", "kl"};
-  absl::StatusOr<SweepSpec> back =
-      SweepSpec::FromJson(*ParseJson(DumpJson(rules.ToJson())));
+  absl::StatusOr<SweepConfig> back =
+      SweepConfig::FromJson(*ParseJson(DumpJson(rules.ToJson())));
   ASSERT_TRUE(back.ok()) << back.status();
   EXPECT_EQ(back->planning, rules.planning);
 }
@@ -132,13 +133,24 @@ TEST(ParsePlanningListTest, KeepsTheOrderAndRefusesBadNames) {
   for (const char* bad : {"", "fixed,", "KL", "kl/../x", "a b"}) {
     absl::StatusOr<std::vector<std::string>> parsed = ParsePlanningList(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
-    EXPECT_THAT(parsed.status().message(), HasSubstr("--planning")) << bad;
+    EXPECT_THAT(parsed.status().message(),
+                HasSubstr("--planning must be a comma-separated list of rule "
+                          "names (fixed, paper, visit_cap, kl, pcr, gumbel)"))
+        << bad;
   }
 }
 
+TEST(SweepRunTest, AnUnknownRuleIsRefusedByName) {
+  absl::StatusOr<ExperimentConfig> config =
+      SweepRun{.n_mcts = 8, .seed = 1, .planning = "adaptive"}.ConfigFrom(
+          ExperimentConfig());
+  EXPECT_THAT(config.status().message(),
+              HasSubstr("--planning=adaptive: this binary cannot run it"));
+}
+
 TEST(CheckSameGridTest, AnIndexNeedsTheSameGrid) {
-  SweepSpec stored{.n_mcts = {1, 8}, .seeds = 2};
-  SweepSpec current = stored;
+  SweepConfig stored{.n_mcts = {1, 8}, .seeds = 2};
+  SweepConfig current = stored;
   EXPECT_TRUE(CheckSameGrid(stored, current).ok());
   current.seeds = 3;
   EXPECT_THAT(CheckSameGrid(stored, current).message(), HasSubstr("--seeds=2"));
@@ -148,15 +160,15 @@ TEST(CheckSameGridTest, AnIndexNeedsTheSameGrid) {
               HasSubstr("--planning=fixed,kl"));
 }
 
-TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
-  const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
+TEST(WriteSweepConfigIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
+  const std::string dir = ::testing::TempDir() + "/sweep_config_if_absent";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  SweepSpec first{.n_mcts = {2}, .seeds = 1};
-  SweepSpec second{.n_mcts = {4}, .seeds = 1};
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, first).value_or(false), true);
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, second).value_or(true), false);
-  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  SweepConfig first{.n_mcts = {2}, .seeds = 1};
+  SweepConfig second{.n_mcts = {4}, .seeds = 1};
+  EXPECT_EQ(WriteSweepConfigIfAbsent(dir, first).value_or(false), true);
+  EXPECT_EQ(WriteSweepConfigIfAbsent(dir, second).value_or(true), false);
+  absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);
   ASSERT_TRUE(stored.ok()) << stored.status();
   EXPECT_THAT(stored->n_mcts, ElementsAre(2));
   int files = 0;
@@ -172,7 +184,7 @@ TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
 // the network's or trainer's settings. It still compares equal to the same
 // sweep today.
 TEST(CheckSameSettingsTest, OlderTextsOfTheSameSettingsAgree) {
-  SweepSpec stored;
+  SweepConfig stored;
   stored.settings = {{"env", "cartpole"},
                      {"budget", "500s"},
                      {"budget_kind", "modeled"},
@@ -186,7 +198,7 @@ TEST(CheckSameSettingsTest, OlderTextsOfTheSameSettingsAgree) {
   ExperimentConfig base;
   base.budget_seconds = 500;
   base.budget_kind = BudgetKind::kModeled;
-  const SweepSpec current = SweepSpecFor(base, {1}, 1);
+  const SweepConfig current = SweepConfigFor(base, {1}, 1);
   EXPECT_EQ(current.settings.at("budget"), "8m20s");
   EXPECT_EQ(current.settings.at("c_start"), "0.8");
   EXPECT_TRUE(CheckSameSettings(stored, current).ok())

@@ -1,4 +1,4 @@
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 
 #include <unistd.h>
 
@@ -14,15 +14,16 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
-#include "common/experiment_settings.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
 #include "experiment/paper_defaults.h"
+#include "planning/planning_rules.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 
 std::string SweepRun::Name() const {
-  if (planning == kPaperPlanning) return absl::StrCat("paper-s", seed);
+  if (n_mcts == 0) return absl::StrCat(planning, "-s", seed);
   const std::string name = absl::StrCat("n", n_mcts, "-s", seed);
   return planning == kFixedPlanning ? name : absl::StrCat(planning, "-", name);
 }
@@ -32,15 +33,12 @@ absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
   ExperimentConfig config = base;
   if (n_mcts > 0) config.n_mcts = n_mcts;
   config.seed = static_cast<uint64_t>(seed);
-  // A fixed run sets no rule, so it is the run it was before rules existed.
-  if (planning != kFixedPlanning) {
-    if (absl::Status applied =
-            ApplySettingTexts({{"planning", planning}}, &config);
-        !applied.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--planning=", planning, ": this binary cannot run it (",
-                       applied.message(), ")"));
-    }
+  if (absl::Status applied =
+          ApplySettingTexts({{"planning", planning}}, &config);
+      !applied.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--planning=", planning, ": this binary cannot run it (",
+                     applied.message(), ")"));
   }
   return config;
 }
@@ -59,29 +57,35 @@ std::map<std::string, std::string> SharedSettings(
 
 }  // namespace
 
-SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
-                       int seeds, std::vector<std::string> planning) {
+SweepConfig SweepConfigFor(const ExperimentConfig& base,
+                           std::vector<int> n_mcts, int seeds,
+                           std::vector<std::string> planning) {
   return {.n_mcts = std::move(n_mcts),
           .seeds = seeds,
           .planning = std::move(planning),
           .settings = SharedSettings(base)};
 }
 
-std::vector<SweepRun> SweepSpec::Runs() const {
+std::vector<SweepRun> SweepConfig::Runs() const {
   std::vector<SweepRun> runs;
   for (const std::string& rule : planning) {
-    if (rule == kPaperPlanning) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({0, seed, rule});
+    const RuleRegistration* registration = FindPlanningRule(rule);
+    if (registration != nullptr && !registration->uses_n_mcts) {
+      for (int seed = 1; seed <= seeds; ++seed) {
+        runs.push_back({.n_mcts = 0, .seed = seed, .planning = rule});
+      }
       continue;
     }
     for (int n : n_mcts) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed, rule});
+      for (int seed = 1; seed <= seeds; ++seed) {
+        runs.push_back({.n_mcts = n, .seed = seed, .planning = rule});
+      }
     }
   }
   return runs;
 }
 
-std::vector<std::string> SweepSpec::SettingArgs() const {
+std::vector<std::string> SweepConfig::SettingArgs() const {
   std::vector<std::string> args;
   for (const auto& [name, value] : settings) {
     args.push_back(absl::StrCat("--", name, "=", value));
@@ -89,15 +93,15 @@ std::vector<std::string> SweepSpec::SettingArgs() const {
   return args;
 }
 
-Json SweepSpec::ToJson() const {
+Json SweepConfig::ToJson() const {
   return {{"n_mcts", n_mcts},
           {"seeds", seeds},
           {"planning", planning},
           {"settings", settings}};
 }
 
-absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
-  SweepSpec spec;
+absl::StatusOr<SweepConfig> SweepConfig::FromJson(const Json& json) {
+  SweepConfig spec;
   PONDER_ASSIGN_OR_RETURN(const Json* grid, JsonGetArray(json, "n_mcts"));
   for (const Json& n : *grid) {
     const int value = JsonAs<int>(n, "n_mcts").value_or(0);
@@ -127,12 +131,12 @@ absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
   return spec;
 }
 
-absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
+absl::StatusOr<SweepConfig> ReadSweepConfig(const std::string& sweep_dir) {
   const std::string path = sweep_dir + "/sweep.json";
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
   absl::StatusOr<Json> json = ParseJson(text);
-  absl::StatusOr<SweepSpec> spec =
-      json.ok() ? SweepSpec::FromJson(*json) : json.status();
+  absl::StatusOr<SweepConfig> spec =
+      json.ok() ? SweepConfig::FromJson(*json) : json.status();
   if (!spec.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": ", spec.status().message()));
@@ -140,14 +144,14 @@ absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
   return spec;
 }
 
-absl::Status WriteSweepSpec(const std::string& sweep_dir,
-                            const SweepSpec& spec) {
+absl::Status WriteSweepConfig(const std::string& sweep_dir,
+                              const SweepConfig& spec) {
   return WriteFileAtomically(sweep_dir + "/sweep.json",
                              DumpJson(spec.ToJson()) + "\n");
 }
 
-absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
-                                            const SweepSpec& spec) {
+absl::StatusOr<bool> WriteSweepConfigIfAbsent(const std::string& sweep_dir,
+                                              const SweepConfig& spec) {
   const std::string path = sweep_dir + "/sweep.json";
   // Unique per process on any node: every pod's pid may be 1.
   char host[256] = {};
@@ -192,8 +196,8 @@ absl::StatusOr<std::vector<std::string>> ParsePlanningList(
           return (c >= 'a' && c <= 'z') || c == '_';
         })) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--planning must be a comma-separated list of rule names (fixed, "
-          "paper, kl, ...), got '",
+          "--planning must be a comma-separated list of rule names (",
+          absl::StrJoin(PlanningRuleNames(), ", "), "), got '",
           std::string(text), "'"));
     }
     if (std::find(rules.begin(), rules.end(), item) == rules.end()) {
@@ -203,8 +207,9 @@ absl::StatusOr<std::vector<std::string>> ParsePlanningList(
   return rules;
 }
 
-absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
-  auto describe = [](const SweepSpec& spec) {
+absl::Status CheckSameGrid(const SweepConfig& stored,
+                           const SweepConfig& current) {
+  auto describe = [](const SweepConfig& spec) {
     return absl::StrCat("--planning=", absl::StrJoin(spec.planning, ","),
                         " --n_mcts=", absl::StrJoin(spec.n_mcts, ","),
                         " --seeds=", spec.seeds);
@@ -220,8 +225,8 @@ absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
       "holds"));
 }
 
-absl::Status CheckSameSettings(const SweepSpec& stored,
-                               const SweepSpec& current) {
+absl::Status CheckSameSettings(const SweepConfig& stored,
+                               const SweepConfig& current) {
   absl::StatusOr<ExperimentConfig> before =
       ExperimentConfigFromTexts(stored.settings);
   if (!before.ok()) {
@@ -244,63 +249,6 @@ absl::Status CheckSameSettings(const SweepSpec& stored,
     }
   }
   return absl::OkStatus();
-}
-
-absl::StatusOr<SweepPreset> FindPreset(std::string_view name) {
-  // The paper's full budgets on the modeled clock of the original's costs,
-  // so a preset means what the paper's wall clock meant, on any machine.
-  // Grids bracket the paper's best budgets (8, 32, 32), CartPole's finely;
-  // RaceCar's is the grid of the original's recorded runs plus 8 below it.
-  // The exploration schedule is left to the defaults, which are the paper's
-  // per environment (paper_defaults.h).
-  static const auto* presets = [] {
-    // What every preset shares: the paper's sequential loop, charged on the
-    // modeled clock of the original's costs.
-    const std::map<std::string, std::string> paper = {
-        {"schedule", "sync"},
-        {"budget_kind", "modeled"},
-        {"cost_profile", "paper2019"}};
-    auto with = [&paper](std::map<std::string, std::string> settings) {
-      settings.insert(paper.begin(), paper.end());
-      return settings;
-    };
-    SweepPreset mountaincar = {
-        "paper-mountaincar",
-        150.0 * 60,
-        {4, 8, 16, 32, 64, 128},
-        5,
-        with({{"env", "mountaincar"}, {"reward", "paper"}})};
-    // The paper's MountainCar with the two changes that make it learn
-    // (docs/reproduction.md): value targets from the returns the episodes
-    // got instead of the search's bootstrapped values, which diverge with
-    // gamma = 1, and actions greedy on the visit counts.
-    SweepPreset learns = mountaincar;
-    learns.name = "mountaincar-return-greedy";
-    learns.settings.insert(
-        {{"value_target", "return"}, {"argmax_actions", "true"}});
-    return new std::vector<SweepPreset>{
-        {"paper-cartpole",
-         500.0,
-         {1, 2, 4, 6, 8, 12, 16, 24, 32, 64, 128, 256},
-         10,
-         with({{"env", "cartpole"}})},
-        mountaincar,
-        learns,
-        {"paper-racecar",
-         270.0 * 60,
-         {8, 16, 32, 64, 128},
-         5,
-         with({{"env", "racecar"}, {"episode", "paper"}})},
-    };
-  }();
-  std::vector<std::string> known;
-  for (const SweepPreset& preset : *presets) {
-    if (preset.name == name) return preset;
-    known.push_back(preset.name);
-  }
-  return absl::NotFoundError(
-      absl::StrCat("--preset: unknown preset '", std::string(name),
-                   "' (known: ", absl::StrJoin(known, ", "), ")"));
 }
 
 }  // namespace ponder
