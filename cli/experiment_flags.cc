@@ -8,6 +8,7 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/marshalling.h"
+#include "absl/flags/reflection.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
@@ -125,6 +126,14 @@ std::vector<std::string_view> ExperimentFlagNames(
 SettingTexts ExperimentFlagTexts() {
   SettingTexts texts;
   for (const ExperimentSetting& setting : ExperimentSettings()) {
+    // A row without a flag (a rule's new option, say) would read as empty.
+    if (absl::FindCommandLineFlag(setting.name) == nullptr) {
+      std::fprintf(stderr,
+                   "ponder: setting --%s has no PONDER_SETTING_FLAG in "
+                   "cli/experiment_flags.cc\n",
+                   setting.name.c_str());
+      std::abort();
+    }
     texts[setting.name] = FlagValue(setting.name);
   }
   return texts;
