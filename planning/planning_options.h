@@ -53,8 +53,8 @@ struct PlanningOptions {
   double kl_pace = 0.1;
   double kl_bank = 2.0;
 
-  PcrOptions pcr;
-  GumbelOptions gumbel;
+  PcrOptions pcr = {};
+  GumbelOptions gumbel = {};
 
   bool operator==(const PlanningOptions&) const = default;
 };

@@ -72,17 +72,17 @@ struct RuleRegistration {
   std::string name;  // --planning's value
   // What the rule does, for --planning's help; empty if docs/planning.md
   // is the place to read it.
-  std::string summary;
-  std::vector<RuleOption> options;
+  std::string summary = {};
+  std::vector<RuleOption> options = {};
   // False for a rule that sets its own traces and ignores --n_mcts: a sweep
   // runs it once per seed, not once per (n_mcts, seed).
   bool uses_n_mcts = true;
   // What its options require of each other beyond their ranges (the error
   // names the flags); unset if nothing.
-  std::function<absl::Status(const PlanningOptions&)> check_together;
+  std::function<absl::Status(const PlanningOptions&)> check_together = {};
   // The most traces one step may run with a target mean of n_bar; unset
   // means n_bar.
-  std::function<int(const PlanningOptions&, int n_bar)> max_traces;
+  std::function<int(const PlanningOptions&, int n_bar)> max_traces = {};
   // The rule for options in range and n_bar >= 1.
   std::function<std::unique_ptr<PlanningRule>(const PlanningOptions&,
                                               int n_bar)>
