@@ -15,6 +15,7 @@
 #include "gtest/gtest.h"
 #include "mcts/exploration.h"
 #include "net/network.h"
+#include "planning/fixed_rule.h"
 #include "planning/planning_rule.h"
 #include "planning/planning_rules.h"
 #include "tests/testing/toy_mdp.h"
@@ -26,9 +27,9 @@ constexpr auto kNeverStop = [] { return false; };
 
 // Records what the player asked for, runs a fixed number of traces and
 // plans what it was given.
-class RecordingBudget final : public PlanningRule {
+class RecordingRule final : public PlanningRule {
  public:
-  explicit RecordingBudget(int traces, StepPlan plan = {})
+  explicit RecordingRule(int traces, StepPlan plan = {})
       : traces_(traces), plan_(std::move(plan)) {}
   void StartEpisode(uint64_t seed) override { seeds.push_back(seed); }
   absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
@@ -57,12 +58,12 @@ EpisodePlayerOptions ToyOptions(int time_limit = 0) {
 
 // A player acting in `real` and planning in `model`, with uniform priors.
 struct ToyPlayer {
-  ToyPlayer(ToyMdp real_mdp, ToyMdp model_mdp, PlanningRule* budget,
+  ToyPlayer(ToyMdp real_mdp, ToyMdp model_mdp, PlanningRule* rule,
             int time_limit = 0, uint64_t seed = 1)
       : real(std::move(real_mdp)),
         model(std::move(model_mdp)),
         evaluator(1, real.num_actions()),
-        player(ToyOptions(time_limit), &real, &model, &evaluator, budget,
+        player(ToyOptions(time_limit), &real, &model, &evaluator, rule,
                RealClock::Get(), {.search = seed, .reset = 0}) {}
   absl::StatusOr<EpisodeResult> Play(
       absl::FunctionRef<bool()> should_stop = kNeverStop) {
@@ -76,8 +77,8 @@ struct ToyPlayer {
 };
 
 TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
-  FixedRule budget(60);
-  ToyPlayer toy(ChainMdp(4), ChainMdp(4), &budget);
+  FixedRule rule(60);
+  ToyPlayer toy(ChainMdp(4), ChainMdp(4), &rule);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_TRUE(episode->finished);
@@ -101,8 +102,8 @@ TEST(EpisodePlayer, PlaysAToyEpisodeToTheEnd) {
 }
 
 TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
-  FixedRule budget(4);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 7);
+  FixedRule rule(4);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 7);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
   EXPECT_TRUE(episode->finished);
@@ -111,9 +112,9 @@ TEST(EpisodePlayer, AppliesTheTimeLimitItself) {
 
 TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
   // The search's model has no limit, so deep traces never see it.
-  FixedRule budget(30);
+  FixedRule rule(30);
   ToyPlayer toy(ToyMdp({{{0, 1.0}, {0, 1.0}}}, /*time_limit=*/5), EndlessMdp(2),
-                &budget);
+                &rule);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   // The model pays 0 where the real world pays 1, but observations agree.
   ASSERT_TRUE(episode.ok()) << episode.status();
@@ -122,16 +123,16 @@ TEST(EpisodePlayer, EndsOnTheRealEnvironmentsTruncation) {
 }
 
 TEST(EpisodePlayer, AsksTheBudgetWithTotalAndEpisodeSteps) {
-  RecordingBudget budget(3);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 4);
+  RecordingRule rule(3);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 4);
   PlayerResumePoint point;
   point.total_real_steps = 100;
   ASSERT_TRUE(toy.player.Resume(point).ok());
   ASSERT_TRUE(toy.Play().ok());
-  ASSERT_EQ(budget.contexts.size(), 4u);
+  ASSERT_EQ(rule.contexts.size(), 4u);
   for (int t = 0; t < 4; ++t) {
-    EXPECT_EQ(budget.contexts[t].episode_step, t);
-    EXPECT_EQ(budget.contexts[t].total_real_steps, 100 + t);
+    EXPECT_EQ(rule.contexts[t].episode_step, t);
+    EXPECT_EQ(rule.contexts[t].total_real_steps, 100 + t);
   }
 }
 
@@ -141,8 +142,8 @@ TEST(EpisodePlayer, TakesThePlansTargetsWeightsAndAction) {
   plan.action = 1;
   plan.policy_weight = 0.0f;
   plan.value_weight = 0.5f;
-  RecordingBudget budget(6, plan);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 3);
+  RecordingRule rule(6, plan);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 3);
   absl::StatusOr<EpisodeResult> episode = toy.Play();
   ASSERT_TRUE(episode.ok()) << episode.status();
   ASSERT_EQ(episode->steps.size(), 3u);
@@ -155,7 +156,7 @@ TEST(EpisodePlayer, TakesThePlansTargetsWeightsAndAction) {
   }
   // The subtree of action 1 is kept from one step to the next: its root
   // counts the traces that went on below it (3 of 6, then 4 of 2 + 6).
-  EXPECT_EQ(budget.reused, (std::vector<int>{0, 2, 3}));
+  EXPECT_EQ(rule.reused, (std::vector<int>{0, 2, 3}));
 }
 
 TEST(EpisodePlayer, RefusesAPlanThatDoesNotFitTheRoot) {
@@ -169,31 +170,31 @@ TEST(EpisodePlayer, RefusesAPlanThatDoesNotFitTheRoot) {
   negative_weight.value_weight = -1.0f;
   for (const StepPlan& plan :
        {short_policy, not_a_distribution, out_of_range, negative_weight}) {
-    RecordingBudget budget(4, plan);
-    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 3);
+    RecordingRule rule(4, plan);
+    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 3);
     EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
   }
   // One trace expands one root action; the other was never tried.
   StepPlan untried;
   untried.action = 1;
-  RecordingBudget first(1, {});
+  RecordingRule first(1, {});
   ToyPlayer probe(EndlessMdp(2), EndlessMdp(2), &first, 1);
   absl::StatusOr<EpisodeResult> probed = probe.Play();
   ASSERT_TRUE(probed.ok());
   untried.action = 1 - probed->steps[0].action;
-  RecordingBudget budget(1, untried);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 1);
+  RecordingRule rule(1, untried);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 1);
   EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(EpisodePlayer, GivesTheRuleOneSeedPerEpisode) {
   std::vector<std::vector<uint64_t>> seeds;
   for (uint64_t search_seed : {5, 5, 6}) {
-    RecordingBudget budget(2);
-    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 2, search_seed);
+    RecordingRule rule(2);
+    ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 2, search_seed);
     ASSERT_TRUE(toy.Play().ok());
     ASSERT_TRUE(toy.Play().ok());
-    seeds.push_back(budget.seeds);
+    seeds.push_back(rule.seeds);
   }
   ASSERT_EQ(seeds[0].size(), 2u);
   EXPECT_NE(seeds[0][0], seeds[0][1]);
@@ -202,8 +203,8 @@ TEST(EpisodePlayer, GivesTheRuleOneSeedPerEpisode) {
 }
 
 TEST(EpisodePlayer, StopsMidSearchWhenTold) {
-  FixedRule budget(10);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 50);
+  FixedRule rule(10);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 50);
   int calls = 0;
   absl::StatusOr<EpisodeResult> episode =
       toy.Play([&] { return ++calls > 25; });
@@ -212,28 +213,28 @@ TEST(EpisodePlayer, StopsMidSearchWhenTold) {
   EXPECT_EQ(episode->steps.size(), 2u);  // the third step's search was cut
 }
 
-TEST(EpisodePlayer, RefusesAnEmptyBudget) {
-  FixedRule budget(0);
-  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &budget, 5);
+TEST(EpisodePlayer, RefusesARuleOfNoTraces) {
+  FixedRule rule(0);
+  ToyPlayer toy(EndlessMdp(2), EndlessMdp(2), &rule, 5);
   EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(EpisodePlayer, DetectsAModelThatDisagreesWithTheWorld) {
-  FixedRule budget(200);
+  FixedRule rule(200);
   ToyPlayer toy(ChainMdp(4),
                 ToyMdp({{{-1, 0.0}, {0, 0.0}, {3, 0.0}},  // "right" jumps ahead
                         {{-1, 0.0}, {0, 0.0}, {2, 0.0}},
                         {{-1, 0.0}, {0, 0.0}, {3, 0.0}},
                         {{-1, 0.0}, {0, 0.0}, {-1, 1.0}}}),
-                &budget);
+                &rule);
   EXPECT_EQ(toy.Play().status().code(), absl::StatusCode::kInternal);
 }
 
 TEST(EpisodePlayer, SameSeedsSameEpisode) {
   std::vector<std::vector<int>> actions(2);
   for (int run = 0; run < 2; ++run) {
-    FixedRule budget(20);
-    ToyPlayer toy(ChainMdp(6), ChainMdp(6), &budget, /*time_limit=*/30,
+    FixedRule rule(20);
+    ToyPlayer toy(ChainMdp(6), ChainMdp(6), &rule, /*time_limit=*/30,
                   /*seed=*/5);
     for (int episode = 0; episode < 3; ++episode) {
       absl::StatusOr<EpisodeResult> result = toy.Play();
@@ -254,12 +255,12 @@ TEST(EpisodePlayer, PlaysCartPoleWithTheNetwork) {
   absl::StatusOr<PolicyValueNetwork> network =
       PolicyValueNetwork::Create({.observation_size = 4, .num_actions = 2}, 1);
   ASSERT_TRUE(network.ok());
-  FixedRule budget(8);
+  FixedRule rule(8);
   EpisodePlayerOptions options;
   options.exploration = {0.8, 0.05, 500};
   options.time_limit = envs->time_limit;
   EpisodePlayer player(options, envs->real.get(), envs->model.get(), &*network,
-                       &budget, RealClock::Get(), {.search = 1, .reset = 0});
+                       &rule, RealClock::Get(), {.search = 1, .reset = 0});
   for (int e = 0; e < 3; ++e) {
     absl::StatusOr<EpisodeResult> episode = player.Play(kNeverStop);
     ASSERT_TRUE(episode.ok()) << episode.status();
@@ -280,12 +281,12 @@ TEST(EpisodePlayer, PlaysEveryRegisteredEnvironment) {
     ASSERT_TRUE(envs.ok()) << envs.status();
     UniformEvaluator evaluator(envs->real->observation_size(),
                                envs->real->num_actions());
-    FixedRule budget(4);
+    FixedRule rule(4);
     EpisodePlayerOptions options;
     options.exploration = PaperExploration(name).value();
     options.time_limit = envs->time_limit;
     EpisodePlayer player(options, envs->real.get(), envs->model.get(),
-                         &evaluator, &budget, RealClock::Get(),
+                         &evaluator, &rule, RealClock::Get(),
                          {.search = 1, .reset = 3});
     absl::StatusOr<EpisodeResult> episode = player.Play(kNeverStop);
     ASSERT_TRUE(episode.ok()) << episode.status();
@@ -302,9 +303,9 @@ struct CartPolePlayer {
         network(PolicyValueNetwork::Create(
                     {.observation_size = 4, .num_actions = 2}, 7)
                     .value()),
-        budget(MakePlanningRule(planning, 12, 2).value()),
+        rule(MakePlanningRule(planning, 12, 2).value()),
         player(Options(), envs.real.get(), envs.model.get(), &network,
-               budget.get(), RealClock::Get(), {.search = 11, .reset = 23}) {}
+               rule.get(), RealClock::Get(), {.search = 11, .reset = 23}) {}
   static EpisodePlayerOptions Options() {
     EpisodePlayerOptions options;
     options.exploration = {0.8, 0.05, 300};  // decays over the episodes
@@ -314,7 +315,7 @@ struct CartPolePlayer {
 
   EpisodeEnvironments envs;
   PolicyValueNetwork network;
-  std::unique_ptr<PlanningRule> budget;
+  std::unique_ptr<PlanningRule> rule;
   EpisodePlayer player;
 };
 
@@ -437,7 +438,7 @@ TEST(EpisodePlayer, ResumedPlayerContinuesItsPlanningRuleExactly) {
   stateless.planning_state = {1.0, 0.0};
   ASSERT_TRUE(forgetful.player.Resume(stateless).ok());
   EXPECT_NE(PlayEpisodes(forgetful.player, kAfter), expected);
-  // A fixed budget keeps no state and refuses one.
+  // A fixed rule keeps no state and refuses one.
   CartPolePlayer fixed;
   EXPECT_EQ(fixed.player.Resume(point).code(),
             absl::StatusCode::kInvalidArgument);

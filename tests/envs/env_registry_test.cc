@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "envs/registry.h"
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
 namespace ponder {
@@ -127,6 +128,25 @@ TEST(DescribeEnvironmentTest, UnknownNameIsTheRegistrysError) {
   absl::StatusOr<EnvSpec> spec = DescribeEnvironment({"pong", {}});
   EXPECT_EQ(spec.status(), MakeEnvironment({"pong", {}}).status());
   EXPECT_EQ(spec.status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
+  EXPECT_THAT(EnvironmentNames(),
+              ::testing::ElementsAre("cartpole", "mountaincar", "racecar"));
+  for (const EnvRegistration* environment : Environments()) {
+    absl::StatusOr<const EnvRegistration*> found =
+        FindEnvironment(environment->name);
+    ASSERT_TRUE(found.ok()) << found.status();
+    EXPECT_EQ(*found, environment);
+    // A built environment is the one registered under its name.
+    absl::StatusOr<std::unique_ptr<Environment>> env =
+        MakeEnvironment({environment->name, {}});
+    ASSERT_TRUE(env.ok()) << env.status();
+    EXPECT_EQ((*env)->name(), environment->name);
+  }
+  EXPECT_EQ(FindEnvironment("pong").status().message(),
+            "unknown environment 'pong' (known: cartpole, mountaincar, "
+            "racecar)");
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ TEST(PlayoutCap, RealisedMeanConvergesToTheTargetWithTheWeights) {
   EXPECT_GT(rounded_down, 0);
 }
 
-TEST(PlayoutCap, OnlyFullSearchesAtProbabilityOneIsTheFixedBudget) {
+TEST(PlayoutCap, OnlyFullSearchesAtProbabilityOneIsTheFixedRule) {
   std::unique_ptr<PcrRule> rule = Make({.full_probability = 1.0}, 12);
   for (const Step& step : Play(*rule, 3, 50)) {
     EXPECT_EQ(step.traces, 12);
