@@ -17,7 +17,7 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
 #include "actor/actor_session.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

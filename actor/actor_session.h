@@ -35,7 +35,7 @@
 #include "actor/learner_link.h"
 #include "actor/slot_player_factory.h"
 #include "common/clock.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "budget/operation_counts.h"
 #include "common/rate_limited_log.h"
 #include "budget/time_ledger.h"

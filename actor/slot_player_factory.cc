@@ -23,7 +23,7 @@ absl::StatusOr<std::unique_ptr<EpisodePlayer>> SlotPlayerFactory::Make(
   player_options.exploration = {config_->c_start, config_->c_end,
                                 config_->c_decay_steps};
   PONDER_ASSIGN_OR_RETURN(budget_,
-                          MakePlanningBudget(config_->planning, config_->n_mcts,
+                          MakePlanningRule(config_->planning, config_->n_mcts,
                                              envs_.real->num_actions()));
   // Slot `slot` draws its search from stream 2 * slot and its episode
   // resets from stream 2 * slot + 1, so no two actors share a stream.

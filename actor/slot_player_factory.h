@@ -23,9 +23,9 @@
 #include "actor/episode_environments.h"
 #include "actor/episode_player.h"
 #include "common/clock.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "net/evaluator.h"
-#include "planning/planning_budget.h"
+#include "planning/planning_rule.h"
 
 namespace ponder {
 
@@ -49,7 +49,7 @@ class SlotPlayerFactory {
   const ExperimentConfig* config_;
   const Clock* clock_;
   EpisodeEnvironments envs_;
-  std::unique_ptr<PlanningBudget> budget_;
+  std::unique_ptr<PlanningRule> budget_;
 };
 
 }  // namespace ponder

@@ -1,4 +1,4 @@
-# The kind alone, for common/experiment_config.h (which holds it) without
+# The kind alone, for settings/experiment_config.h (which holds it) without
 # the meters.
 add_library(ponder_budget_kind budget_kind.cc)
 target_link_libraries(ponder_budget_kind

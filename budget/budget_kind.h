@@ -1,7 +1,7 @@
 // What a run's global budget counts: wall seconds, CPU seconds or modeled
 // seconds (budget/budget_meter.h says what each charges). This header holds
 // only the kind and its names, flag text and wire value, so that settings
-// (common/experiment_config.h) can hold a kind without the meters:
+// (settings/experiment_config.h) can hold a kind without the meters:
 //
 //   absl::StatusOr<BudgetKind> kind = ParseBudgetKind("modeled");
 //   start->set_budget_kind(ToProto(*kind));

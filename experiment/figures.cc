@@ -39,7 +39,7 @@ std::vector<T> Spread(const std::vector<T>& all, int count) {
 }
 
 absl::Status WriteEntropyGrids(const std::string& sweep_dir,
-                               const SweepSpec& spec,
+                               const SweepConfig& spec,
                                const FigureOptions& options) {
   const SweepDirectory sweep(sweep_dir);
   const std::string data_dir = sweep.figure_data();
@@ -96,7 +96,7 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
 
 absl::StatusOr<std::vector<std::string>> MakeFigures(
     const std::string& sweep_dir, const FigureOptions& options) {
-  PONDER_ASSIGN_OR_RETURN(SweepSpec spec, ReadSweepSpec(sweep_dir));
+  PONDER_ASSIGN_OR_RETURN(SweepConfig spec, ReadSweepConfig(sweep_dir));
   const SweepDirectory sweep(sweep_dir);
   std::error_code error;
   if (!fs::exists(sweep.sweep_csv(), error)) {

@@ -55,7 +55,7 @@ absl::StatusOr<std::optional<double>> ReadTracesPerStep(
 }  // namespace
 
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
-    const std::string& sweep_dir, const SweepSpec& spec) {
+    const std::string& sweep_dir, const SweepConfig& spec) {
   std::vector<RunRecord> records;
   for (const SweepRun& run : spec.Runs()) {
     const std::string dir = SweepDirectory::RunFolder(run.Name());
@@ -82,7 +82,7 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
 }
 
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
-                                        const SweepSpec& spec) {
+                                        const SweepConfig& spec) {
   std::vector<std::string> unfinished;
   const std::vector<SweepRun> runs = spec.Runs();
   for (size_t i = 0; i < runs.size(); ++i) {

@@ -25,13 +25,13 @@ namespace ponder {
 // The index and name ("3 n8-s2") of every run of `spec` without a finished
 // summary in `sweep_dir`, in grid order.
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
-                                        const SweepSpec& spec);
+                                        const SweepConfig& spec);
 
 // The finished runs of `spec` in `sweep_dir`, in spec order. A run
 // without a finished summary is left out; a finished run whose files do not
 // parse is an error naming the file.
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
-    const std::string& sweep_dir, const SweepSpec& spec);
+    const std::string& sweep_dir, const SweepConfig& spec);
 
 // One row per (rule, n_mcts) present in `runs`: rules in the order they
 // first appear, n_mcts ascending; marks the best and fills in

@@ -6,11 +6,11 @@
 //   SweepRunnerOptions options;
 //   options.out_dir = "sweeps/cartpole";
 //   options.base = base;
-//   options.runs = SweepSpecFor(base, grid, seeds).Runs();
+//   options.runs = SweepConfigFor(base, grid, seeds).Runs();
 //   PONDER_ASSIGN_OR_RETURN(SweepRunnerReport report, RunSweep(options));
 //
 // Run r is `BINARY run --out=DIR ToFlagArgs(*r.ConfigFrom(base))`
-// (common/experiment_settings.h), in DIR = SweepDirectory(out_dir).Run(
+// (settings/experiment_settings.h), in DIR = SweepDirectory(out_dir).Run(
 // r.Name()) (sweepdir/sweep_directory.h); it logs its own output (plain
 // progress lines and its summary) to the sweep directory's RunLog(r.Name()). A
 // run counts as done iff its summary.json says finished; any other folder left
@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "sweepdir/sweep_records.h"
 
 namespace ponder {

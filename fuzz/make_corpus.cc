@@ -22,6 +22,7 @@
 #include "net/network.h"
 #include "net/trainer.h"
 #include "rundir/run_writer.h"
+#include "settings/experiment_settings.h"
 #include "tests/testing/valid_envelopes.h"
 #include "transport/wire_shape.h"
 

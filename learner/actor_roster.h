@@ -26,9 +26,10 @@
 #include "absl/status/status.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

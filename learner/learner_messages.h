@@ -12,10 +12,11 @@
 #include <string>
 
 #include "budget/budget_meter.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "learner/actor_roster.h"
 #include "net/parameters.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
 

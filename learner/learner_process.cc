@@ -10,7 +10,7 @@
 #include "absl/strings/str_format.h"
 #include "budget/budget_meter.h"
 #include "common/clock.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -20,6 +20,7 @@
 #include "net/layout.h"
 #include "rundir/run_reader.h"
 #include "rundir/run_writer.h"
+#include "settings/experiment_settings.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
 

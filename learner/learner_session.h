@@ -30,7 +30,7 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
 #include "learner/actor_admission.h"

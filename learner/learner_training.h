@@ -16,7 +16,7 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
 #include "learner/actor_outbox.h"

@@ -11,11 +11,12 @@
 
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
 #include "learner/run_statistics.h"
 #include "rundir/records.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "common/rate_limited_log.h"
 #include "learner/actor_outbox.h"

@@ -24,13 +24,14 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "budget/operation_counts.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "common/sample.h"
 #include "learner/replay_buffer.h"
 #include "learner/replay_composition.h"
 #include "net/network.h"
 #include "net/trainer.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -8,7 +8,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "common/build_info.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 #include "common/status_macros.h"
 
 namespace ponder {

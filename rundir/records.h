@@ -26,9 +26,10 @@
 #include "budget/budget_kind.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -16,9 +16,10 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "rundir/records.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -31,7 +32,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(
 absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
     const std::string& run_dir);
 // config.json's "settings": the configuration the run had, as in force
-// (SettingsFromJson, common/experiment_settings.h).
+// (SettingsFromJson, settings/experiment_settings.h).
 absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir);
 // The same settings as recorded, each under its key, read as JSON only: for
 // comparing them key by key with another run's, even when they would not

@@ -5,13 +5,14 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 #include "common/status_macros.h"
+#include "planning/planning_rules.h"
 
 namespace ponder {
 
 std::string SweepRun::Name() const {
-  if (planning == kPaperPlanning) return absl::StrCat("paper-s", seed);
+  if (n_mcts == 0) return absl::StrCat(planning, "-s", seed);
   const std::string name = absl::StrCat("n", n_mcts, "-s", seed);
   return planning == kFixedPlanning ? name : absl::StrCat(planning, "-", name);
 }
@@ -21,34 +22,36 @@ absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
   ExperimentConfig config = base;
   if (n_mcts > 0) config.n_mcts = n_mcts;
   config.seed = static_cast<uint64_t>(seed);
-  // A fixed run sets no rule, so it is the run it was before rules existed.
-  if (planning != kFixedPlanning) {
-    if (absl::Status applied =
-            ApplySettingTexts({{"planning", planning}}, &config);
-        !applied.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--planning=", planning, ": this binary cannot run it (",
-                       applied.message(), ")"));
-    }
+  if (absl::Status applied =
+          ApplySettingTexts({{"planning", planning}}, &config);
+      !applied.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--planning=", planning, ": this binary cannot run it (",
+                     applied.message(), ")"));
   }
   return config;
 }
 
-std::vector<SweepRun> SweepSpec::Runs() const {
+std::vector<SweepRun> SweepConfig::Runs() const {
   std::vector<SweepRun> runs;
   for (const std::string& rule : planning) {
-    if (rule == kPaperPlanning) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({0, seed, rule});
+    const RuleRegistration* registration = FindPlanningRule(rule);
+    if (registration != nullptr && !registration->uses_n_mcts) {
+      for (int seed = 1; seed <= seeds; ++seed) {
+        runs.push_back({.n_mcts = 0, .seed = seed, .planning = rule});
+      }
       continue;
     }
     for (int n : n_mcts) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back({n, seed, rule});
+      for (int seed = 1; seed <= seeds; ++seed) {
+        runs.push_back({.n_mcts = n, .seed = seed, .planning = rule});
+      }
     }
   }
   return runs;
 }
 
-std::vector<std::string> SweepSpec::SettingArgs() const {
+std::vector<std::string> SweepConfig::SettingArgs() const {
   std::vector<std::string> args;
   for (const auto& [name, value] : settings) {
     args.push_back(absl::StrCat("--", name, "=", value));
@@ -56,15 +59,15 @@ std::vector<std::string> SweepSpec::SettingArgs() const {
   return args;
 }
 
-Json SweepSpec::ToJson() const {
+Json SweepConfig::ToJson() const {
   return {{"n_mcts", n_mcts},
           {"seeds", seeds},
           {"planning", planning},
           {"settings", settings}};
 }
 
-absl::StatusOr<SweepSpec> SweepSpec::FromJson(const Json& json) {
-  SweepSpec spec;
+absl::StatusOr<SweepConfig> SweepConfig::FromJson(const Json& json) {
+  SweepConfig spec;
   PONDER_ASSIGN_OR_RETURN(const Json* grid, JsonGetArray(json, "n_mcts"));
   for (const Json& n : *grid) {
     const int value = JsonAs<int>(n, "n_mcts").value_or(0);

@@ -13,12 +13,12 @@
 
 namespace ponder {
 
-absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
+absl::StatusOr<SweepConfig> ReadSweepConfig(const std::string& sweep_dir) {
   const std::string path = SweepDirectory(sweep_dir).spec();
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
   absl::StatusOr<Json> json = ParseJson(text);
-  absl::StatusOr<SweepSpec> spec =
-      json.ok() ? SweepSpec::FromJson(*json) : json.status();
+  absl::StatusOr<SweepConfig> spec =
+      json.ok() ? SweepConfig::FromJson(*json) : json.status();
   if (!spec.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": ", spec.status().message()));
@@ -26,14 +26,14 @@ absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir) {
   return spec;
 }
 
-absl::Status WriteSweepSpec(const std::string& sweep_dir,
-                            const SweepSpec& spec) {
+absl::Status WriteSweepConfig(const std::string& sweep_dir,
+                            const SweepConfig& spec) {
   return WriteFileAtomically(SweepDirectory(sweep_dir).spec(),
                              DumpJson(spec.ToJson()) + "\n");
 }
 
-absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
-                                            const SweepSpec& spec) {
+absl::StatusOr<bool> WriteSweepConfigIfAbsent(const std::string& sweep_dir,
+                                            const SweepConfig& spec) {
   const SweepDirectory directory(sweep_dir);
   const std::string path = directory.spec();
   // Unique per process on any node: every pod's pid may be 1.

@@ -1,11 +1,11 @@
 // sweep.json, the sweep directory's record of what the sweep is
-// (sweep_records.h: SweepSpec): written by `ponder sweep` when it first
+// (sweep_records.h: SweepConfig): written by `ponder sweep` when it first
 // works in a directory, read by every later invocation, --aggregate and
 // `ponder plot`.
 //
-//   absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+//   absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);
 //   if (absl::IsNotFound(stored.status())) ...  // not a sweep yet
-//   PONDER_RETURN_IF_ERROR(WriteSweepSpec(dir, spec));
+//   PONDER_RETURN_IF_ERROR(WriteSweepConfig(dir, spec));
 #ifndef PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
 #define PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
 
@@ -19,14 +19,14 @@ namespace ponder {
 
 // `sweep_dir`/sweep.json: NotFound if there is none (not a sweep yet),
 // InvalidArgument naming the file if it does not parse.
-absl::StatusOr<SweepSpec> ReadSweepSpec(const std::string& sweep_dir);
-absl::Status WriteSweepSpec(const std::string& sweep_dir,
-                            const SweepSpec& spec);
+absl::StatusOr<SweepConfig> ReadSweepConfig(const std::string& sweep_dir);
+absl::Status WriteSweepConfig(const std::string& sweep_dir,
+                            const SweepConfig& spec);
 // Writes sweep.json only if there is none, atomically even against other
 // processes doing the same on a shared volume (a hard link, which fails if
 // the name exists): true if this call wrote it.
-absl::StatusOr<bool> WriteSweepSpecIfAbsent(const std::string& sweep_dir,
-                                            const SweepSpec& spec);
+absl::StatusOr<bool> WriteSweepConfigIfAbsent(const std::string& sweep_dir,
+                                            const SweepConfig& spec);
 
 }  // namespace ponder
 

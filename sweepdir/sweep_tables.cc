@@ -118,7 +118,7 @@ std::string ResultsTable(const std::vector<BudgetRow>& rows) {
 }
 
 absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
-                                  const SweepSpec& spec,
+                                  const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,
                                   const std::vector<RunRecord>& runs,
                                   const std::vector<std::string>& notes) {

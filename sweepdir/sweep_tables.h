@@ -76,7 +76,7 @@ std::string ResultsTable(const std::vector<BudgetRow>& rows);
 // `sweep_dir`/results.md. `notes` are printed under the title (e.g. how the
 // runs shared the machine).
 absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
-                                  const SweepSpec& spec,
+                                  const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,
                                   const std::vector<RunRecord>& runs,
                                   const std::vector<std::string>& notes);

@@ -16,11 +16,12 @@
 #include "budget/cost_profile.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "common/experiment_config.h"
+#include "settings/experiment_config.h"
 #include "common/sample.h"
 #include "net/parameters.h"
 #include "proto/checkpoint.pb.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -10,10 +10,6 @@ include against the order, and every top-level folder holding C++ code
 (.h, .cc, .h.in, .cc.in) that the order does not name. Modules the order
 names but the tree does not have yet are fine.
 
-Exceptions that other branches are removing right now are listed in
-known_violations_until_merged.txt beside this script; an entry that no
-longer matches anything fails too, so that it is removed when its fix lands.
-
   check_includes.py --source=DIR [--build=DIR]
 """
 
@@ -23,7 +19,6 @@ import re
 import sys
 
 ORDER_DOC = "docs/architecture.md"
-KNOWN_FILE = "tests/architecture/known_violations_until_merged.txt"
 ORDER_BEGIN = "<!-- layer order begin -->"
 ORDER_END = "<!-- layer order end -->"
 CPP_SUFFIXES = (".h", ".cc", ".h.in", ".cc.in")
@@ -87,21 +82,6 @@ def allowed_modules(may_use):
     return allowed
 
 
-def read_known(text, where=KNOWN_FILE):
-    """Entries of the temporary list: ("include", file, target, line) or
-    ("as", path prefix, module, line)."""
-    entries = []
-    for number, line in enumerate(text.splitlines(), 1):
-        words = line.split("#", 1)[0].split()
-        if not words:
-            continue
-        if len(words) != 3 or words[0] not in ("include", "as"):
-            raise OrderError(f"{where}:{number}: expected `include FILE "
-                             f"HEADER` or `as PATH_PREFIX MODULE`, got {line!r}")
-        entries.append((words[0], words[1], words[2], number))
-    return entries
-
-
 def is_build_tree(path):
     return os.path.exists(os.path.join(path, "CMakeCache.txt"))
 
@@ -131,24 +111,11 @@ def check(source, build=None):
     """Every problem found, as lines "path:line: what"."""
     with open(os.path.join(source, ORDER_DOC), encoding="utf-8") as f:
         may_use = read_order(f.read())
-    known_path = os.path.join(source, KNOWN_FILE)
-    known = []
-    if os.path.exists(known_path):
-        with open(known_path, encoding="utf-8") as f:
-            known = read_known(f.read())
     allowed = allowed_modules(may_use)
     folders = source_files(source, build)
-    aliases = sorted((e for e in known if e[0] == "as"),
-                     key=lambda e: -len(e[1]))
-    used_entries = set()
-    problems = [f"{KNOWN_FILE}:{e[3]}: {e[2]}/ has no row in the layer order"
-                for e in aliases if e[2] not in may_use]
+    problems = []
 
     def module_of(path):
-        for entry in aliases:
-            if path.startswith(entry[1]):
-                used_entries.add(entry)
-                return entry[2]
         return path.split("/", 1)[0]
 
     unknown = set()
@@ -175,20 +142,10 @@ def check(source, build=None):
             target = module_of(header)
             if target in allowed[module]:
                 continue
-            entry = next((e for e in known if e[0] == "include"
-                          and e[1] == path and e[2] == header), None)
-            if entry:
-                used_entries.add(entry)
-                continue
             uses = ", ".join(sorted(allowed[module] - {module})) or "nothing"
             problems.append(
                 f'{path}:{number}: #include "{header}": {module}/ may not use '
                 f"{target}/ (the layer order lets it use: {uses})")
-    for entry in known:
-        if entry not in used_entries:
-            problems.append(
-                f"{KNOWN_FILE}:{entry[3]}: `{' '.join(entry[:3])}` matches "
-                "nothing any more: its fix has landed, remove the line")
     return problems
 
 

@@ -82,24 +82,6 @@ class CheckIncludesTest(unittest.TestCase):
         self.write(".hidden/y.cc", '#include "top/d.h"\n')
         self.assertEqual(self.check(), [])
 
-    def test_a_known_violation_passes_and_fails_once_fixed(self):
-        self.write("mid/b.cc", '#include "top/d.h"\n')
-        self.write(check_includes.KNOWN_FILE,
-                   "# branch x\ninclude mid/b.cc top/d.h\n")
-        self.assertEqual(self.check(), [])
-        self.write("mid/b.cc", '#include "base/a.h"\n')
-        self.assert_one_problem(check_includes.KNOWN_FILE + ":2:")
-
-    def test_a_folder_counted_as_another_module_until_it_moves(self):
-        self.write("old/i.cc", '#include "mid/b.h"\n')
-        self.write("old/j.cc", '#include "base/a.h"\n')
-        self.write("top/k.cc", '#include "old/i.h"\n')
-        self.write(check_includes.KNOWN_FILE,
-                   "as old/i top\nas old/ base\n")
-        self.assertEqual(self.check(), [])
-        self.write("old/j.cc", '#include "mid/b.h"\n')  # base may not
-        self.assert_one_problem('old/j.cc:1: #include "mid/b.h": base/ may not')
-
     def test_an_order_that_points_upward_is_refused(self):
         self.write(check_includes.ORDER_DOC,
                    ORDER.replace("| `mid/` | `base/` |", "| `mid/` | `top/` |"))

@@ -12,6 +12,7 @@
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {

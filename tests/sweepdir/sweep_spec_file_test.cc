@@ -17,11 +17,11 @@ TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
   const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  SweepSpec first{.n_mcts = {2}, .seeds = 1};
-  SweepSpec second{.n_mcts = {4}, .seeds = 1};
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, first).value_or(false), true);
-  EXPECT_EQ(WriteSweepSpecIfAbsent(dir, second).value_or(true), false);
-  absl::StatusOr<SweepSpec> stored = ReadSweepSpec(dir);
+  SweepConfig first{.n_mcts = {2}, .seeds = 1};
+  SweepConfig second{.n_mcts = {4}, .seeds = 1};
+  EXPECT_EQ(WriteSweepConfigIfAbsent(dir, first).value_or(false), true);
+  EXPECT_EQ(WriteSweepConfigIfAbsent(dir, second).value_or(true), false);
+  absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);
   ASSERT_TRUE(stored.ok()) << stored.status();
   EXPECT_THAT(stored->n_mcts, ElementsAre(2));
   int files = 0;

@@ -41,7 +41,7 @@ class SweepTablesTest : public ::testing::Test {
     fixed.standard_error = 5.0;
     fixed.best = true;
     BudgetRow paper;
-    paper.planning = kPaperPlanning;
+    paper.planning = "paper";
     paper.runs = 1;
     rows_ = {fixed, paper};
   }
@@ -64,7 +64,7 @@ TEST_F(SweepTablesTest, TheCsvHasOneRowPerRunUnderItsColumns) {
 }
 
 TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
-  ASSERT_TRUE(WriteResultsMarkdown(dir_, SweepSpec{.n_mcts = {8}, .seeds = 2},
+  ASSERT_TRUE(WriteResultsMarkdown(dir_, SweepConfig{.n_mcts = {8}, .seeds = 2},
                                    rows_, runs_, {"A note."})
                   .ok());
   absl::StatusOr<std::string> results =

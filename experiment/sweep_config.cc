@@ -1,4 +1,4 @@
-#include "experiment/sweep_spec.h"
+#include "experiment/sweep_config.h"
 
 #include <algorithm>
 #include <map>
@@ -9,9 +9,10 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
-#include "common/experiment_settings.h"
+#include "settings/experiment_settings.h"
 #include "common/status_macros.h"
 #include "experiment/paper_defaults.h"
+#include "planning/planning_rules.h"
 #include "sweepdir/sweep_directory.h"
 
 namespace ponder {
@@ -29,8 +30,9 @@ std::map<std::string, std::string> SharedSettings(
 
 }  // namespace
 
-SweepSpec SweepSpecFor(const ExperimentConfig& base, std::vector<int> n_mcts,
-                       int seeds, std::vector<std::string> planning) {
+SweepConfig SweepConfigFor(const ExperimentConfig& base,
+                           std::vector<int> n_mcts, int seeds,
+                           std::vector<std::string> planning) {
   return {.n_mcts = std::move(n_mcts),
           .seeds = seeds,
           .planning = std::move(planning),
@@ -65,8 +67,8 @@ absl::StatusOr<std::vector<std::string>> ParsePlanningList(
           return (c >= 'a' && c <= 'z') || c == '_';
         })) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--planning must be a comma-separated list of rule names (fixed, "
-          "paper, kl, ...), got '",
+          "--planning must be a comma-separated list of rule names (",
+          absl::StrJoin(PlanningRuleNames(), ", "), "), got '",
           std::string(text), "'"));
     }
     if (std::find(rules.begin(), rules.end(), item) == rules.end()) {
@@ -76,8 +78,9 @@ absl::StatusOr<std::vector<std::string>> ParsePlanningList(
   return rules;
 }
 
-absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
-  auto describe = [](const SweepSpec& spec) {
+absl::Status CheckSameGrid(const SweepConfig& stored,
+                           const SweepConfig& current) {
+  auto describe = [](const SweepConfig& spec) {
     return absl::StrCat("--planning=", absl::StrJoin(spec.planning, ","),
                         " --n_mcts=", absl::StrJoin(spec.n_mcts, ","),
                         " --seeds=", spec.seeds);
@@ -93,8 +96,8 @@ absl::Status CheckSameGrid(const SweepSpec& stored, const SweepSpec& current) {
                    kSweepSpecFile, " holds"));
 }
 
-absl::Status CheckSameSettings(const SweepSpec& stored,
-                               const SweepSpec& current) {
+absl::Status CheckSameSettings(const SweepConfig& stored,
+                               const SweepConfig& current) {
   absl::StatusOr<ExperimentConfig> before =
       ExperimentConfigFromTexts(stored.settings);
   if (!before.ok()) {
@@ -117,63 +120,6 @@ absl::Status CheckSameSettings(const SweepSpec& stored,
     }
   }
   return absl::OkStatus();
-}
-
-absl::StatusOr<SweepPreset> FindPreset(std::string_view name) {
-  // The paper's full budgets on the modeled clock of the original's costs,
-  // so a preset means what the paper's wall clock meant, on any machine.
-  // Grids bracket the paper's best budgets (8, 32, 32), CartPole's finely;
-  // RaceCar's is the grid of the original's recorded runs plus 8 below it.
-  // The exploration schedule is left to the defaults, which are the paper's
-  // per environment (paper_defaults.h).
-  static const auto* presets = [] {
-    // What every preset shares: the paper's sequential loop, charged on the
-    // modeled clock of the original's costs.
-    const std::map<std::string, std::string> paper = {
-        {"schedule", "sync"},
-        {"budget_kind", "modeled"},
-        {"cost_profile", "paper2019"}};
-    auto with = [&paper](std::map<std::string, std::string> settings) {
-      settings.insert(paper.begin(), paper.end());
-      return settings;
-    };
-    SweepPreset mountaincar = {
-        "paper-mountaincar",
-        150.0 * 60,
-        {4, 8, 16, 32, 64, 128},
-        5,
-        with({{"env", "mountaincar"}, {"reward", "paper"}})};
-    // The paper's MountainCar with the two changes that make it learn
-    // (docs/reproduction.md): value targets from the returns the episodes
-    // got instead of the search's bootstrapped values, which diverge with
-    // gamma = 1, and actions greedy on the visit counts.
-    SweepPreset learns = mountaincar;
-    learns.name = "mountaincar-return-greedy";
-    learns.settings.insert(
-        {{"value_target", "return"}, {"argmax_actions", "true"}});
-    return new std::vector<SweepPreset>{
-        {"paper-cartpole",
-         500.0,
-         {1, 2, 4, 6, 8, 12, 16, 24, 32, 64, 128, 256},
-         10,
-         with({{"env", "cartpole"}})},
-        mountaincar,
-        learns,
-        {"paper-racecar",
-         270.0 * 60,
-         {8, 16, 32, 64, 128},
-         5,
-         with({{"env", "racecar"}, {"episode", "paper"}})},
-    };
-  }();
-  std::vector<std::string> known;
-  for (const SweepPreset& preset : *presets) {
-    if (preset.name == name) return preset;
-    known.push_back(preset.name);
-  }
-  return absl::NotFoundError(
-      absl::StrCat("--preset: unknown preset '", std::string(name),
-                   "' (known: ", absl::StrJoin(known, ", "), ")"));
 }
 
 }  // namespace ponder
