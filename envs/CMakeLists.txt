@@ -1,4 +1,5 @@
 add_library(ponder_envs
+  acrobot.cc
   cartpole.cc
   mountaincar.cc
   options.cc

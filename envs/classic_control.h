@@ -1,7 +1,9 @@
 // The bookkeeping shared by the closed-form environments (cartpole,
-// mountaincar), so each of them only states its dynamics.
+// mountaincar, acrobot), so each of them only states its dynamics.
 //
-// The observation is the full float64 state. A snapshot holds the state, the
+// The observation is the full float64 state unless the subclass observes
+// something else (acrobot: cosines and sines of its angles): then it sets
+// M, the observation's size, and overrides Observe. A snapshot holds the state, the
 // step counter and the done flag, so a restored environment also knows when
 // its episode ends. A subclass supplies name(), num_actions(), the seeded
 // initial state and the step dynamics:
@@ -27,13 +29,13 @@
 
 namespace ponder {
 
-template <int N>
+template <int N, int M = N>
 class ClassicControlEnvironment : public Environment {
  public:
   using State = std::array<double, N>;
-  static constexpr int kObservationSize = N;
+  static constexpr int kObservationSize = M;
 
-  int observation_size() const final { return N; }
+  int observation_size() const final { return M; }
   int time_limit() const final { return time_limit_; }
   int elapsed_steps() const final { return steps_; }
 
@@ -76,8 +78,12 @@ class ClassicControlEnvironment : public Environment {
     return result;
   }
 
-  void Observe(absl::Span<double> out) const final {
-    for (int i = 0; i < N; ++i) out[i] = state_[i];
+  // The state itself; a subclass that observes something else (M != N)
+  // overrides this.
+  void Observe(absl::Span<double> out) const override {
+    if constexpr (M == N) {
+      for (int i = 0; i < N; ++i) out[i] = state_[i];
+    }
   }
 
   Snapshot Save() const final {
@@ -110,6 +116,8 @@ class ClassicControlEnvironment : public Environment {
   // `owner` tags snapshots: SnapshotOwner() of the resolved options.
   ClassicControlEnvironment(int time_limit, uint64_t owner)
       : time_limit_(time_limit), owner_(owner) {}
+
+  const State& state() const { return state_; }
 
   // The original's reset distribution, drawn from `rng`.
   virtual State InitialState(std::mt19937_64* rng) const = 0;

@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/status_macros.h"
+#include "envs/acrobot.h"
 #include "envs/cartpole.h"
 #include "envs/mountaincar.h"
 #include "envs/racecar.h"
@@ -25,6 +26,7 @@ struct Entry {
 
 // Each factory and description checks its own options (see envs/options.h).
 constexpr Entry kEnvironments[] = {
+    {"acrobot", &MakeAcrobot, &DescribeAcrobot},
     {"cartpole", &MakeCartPole, &DescribeCartPole},
     {"mountaincar", &MakeMountainCar, &DescribeMountainCar},
     {"racecar", &MakeRaceCar, &DescribeRaceCar},

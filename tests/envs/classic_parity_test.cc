@@ -86,6 +86,18 @@ uint64_t Bits(double value) {
   return bits;
 }
 
+// The internal state the reference records: the observation for CartPole
+// and MountainCar; Acrobot observes cosines and sines, and its Diagnostics()
+// give the state.
+std::vector<double> StateOf(const Environment& env) {
+  if (env.name() != "acrobot") return env.Observation();
+  std::vector<double> state;
+  for (const NamedValue& value : env.Diagnostics()) {
+    state.push_back(value.value);
+  }
+  return state;
+}
+
 // Replays every episode, stopping at the first difference.
 void ExpectParity(const EnvConfig& config,
                   const std::vector<ReferenceEpisode>& episodes, int limit) {
@@ -99,7 +111,7 @@ void ExpectParity(const EnvConfig& config,
       const ReferenceStep& expected = episode.steps[t];
       absl::StatusOr<StepResult> step = (*env)->Step(expected.action);
       ASSERT_TRUE(step.ok()) << step.status();
-      const std::vector<double> state = (*env)->Observation();
+      const std::vector<double> state = StateOf(**env);
       ASSERT_EQ(state.size(), expected.state.size());
       for (size_t i = 0; i < state.size(); ++i) {
         ASSERT_EQ(Bits(state[i]), Bits(expected.state[i]))
@@ -136,6 +148,13 @@ TEST(ClassicParityTest, CartPoleV1MatchesGymBitForBit) {
 TEST(ClassicParityTest, MountainCarClassicMatchesGymBitForBit) {
   ExpectFileParity("gym_mountaincar_trajectories.txt", "MountainCar-v0", 2,
                    {"mountaincar", {{"reward", "classic"}}}, 200);
+}
+
+// The three conditions of the reference's README hold in this build: glibc's
+// pow for gym's x**2, glibc's sin and cos, no FMA contraction.
+TEST(ClassicParityTest, AcrobotV1MatchesGymBitForBit) {
+  ExpectFileParity("gym_acrobot_trajectories.txt", "Acrobot-v1", 4,
+                   {"acrobot", {}}, 500);
 }
 
 }  // namespace
