@@ -22,10 +22,15 @@ uses only each run's first EARLY_EPISODES episodes, with the depth of an
 uninformed search (uniform priors, equal values: least-visited child first),
 which is what an untrained network gives.
 
-CartPole and MountainCar have no recorded timings: their environment and
-search costs are measured here (CPU time medians) on pure-Python copies of gym
-0.26's CartPole-v1 and MountainCar-v0, running the original's per-trace
-operations (deepcopy of the env, env.step, UCT selection and backup per level).
+CartPole, MountainCar and Acrobot have no recorded timings: their environment
+and search costs are measured here (CPU time medians) on pure-Python copies of
+gym 0.26's CartPole-v1, MountainCar-v0 and Acrobot-v1, running the original's
+per-trace operations (deepcopy of the env, env.step, UCT selection and backup
+per level). The paper never ran Acrobot; its section was added to the shipped
+profile with --add-env, which measures one environment and leaves every other
+number of the profile as it was:
+  /usr/bin/python3 scripts/fit_paper2019.py --add-env acrobot \
+    --write budget/profiles/paper2019.json
 
 Run from anywhere; --depths takes a CSV or the folder of a Ponder RaceCar
 sweep, which gives the shipped profile:
@@ -444,6 +449,112 @@ class MountainCar:
         return np.array(self.state, dtype=np.float32), reward, terminated, False, {}
 
 
+class Acrobot:
+    """gym 0.26 Acrobot-v1 (classic_control/acrobot.py), rendering left out."""
+
+    dt = 0.2
+    LINK_LENGTH_1, LINK_LENGTH_2 = 1.0, 1.0
+    LINK_MASS_1, LINK_MASS_2 = 1.0, 1.0
+    LINK_COM_POS_1, LINK_COM_POS_2 = 0.5, 0.5
+    LINK_MOI = 1.0
+    MAX_VEL_1, MAX_VEL_2 = 4 * np.pi, 9 * np.pi
+    AVAIL_TORQUE = [-1.0, 0.0, +1]
+    torque_noise_max = 0.0
+    book_or_nips = "book"
+
+    def __init__(self):
+        self.render_mode, self.screen_dim, self.screen, self.clock, self.isopen = \
+            None, 500, None, None, True
+        high = np.array([1.0, 1.0, 1.0, 1.0, self.MAX_VEL_1, self.MAX_VEL_2], dtype=np.float32)
+        self.observation_space = Box(-high, high, np.float32)
+        self.action_space = Discrete(3)
+        self.state = None
+        self.spec = EnvSpec("Acrobot-v1", "gym.envs.classic_control.acrobot:AcrobotEnv",
+                            -100.0, 500)
+        self._np_random = np.random.Generator(np.random.PCG64(0))
+
+    def reset(self):
+        self.state = self._np_random.uniform(low=-0.1, high=0.1, size=(4,)).astype(np.float32)
+        return self._get_ob(), {}
+
+    def step(self, a):
+        s = self.state
+        torque = self.AVAIL_TORQUE[a]
+        if self.torque_noise_max > 0:
+            torque += self._np_random.uniform(-self.torque_noise_max, self.torque_noise_max)
+        s_augmented = np.append(s, torque)
+        ns = rk4(self._dsdt, s_augmented, [0, self.dt])
+        ns[0] = wrap(ns[0], -np.pi, np.pi)
+        ns[1] = wrap(ns[1], -np.pi, np.pi)
+        ns[2] = bound(ns[2], -self.MAX_VEL_1, self.MAX_VEL_1)
+        ns[3] = bound(ns[3], -self.MAX_VEL_2, self.MAX_VEL_2)
+        self.state = ns
+        terminated = self._terminal()
+        reward = -1.0 if not terminated else 0.0
+        return self._get_ob(), reward, terminated, False, {}
+
+    def _get_ob(self):
+        s = self.state
+        return np.array([np.cos(s[0]), np.sin(s[0]), np.cos(s[1]), np.sin(s[1]), s[2], s[3]],
+                        dtype=np.float32)
+
+    def _terminal(self):
+        s = self.state
+        return bool(-np.cos(s[0]) - np.cos(s[1] + s[0]) > 1.0)
+
+    def _dsdt(self, s_augmented):
+        m1, m2 = self.LINK_MASS_1, self.LINK_MASS_2
+        l1 = self.LINK_LENGTH_1
+        lc1, lc2 = self.LINK_COM_POS_1, self.LINK_COM_POS_2
+        I1 = I2 = self.LINK_MOI
+        g = 9.8
+        a = s_augmented[-1]
+        s = s_augmented[:-1]
+        theta1, theta2, dtheta1, dtheta2 = s[0], s[1], s[2], s[3]
+        d1 = m1 * lc1**2 + m2 * (l1**2 + lc2**2 + 2 * l1 * lc2 * np.cos(theta2)) + I1 + I2
+        d2 = m2 * (lc2**2 + l1 * lc2 * np.cos(theta2)) + I2
+        phi2 = m2 * lc2 * g * np.cos(theta1 + theta2 - np.pi / 2.0)
+        phi1 = (-m2 * l1 * lc2 * dtheta2**2 * np.sin(theta2)
+                - 2 * m2 * l1 * lc2 * dtheta2 * dtheta1 * np.sin(theta2)
+                + (m1 * lc1 + m2 * l1) * g * np.cos(theta1 - np.pi / 2) + phi2)
+        ddtheta2 = (a + d2 / d1 * phi1 - m2 * l1 * lc2 * dtheta1**2 * np.sin(theta2) - phi2) / (
+            m2 * lc2**2 + I2 - d2**2 / d1)
+        ddtheta1 = -(d2 * ddtheta2 + phi1) / d1
+        return dtheta1, dtheta2, ddtheta1, ddtheta2, 0.0
+
+
+def wrap(x, m, M):
+    """gym's acrobot.wrap."""
+    diff = M - m
+    while x > M:
+        x = x - diff
+    while x < m:
+        x = x + diff
+    return x
+
+
+def bound(x, m, M):
+    """gym's acrobot.bound."""
+    return min(max(x, m), M)
+
+
+def rk4(derivs, y0, t):
+    """gym's acrobot.rk4."""
+    yout = np.zeros((len(t), len(y0)), np.float_)
+    yout[0] = y0
+    for i in np.arange(len(t) - 1):
+        this = t[i]
+        dt = t[i + 1] - this
+        dt2 = dt / 2.0
+        y0 = yout[i]
+        k1 = np.asarray(derivs(y0))
+        k2 = np.asarray(derivs(y0 + dt2 * k1))
+        k3 = np.asarray(derivs(y0 + dt2 * k2))
+        k4 = np.asarray(derivs(y0 + dt * k3))
+        yout[i + 1] = y0 + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return yout[-1][:4]
+
+
 # ---------------------------------------------------------------- original's search objects
 
 class Action:
@@ -541,6 +652,7 @@ def measure_env(make_env, actions):
     env.step(actions[0])
     na = int(env.action_space.n)
     obs = np.zeros(len(env.observation_space.low), np.float32)
+    rest = np.zeros(len(env.state), np.float32)  # the state put back after a real step
     node = visited_state(na, obs)
     leaf = node.child_actions[-1]
     setup_step, step = stepping(env, actions)
@@ -553,7 +665,7 @@ def measure_env(make_env, actions):
         s1 = env.step(int(a))[0]
         np.linalg.norm(s1 - node.index)
         copy.deepcopy(env)   # the checkpoint saved after every real step
-        env.state = tuple(float(v) for v in obs)
+        env.state = tuple(float(v) for v in rest)
     priors = np.full(na, 1.0 / na, np.float32)
     measured = {
         "deepcopy_s": median_cpu_s(lambda _: copy.deepcopy(env)),
@@ -576,17 +688,26 @@ def measure_racecar_node_s():
                                         np.array(0.3), priors))
 
 
-def measure_python():
-    cartpole_actions = [0, 1] * 50          # alternating keeps the pole up
-    mountaincar_actions = [2] * 50 + [0] * 50
-    return {"cartpole": measure_env(CartPole, cartpole_actions),
-            "mountaincar": measure_env(MountainCar, mountaincar_actions)}
+# Each classic-control environment with the actions it is stepped through.
+PYTHON_ENVS = {
+    "cartpole": (CartPole, [0, 1] * 50),               # alternating keeps the pole up
+    "mountaincar": (MountainCar, [2] * 50 + [0] * 50),
+    "acrobot": (Acrobot, [2] * 25 + [0] * 25 + [1] * 50),
+}
+
+
+def measure_python(names=tuple(PYTHON_ENVS)):
+    return {name: measure_env(*PYTHON_ENVS[name]) for name in names}
 
 
 # ---------------------------------------------------------------- profile
 
 def sig4(x):
     return float(f"{x:.4g}")
+
+
+def rounded(section):
+    return {k: (v if isinstance(v, bool) else sig4(v)) for k, v in section.items()}
 
 
 def python_section(m):
@@ -608,14 +729,12 @@ def build_profile(training, acting, evaluation_s, measured, provisional):
         "real_step_s": acting["search_step_s"],
         "episode_s": acting["episode_s"],
     }
-    cartpole = python_section(measured["cartpole"])
-    mountaincar = python_section(measured["mountaincar"])
-    default = dict(cartpole, evaluation_s=evaluation_s, update_s=training["update_s"],
-                   update_sample_s=0.0, training_call_s=training["training_call_s"], flop_s=0.0)
-    costs = {"default": default, "cartpole": cartpole, "mountaincar": mountaincar,
-             "racecar": racecar}
-    costs = {name: {k: (v if isinstance(v, bool) else sig4(v)) for k, v in section.items()}
-             for name, section in costs.items()}
+    classic = {name: python_section(m) for name, m in measured.items()}
+    default = dict(classic["cartpole"], evaluation_s=evaluation_s,
+                   update_s=training["update_s"], update_sample_s=0.0,
+                   training_call_s=training["training_call_s"], flop_s=0.0)
+    costs = {"default": default, **classic, "racecar": racecar}
+    costs = {name: rounded(section) for name, section in costs.items()}
     return {
         "name": "paper2019",
         "description": describe(costs, acting, provisional),
@@ -658,7 +777,6 @@ def sources(acting, provisional):
     depth = ("untrained-network depth proxy, first episodes only (PROVISIONAL)" if provisional
              else "depth table from --depths")
     fit = f"scripts/fit_paper2019.py RaceCar acting least squares ({depth})"
-    measured = "scripts/fit_paper2019.py: median CPU time, pure-Python gym 0.26 copy"
     src = {
         "default.update_s": "RaceCar training least squares: training_s = update_s*n_updates "
                             "+ 2*training_call_s, fixed-n_mcts rows",
@@ -680,17 +798,54 @@ def sources(acting, provisional):
         "racecar.episode_s": f"{fit}: intercept, {acting['intercept']} (reset with its "
                              "settle substeps, end-of-episode bookkeeping)",
     }
-    for env in ("default", "cartpole", "mountaincar"):
-        what = "CartPole" if env != "mountaincar" else "MountainCar"
-        prefix = f"{measured} of {what}" + (" (default = CartPole)" if env == "default" else "")
-        src[f"{env}.trace_s"] = f"{prefix}: copy.deepcopy(env) + new node's Python objects"
-        src[f"{env}.search_step_s"] = f"{prefix}: env.step + UCT selection + backup per level"
-        src[f"{env}.real_step_s"] = (f"{prefix}: root results, np.random.choice, env.step, "
-                                     "forward check, checkpoint deepcopy")
-        src[f"{env}.episode_s"] = f"{prefix}: env.reset()"
-    for env in ("cartpole", "mountaincar"):
+    src.update(python_sources("default"))
+    for env in PYTHON_ENVS:
+        src.update(python_sources(env))
+    return src
+
+
+def python_sources(env):
+    """Where a classic-control section's numbers come from."""
+    what = {"default": "CartPole", "cartpole": "CartPole", "mountaincar": "MountainCar",
+            "acrobot": "Acrobot"}[env]
+    measured = "scripts/fit_paper2019.py: median CPU time, pure-Python gym 0.26 copy"
+    prefix = f"{measured} of {what}" + (" (default = CartPole)" if env == "default" else "")
+    src = {
+        f"{env}.trace_s": f"{prefix}: copy.deepcopy(env) + new node's Python objects",
+        f"{env}.search_step_s": f"{prefix}: env.step + UCT selection + backup per level",
+        f"{env}.real_step_s": (f"{prefix}: root results, np.random.choice, env.step, "
+                               "forward check, checkpoint deepcopy"),
+        f"{env}.episode_s": f"{prefix}: env.reset()",
+    }
+    if env != "default":
         src[f"{env}.replay_path"] = "the original deep-copies the env at the root each trace"
     return src
+
+
+def add_python_env(profile_path, env):
+    """Measures one classic-control environment and writes its section (and
+    sources) into an existing profile, leaving every other number as it is.
+
+    The profile's CartPole section was measured on another machine, so
+    CartPole is measured again beside the new environment and each of the new
+    costs is scaled by the shipped CartPole cost over the one measured now:
+    the new section is priced on the machine the others were."""
+    profile = json.loads(profile_path.read_text())
+    measured = measure_python(("cartpole", env))
+    report_python(measured, None, None)
+    shipped, now = profile["costs"]["cartpole"], python_section(measured["cartpole"])
+    section = python_section(measured[env])
+    scale = {k: shipped[k] / now[k] for k, v in now.items() if not isinstance(v, bool)}
+    print("scaled by the shipped over this machine's CartPole costs: " +
+          ", ".join(f"{k} x{v:.3f}" for k, v in scale.items()))
+    profile["costs"][env] = rounded({k: v * scale.get(k, 1) if not isinstance(v, bool) else v
+                                     for k, v in section.items()})
+    profile["sources"].update(python_sources(env))
+    for key in scale:
+        profile["sources"][f"{env}.{key}"] += (
+            ", scaled by the shipped cartpole." + key + " over cartpole's measured beside it")
+    profile_path.write_text(json.dumps(profile, indent=2) + "\n")
+    print(f"\nwrote the {env} section into {profile_path}")
 
 
 # ---------------------------------------------------------------- report
@@ -771,6 +926,8 @@ def report_python(measured, racecar_node_s, evaluation_s):
     print("\n== Python measurements (CPU-time medians, this machine) ==")
     for env, m in measured.items():
         print(f"  {env}: " + ", ".join(f"{k[:-2]} {v * 1e6:.2f} us" for k, v in m.items()))
+    if racecar_node_s is None:
+        return
     print(f"  racecar: new_node (9 actions) {racecar_node_s * 1e6:.2f} us")
     lo, hi = EVALUATION_RANGE
     print(f"evaluation_s = {evaluation_s:.5g} s ({SESSION_CALLS_PER_EVALUATION} forward-only "
@@ -788,11 +945,20 @@ def parse_args():
                         help="CSV n_mcts,episode,mean_depth from RaceCar runs")
     parser.add_argument("--write", type=Path, help="write the profile JSON here "
                         "(default: print it)")
-    return parser.parse_args()
+    parser.add_argument("--add-env", choices=sorted(PYTHON_ENVS),
+                        help="only measure this classic-control environment and write its "
+                        "section into the existing profile --write names")
+    args = parser.parse_args()
+    if args.add_env and not args.write:
+        parser.error("--add-env needs --write PROFILE")
+    return args
 
 
 def main():
     args = parse_args()
+    if args.add_env:
+        add_python_env(args.write, args.add_env)
+        return
     all_rows = load_timings(args.timings)
     kept = drop_duplicates(all_rows)
     rows = fixed_rows(kept)
