@@ -7,8 +7,9 @@
 //   {"t":1,"action":0,"obs":[...],"reward":1,"terminated":false,...}
 //
 // Line t=0 is the state after reset. Every line also carries the
-// environment's Diagnostics() (racecar: car pose and ball position). Numbers
-// are written so that they parse back to the same doubles.
+// environment's Diagnostics() (racecar: car pose and ball position; acrobot:
+// its internal state). Numbers are written so that they parse back to the
+// same doubles.
 //
 // Actions left over when the episode ends (terminated or truncated) are not
 // applied: the tool stops, says how many it skipped on stderr and exits 0, so
@@ -34,7 +35,8 @@
 
 ABSL_FLAG(std::string, init_state, "",
           "Comma-separated initial state (cartpole: x,x_dot,theta,theta_dot; "
-          "mountaincar: position,velocity; racecar: ball x,y). Without it the "
+          "mountaincar: position,velocity; acrobot: theta1,theta2,dtheta1,dtheta2; "
+          "racecar: ball x,y). Without it the "
           "environment resets from --seed; give one or the other.");
 ABSL_FLAG(std::string, actions, "",
           "Comma-separated actions to apply, e.g. 0,1,1,0. Actions left when "

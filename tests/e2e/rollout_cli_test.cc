@@ -141,15 +141,17 @@ TEST_P(RolloutCliTest, GivenInitialStateMatchesTheLibrary) {
   absl::StatusOr<std::unique_ptr<Environment>> env =
       MakeEnvironment({GetParam(), {}});
   ASSERT_TRUE(env.ok()) << env.status();
-  // A reachable start: the initial observation of some seeded reset is a
-  // valid initial state for the closed-form environments; racecar's initial
-  // state is the ball position, which its diagnostics report.
+  // A reachable start: the state after some seeded reset. CartPole and
+  // MountainCar observe their state; acrobot's diagnostics report it, and
+  // racecar's initial state is the ball position, which its diagnostics
+  // report.
   (*env)->Reset(9);
   std::vector<double> state = (*env)->Observation();
-  if (GetParam() == "racecar") {
+  if (GetParam() == "racecar" || GetParam() == "acrobot") {
     state.clear();
     for (const NamedValue& value : (*env)->Diagnostics()) {
-      if (value.name == "ball_x" || value.name == "ball_y") {
+      if (GetParam() == "acrobot" || value.name == "ball_x" ||
+          value.name == "ball_y") {
         state.push_back(value.value);
       }
     }
