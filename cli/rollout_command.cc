@@ -7,8 +7,9 @@
 //   {"t":1,"action":0,"obs":[...],"reward":1,"terminated":false,...}
 //
 // Line t=0 is the state after reset. Every line also carries the
-// environment's Diagnostics() (racecar: car pose and ball position). Numbers
-// are written so that they parse back to the same doubles.
+// environment's Diagnostics() (racecar: car pose and ball position; acrobot:
+// its internal state). Numbers are written so that they parse back to the
+// same doubles.
 //
 // Actions left over when the episode ends (terminated or truncated) are not
 // applied: the tool stops, says how many it skipped on stderr and exits 0, so

@@ -74,8 +74,9 @@ ABSL_FLAG(std::string, preset, "",
           "paper-racecar (the paper's full budget on the modeled clock of the "
           "original's costs, its settings, an n_mcts grid and seeds), or "
           "mountaincar-return-greedy (paper-mountaincar with the two changes "
-          "that make it learn). A flag given on the command line overrides "
-          "the preset.");
+          "that make it learn), or acrobot (the paper's method and clock on "
+          "Acrobot-v1, which the paper never ran: 1500 s, a fine grid, 5 "
+          "seeds). A flag given on the command line overrides the preset.");
 ABSL_FLAG(double, budget_scale, 1.0,
           "Multiplies the budget (e.g. 0.1 runs a preset at a tenth of the "
           "paper's budget).");

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/status_macros.h"
+#include "envs/acrobot.h"
 #include "envs/cartpole.h"
 #include "envs/mountaincar.h"
 #include "envs/racecar.h"
@@ -16,6 +17,7 @@ namespace ponder {
 const std::vector<const EnvRegistration*>& Environments() {
   static const auto* const environments = [] {
     auto* list = new std::vector<const EnvRegistration*>{
+        &kAcrobotRegistration,
         &kCartPoleRegistration,
         &kMountainCarRegistration,
         &kRaceCarRegistration,

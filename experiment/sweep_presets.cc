@@ -48,7 +48,16 @@ std::vector<SweepPreset> MakePresets() {
       .n_mcts = {8, 16, 32, 64, 128},
       .seeds = 5,
       .settings = PapersLoop({{"env", "racecar"}, {"episode", "paper"}})};
-  return {cartpole, mountaincar, mountaincar_learns, racecar};
+  // The paper never ran Acrobot-v1: its method and clock there, on a fine
+  // grid (docs/reproduction.md). 1500 s is three CartPole budgets: an
+  // Acrobot episode runs up to 500 steps, CartPole's 200.
+  const SweepPreset acrobot = {
+      .name = "acrobot",
+      .budget_seconds = 1500.0,
+      .n_mcts = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 64},
+      .seeds = 5,
+      .settings = PapersLoop({{"env", "acrobot"}})};
+  return {cartpole, mountaincar, mountaincar_learns, racecar, acrobot};
 }
 
 }  // namespace

@@ -254,7 +254,9 @@ void Socket::NoteHandshakeFailure(uint16_t event, uint32_t value) {
                      "--authorized_keys"));
   } else if (refusal_.ok()) {
     refusal_ = absl::PermissionDeniedError(absl::StrCat(
-        learner, " broke off the CURVE handshake; check --learner_key"));
+        learner,
+        " broke off the CURVE handshake; check --learner_key (and that this "
+        "peer has --curve_key: a learner with keys needs both)"));
   }
 }
 

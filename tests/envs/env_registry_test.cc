@@ -132,7 +132,8 @@ TEST(DescribeEnvironmentTest, UnknownNameIsTheRegistrysError) {
 
 TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
   EXPECT_THAT(EnvironmentNames(),
-              ::testing::ElementsAre("cartpole", "mountaincar", "racecar"));
+              ::testing::ElementsAre("acrobot", "cartpole", "mountaincar",
+                                     "racecar"));
   for (const EnvRegistration* environment : Environments()) {
     absl::StatusOr<const EnvRegistration*> found =
         FindEnvironment(environment->name);
@@ -145,8 +146,8 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
     EXPECT_EQ((*env)->name(), environment->name);
   }
   EXPECT_EQ(FindEnvironment("pong").status().message(),
-            "unknown environment 'pong' (known: cartpole, mountaincar, "
-            "racecar)");
+            "unknown environment 'pong' (known: acrobot, cartpole, "
+            "mountaincar, racecar)");
 }
 
 }  // namespace

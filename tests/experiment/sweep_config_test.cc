@@ -192,9 +192,10 @@ TEST(CheckSameSettingsTest, OlderTextsOfTheSameSettingsAgree) {
               HasSubstr("--c_start must be a number"));
 }
 
-TEST(FindPresetTest, KnowsThePapersThreeExperiments) {
+TEST(FindPresetTest, KnowsThePapersThreeExperimentsAndAcrobot) {
   for (const char* name : {"paper-cartpole", "paper-mountaincar",
-                           "mountaincar-return-greedy", "paper-racecar"}) {
+                           "mountaincar-return-greedy", "paper-racecar",
+                           "acrobot"}) {
     absl::StatusOr<SweepPreset> preset = FindPreset(name);
     ASSERT_TRUE(preset.ok()) << name;
     EXPECT_GT(preset->budget_seconds, 0);
