@@ -10,8 +10,8 @@ const RuleRegistration& FixedRule::Registration() {
   static const auto* const registration =
       new RuleRegistration{.name = "fixed",
                            .summary = "--n_mcts every step",
-                           .make = [](const PlanningOptions&, int n_bar) {
-                             return std::make_unique<FixedRule>(n_bar);
+                           .make = [](const PlanningOptions&, int n_mcts) {
+                             return std::make_unique<FixedRule>(n_mcts);
                            }};
   return *registration;
 }

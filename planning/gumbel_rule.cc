@@ -43,8 +43,8 @@ const RuleRegistration& GumbelRule::Registration() {
            {"gumbel_c_scale", "--planning=gumbel: c_scale of sigma(q).",
             Field(&PlanningOptions::gumbel, &GumbelOptions::c_scale,
                   FinitePositive())}},
-      .make = [](const PlanningOptions& options, int n_bar) {
-        return std::make_unique<GumbelRule>(options.gumbel, n_bar);
+      .make = [](const PlanningOptions& options, int n_mcts) {
+        return std::make_unique<GumbelRule>(options.gumbel, n_mcts);
       }};
   return *registration;
 }
@@ -106,13 +106,13 @@ absl::StatusOr<StepPlan> GumbelRule::PlanStep(const StepContext& context,
   remaining_.resize(actions);
   std::iota(remaining_.begin(), remaining_.end(), 0);
   std::sort(remaining_.begin(), remaining_.end(), by_score);
-  remaining_.resize(std::min({options_.considered_actions, actions, n_bar_}));
+  remaining_.resize(std::min({options_.considered_actions, actions, n_mcts_}));
 
   const int phases = Phases(static_cast<int>(remaining_.size()));
   for (int phase = 0; phase < phases; ++phase) {
     const int traces =
-        static_cast<int>(static_cast<int64_t>(phase + 1) * n_bar_ / phases -
-                         static_cast<int64_t>(phase) * n_bar_ / phases);
+        static_cast<int>(static_cast<int64_t>(phase + 1) * n_mcts_ / phases -
+                         static_cast<int64_t>(phase) * n_mcts_ / phases);
     const int m = static_cast<int>(remaining_.size());
     for (int j = 0; j < m; ++j) {
       const int count = traces / m + (j < traces % m ? 1 : 0);

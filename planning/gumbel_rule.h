@@ -3,10 +3,10 @@
 // the step trains the completed-Q policy target instead of the visit counts.
 //
 // Per step, with logits l(a) = log prior(a) and Gumbel noise g(a):
-//  1. k = min(considered_actions, |A|, n_bar) actions are sampled without
+//  1. k = min(considered_actions, |A|, n_mcts) actions are sampled without
 //     replacement as the top k of g + l.
-//  2. Sequential halving spends exactly n_bar traces in ceil(log2 k) phases
-//     (phase i gets floor((i+1) n_bar / P) - floor(i n_bar / P) of them):
+//  2. Sequential halving spends exactly n_mcts traces in ceil(log2 k) phases
+//     (phase i gets floor((i+1) n_mcts / P) - floor(i n_mcts / P) of them):
 //     a phase splits its traces evenly over the remaining actions through
 //     RunThrough (the remainder one each to the best ranked), then keeps the
 //     best ceil(half) by g + l + sigma(q_hat). Below the root every trace
@@ -23,7 +23,7 @@
 //   v_mix = (v + N / sum_{b: N(b)>0} pi(b) * sum_{a: N(a)>0} pi(a) q(a))
 //           / (1 + N),  N = sum_b N(b), v the network's root value.
 //
-//   GumbelRule gumbel(GumbelOptions(), /*n_bar=*/16);
+//   GumbelRule gumbel(GumbelOptions(), /*n_mcts=*/16);
 //   gumbel.StartEpisode(seed);
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, gumbel.PlanStep(context, &search));
 //   // plan.action and plan.policy are set
@@ -50,9 +50,9 @@ class GumbelRule final : public PlanningRule {
  public:
   static const RuleRegistration& Registration();
 
-  // `options` in their registered ranges, n_bar >= 1.
-  GumbelRule(const GumbelOptions& options, int n_bar)
-      : options_(options), n_bar_(n_bar) {}
+  // `options` in their registered ranges, n_mcts >= 1.
+  GumbelRule(const GumbelOptions& options, int n_mcts)
+      : options_(options), n_mcts_(n_mcts) {}
 
   void StartEpisode(uint64_t seed) override { rng_.seed(seed); }
   absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
@@ -63,7 +63,7 @@ class GumbelRule final : public PlanningRule {
   void Score(const RootSearch& search);
 
   GumbelOptions options_;
-  int n_bar_;
+  int n_mcts_;
   std::mt19937_64 rng_;
   // Per step, by action: logits, noise, sigma(q_hat), the score and this
   // step's traces; and the actions still in the halving, best first.

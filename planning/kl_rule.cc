@@ -37,15 +37,15 @@ const RuleRegistration& KlRule::Registration() {
             "--n_mcts; no step runs more than (1 + kl_bank) * n_mcts.",
             Field(&PlanningOptions::kl_bank, FiniteAtLeast(0))}},
       .max_traces = &KlRule::MaxTraces,
-      .make = [](const PlanningOptions& options, int n_bar) {
-        return std::make_unique<KlRule>(n_bar, options);
+      .make = [](const PlanningOptions& options, int n_mcts) {
+        return std::make_unique<KlRule>(n_mcts, options);
       }};
   return *registration;
 }
 
-int KlRule::MaxTraces(const PlanningOptions& options, int n_bar) {
+int KlRule::MaxTraces(const PlanningOptions& options, int n_mcts) {
   return static_cast<int>(
-      std::min(1e9, std::floor((1.0 + options.kl_bank) * n_bar)));
+      std::min(1e9, std::floor((1.0 + options.kl_bank) * n_mcts)));
 }
 
 double VisitKl(absl::Span<const double> old_visits,
@@ -64,11 +64,11 @@ double VisitKl(absl::Span<const double> old_visits,
   return std::max(0.0, kl);
 }
 
-KlRule::KlRule(int n_bar, const PlanningOptions& options)
-    : n_bar_(n_bar),
+KlRule::KlRule(int n_mcts, const PlanningOptions& options)
+    : n_mcts_(n_mcts),
       pace_(options.kl_pace),
-      bank_cap_(options.kl_bank * n_bar),
-      max_traces_(MaxTraces(options, n_bar)),
+      bank_cap_(options.kl_bank * n_mcts),
+      max_traces_(MaxTraces(options, n_mcts)),
       log_threshold_(
           std::clamp(std::log(options.kl_threshold), kMinLogThreshold, 0.0)) {}
 
@@ -76,7 +76,7 @@ absl::StatusOr<StepPlan> KlRule::PlanStep(const StepContext& context,
                                           RootSearch* search) {
   const int actions = search->num_actions();
   const int allowance =
-      std::min(max_traces_, static_cast<int>(std::floor(n_bar_ + bank_)));
+      std::min(max_traces_, static_cast<int>(std::floor(n_mcts_ + bank_)));
   PONDER_RETURN_IF_ERROR(search->Run(1).status());
   if (search->stopped()) return StepPlan();
   RootVisits(*search, &old_visits_);
@@ -91,9 +91,9 @@ absl::StatusOr<StepPlan> KlRule::PlanStep(const StepContext& context,
   }
   const double traces = search->traces();
   log_threshold_ =
-      std::clamp(log_threshold_ + pace_ * (traces - n_bar_) / n_bar_,
+      std::clamp(log_threshold_ + pace_ * (traces - n_mcts_) / n_mcts_,
                  kMinLogThreshold, 0.0);
-  bank_ = std::clamp(bank_ + n_bar_ - traces, 0.0, bank_cap_);
+  bank_ = std::clamp(bank_ + n_mcts_ - traces, 0.0, bank_cap_);
   return StepPlan();
 }
 

@@ -1,19 +1,19 @@
 // `--planning=kl`: stop searching when the root's visits stop moving,
-// paced so that the run spends n_bar traces per step on average.
+// paced so that the run spends n_mcts traces per step on average.
 //
 // A step runs 1 trace, then chunks of |A|; after each chunk it compares the
 // root's visit distribution with the one before the chunk and stops once
 // KL(old || new) / (traces in the chunk) is below the threshold (Leela Chess
 // Zero's KL-gain stopper), so the minimum is |A| + 1 traces. A step may run
-// at most n_bar plus the bank, the traces earlier steps saved by stopping
-// below n_bar; the bank holds at most bank_share * n_bar, so no step runs
+// at most n_mcts plus the bank, the traces earlier steps saved by stopping
+// below n_mcts; the bank holds at most bank_share * n_mcts, so no step runs
 // more than MaxTraces and the run's
-// mean never exceeds n_bar. After each step the log threshold moves by
-// pace * (traces - n_bar) / n_bar (clamped to [kMinLogThreshold, 0]): steps
-// above n_bar make the next ones stop sooner, steps below let them run
-// longer, so the mean settles at n_bar with little left unspent.
+// mean never exceeds n_mcts. After each step the log threshold moves by
+// pace * (traces - n_mcts) / n_mcts (clamped to [kMinLogThreshold, 0]): steps
+// above n_mcts make the next ones stop sooner, steps below let them run
+// longer, so the mean settles at n_mcts with little left unspent.
 //
-//   KlRule rule(/*n_bar=*/16, options);  // options.kl_threshold, ...
+//   KlRule rule(/*n_mcts=*/16, options);  // options.kl_threshold, ...
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, rule.PlanStep(context, &search));
 //
 // State() is {log threshold, bank}.
@@ -36,10 +36,10 @@ class KlRule final : public PlanningRule {
   // early, so the pace has nothing left to gain.
   static constexpr double kMinLogThreshold = -40.0;
 
-  KlRule(int n_bar, const PlanningOptions& options);
+  KlRule(int n_mcts, const PlanningOptions& options);
 
-  // (1 + kl_bank) * n_bar, rounded down.
-  static int MaxTraces(const PlanningOptions& options, int n_bar);
+  // (1 + kl_bank) * n_mcts, rounded down.
+  static int MaxTraces(const PlanningOptions& options, int n_mcts);
 
   absl::StatusOr<StepPlan> PlanStep(const StepContext& context,
                                     RootSearch* search) override;
@@ -47,7 +47,7 @@ class KlRule final : public PlanningRule {
   absl::Status Restore(absl::Span<const double> state) override;
 
  private:
-  int n_bar_;
+  int n_mcts_;
   double pace_;
   double bank_cap_;
   int max_traces_;

@@ -29,26 +29,26 @@ const RuleRegistration& PcrRule::Registration() {
             "target (its policy target's is 0).",
             Field(&PlanningOptions::pcr, &PcrOptions::cheap_value_weight,
                   UnitInterval(true))}},
-      // n_full = (n_bar - (1 - p) n_cheap) / p, rounded up.
+      // n_full = (n_mcts - (1 - p) n_cheap) / p, rounded up.
       .max_traces =
-          [](const PlanningOptions& options, int n_bar) {
+          [](const PlanningOptions& options, int n_mcts) {
             return static_cast<int>(
-                std::min(1e9, std::ceil(n_bar / options.pcr.full_probability)));
+                std::min(1e9, std::ceil(n_mcts / options.pcr.full_probability)));
           },
       .make =
-          [](const PlanningOptions& options, int n_bar) {
-            return std::make_unique<PcrRule>(options.pcr, n_bar);
+          [](const PlanningOptions& options, int n_mcts) {
+            return std::make_unique<PcrRule>(options.pcr, n_mcts);
           }};
   return *registration;
 }
 
-PcrRule::PcrRule(const PcrOptions& options, int n_bar) : options_(options) {
+PcrRule::PcrRule(const PcrOptions& options, int n_mcts) : options_(options) {
   const double p = options.full_probability;
   const double r = options.cheap_ratio;
-  // r / (p + (1 - p) r) <= 1, so n_cheap <= n_bar <= n_full.
+  // r / (p + (1 - p) r) <= 1, so n_cheap <= n_mcts <= n_full.
   n_cheap_ = std::max(
-      1, static_cast<int>(std::lround(r * n_bar / (p + (1.0 - p) * r))));
-  n_full_ = (n_bar - (1.0 - p) * n_cheap_) / p;
+      1, static_cast<int>(std::lround(r * n_mcts / (p + (1.0 - p) * r))));
+  n_full_ = (n_mcts - (1.0 - p) * n_cheap_) / p;
 }
 
 absl::StatusOr<StepPlan> PcrRule::PlanStep(const StepContext& context,

@@ -3,14 +3,14 @@
 //
 // Each step is a full search of n_full traces with probability p (policy
 // weight 1, value weight 1) or else a cheap one of n_cheap traces (policy
-// weight 0, value weight `cheap_value_weight`). Given the target mean n_bar
+// weight 0, value weight `cheap_value_weight`). Given the target mean n_mcts
 // and cheap_ratio = n_cheap / n_full (KataGo's 100 / 600):
-//   n_cheap = max(1, round(cheap_ratio * n_bar / (p + (1 - p) cheap_ratio)))
-//   n_full  = (n_bar - (1 - p) n_cheap) / p, rounded stochastically,
-// so the mean traces per step is n_bar exactly in expectation whatever the
+//   n_cheap = max(1, round(cheap_ratio * n_mcts / (p + (1 - p) cheap_ratio)))
+//   n_full  = (n_mcts - (1 - p) n_cheap) / p, rounded stochastically,
+// so the mean traces per step is n_mcts exactly in expectation whatever the
 // rounding of n_cheap.
 //
-//   PcrRule pcr(PcrOptions(), /*n_bar=*/16);
+//   PcrRule pcr(PcrOptions(), /*n_mcts=*/16);
 //   pcr.StartEpisode(seed);
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, pcr.PlanStep(context, &search));
 //
@@ -36,8 +36,8 @@ class PcrRule final : public PlanningRule {
  public:
   static const RuleRegistration& Registration();
 
-  // `options` in their registered ranges, n_bar >= 1.
-  PcrRule(const PcrOptions& options, int n_bar);
+  // `options` in their registered ranges, n_mcts >= 1.
+  PcrRule(const PcrOptions& options, int n_mcts);
 
   void StartEpisode(uint64_t seed) override { rng_.seed(seed); }
   absl::StatusOr<StepPlan> PlanStep(const StepContext& context,

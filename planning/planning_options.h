@@ -10,7 +10,7 @@
 //   options.rule = "kl";
 //   options.kl_pace = 0.2;
 //   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<PlanningRule> rule,
-//                           MakePlanningRule(options, /*n_bar=*/16, 2));
+//                           MakePlanningRule(options, /*n_mcts=*/16, 2));
 #ifndef PONDER_PLANNING_PLANNING_OPTIONS_H_
 #define PONDER_PLANNING_PLANNING_OPTIONS_H_
 

@@ -37,10 +37,10 @@ std::vector<std::string> PlanningRuleNames() {
 }
 
 absl::StatusOr<std::unique_ptr<PlanningRule>> MakePlanningRule(
-    const PlanningOptions& options, int n_bar, int num_actions) {
-  if (n_bar < 1) {
+    const PlanningOptions& options, int n_mcts, int num_actions) {
+  if (n_mcts < 1) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--n_mcts must be >= 1 (got '", n_bar, "')"));
+        absl::StrCat("--n_mcts must be >= 1 (got '", n_mcts, "')"));
   }
   if (num_actions < 1) {
     return absl::InvalidArgumentError(
@@ -53,7 +53,7 @@ absl::StatusOr<std::unique_ptr<PlanningRule>> MakePlanningRule(
         " (got '", options.rule, "')"));
   }
   PONDER_RETURN_IF_ERROR(CheckRuleOptions(*rule, options));
-  return rule->make(options, n_bar);
+  return rule->make(options, n_mcts);
 }
 
 absl::Status CheckRulesTogether(const PlanningOptions& options) {
@@ -65,10 +65,10 @@ absl::Status CheckRulesTogether(const PlanningOptions& options) {
   return absl::OkStatus();
 }
 
-int PlanningMaxTraces(const PlanningOptions& options, int n_bar) {
+int PlanningMaxTraces(const PlanningOptions& options, int n_mcts) {
   const RuleRegistration* rule = FindPlanningRule(options.rule);
-  if (rule == nullptr || !rule->max_traces) return n_bar;
-  return rule->max_traces(options, n_bar);
+  if (rule == nullptr || !rule->max_traces) return n_mcts;
+  return rule->max_traces(options, n_mcts);
 }
 
 }  // namespace ponder

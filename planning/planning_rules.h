@@ -34,19 +34,19 @@ const RuleRegistration* FindPlanningRule(std::string_view name);
 std::vector<std::string> PlanningRuleNames();
 
 // The rule of `options` with a target mean (or, for fixed, exact count) of
-// `n_bar` traces per step in a task of `num_actions` actions.
+// `n_mcts` traces per step in a task of `num_actions` actions.
 // InvalidArgument for an unknown rule or settings out of range (naming the
 // setting).
 absl::StatusOr<std::unique_ptr<PlanningRule>> MakePlanningRule(
-    const PlanningOptions& options, int n_bar, int num_actions);
+    const PlanningOptions& options, int n_mcts, int num_actions);
 
 // What every rule's options require of each other (their ranges are the
 // settings table's); the error names the flags.
 absl::Status CheckRulesTogether(const PlanningOptions& options);
 
 // The most traces one real step may run under `options` with a target mean
-// of `n_bar`: what a learner accepts from an actor.
-int PlanningMaxTraces(const PlanningOptions& options, int n_bar);
+// of `n_mcts`: what a learner accepts from an actor.
+int PlanningMaxTraces(const PlanningOptions& options, int n_mcts);
 
 }  // namespace ponder
 

@@ -10,7 +10,7 @@
 //         .summary = "--n_mcts minus the visits the tree kept",
 //         .options = {{"visit_cap_min", "--planning=visit_cap: ...",
 //                      Field(&PlanningOptions::visit_cap_min, AtLeast(1))}},
-//         .make = [](const PlanningOptions& options, int n_bar) { ... }};
+//         .make = [](const PlanningOptions& options, int n_mcts) { ... }};
 //     return *registration;
 //   }
 //
@@ -80,12 +80,12 @@ struct RuleRegistration {
   // What its options require of each other beyond their ranges (the error
   // names the flags); unset if nothing.
   std::function<absl::Status(const PlanningOptions&)> check_together = {};
-  // The most traces one step may run with a target mean of n_bar; unset
-  // means n_bar.
-  std::function<int(const PlanningOptions&, int n_bar)> max_traces = {};
-  // The rule for options in range and n_bar >= 1.
+  // The most traces one step may run with a target mean of n_mcts; unset
+  // means n_mcts.
+  std::function<int(const PlanningOptions&, int n_mcts)> max_traces = {};
+  // The rule for options in range and n_mcts >= 1.
   std::function<std::unique_ptr<PlanningRule>(const PlanningOptions&,
-                                              int n_bar)>
+                                              int n_mcts)>
       make;
 };
 

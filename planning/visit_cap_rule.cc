@@ -16,19 +16,19 @@ const RuleRegistration& VisitCapRule::Registration() {
                    "however many visits its tree kept.",
                    Field(&PlanningOptions::visit_cap_min, AtLeast(1))}},
       .max_traces =
-          [](const PlanningOptions& options, int n_bar) {
-            return std::max(options.visit_cap_min, n_bar);
+          [](const PlanningOptions& options, int n_mcts) {
+            return std::max(options.visit_cap_min, n_mcts);
           },
       .make =
-          [](const PlanningOptions& options, int n_bar) {
-            return std::make_unique<VisitCapRule>(n_bar, options.visit_cap_min);
+          [](const PlanningOptions& options, int n_mcts) {
+            return std::make_unique<VisitCapRule>(n_mcts, options.visit_cap_min);
           }};
   return *registration;
 }
 
 absl::StatusOr<StepPlan> VisitCapRule::PlanStep(const StepContext& context,
                                                 RootSearch* search) {
-  const int traces = std::max(min_, n_bar_ - search->reused_visits());
+  const int traces = std::max(min_, n_mcts_ - search->reused_visits());
   PONDER_RETURN_IF_ERROR(search->Run(traces).status());
   return StepPlan();
 }

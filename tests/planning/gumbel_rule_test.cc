@@ -55,8 +55,8 @@ ToyMdp OneStep(const std::vector<double>& rewards) {
   return ToyMdp({row});
 }
 
-std::unique_ptr<GumbelRule> Make(const GumbelOptions& options, int n_bar) {
-  return std::make_unique<GumbelRule>(options, n_bar);
+std::unique_ptr<GumbelRule> Make(const GumbelOptions& options, int n_mcts) {
+  return std::make_unique<GumbelRule>(options, n_mcts);
 }
 
 struct Outcome {
@@ -67,16 +67,16 @@ struct Outcome {
 
 // The first step of an episode seeded `seed`.
 Outcome PlanFirstStep(ToyMdp model, Evaluator& evaluator,
-                      const GumbelOptions& options, int n_bar, uint64_t seed) {
+                      const GumbelOptions& options, int n_mcts, uint64_t seed) {
   Mcts mcts(MctsOptions(), &model, &evaluator, /*seed=*/1);
   model.Reset(0);
   EXPECT_TRUE(mcts.StartEpisode(model.Save()).ok());
-  std::unique_ptr<GumbelRule> rule = Make(options, n_bar);
+  std::unique_ptr<GumbelRule> rule = Make(options, n_mcts);
   rule->StartEpisode(seed);
   RecordingSearch search(&mcts);
   absl::StatusOr<StepPlan> plan = rule->PlanStep({}, &search);
   EXPECT_TRUE(plan.ok()) << plan.status();
-  EXPECT_EQ(search.traces(), n_bar);
+  EXPECT_EQ(search.traces(), n_mcts);
   Outcome outcome{plan.value_or(StepPlan()), search.calls(), {}};
   for (const ActionStats& stats : search.RootStats()) {
     outcome.visits.push_back(stats.visits);
@@ -200,7 +200,7 @@ TEST(GumbelRoot, TargetsAreDistributionsAndSeedsDecideTheStep) {
 TEST(GumbelRoot, BadSettingsAreRefusedByName) {
   struct Case {
     GumbelOptions options;
-    int n_bar;
+    int n_mcts;
     const char* message;
   };
   const Case cases[] = {
@@ -215,7 +215,7 @@ TEST(GumbelRoot, BadSettingsAreRefusedByName) {
   };
   for (const Case& c : cases) {
     absl::StatusOr<std::unique_ptr<PlanningRule>> rule =
-        MakePlanningRule({.rule = "gumbel", .gumbel = c.options}, c.n_bar, 2);
+        MakePlanningRule({.rule = "gumbel", .gumbel = c.options}, c.n_mcts, 2);
     EXPECT_EQ(rule.status().code(), absl::StatusCode::kInvalidArgument)
         << c.message;
     EXPECT_THAT(rule.status().message(), HasSubstr(c.message));

@@ -73,7 +73,7 @@ TEST(KlRule, PacesTheThresholdAndBanksTheSavedTraces) {
   ASSERT_TRUE(tiny.PlanStep({}, &busy).ok());
   EXPECT_EQ(busy.traces(), 29);
   EXPECT_EQ(tiny.State()[1], 0.0);
-  // Savings beyond 2 * n_bar are lost: the bank is capped.
+  // Savings beyond 2 * n_mcts are lost: the bank is capped.
   KlRule capped(16, KlOptions());
   for (int step = 0; step < 5; ++step) {
     ScriptedSearch still(2, {{0, 0.0}});
@@ -109,14 +109,14 @@ TEST(KlRule, RefusesAForeignState) {
 }
 
 // In a real search over many episodes of a toy task the realised mean
-// settles at n_bar: within 5% over the last 3000 of 4000 steps.
+// settles at n_mcts: within 5% over the last 3000 of 4000 steps.
 TEST(KlRule, RealisedMeanConvergesToNBar) {
-  for (int n_bar : {8, 20}) {
-    SCOPED_TRACE(n_bar);
+  for (int n_mcts : {8, 20}) {
+    SCOPED_TRACE(n_mcts);
     ToyMdp mdp = ChainMdp(6);
     UniformEvaluator evaluator(1, mdp.num_actions());
     Mcts mcts(MctsOptions(), &mdp, &evaluator, /*seed=*/3);
-    KlRule rule(n_bar, KlOptions());
+    KlRule rule(n_mcts, KlOptions());
     auto never = [] { return false; };
     int64_t late_traces = 0, late_steps = 0;
     int steps = 0;
@@ -139,8 +139,8 @@ TEST(KlRule, RealisedMeanConvergesToNBar) {
       }
     }
     const double mean = static_cast<double>(late_traces) / late_steps;
-    EXPECT_NEAR(mean, n_bar, 0.05 * n_bar);
-    EXPECT_LE(max_traces, 3 * n_bar);
+    EXPECT_NEAR(mean, n_mcts, 0.05 * n_mcts);
+    EXPECT_LE(max_traces, 3 * n_mcts);
     EXPECT_LT(min_traces, max_traces);  // it does adapt
   }
 }

@@ -19,8 +19,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::unique_ptr<PcrRule> Make(const PcrOptions& options, int n_bar) {
-  return std::make_unique<PcrRule>(options, n_bar);
+std::unique_ptr<PcrRule> Make(const PcrOptions& options, int n_mcts) {
+  return std::make_unique<PcrRule>(options, n_mcts);
 }
 
 struct Step {
@@ -66,7 +66,7 @@ TEST(PlayoutCap, TraceCountsFollowFromTheProbabilityAndTheRatio) {
 }
 
 // Cheap steps train the value only, with the set weight; full steps train
-// both; the full share is p and the mean traces per step n_bar, the
+// both; the full share is p and the mean traces per step n_mcts, the
 // fractional n_full rounded both ways.
 TEST(PlayoutCap, RealisedMeanConvergesToTheTargetWithTheWeights) {
   std::unique_ptr<PcrRule> rule = Make({.full_probability = 0.4,
@@ -124,7 +124,7 @@ TEST(PlayoutCap, TheEpisodeSeedDecidesEveryDraw) {
 TEST(PlayoutCap, BadSettingsAreRefusedByName) {
   struct Case {
     PcrOptions options;
-    int n_bar;
+    int n_mcts;
     const char* message;
   };
   const Case cases[] = {
@@ -143,7 +143,7 @@ TEST(PlayoutCap, BadSettingsAreRefusedByName) {
   };
   for (const Case& c : cases) {
     absl::StatusOr<std::unique_ptr<PlanningRule>> rule =
-        MakePlanningRule({.rule = "pcr", .pcr = c.options}, c.n_bar, 2);
+        MakePlanningRule({.rule = "pcr", .pcr = c.options}, c.n_mcts, 2);
     EXPECT_EQ(rule.status().code(), absl::StatusCode::kInvalidArgument)
         << c.message;
     EXPECT_THAT(rule.status().message(), HasSubstr(c.message));

@@ -7,8 +7,8 @@
 namespace ponder {
 namespace {
 
-int StepTraces(int n_bar, int min, int reused) {
-  VisitCapRule rule(n_bar, min);
+int StepTraces(int n_mcts, int min, int reused) {
+  VisitCapRule rule(n_mcts, min);
   ScriptedSearch search(2, {{0, 0.0}}, reused);
   EXPECT_TRUE(rule.PlanStep({}, &search).ok());
   return search.traces();
