@@ -92,7 +92,7 @@ absl::Status WriteRunFiles(const std::string& dir) {
   progress.recent_mean_return = 22.0;
   PONDER_RETURN_IF_ERROR(writer->WriteProgress(progress));
   RunSummary summary;
-  summary.env = config.env.Canonical();
+  summary.env = config.settings.env.Canonical();
   summary.episodes = 3;
   summary.final_performance = 23.0;
   summary.cost_profile = "paper2019";
