@@ -99,7 +99,7 @@ void BM_Evaluate(benchmark::State& state) {
 BENCHMARK(BM_Evaluate)->ArgsProduct({{0, 1, 2}, {1, 16}});
 
 // Args: shape index; batch 16, the paper's minibatch.
-void BM_TrainStep(benchmark::State& state) {
+void BM_Update(benchmark::State& state) {
   const Shape& shape = kShapes[state.range(0)];
   constexpr int kBatch = 16;
   PolicyValueNetwork network =
@@ -115,13 +115,13 @@ void BM_TrainStep(benchmark::State& state) {
   std::vector<const Sample*> batch;
   for (const Sample& sample : samples) batch.push_back(&sample);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(trainer.Step(batch));
+    benchmark::DoNotOptimize(trainer.Update(batch));
   }
   state.SetLabel(shape.name);
   state.SetItemsProcessed(state.iterations() * kBatch);
   SetFlopCounters(state, TrainingFlops(network) * kBatch);
 }
-BENCHMARK(BM_TrainStep)->DenseRange(0, 2);
+BENCHMARK(BM_Update)->DenseRange(0, 2);
 
 }  // namespace
 }  // namespace ponder

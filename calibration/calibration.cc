@@ -200,7 +200,7 @@ absl::StatusOr<TrainingCosts> MeasureTraining(
       for (const Sample*& sample : batch) {
         sample = &buffer.at(rng() % buffer.size());
       }
-      failure.Update(trainer.Step(batch).status());
+      failure.Update(trainer.Update(batch).status());
       return int64_t{1};
     });
   };

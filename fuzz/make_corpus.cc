@@ -58,7 +58,7 @@ absl::Status WriteCheckpoint(const std::string& dir) {
                        1.0f / shape.network.num_actions);
   sample.value = 0.5f;
   const Sample* batch[] = {&sample};
-  PONDER_RETURN_IF_ERROR(trainer.Step(batch).status());
+  PONDER_RETURN_IF_ERROR(trainer.Update(batch).status());
   return trainer.SaveCheckpoint(dir + "/checkpoint.bin");
 }
 

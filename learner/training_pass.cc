@@ -18,8 +18,8 @@ absl::Status TrainOnePass(int batch_size, std::vector<const Sample*>* samples,
   size_t begin = 0;
   for (size_t size : MinibatchSizes(samples->size(), batch_size)) {
     PONDER_ASSIGN_OR_RETURN(
-        TrainStepReport step,
-        trainer->Step(absl::MakeConstSpan(samples->data() + begin, size)));
+        UpdateReport step,
+        trainer->Update(absl::MakeConstSpan(samples->data() + begin, size)));
     begin += size;
     ++report->updates;
     report->samples += static_cast<int64_t>(size);

@@ -144,7 +144,7 @@ bool TrainingSchedule::AsyncWorkDue() const {
 absl::Status TrainingSchedule::Step(bool first_of_call) {
   std::uniform_int_distribution<size_t> pick(0, buffer_.size() - 1);
   for (const Sample*& sample : minibatch_) sample = &buffer_.at(pick(rng_));
-  PONDER_ASSIGN_OR_RETURN(TrainStepReport report, trainer_->Step(minibatch_));
+  PONDER_ASSIGN_OR_RETURN(UpdateReport report, trainer_->Update(minibatch_));
   counts_.updates += 1;
   counts_.update_samples += config_.batch_size;
   counts_.training_calls += first_of_call ? 1 : 0;

@@ -105,14 +105,14 @@ absl::Status Trainer::ValidateBatch(
   return absl::OkStatus();
 }
 
-absl::StatusOr<TrainStepReport> Trainer::Evaluate(
+absl::StatusOr<UpdateReport> Trainer::Evaluate(
     absl::Span<const Sample* const> batch) {
   PONDER_RETURN_IF_ERROR(ValidateBatch(batch));
   const LossTerms terms = loss_gradient_.Compute(network_->weights_, batch, {});
-  return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss, 0.0f};
+  return UpdateReport{terms.loss, terms.value_loss, terms.policy_loss, 0.0f};
 }
 
-absl::StatusOr<TrainStepReport> Trainer::Step(
+absl::StatusOr<UpdateReport> Trainer::Update(
     absl::Span<const Sample* const> batch) {
   PONDER_RETURN_IF_ERROR(ValidateBatch(batch));
   const LossTerms terms = loss_gradient_.Compute(network_->weights_, batch,
@@ -121,7 +121,7 @@ absl::StatusOr<TrainStepReport> Trainer::Step(
   ArrayMap gradient(gradient_.data(), count);
   const float norm = std::sqrt(gradient.matrix().squaredNorm());
   if (!std::isfinite(norm) || !std::isfinite(terms.loss)) {
-    return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss,
+    return UpdateReport{terms.loss, terms.value_loss, terms.policy_loss,
                            norm, /*skipped=*/true};
   }
   // TensorFlow's clip_by_global_norm: g * clip / max(norm, clip).
@@ -143,7 +143,7 @@ absl::StatusOr<TrainStepReport> Trainer::Step(
       (1.0f - options_.adam_beta2) * gradient.square();
   theta -= step_size * m / (v.sqrt() + options_.adam_epsilon);
   network_->BumpVersion();
-  return TrainStepReport{terms.loss, terms.value_loss, terms.policy_loss, norm};
+  return UpdateReport{terms.loss, terms.value_loss, terms.policy_loss, norm};
 }
 
 absl::Status Trainer::SaveCheckpoint(const std::string& path) const {

@@ -11,7 +11,7 @@
 //
 //   Trainer trainer(TrainerOptions(), &network);
 //   std::vector<const Sample*> batch = ...;  // 16 samples
-//   PONDER_ASSIGN_OR_RETURN(TrainStepReport report, trainer.Step(batch));
+//   PONDER_ASSIGN_OR_RETURN(UpdateReport report, trainer.Update(batch));
 //   PONDER_RETURN_IF_ERROR(trainer.SaveCheckpoint(run_dir + "/net.ckpt"));
 //
 // The trainer updates the network's parameters in place and bumps their
@@ -46,7 +46,7 @@ struct TrainerOptions {
   absl::Status Validate() const;
 };
 
-struct TrainStepReport {
+struct UpdateReport {
   float loss = 0.0f;           // value_loss_weight * value_loss + policy_loss
   float value_loss = 0.0f;     // mean(w_v * (V - V_hat)^2)
   float policy_loss = 0.0f;    // mean(w_p * cross-entropy)
@@ -59,8 +59,7 @@ struct TrainStepReport {
 class Trainer {
  public:
   // `network` (not null) must outlive the trainer. Invalid options make
-  // every Step and
-  // LoadCheckpoint return the validation error.
+  // every Update and LoadCheckpoint return the validation error.
   Trainer(const TrainerOptions& options, PolicyValueNetwork* network);
 
   // One Adam step on the minibatch, computed on the parameters before the
@@ -71,10 +70,10 @@ class Trainer {
   // InvalidArgument too. Finite samples can still overflow the loss or its
   // gradient; that step is skipped (report.skipped), not an error, so one
   // bad minibatch never stops training.
-  absl::StatusOr<TrainStepReport> Step(absl::Span<const Sample* const> batch);
+  absl::StatusOr<UpdateReport> Update(absl::Span<const Sample* const> batch);
 
   // The loss on a minibatch without training (same validation).
-  absl::StatusOr<TrainStepReport> Evaluate(
+  absl::StatusOr<UpdateReport> Evaluate(
       absl::Span<const Sample* const> batch);
 
   int64_t steps() const { return steps_; }

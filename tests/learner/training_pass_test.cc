@@ -112,12 +112,12 @@ TEST_F(TrainingPass, MatchesAHandRolledPass) {
   std::vector<const Sample*> all;
   for (size_t i = 0; i < buffer_.size(); ++i) all.push_back(&buffer_.at(i));
   std::shuffle(all.begin(), all.end(), hand_rng);
-  ASSERT_TRUE(hand_trainer.Step(absl::MakeConstSpan(all.data(), 16)).ok());
-  ASSERT_TRUE(hand_trainer.Step(absl::MakeConstSpan(all.data() + 16, 21)).ok());
+  ASSERT_TRUE(hand_trainer.Update(absl::MakeConstSpan(all.data(), 16)).ok());
+  ASSERT_TRUE(hand_trainer.Update(absl::MakeConstSpan(all.data() + 16, 21)).ok());
   std::vector<const Sample*> last;
   for (const Sample& sample : episode_) last.push_back(&sample);
   std::shuffle(last.begin(), last.end(), hand_rng);
-  ASSERT_TRUE(hand_trainer.Step(last).ok());
+  ASSERT_TRUE(hand_trainer.Update(last).ok());
 
   EXPECT_EQ(network.parameters().values, by_hand.parameters().values);
 }

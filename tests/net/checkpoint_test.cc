@@ -26,7 +26,7 @@ void Train(Trainer& trainer, int first_batch, int steps,
            const NetworkOptions& shape = kShape) {
   for (int step = first_batch; step < first_batch + steps; ++step) {
     const std::vector<Sample> samples = RandomSamples(shape, 16, step);
-    ASSERT_TRUE(trainer.Step(Pointers(samples)).ok());
+    ASSERT_TRUE(trainer.Update(Pointers(samples)).ok());
   }
 }
 

@@ -2,7 +2,7 @@
 //
 //   PolicyValueNetwork network = MakeNetwork(options, /*seed=*/1);
 //   std::vector<Sample> samples = RandomSamples(options, 8, /*seed=*/3);
-//   trainer.Step(Pointers(samples));
+//   trainer.Update(Pointers(samples));
 #ifndef PONDER_TESTS_NET_TEST_UTIL_H_
 #define PONDER_TESTS_NET_TEST_UTIL_H_
 

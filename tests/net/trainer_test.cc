@@ -29,7 +29,7 @@ TEST(TrainerOptionsTest, DefaultsAreValidAndBadValuesAreNamed) {
   PolicyValueNetwork network = MakeNetwork(kSmall, 1);
   Trainer trainer(bad, &network);
   const std::vector<Sample> samples = RandomSamples(kSmall, 2, 1);
-  EXPECT_EQ(trainer.Step(Pointers(samples)).status().code(),
+  EXPECT_EQ(trainer.Update(Pointers(samples)).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
 
@@ -39,10 +39,10 @@ TEST(TrainerTest, FitsASmallFixedDataset) {
   const std::vector<Sample> samples =
       RandomSamples(kSmall, 16, 5, /*one_hot=*/true);
   const std::vector<const Sample*> batch = Pointers(samples);
-  absl::StatusOr<TrainStepReport> first = trainer.Evaluate(batch);
+  absl::StatusOr<UpdateReport> first = trainer.Evaluate(batch);
   ASSERT_TRUE(first.ok());
-  for (int step = 0; step < 1500; ++step) ASSERT_TRUE(trainer.Step(batch).ok());
-  absl::StatusOr<TrainStepReport> last = trainer.Evaluate(batch);
+  for (int step = 0; step < 1500; ++step) ASSERT_TRUE(trainer.Update(batch).ok());
+  absl::StatusOr<UpdateReport> last = trainer.Evaluate(batch);
   ASSERT_TRUE(last.ok());
   // One-hot targets and free values: the loss can approach zero.
   EXPECT_LT(last->loss, 0.05f) << "started at " << first->loss;
@@ -57,7 +57,7 @@ std::vector<std::vector<float>> Trajectory(uint64_t seed, int steps) {
   std::vector<std::vector<float>> trajectory;
   for (int step = 0; step < steps; ++step) {
     const std::vector<Sample> samples = RandomSamples(kSmall, 16, step);
-    absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(samples));
+    absl::StatusOr<UpdateReport> report = trainer.Update(Pointers(samples));
     EXPECT_TRUE(report.ok()) << report.status();
     trajectory.push_back(network.parameters().values);
     trajectory.back().push_back(report->loss);
@@ -101,15 +101,15 @@ TEST(TrainerTest, InvalidBatchesChangeNothing) {
   for (const Case& c : cases) {
     std::vector<Sample> samples = good;
     c.spoil(samples[2]);
-    absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(samples));
+    absl::StatusOr<UpdateReport> report = trainer.Update(Pointers(samples));
     EXPECT_EQ(report.status().code(), absl::StatusCode::kInvalidArgument)
         << c.what;
     EXPECT_THAT(report.status().message(), HasSubstr("sample 2")) << c.what;
     EXPECT_THAT(report.status().message(), HasSubstr(c.message)) << c.what;
   }
-  EXPECT_FALSE(trainer.Step({}).ok());
+  EXPECT_FALSE(trainer.Update({}).ok());
   const Sample* null_sample[] = {nullptr};
-  EXPECT_FALSE(trainer.Step(null_sample).ok());
+  EXPECT_FALSE(trainer.Update(null_sample).ok());
   EXPECT_EQ(network.parameters().ContentHash(), hash);
   EXPECT_EQ(network.parameters().version, 0u);
   EXPECT_EQ(trainer.steps(), 0);
@@ -158,11 +158,11 @@ TEST(TrainerTest, SkipsAStepWhoseLossIsNotFinite) {
        {std::vector<float>{3e38f, -3e38f, 3e38f}}) {
     std::vector<Sample> wide = RandomSamples(kSmall, 8, 2);
     wide[5].observation = observation;
-    absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(wide));
+    absl::StatusOr<UpdateReport> report = trainer.Update(Pointers(wide));
     ASSERT_TRUE(report.ok()) << report.status();
     EXPECT_TRUE(report->skipped);
   }
-  absl::StatusOr<TrainStepReport> report = trainer.Step(Pointers(huge));
+  absl::StatusOr<UpdateReport> report = trainer.Update(Pointers(huge));
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_TRUE(report->skipped);
   EXPECT_FALSE(std::isfinite(report->loss));
@@ -172,10 +172,10 @@ TEST(TrainerTest, SkipsAStepWhoseLossIsNotFinite) {
   // The next good step is the one a fresh trainer takes: Adam's moments and
   // step count were not touched either.
   const std::vector<Sample> good = RandomSamples(kSmall, 8, 3);
-  absl::StatusOr<TrainStepReport> after = trainer.Step(Pointers(good));
+  absl::StatusOr<UpdateReport> after = trainer.Update(Pointers(good));
   ASSERT_TRUE(after.ok());
   EXPECT_FALSE(after->skipped);
-  ASSERT_TRUE(fresh.Step(Pointers(good)).ok());
+  ASSERT_TRUE(fresh.Update(Pointers(good)).ok());
   EXPECT_EQ(network.parameters().ContentHash(),
             twin.parameters().ContentHash());
 }
@@ -201,7 +201,7 @@ TEST(TrainerTest, ClipsTheGlobalNormOnlyAboveTheThreshold) {
       EXPECT_LT(norm, options.max_global_norm);
     }
     Trainer trainer(options, &network);
-    absl::StatusOr<TrainStepReport> report = trainer.Step(batch);
+    absl::StatusOr<UpdateReport> report = trainer.Update(batch);
     ASSERT_TRUE(report.ok());
     EXPECT_NEAR(report->gradient_norm, norm, 1e-4 * norm);
     for (size_t i = 0; i < expected.size(); ++i) {
