@@ -40,7 +40,7 @@
 #include "experiment/sweep_config.h"
 #include "sweepdir/sweep_directory.h"
 #include "sweepdir/sweep_lock.h"
-#include "sweepdir/sweep_spec_file.h"
+#include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_tables.h"
 
 ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
@@ -248,7 +248,7 @@ absl::Status MakeSweepDir(const std::string& dir) {
     if (!EmptyButLocks(dir) &&
         absl::IsNotFound(ReadSweepConfig(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--out=", dir, " exists, is not empty and holds no ", kSweepSpecFile,
+          "--out=", dir, " exists, is not empty and holds no ", kSweepConfigFile,
           ": not a sweep directory; choose another --out"));
     }
     return absl::OkStatus();
@@ -408,7 +408,7 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
       "then:      kubectl wait --for=condition=complete --timeout=24h "
       "job/sweep\n"
       "aggregate: kubectl apply -k %s\n",
-      dir.c_str(), kSweepSpecFile, runs, options.parallelism, dir.c_str(),
+      dir.c_str(), kSweepConfigFile, runs, options.parallelism, dir.c_str(),
       SweepDirectory(dir).aggregate().c_str());
   return 0;
 }
@@ -418,7 +418,7 @@ int Aggregate(const std::string& dir) {
   absl::StatusOr<SweepConfig> spec = ReadSweepConfig(dir);
   if (absl::IsNotFound(spec.status())) {
     return Fail(absl::NotFoundError(absl::StrCat("--aggregate=", dir,
-                                                 " holds no ", kSweepSpecFile,
+                                                 " holds no ", kSweepConfigFile,
                                                  ": not a sweep directory")),
                 2);
   }

@@ -18,7 +18,7 @@
 #include "rundir/run_reader.h"
 #include "sweepdir/sweep_directory.h"
 #include "sweepdir/sweep_records.h"
-#include "sweepdir/sweep_spec_file.h"
+#include "sweepdir/sweep_config_file.h"
 
 namespace ponder {
 namespace {

@@ -93,7 +93,7 @@ absl::Status CheckSameGrid(const SweepConfig& stored,
       absl::StrCat("this sweep directory's grid is ", describe(stored),
                    " but this command's is ", describe(current),
                    "; an index names a run of one fixed grid: give the grid ",
-                   kSweepSpecFile, " holds"));
+                   kSweepConfigFile, " holds"));
 }
 
 absl::Status CheckSameSettings(const SweepConfig& stored,

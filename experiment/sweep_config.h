@@ -1,7 +1,7 @@
 // What a sweep runs: a grid of planning rules times n_mcts values times
 // seeds 1..S, every run sharing the same other settings, read from flags
 // (the grid and its order: sweepdir/sweep_records.h; a sweep directory keeps
-// its SweepConfig in sweep.json, sweepdir/sweep_spec_file.h).
+// its SweepConfig in sweep.json, sweepdir/sweep_config_file.h).
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<int> n_mcts, ParseNmctsList("1,4,16"));
 //   PONDER_ASSIGN_OR_RETURN(std::vector<std::string> rules,

@@ -78,7 +78,7 @@ std::string SweepJobYaml(const SweepManifestOptions& options) {
     absl::StrAppend(&args, "            - ", DumpJson(Json(arg)), "\n");
   }
   return absl::StrCat(
-      "# Written by `ponder sweep --emit=k8s`: the sweep of ", kSweepSpecFile,
+      "# Written by `ponder sweep --emit=k8s`: the sweep of ", kSweepConfigFile,
       ", one\n"
       "# pod per run (deploy/README.md, \"A sweep over Kubernetes\").\n"
       "# Every pod mounts the claim at the sweep directory, so it must be\n"

@@ -5,7 +5,7 @@ add_library(ponder_sweepdir
   sweep_directory.cc
   sweep_lock.cc
   sweep_records.cc
-  sweep_spec_file.cc
+  sweep_config_file.cc
   sweep_tables.cc
 )
 target_link_libraries(ponder_sweepdir PUBLIC ponder_base ponder_common

@@ -20,7 +20,7 @@ std::string SweepDirectory::StatesFile(int n_mcts, int seed, double seconds) {
 
 bool SweepDirectory::LeftBeforeSpec(std::string_view name) {
   return name == kSweepLockFile || name == kRunLocks ||
-         name.starts_with(absl::StrCat(kSweepSpecFile, "."));
+         name.starts_with(absl::StrCat(kSweepConfigFile, "."));
 }
 
 }  // namespace ponder

@@ -17,7 +17,7 @@ namespace ponder {
 
 // The names inside a sweep directory, for messages that name a file without
 // its directory.
-inline constexpr char kSweepSpecFile[] = "sweep.json";
+inline constexpr char kSweepConfigFile[] = "sweep.json";
 inline constexpr char kSweepCsvFile[] = "sweep.csv";
 inline constexpr char kResultsFile[] = "results.md";
 inline constexpr char kSweepLockFile[] = "sweep.lock";
@@ -30,8 +30,8 @@ class SweepDirectory {
   explicit SweepDirectory(std::string dir) : dir_(std::move(dir)) {}
 
   const std::string& dir() const { return dir_; }
-  // What the sweep is: its grid and shared settings (sweep_spec_file.h).
-  std::string spec() const { return Path(kSweepSpecFile); }
+  // What the sweep is: its grid and shared settings (sweep_config_file.h).
+  std::string spec() const { return Path(kSweepConfigFile); }
   // A process's draft of sweep.json, linked into place only if there is none.
   std::string SpecDraft(const std::string& host, int pid) const;
   // The whole sweep's lock and the folder of the one-run locks

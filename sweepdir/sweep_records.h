@@ -1,6 +1,6 @@
 // What a sweep directory records of the sweep itself: its grid of runs
-// (SweepRun, each run's name and folder) and its spec (SweepConfig, kept in
-// sweep.json by sweep_spec_file.h).
+// (SweepRun, each run's name and folder) and its configuration (SweepConfig,
+// kept in sweep.json by sweep_config_file.h).
 //
 //   SweepConfig spec = ...;  // experiment/sweep_config.h: SweepConfigFor()
 //   for (const SweepRun& run : spec.Runs()) {  // the grid order, below
@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "settings/experiment_config.h"
 #include "common/json.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 

@@ -3,7 +3,7 @@
 ponder_test(sweepdir_test
   python_names_test.cc
   sweep_lock_test.cc
-  sweep_spec_file_test.cc
+  sweep_config_file_test.cc
   sweep_tables_test.cc
   LIBS ponder_sweepdir ponder_testing_python_names)
 target_compile_definitions(sweepdir_test PRIVATE

@@ -1,6 +1,6 @@
 // sweep.json: written once even by processes racing on a shared volume,
 // and read back.
-#include "sweepdir/sweep_spec_file.h"
+#include "sweepdir/sweep_config_file.h"
 
 #include <filesystem>
 #include <string>
@@ -13,7 +13,7 @@ namespace {
 
 using ::testing::ElementsAre;
 
-TEST(WriteSweepSpecIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
+TEST(WriteSweepConfigIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
   const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

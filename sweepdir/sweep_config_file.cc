@@ -1,4 +1,4 @@
-#include "sweepdir/sweep_spec_file.h"
+#include "sweepdir/sweep_config_file.h"
 
 #include <unistd.h>
 

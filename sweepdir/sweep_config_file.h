@@ -6,8 +6,8 @@
 //   absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);
 //   if (absl::IsNotFound(stored.status())) ...  // not a sweep yet
 //   PONDER_RETURN_IF_ERROR(WriteSweepConfig(dir, spec));
-#ifndef PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
-#define PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
+#ifndef PONDER_SWEEPDIR_SWEEP_CONFIG_FILE_H_
+#define PONDER_SWEEPDIR_SWEEP_CONFIG_FILE_H_
 
 #include <string>
 
@@ -30,4 +30,4 @@ absl::StatusOr<bool> WriteSweepConfigIfAbsent(const std::string& sweep_dir,
 
 }  // namespace ponder
 
-#endif  // PONDER_SWEEPDIR_SWEEP_SPEC_FILE_H_
+#endif  // PONDER_SWEEPDIR_SWEEP_CONFIG_FILE_H_
