@@ -27,7 +27,6 @@
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
 #include "common/clock.h"
-#include "settings/experiment_config.h"
 #include "common/rate_limited_log.h"
 #include "proto/ponder.pb.h"
 #include "settings/experiment_config.h"

@@ -22,14 +22,14 @@ absl::StatusOr<std::unique_ptr<EpisodePlayer>> SlotPlayerFactory::Make(
   player_options.mcts.argmax_action = config_->argmax_actions;
   player_options.exploration = {config_->c_start, config_->c_end,
                                 config_->c_decay_steps};
-  PONDER_ASSIGN_OR_RETURN(budget_,
+  PONDER_ASSIGN_OR_RETURN(rule_,
                           MakePlanningRule(config_->planning, config_->n_mcts,
-                                             envs_.real->num_actions()));
+                                           envs_.real->num_actions()));
   // Slot `slot` draws its search from stream 2 * slot and its episode
   // resets from stream 2 * slot + 1, so no two actors share a stream.
   return std::make_unique<EpisodePlayer>(
       player_options, envs_.real.get(), envs_.model.get(), evaluator,
-      budget_.get(), clock_,
+      rule_.get(), clock_,
       PlayerSeeds{.search = MixSeed(config_->seed, 2 * slot),
                   .reset = MixSeed(config_->seed, 2 * slot + 1)});
 }

@@ -23,9 +23,9 @@
 #include "actor/episode_environments.h"
 #include "actor/episode_player.h"
 #include "common/clock.h"
-#include "settings/experiment_config.h"
 #include "net/evaluator.h"
 #include "planning/planning_rule.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -49,7 +49,7 @@ class SlotPlayerFactory {
   const ExperimentConfig* config_;
   const Clock* clock_;
   EpisodeEnvironments envs_;
-  std::unique_ptr<PlanningRule> budget_;
+  std::unique_ptr<PlanningRule> rule_;
 };
 
 }  // namespace ponder

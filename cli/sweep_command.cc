@@ -33,14 +33,14 @@
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
+#include "experiment/sweep_config.h"
 #include "experiment/sweep_manifests.h"
 #include "experiment/sweep_presets.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
-#include "experiment/sweep_config.h"
+#include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_directory.h"
 #include "sweepdir/sweep_lock.h"
-#include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_tables.h"
 
 ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
@@ -248,8 +248,8 @@ absl::Status MakeSweepDir(const std::string& dir) {
     if (!EmptyButLocks(dir) &&
         absl::IsNotFound(ReadSweepConfig(dir).status())) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--out=", dir, " exists, is not empty and holds no ", kSweepConfigFile,
-          ": not a sweep directory; choose another --out"));
+          "--out=", dir, " exists, is not empty and holds no ",
+          kSweepConfigFile, ": not a sweep directory; choose another --out"));
     }
     return absl::OkStatus();
   }

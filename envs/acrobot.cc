@@ -47,11 +47,9 @@ Augmented Derivatives(const Augmented& s) {
                    i2 = kLinkMoi, g = kGravity;
   const double d1 =
       m1 * (lc1 * lc1) +
-      m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * std::cos(s.theta2)) + i1 +
-      i2;
+      m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * std::cos(s.theta2)) + i1 + i2;
   const double d2 = m2 * (lc2 * lc2 + l1 * lc2 * std::cos(s.theta2)) + i2;
-  const double phi2 =
-      m2 * lc2 * g * std::cos(s.theta1 + s.theta2 - M_PI / 2.0);
+  const double phi2 = m2 * lc2 * g * std::cos(s.theta1 + s.theta2 - M_PI / 2.0);
   const double phi1 =
       -m2 * l1 * lc2 * Square(s.dtheta2) * std::sin(s.theta2) -
       2 * m2 * l1 * lc2 * s.dtheta2 * s.dtheta1 * std::sin(s.theta2) +
@@ -161,10 +159,8 @@ void Acrobot::Observe(absl::Span<double> out) const {
 
 std::vector<NamedValue> Acrobot::Diagnostics() const {
   const State& s = state();
-  return {{"theta1", s[0]},
-          {"theta2", s[1]},
-          {"dtheta1", s[2]},
-          {"dtheta2", s[3]}};
+  return {
+      {"theta1", s[0]}, {"theta2", s[1]}, {"dtheta1", s[2]}, {"dtheta2", s[3]}};
 }
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeAcrobot(
@@ -182,7 +178,10 @@ absl::StatusOr<EnvSpec> DescribeAcrobot(const EnvConfig& config) {
       .observation_size = Acrobot::kObservationSize,
       .num_actions = Acrobot::kNumActions,
       .max_episode_steps = options.time_limit,
-      .observation_bounds = {unit, unit, unit, unit,
+      .observation_bounds = {unit,
+                             unit,
+                             unit,
+                             unit,
                              {-RoundToFloat(kMaxVel1), RoundToFloat(kMaxVel1)},
                              {-RoundToFloat(kMaxVel2), RoundToFloat(kMaxVel2)}},
       .reward = {-1.0, 0.0}};

@@ -65,8 +65,7 @@ absl::StatusOr<EnvSpec> DescribeAcrobot(const EnvConfig& config);
 inline constexpr EnvRegistration kAcrobotRegistration = {
     .name = "acrobot",
     .state_layout = "theta1,theta2,dtheta1,dtheta2",
-    .paper_exploration = {.c_start = 0.8, .c_end = 0.05,
-                          .c_decay_steps = 1250},
+    .paper_exploration = {.c_start = 0.8, .c_end = 0.05, .c_decay_steps = 1250},
     .make = &MakeAcrobot,
     .describe = &DescribeAcrobot};
 

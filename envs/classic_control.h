@@ -3,8 +3,8 @@
 //
 // The observation is the full float64 state unless the subclass observes
 // something else (acrobot: cosines and sines of its angles): then it sets
-// M, the observation's size, and overrides Observe. A snapshot holds the state, the
-// step counter and the done flag, so a restored environment also knows when
+// M, the observation's size, and overrides Observe. A snapshot holds the state,
+// the step counter and the done flag, so a restored environment also knows when
 // its episode ends. A subclass supplies name(), num_actions(), the seeded
 // initial state and the step dynamics:
 //

@@ -16,9 +16,9 @@
 #include "experiment/plot_script.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_directory.h"
 #include "sweepdir/sweep_records.h"
-#include "sweepdir/sweep_config_file.h"
 
 namespace ponder {
 namespace {

@@ -9,10 +9,10 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
-#include "settings/experiment_settings.h"
 #include "common/status_macros.h"
 #include "experiment/paper_defaults.h"
 #include "planning/planning_rules.h"
+#include "settings/experiment_settings.h"
 #include "sweepdir/sweep_directory.h"
 
 namespace ponder {
