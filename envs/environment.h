@@ -40,7 +40,18 @@ struct StepResult {
   bool truncated = false;
 };
 
-// The exact state of one environment, as a value. `owner` identifies the kind
+// State an environment cannot hold as doubles (an environment loaded from
+// outside Ponder: a plugin's bytes, a Python object). Immutable once made, so
+// snapshots share it.
+class SnapshotPayload {
+ public:
+  virtual ~SnapshotPayload() = default;
+  // Bytes held, for memory accounting in the search tree.
+  virtual size_t MemoryBytes() const = 0;
+};
+
+// The exact state of one environment, as a value: doubles for the built-in
+// environments, a shared payload for the others. `owner` identifies the kind
 // and options of environment that produced it, so a snapshot from another
 // environment is refused rather than misread.
 class Snapshot {
@@ -48,17 +59,23 @@ class Snapshot {
   Snapshot() = default;
   Snapshot(uint64_t owner, std::vector<double> values)
       : owner_(owner), values_(std::move(values)) {}
+  Snapshot(uint64_t owner, std::shared_ptr<const SnapshotPayload> payload)
+      : owner_(owner), payload_(std::move(payload)) {}
 
   uint64_t owner() const { return owner_; }
   const std::vector<double>& values() const { return values_; }
+  // Null unless made from a payload.
+  const SnapshotPayload* payload() const { return payload_.get(); }
   // Heap and inline bytes held, for memory accounting in the search tree.
   size_t MemoryBytes() const {
-    return sizeof(*this) + values_.capacity() * sizeof(double);
+    return sizeof(*this) + values_.capacity() * sizeof(double) +
+           (payload_ ? payload_->MemoryBytes() : 0);
   }
 
  private:
   uint64_t owner_ = 0;
   std::vector<double> values_;
+  std::shared_ptr<const SnapshotPayload> payload_;
 };
 
 // A named scalar the environment exposes for logging (e.g. the racecar pose).
