@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(ponder VERSION 0.1.0 LANGUAGES CXX)
+# C for the environment plugins of examples/ (include/ponder_env_plugin.h).
+project(ponder VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release with optimisation unless the user asks otherwise.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -121,6 +122,7 @@ add_subdirectory(agent)
 add_subdirectory(experiment)
 add_subdirectory(calibration)
 add_subdirectory(cli)
+add_subdirectory(examples)
 
 if(PONDER_BUILD_TESTS)
   add_subdirectory(bench)

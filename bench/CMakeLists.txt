@@ -6,6 +6,10 @@ endfunction()
 
 ponder_benchmark(env_bench env_bench.cc)
 target_link_libraries(env_bench PRIVATE ponder_envs)
+# The example plugins, beside the built-ins.
+add_dependencies(env_bench catch_plugin cartpole_plugin)
+target_compile_definitions(env_bench PRIVATE
+  PONDER_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples")
 
 ponder_benchmark(net_bench net_bench.cc)
 target_link_libraries(net_bench PRIVATE ponder_net ponder_common)

@@ -1,5 +1,8 @@
 // Environment step and snapshot costs, one benchmark per registered
-// environment (so a newly registered one appears without edits here).
+// environment (so a newly registered one appears without edits here), and
+// the example plugins (examples/): plugin:cartpole is the built-in CartPole
+// bit for bit behind the plugin ABI, so Step/cartpole against
+// Step/plugin:cartpole is what calling through the ABI costs.
 //
 //   env_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -12,6 +15,8 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "envs/registry.h"
@@ -75,10 +80,19 @@ void BM_SaveRestore(benchmark::State& state, const std::string& name) {
 }  // namespace ponder
 
 int main(int argc, char** argv) {
+  std::vector<std::pair<std::string, std::string>> environments;
   for (const std::string& name : ponder::EnvironmentNames()) {
-    benchmark::RegisterBenchmark(("Step/" + name).c_str(), ponder::BM_Step,
+    environments.push_back({name, name});
+  }
+  for (const char* plugin : {"cartpole", "catch"}) {
+    environments.push_back(
+        {std::string("plugin:") + plugin,
+         std::string("plugin:" PONDER_EXAMPLES_DIR "/") + plugin + ".so"});
+  }
+  for (const auto& [label, name] : environments) {
+    benchmark::RegisterBenchmark(("Step/" + label).c_str(), ponder::BM_Step,
                                  name);
-    benchmark::RegisterBenchmark(("SaveRestore/" + name).c_str(),
+    benchmark::RegisterBenchmark(("SaveRestore/" + label).c_str(),
                                  ponder::BM_SaveRestore, name);
   }
   benchmark::Initialize(&argc, argv);

@@ -2,6 +2,7 @@
 add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
+  check_env_command.cc
   connect_flag.cc
   experiment_flags.cc
   key_flags.cc

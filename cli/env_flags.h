@@ -1,6 +1,7 @@
 // The environment flags shared by every subcommand that makes an environment:
-// --env, --time_limit, --reward, --episode (see envs/registry.h), and the
-// --seed every seeded command reads as absl::GetFlag(FLAGS_seed). They are
+// --env, --time_limit, --reward, --episode, --env_options (see
+// envs/registry.h), and the --seed every seeded command reads as
+// absl::GetFlag(FLAGS_seed). They are
 // rows of the experiment settings' table, defined with the other experiment
 // flags in cli/experiment_flags.cc.
 #ifndef PONDER_CLI_ENV_FLAGS_H_

@@ -63,6 +63,8 @@ PONDER_SETTING_FLAG(std::string, env);
 PONDER_SETTING_FLAG(std::optional<int>, time_limit);
 PONDER_SETTING_FLAG(std::optional<std::string>, reward);
 PONDER_SETTING_FLAG(std::optional<std::string>, episode);
+PONDER_SETTING_FLAG(std::optional<std::string>, env_options);
+PONDER_SETTING_FLAG(std::string, env_file_hash);
 PONDER_SETTING_FLAG(uint64_t, seed);
 // Text: `ponder sweep` reads it as a list.
 PONDER_SETTING_FLAG(std::string, n_mcts);
@@ -156,6 +158,7 @@ absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
   }
   PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
                           ExperimentConfigFromTexts(texts));
+  PONDER_RETURN_IF_ERROR(ResolveEnvFileHash(&config));
   PONDER_RETURN_IF_ERROR(
       CostProfileFor(config.budget_kind, config.cost_profile).status());
   return config;

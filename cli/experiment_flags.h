@@ -37,8 +37,8 @@ SettingTexts ExperimentFlagTexts();
 
 // The configuration `texts` give (ExperimentConfigFromTexts), refusing an
 // unknown environment or option and, for a modeled budget, a cost profile
-// that does not load, so that nothing starts with them. Errors name the
-// flag.
+// that does not load, so that nothing starts with them; with the plugin's
+// file hash resolved (ResolveEnvFileHash). Errors name the flag.
 absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
     const SettingTexts& texts);
 

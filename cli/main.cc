@@ -20,6 +20,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kCheckEnvCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
@@ -34,6 +35,7 @@ const std::vector<const Subcommand*> kSubcommands = {
     &kRolloutCommand, &kRunCommand,     &kSweepCommand,
     &kPlotCommand,    &kLearnerCommand, &kActorCommand,
     &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
+    &kCheckEnvCommand,
 };
 
 std::string Usage() {

@@ -24,7 +24,7 @@ struct Subcommand {
 
 // The flags every environment-making command shares (see env_flags.h).
 inline constexpr std::string_view kEnvFlags[] = {"env", "time_limit", "reward",
-                                                 "episode"};
+                                                 "episode", "env_options"};
 
 }  // namespace ponder::cli
 

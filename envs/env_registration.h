@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "absl/status/statusor.h"
 #include "common/env_config.h"
@@ -44,6 +45,10 @@ struct EnvRegistration {
   // The observation size, actions and time limit make() would give, without
   // building anything.
   absl::StatusOr<EnvSpec> (*describe)(const EnvConfig&);
+  // The content hash of the file the environment is loaded from (a plugin's
+  // library), which an actor and its learner must agree on
+  // (--env_file_hash); null for the built-in environments.
+  absl::StatusOr<std::string> (*file_hash)(const EnvConfig&) = nullptr;
 };
 
 }  // namespace ponder

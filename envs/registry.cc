@@ -10,6 +10,7 @@
 #include "envs/acrobot.h"
 #include "envs/cartpole.h"
 #include "envs/mountaincar.h"
+#include "envs/plugin_environment.h"
 #include "envs/racecar.h"
 
 namespace ponder {
@@ -32,12 +33,14 @@ const std::vector<const EnvRegistration*>& Environments() {
 }
 
 absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name) {
+  if (IsPluginName(name)) return &kPluginRegistration;
   for (const EnvRegistration* environment : Environments()) {
     if (name == environment->name) return environment;
   }
   return absl::InvalidArgumentError(
       absl::StrCat("unknown environment '", std::string(name),
-                   "' (known: ", absl::StrJoin(EnvironmentNames(), ", "), ")"));
+                   "' (known: ", absl::StrJoin(EnvironmentNames(), ", "),
+                   ", or plugin:PATH)"));
 }
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
@@ -51,6 +54,13 @@ absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
                           FindEnvironment(config.name));
   return environment->describe(config);
+}
+
+absl::StatusOr<std::string> EnvironmentFileHash(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
+                          FindEnvironment(config.name));
+  if (environment->file_hash == nullptr) return std::string();
+  return environment->file_hash(config);
 }
 
 std::vector<std::string> EnvironmentNames() {

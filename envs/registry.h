@@ -13,7 +13,10 @@
 // same error.
 //
 // Adding an environment: its files, with its registration, one line in
-// registry.cc's list and its source in envs/CMakeLists.txt.
+// registry.cc's list and its source in envs/CMakeLists.txt. A name
+// "plugin:PATH" is an environment loaded from a C plugin
+// (envs/plugin_environment.h); FindEnvironment gives every plugin one
+// registration, which Environments() does not list.
 #ifndef PONDER_ENVS_REGISTRY_H_
 #define PONDER_ENVS_REGISTRY_H_
 
@@ -37,7 +40,11 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
 // would set up a physics world).
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config);
 
-// Every registration, sorted by name.
+// The content hash of the file the environment is loaded from (a plugin's
+// library, envs/plugin_environment.h); empty for a built-in environment.
+absl::StatusOr<std::string> EnvironmentFileHash(const EnvConfig& config);
+
+// Every built-in registration, sorted by name.
 const std::vector<const EnvRegistration*>& Environments();
 // The registration called `name`; InvalidArgument listing the known names
 // otherwise.

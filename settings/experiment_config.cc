@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/checksum.h"
 #include "common/status_macros.h"
+#include "envs/registry.h"
 #include "planning/planning_rules.h"
 #include "settings/experiment_settings.h"
 
@@ -114,15 +115,35 @@ double ExperimentConfig::ResolvedUpdatesPerSample(int episode_steps) const {
 std::vector<Setting> ExperimentConfig::AgreedSettings() const {
   std::vector<Setting> agreed;
   for (const ExperimentSetting& setting : ExperimentSettings()) {
-    if (setting.agreed_text) {
-      agreed.push_back({setting.name, setting.agreed_text(*this)});
-    }
+    if (!setting.agreed_text) continue;
+    std::string text = setting.agreed_text(*this);
+    if (!text.empty()) agreed.push_back({setting.name, std::move(text)});
   }
   return agreed;
 }
 
 uint64_t ExperimentConfig::SettingsHash() const {
   return HashSettings(AgreedSettings());
+}
+
+absl::Status ResolveEnvFileHash(ExperimentConfig* config) {
+  PONDER_ASSIGN_OR_RETURN(const std::string hash,
+                          EnvironmentFileHash(config->env));
+  if (config->env_file_hash.empty()) {
+    config->env_file_hash = hash;
+    return absl::OkStatus();
+  }
+  if (config->env_file_hash == hash) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      hash.empty()
+          ? absl::StrCat("--env_file_hash=", config->env_file_hash,
+                         " but --env=", config->env.name,
+                         " is built in, loaded from no file")
+          : absl::StrCat("--env_file_hash=", config->env_file_hash,
+                         " but the library of --env=", config->env.name,
+                         " has hash ", hash,
+                         ": it was rebuilt or replaced since the run's "
+                         "settings were made"));
 }
 
 uint64_t HashSettings(const std::vector<Setting>& settings) {

@@ -7,7 +7,8 @@
 // and its value in config.json. Validate() checks ranges and names the flag
 // at fault. AgreedSettings() lists, in table order, what an actor and its
 // learner must agree on (the learner refuses an actor whose SettingsHash()
-// differs and names the first differing setting with FirstDifference()).
+// differs and names the first differing setting with FirstDifference()),
+// among them the content hash of a plugin's library (ResolveEnvFileHash).
 //
 //   ExperimentConfig config;
 //   config.env = {"cartpole", {}};
@@ -58,7 +59,12 @@ std::string AbslUnparseFlag(ValueTarget target);
 using Setting = std::pair<std::string, std::string>;
 
 struct ExperimentConfig {
-  EnvConfig env{"cartpole", {}};  // --env, --time_limit, --reward, --episode
+  // --env, --time_limit, --reward, --episode, --env_options
+  EnvConfig env{"cartpole", {}};
+  // --env_file_hash: the content hash of the file the environment is loaded
+  // from (a plugin's library; envs/registry.h EnvironmentFileHash), empty
+  // for a built-in one. ResolveEnvFileHash fills it in.
+  std::string env_file_hash;
   uint64_t seed = 1;              // --seed
   // --n_mcts: traces per real step, >= 1; the target mean of an adaptive
   // planning rule.
@@ -118,11 +124,19 @@ struct ExperimentConfig {
   // (batch_size * T) for episodes of `episode_steps` T when it is 0.
   double ResolvedUpdatesPerSample(int episode_steps) const;
 
-  // What actor and learner must agree on, in a fixed order.
+  // What actor and learner must agree on, in a fixed order. A setting whose
+  // text is empty (env_file_hash of a built-in environment) is left out: a
+  // new setting that is empty by default keeps existing hashes.
   std::vector<Setting> AgreedSettings() const;
   // HashSettings(AgreedSettings()).
   uint64_t SettingsHash() const;
 };
+
+// Sets config->env_file_hash to the hash of the file the environment is
+// loaded from, or, when it is already set (given as a flag, or recorded by
+// the run or sweep being continued), checks that the file still has it: a
+// rebuilt plugin is refused naming --env_file_hash and both hashes.
+absl::Status ResolveEnvFileHash(ExperimentConfig* config);
 
 // Checksum64 (common/checksum.h) over the settings' names and values, in
 // order.

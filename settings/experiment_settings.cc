@@ -319,7 +319,9 @@ std::vector<ExperimentSetting> MakeTable() {
           Requirement<std::string>{
               "an environment name",
               [](const std::string& name) { return !name.empty(); }},
-          absl::StrCat("Environment: ", Alternatives(EnvironmentNames()), "."));
+          absl::StrCat("Environment: ", absl::StrJoin(EnvironmentNames(), ", "),
+                       ", or plugin:PATH.so, a C plugin "
+                       "(docs/environments.md)."));
   env.agreed_text = [](const Config& config) { return config.env.Canonical(); };
   std::vector<ExperimentSetting> rows = {
       std::move(env),
@@ -332,6 +334,23 @@ std::vector<ExperimentSetting> MakeTable() {
       Row("episode", kLocal, EnvOption<std::string>("episode"), std::nullopt,
           "RaceCar episode rule: paper (20 steps; default) or upstream "
           "(physics counter > 1000, 21 steps)."),
+      Row("env_options", kLocal, EnvOption<std::string>("options"),
+          std::nullopt,
+          "Options of an environment loaded from a plugin (--env=plugin:PATH), "
+          "as one text handed to its create(), e.g. rows=8,columns=5 "
+          "(docs/environments.md)."),
+      Row("env_file_hash", kAgreed, Member(&Config::env_file_hash),
+          Requirement<std::string>{
+              "empty or 16 lowercase hex digits",
+              [](const std::string& hash) {
+                return hash.empty() ||
+                       (hash.size() == 16 &&
+                        hash.find_first_not_of("0123456789abcdef") ==
+                            std::string::npos);
+              }},
+          "The content hash (XXH3-64) of a plugin's library: empty, it is "
+          "the file's when the plugin is loaded; given, the file must have "
+          "it. Actors with another build of the plugin are refused."),
       Row("seed", kAgreed, Member(&Config::seed), std::nullopt,
           "Random seed; the same seed and inputs give the same results on the "
           "same build."),

@@ -33,6 +33,19 @@ ponder_test(mountaincar_learning_test mountaincar_learning_test.cc
   LIBS ponder_common ponder_testing_ponder_process absl::strings
   RUNS_PONDER)
 
+# Environments from C plugins: check-env, the documented build line, run,
+# sweep and the refusal of an actor with another build (the test plugins
+# are built in tests/envs/).
+ponder_test(plugin_cli_test plugin_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+add_dependencies(plugin_cli_test ponder_test_plugins)
+target_compile_definitions(plugin_cli_test PRIVATE
+  PONDER_TEST_PLUGIN_DIR="${PONDER_TEST_PLUGIN_DIR}"
+  PONDER_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples"
+  PONDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # The learner and actors as real processes over loopback sockets
 # (cluster.h starts them).
 ponder_test(distributed_test distributed_test.cc

@@ -39,6 +39,8 @@ TEST(ExperimentConfigTest, ErrorsNameTheFlag) {
            "--checkpoint_every"},
           {[](ExperimentConfig& c) { c.c_end = NAN; }, "--c_end"},
           {[](ExperimentConfig& c) { c.env.name = ""; }, "--env"},
+          {[](ExperimentConfig& c) { c.env_file_hash = "0123ABCD0123abcd"; },
+           "--env_file_hash must be empty or 16 lowercase hex digits"},
           // What settings require of each other.
           {[](ExperimentConfig& c) { c.replay_capacity = c.batch_size - 1; },
            "--replay_capacity"},
@@ -88,6 +90,47 @@ TEST(ExperimentConfigTest, HashChangesWithAgreedSettingsOnly) {
   EXPECT_EQ(diff->mine, "8");
   EXPECT_EQ(diff->theirs, "16");
   EXPECT_FALSE(FirstDifference(a.AgreedSettings(), a.AgreedSettings()));
+}
+
+// A plugin's build is agreed on, right after the environment; a built-in
+// environment has none, and its settings hash is what it was before plugins.
+TEST(ExperimentConfigTest, ThePluginsBuildIsAgreedOnWhenThereIsOne) {
+  ExperimentConfig builtin;
+  for (const Setting& setting : builtin.AgreedSettings()) {
+    EXPECT_NE(setting.first, "env_file_hash");
+  }
+  ExperimentConfig plugin, rebuilt;
+  plugin.env.name = rebuilt.env.name = "plugin:./catch.so";
+  plugin.env_file_hash = "00000000000000aa";
+  rebuilt.env_file_hash = "00000000000000bb";
+  ASSERT_GE(plugin.AgreedSettings().size(), 2u);
+  EXPECT_EQ(plugin.AgreedSettings()[1],
+            (Setting{"env_file_hash", "00000000000000aa"}));
+  EXPECT_NE(plugin.SettingsHash(), rebuilt.SettingsHash());
+  std::optional<SettingDifference> diff =
+      FirstDifference(plugin.AgreedSettings(), rebuilt.AgreedSettings());
+  ASSERT_TRUE(diff.has_value());
+  EXPECT_EQ(diff->name, "env_file_hash");
+}
+
+TEST(ExperimentConfigTest, ResolvingTheFileHashFillsOrChecksIt) {
+  ExperimentConfig builtin;
+  ASSERT_TRUE(ResolveEnvFileHash(&builtin).ok());
+  EXPECT_EQ(builtin.env_file_hash, "");
+  builtin.env_file_hash = "00000000000000aa";
+  EXPECT_TRUE(Mentions(ResolveEnvFileHash(&builtin), "is built in"));
+
+  ExperimentConfig plugin;
+  plugin.env.name = "plugin:" PONDER_EXAMPLES_DIR "/catch.so";
+  ASSERT_TRUE(ResolveEnvFileHash(&plugin).ok());
+  EXPECT_EQ(plugin.env_file_hash.size(), 16u);
+  ExperimentConfig pinned = plugin;
+  EXPECT_TRUE(ResolveEnvFileHash(&pinned).ok());
+  EXPECT_EQ(pinned, plugin);
+  pinned.env_file_hash = "00000000000000aa";
+  const absl::Status rebuilt = ResolveEnvFileHash(&pinned);
+  EXPECT_TRUE(Mentions(rebuilt, "--env_file_hash=00000000000000aa"));
+  EXPECT_TRUE(Mentions(rebuilt, plugin.env_file_hash));
 }
 
 TEST(ExperimentConfigTest, MissingSettingIsADifference) {

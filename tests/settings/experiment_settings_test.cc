@@ -22,7 +22,11 @@ ExperimentConfig EveryFieldChanged() {
   ExperimentConfig config;
   config.env = {
       "mountaincar",
-      {{"time_limit", "300"}, {"reward", "classic"}, {"episode", "upstream"}}};
+      {{"time_limit", "300"},
+       {"reward", "classic"},
+       {"episode", "upstream"},
+       {"options", "rows=8"}}};
+  config.env_file_hash = "0123456789abcdef";
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
   config.planning = {
@@ -95,6 +99,8 @@ TEST(ExperimentSettingsTest, TextsAreTheFlagsSyntax) {
   const std::pair<const char*, const char*> expected[] = {
       {"env", "mountaincar"},
       {"time_limit", "300"},
+      {"env_options", "rows=8"},
+      {"env_file_hash", "0123456789abcdef"},
       {"seed", "9223372036854775809"},
       {"budget", "100ms"},
       {"budget_kind", "modeled"},
@@ -113,6 +119,8 @@ TEST(ExperimentSettingsTest, TextsAreTheFlagsSyntax) {
   // Empty where empty means the default.
   const SettingTexts defaults = ToSettingTexts(ExperimentConfig());
   EXPECT_EQ(defaults.at("time_limit"), "");
+  EXPECT_EQ(defaults.at("env_options"), "");
+  EXPECT_EQ(defaults.at("env_file_hash"), "");
   EXPECT_EQ(defaults.at("schedule"), "auto");
   EXPECT_EQ(defaults.at("checkpoint_every"), "");
   EXPECT_EQ(defaults.at("budget"), "1m");
@@ -213,7 +221,8 @@ TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {
                   Pair("value_target", "search")));
   // The environment with its options.
   EXPECT_EQ(EveryFieldChanged().AgreedSettings().front().second,
-            "mountaincar:episode=upstream,reward=classic,time_limit=300");
+            "mountaincar:episode=upstream,options=rows=8,reward=classic,"
+            "time_limit=300");
   ExperimentConfig other;
   other.env.options["reward"] = "classic";
   EXPECT_NE(other.SettingsHash(), ExperimentConfig().SettingsHash());

@@ -1,0 +1,145 @@
+// Environments from C plugins through the real binary: `ponder check-env`
+// on the example and on a broken plugin, the build line of
+// docs/environments.md as an author runs it, `ponder run` and `ponder sweep`
+// learning Catch on a modeled budget, and an actor holding another build of
+// the plugin refused by its learner, naming --env_file_hash.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "common/file_util.h"
+#include "common/json.h"
+#include "experiment/child_process.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/e2e/cluster.h"
+#include "tests/testing/ponder_process.h"
+
+namespace ponder {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kCatch = PONDER_EXAMPLES_DIR "/catch.so";
+
+// A short modeled Catch run: small enough to learn in a few real seconds,
+// the same on every machine. paper2019 has no section for a plugin, so its
+// default section prices it.
+std::vector<std::string> CatchRunFlags(const std::string& env_path) {
+  return {"--env=plugin:" + env_path, "--budget=150s",
+          "--budget_kind=modeled",    "--cost_profile=paper2019",
+          "--schedule=sync",          "--hidden_units=64",
+          "--replay_capacity=500",    "--checkpoint_every=50s"};
+}
+
+TEST(PluginCliTest, CheckEnvPassesTheExampleAndNamesABrokenPluginsFault) {
+  const std::string dir = FreshDir("plugin_check_env");
+  PonderResult good =
+      RunPonder({"check-env", "--env=plugin:" + kCatch}, dir);
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_THAT(good.output, HasSubstr("PASS save_restore_exact"));
+  EXPECT_THAT(good.output, HasSubstr("6 of 6 checks passed"));
+  EXPECT_THAT(good.output, HasSubstr("cost (medians): step "));
+
+  PonderResult broken = RunPonder(
+      {"check-env",
+       "--env=plugin:" PONDER_TEST_PLUGIN_DIR "/broken_catch_restore.so"},
+      dir);
+  EXPECT_EQ(broken.exit_code, 1) << broken.output;
+  EXPECT_THAT(broken.output, HasSubstr("FAIL save_restore_exact"));
+
+  PonderResult missing =
+      RunPonder({"check-env", "--env=plugin:" + dir + "/absent.so"}, dir);
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_THAT(missing.output, HasSubstr("absent.so"));
+}
+
+// The compiler line docs/environments.md gives an author outside the tree
+// (in a folder holding a checkout named ponder) builds a plugin that passes.
+TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
+  absl::StatusOr<std::string> doc =
+      ReadFile(PONDER_SOURCE_DIR "/docs/environments.md");
+  ASSERT_TRUE(doc.ok()) << doc.status();
+  std::string line;
+  for (absl::string_view candidate : absl::StrSplit(*doc, '\n')) {
+    if (absl::StartsWith(candidate, "cc -std=c99 ")) line = candidate;
+  }
+  ASSERT_FALSE(line.empty()) << "no 'cc -std=c99 ...' line in the doc";
+  const std::string dir = FreshDir("plugin_doc_build");
+  fs::create_directory_symlink(PONDER_SOURCE_DIR, dir + "/ponder");
+  absl::StatusOr<ChildProcess> compiler = ChildProcess::Spawn(
+      {.argv = {"/bin/sh", "-c", absl::StrCat("cd '", dir, "' && ", line)},
+       .log_path = dir + "/cc.log",
+       .name = "cc"});
+  ASSERT_TRUE(compiler.ok()) << compiler.status();
+  ASSERT_EQ(compiler->WaitFor(120), 0) << ReadFile(dir + "/cc.log").value_or("");
+  PonderResult check =
+      RunPonder({"check-env", "--env=plugin:" + dir + "/catch.so"}, dir);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+}
+
+double FinalPerformance(const std::string& run_dir) {
+  absl::StatusOr<Json> summary =
+      ParseJson(ReadFile(run_dir + "/summary.json").value_or(""));
+  EXPECT_TRUE(summary.ok()) << summary.status();
+  if (!summary.ok()) return -2.0;
+  EXPECT_EQ(JsonGet<bool>(*summary, "finished").value_or(false), true);
+  return JsonGet<double>(*summary, "final_performance").value_or(-2.0);
+}
+
+// A random paddle catches the ball about a quarter of the time (mean return
+// about -0.5); the run ends catching nearly every ball.
+TEST(PluginCliTest, RunLearnsCatch) {
+  const std::string dir = FreshDir("plugin_run");
+  std::vector<std::string> args = {"run", "--n_mcts=8", "--seed=1",
+                                   "--out=" + dir + "/run"};
+  for (const std::string& flag : CatchRunFlags(kCatch)) args.push_back(flag);
+  PonderResult result = RunPonder(args, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_GT(FinalPerformance(dir + "/run"), 0.5);
+  // The run records the build it ran.
+  absl::StatusOr<Json> config =
+      ParseJson(ReadFile(dir + "/run/config.json").value_or(""));
+  ASSERT_TRUE(config.ok()) << config.status();
+  EXPECT_EQ((*config)["settings"]["env_file_hash"].get<std::string>().size(),
+            16u);
+}
+
+TEST(PluginCliTest, SweepOverAPluginFinishes) {
+  const std::string dir = FreshDir("plugin_sweep");
+  std::vector<std::string> args = {"sweep", "--n_mcts=2,8", "--seeds=1",
+                                   "--noplot", "--out=" + dir + "/sweep"};
+  for (const std::string& flag : CatchRunFlags(kCatch)) args.push_back(flag);
+  PonderResult result = RunPonder(args, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("| n_mcts"));
+  EXPECT_TRUE(fs::exists(dir + "/sweep/results.md"));
+}
+
+// The learner holds one build of the plugin; an actor started with the same
+// --env path after the file was replaced by another build is refused.
+TEST(PluginCliTest, AnActorWithAnotherBuildIsRefused) {
+  Cluster cluster("plugin_build");
+  const std::string plugin = cluster.run_dir() + "-catch.so";
+  fs::copy_file(kCatch, plugin, fs::copy_options::overwrite_existing);
+  cluster.StartLearner({"--env=plugin:" + plugin, "--actors=1",
+                        "--budget=60s", "--n_mcts=2"});
+  // Replaced as a rebuild replaces it: a new file renamed over the old one.
+  fs::copy_file(PONDER_TEST_PLUGIN_DIR "/catch_variant.so", plugin + ".new");
+  fs::rename(plugin + ".new", plugin);
+  const int actor =
+      cluster.StartActor({"--env=plugin:" + plugin, "--n_mcts=2"});
+  EXPECT_EQ(cluster.WaitActor(actor), 1);
+  const std::string log = cluster.ActorLog(actor);
+  EXPECT_THAT(log, HasSubstr("refused"));
+  EXPECT_THAT(log, HasSubstr("env_file_hash"));
+  cluster.learner().Signal(SIGTERM);
+  EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+}
+
+}  // namespace
+}  // namespace ponder
