@@ -3,11 +3,13 @@
 // docs/environments.md as an author runs it, `ponder run` and `ponder sweep`
 // learning Catch on a modeled budget, and an actor holding another build of
 // the plugin refused by its learner, naming --env_file_hash.
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/file_util.h"
@@ -66,7 +68,7 @@ TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
   ASSERT_TRUE(doc.ok()) << doc.status();
   std::string line;
   for (absl::string_view candidate : absl::StrSplit(*doc, '\n')) {
-    if (absl::StartsWith(candidate, "cc -std=c99 ")) line = candidate;
+    if (absl::StartsWith(candidate, "cc -std=c99 ")) line = std::string(candidate);
   }
   ASSERT_FALSE(line.empty()) << "no 'cc -std=c99 ...' line in the doc";
   const std::string dir = FreshDir("plugin_doc_build");
@@ -82,6 +84,20 @@ TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
+// docs/environments.md's rollout: the ball in the top row's last column, the
+// paddle moving right under it; the diagnostics follow.
+TEST(PluginCliTest, RolloutStepsAPluginFromAState) {
+  const std::string dir = FreshDir("plugin_rollout");
+  PonderResult result =
+      RunPonder({"rollout", "--env=plugin:" + kCatch, "--init_state=0,4,2",
+                 "--actions=2,2,2"},
+                dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("\"ball_row\":3.0,\"ball_column\":4.0,"
+                        "\"paddle_column\":4.0"));
+}
+
 double FinalPerformance(const std::string& run_dir) {
   absl::StatusOr<Json> summary =
       ParseJson(ReadFile(run_dir + "/summary.json").value_or(""));
@@ -91,8 +107,31 @@ double FinalPerformance(const std::string& run_dir) {
   return JsonGet<double>(*summary, "final_performance").value_or(-2.0);
 }
 
-// A random paddle catches the ball about a quarter of the time (mean return
-// about -0.5); the run ends catching nearly every ball.
+// The mean return of a run's first `count` episodes (episodes.csv's column
+// "return").
+double FirstEpisodesMean(const std::string& run_dir, int count) {
+  const std::vector<std::string> lines = absl::StrSplit(
+      ReadFile(run_dir + "/episodes.csv").value_or(""), '\n',
+      absl::SkipEmpty());
+  EXPECT_GT(static_cast<int>(lines.size()), count);
+  if (static_cast<int>(lines.size()) <= count) return 0.0;
+  const std::vector<std::string> header = absl::StrSplit(lines[0], ',');
+  const size_t column =
+      std::find(header.begin(), header.end(), "return") - header.begin();
+  double sum = 0.0;
+  for (int i = 1; i <= count; ++i) {
+    const std::vector<std::string> fields = absl::StrSplit(lines[i], ',');
+    double value = 0.0;
+    EXPECT_TRUE(column < fields.size() &&
+                absl::SimpleAtod(fields[column], &value))
+        << lines[i];
+    sum += value;
+  }
+  return sum / count;
+}
+
+// With 8 traces per step the first 50 episodes catch about three balls in
+// four (mean return about 0.5); by the end of the budget nearly every one.
 TEST(PluginCliTest, RunLearnsCatch) {
   const std::string dir = FreshDir("plugin_run");
   std::vector<std::string> args = {"run", "--n_mcts=8", "--seed=1",
@@ -100,7 +139,10 @@ TEST(PluginCliTest, RunLearnsCatch) {
   for (const std::string& flag : CatchRunFlags(kCatch)) args.push_back(flag);
   PonderResult result = RunPonder(args, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_GT(FinalPerformance(dir + "/run"), 0.5);
+  const double first = FirstEpisodesMean(dir + "/run", 50);
+  const double final_performance = FinalPerformance(dir + "/run");
+  EXPECT_GT(final_performance, 0.8);
+  EXPECT_GT(final_performance, first + 0.2);
   // The run records the build it ran.
   absl::StatusOr<Json> config =
       ParseJson(ReadFile(dir + "/run/config.json").value_or(""));

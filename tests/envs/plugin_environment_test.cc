@@ -87,7 +87,7 @@ TEST(PluginEnvironmentTest, CatchBallFallsOntoThePaddleOrMissesIt) {
   for (int step = 1; step <= 9; ++step) {
     absl::StatusOr<StepResult> result = env->Step(2);
     ASSERT_TRUE(result.ok()) << result.status();
-    if (step == 9) EXPECT_EQ(result->reward, -1.0);  // missed
+    EXPECT_EQ(result->reward, step == 9 ? -1.0 : 0.0);  // missed
   }
   EXPECT_TRUE(absl::IsFailedPrecondition(env->Step(1).status()));
 }

@@ -189,7 +189,8 @@ TEST(ExperimentSettingsTest, BadTextsNameTheFlagAndWhatItTakes) {
 
 TEST(ExperimentSettingsTest, HelpListsTheRegisteredEnvironmentsAndRules) {
   EXPECT_EQ(FindExperimentSetting("env")->help,
-            "Environment: acrobot, cartpole, mountaincar or racecar.");
+            "Environment: acrobot, cartpole, mountaincar, racecar, or "
+            "plugin:PATH.so, a C plugin (docs/environments.md).");
   EXPECT_EQ(FindExperimentSetting("planning")->help,
             "How many traces each real step gets: fixed (--n_mcts every "
             "step), paper (the original's variance rule), visit_cap (--n_mcts "
