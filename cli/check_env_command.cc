@@ -25,10 +25,10 @@ int RunCheckEnv(const std::vector<char*>& args) {
   }
   absl::StatusOr<EnvConfig> config = EnvConfigFromFlags();
   absl::StatusOr<EnvCheckReport> report =
-      config.ok() ? CheckEnvironment(
-                        *config, EnvCheckOptions{.seed = absl::GetFlag(
-                                                     FLAGS_seed)})
-                  : config.status();
+      config.ok()
+          ? CheckEnvironment(*config,
+                             EnvCheckOptions{.seed = absl::GetFlag(FLAGS_seed)})
+          : config.status();
   if (!report.ok()) {
     std::fprintf(stderr, "ponder check-env: --env=%s: %s\n",
                  config.ok() ? config->Canonical().c_str() : "",

@@ -32,10 +32,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,     &kSweepCommand,
-    &kPlotCommand,    &kLearnerCommand, &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
-    &kCheckEnvCommand,
+    &kRolloutCommand,   &kRunCommand,      &kSweepCommand, &kPlotCommand,
+    &kLearnerCommand,   &kActorCommand,    &kProbeCommand, &kKeygenCommand,
+    &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {

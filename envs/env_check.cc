@@ -67,8 +67,8 @@ Rollout Play(Environment& env, uint64_t seed, bool snapshots) {
     if (!outcome.ok()) {
       rollout.error = absl::Status(
           outcome.status().code(),
-          absl::StrCat("seed ", seed, ", step ", rollout.steps.size() + 1,
-                       ": ", outcome.status().message()));
+          absl::StrCat("seed ", seed, ", step ", rollout.steps.size() + 1, ": ",
+                       outcome.status().message()));
       return rollout;
     }
     rollout.actions.push_back(action);
@@ -99,8 +99,7 @@ std::optional<std::string> ObservationMismatch(const std::vector<double>& a,
   return std::nullopt;
 }
 
-std::optional<std::string> OutcomeMismatch(const Outcome& a,
-                                           const Outcome& b) {
+std::optional<std::string> OutcomeMismatch(const Outcome& a, const Outcome& b) {
   if (auto observation = ObservationMismatch(a.observation, b.observation)) {
     return observation;
   }
@@ -108,8 +107,8 @@ std::optional<std::string> OutcomeMismatch(const Outcome& a,
     return absl::StrCat("reward ", b.reward, ", not ", a.reward);
   }
   if (a.terminated != b.terminated || a.truncated != b.truncated) {
-    return absl::StrCat("terminated/truncated ", b.terminated, "/",
-                        b.truncated, ", not ", a.terminated, "/", a.truncated);
+    return absl::StrCat("terminated/truncated ", b.terminated, "/", b.truncated,
+                        ", not ", a.terminated, "/", a.truncated);
   }
   if (a.elapsed != b.elapsed) {
     return absl::StrCat("elapsed steps ", b.elapsed, ", not ", a.elapsed);
@@ -160,19 +159,19 @@ class Checker {
     if (env.observation_size() != spec_.observation_size ||
         env.num_actions() != spec_.num_actions ||
         env.time_limit() != spec_.max_episode_steps) {
-      return Fail(name, absl::StrCat(
-                            "built: ", env.observation_size(), " values, ",
-                            env.num_actions(), " actions, time limit ",
-                            env.time_limit(), "; described: ",
-                            spec_.observation_size, ", ", spec_.num_actions,
-                            ", ", spec_.max_episode_steps));
+      return Fail(
+          name, absl::StrCat("built: ", env.observation_size(), " values, ",
+                             env.num_actions(), " actions, time limit ",
+                             env.time_limit(),
+                             "; described: ", spec_.observation_size, ", ",
+                             spec_.num_actions, ", ", spec_.max_episode_steps));
     }
     if (spec_.observation_bounds.size() !=
         static_cast<size_t>(spec_.observation_size)) {
-      return Fail(name, absl::StrCat("bounds for ",
-                                     spec_.observation_bounds.size(),
-                                     " observation values, not ",
-                                     spec_.observation_size));
+      return Fail(
+          name,
+          absl::StrCat("bounds for ", spec_.observation_bounds.size(),
+                       " observation values, not ", spec_.observation_size));
     }
     return Pass(name,
                 "the environment built has the sizes and time limit its "
@@ -196,9 +195,9 @@ class Checker {
         }
       }
       if (auto mismatch = RolloutMismatch(first, again)) {
-        return Fail(name, absl::StrCat("seed ", seed,
-                                       ", the same instance reset again: ",
-                                       *mismatch));
+        return Fail(
+            name, absl::StrCat("seed ", seed,
+                               ", the same instance reset again: ", *mismatch));
       }
       if (auto mismatch = RolloutMismatch(first, fresh)) {
         return Fail(name, absl::StrCat("seed ", seed,
@@ -233,8 +232,8 @@ class Checker {
         // stands somewhere else when a snapshot is restored.
         const size_t k = steps - p * steps / points;
         for (Environment* env : {real->get(), model->get()}) {
-          const char* where = env == real->get() ? "the same instance"
-                                                 : "another instance";
+          const char* where =
+              env == real->get() ? "the same instance" : "another instance";
           if (auto fault = ReplayFrom(*env, rollout, k)) {
             return Fail(name, absl::StrCat("seed ", seed, ", restored at step ",
                                            k, " into ", where, ": ", *fault));
@@ -258,35 +257,33 @@ class Checker {
     }
     int64_t seen = 0;
     for (const Rollout& rollout : played_) {
-      std::vector<const std::vector<double>*> observations = {
-          &rollout.initial};
+      std::vector<const std::vector<double>*> observations = {&rollout.initial};
       for (const Outcome& step : rollout.steps) {
         observations.push_back(&step.observation);
       }
       for (size_t t = 0; t < observations.size(); ++t) {
         const std::vector<double>& observation = *observations[t];
-        if (observation.size() !=
-            static_cast<size_t>(spec_.observation_size)) {
-          return Fail(name, absl::StrCat("seed ", rollout.seed, ", step ", t,
-                                         ": ", observation.size(),
-                                         " values, not ",
-                                         spec_.observation_size));
+        if (observation.size() != static_cast<size_t>(spec_.observation_size)) {
+          return Fail(name,
+                      absl::StrCat("seed ", rollout.seed, ", step ", t, ": ",
+                                   observation.size(), " values, not ",
+                                   spec_.observation_size));
         }
         for (size_t i = 0; i < observation.size(); ++i) {
           const Interval& bounds = spec_.observation_bounds[i];
           if (!bounds.Contains(observation[i])) {
-            return Fail(name,
-                        absl::StrCat("seed ", rollout.seed, ", step ", t,
-                                     ": observation value ", i, " is ",
-                                     observation[i], ", outside [",
-                                     bounds.low, ", ", bounds.high, "]"));
+            return Fail(name, absl::StrCat("seed ", rollout.seed, ", step ", t,
+                                           ": observation value ", i, " is ",
+                                           observation[i], ", outside [",
+                                           bounds.low, ", ", bounds.high, "]"));
           }
         }
         ++seen;
       }
     }
-    return Pass(name, absl::StrCat(seen, " observations inside their "
-                                         "declared bounds"));
+    return Pass(name, absl::StrCat(seen,
+                                   " observations inside their "
+                                   "declared bounds"));
   }
 
   EnvCheck RewardRange() const {
@@ -307,9 +304,8 @@ class Checker {
         ++seen;
       }
     }
-    return Pass(name, absl::StrCat(seen, " rewards inside [",
-                                   spec_.reward.low, ", ", spec_.reward.high,
-                                   "]"));
+    return Pass(name, absl::StrCat(seen, " rewards inside [", spec_.reward.low,
+                                   ", ", spec_.reward.high, "]"));
   }
 
   EnvCheck TimeLimit() {
@@ -341,13 +337,12 @@ class Checker {
       // The episode has ended: one more step must be refused.
       absl::StatusOr<StepResult> after = (*env)->Step(0);
       if (!absl::IsFailedPrecondition(after.status())) {
-        return Fail(name,
-                    absl::StrCat("--time_limit=", limit, ", seed ",
-                                 rollout.seed,
-                                 ": a step after the episode's end gave ",
-                                 after.ok() ? "a result"
-                                            : after.status().ToString(),
-                                 ", not a FailedPrecondition error"));
+        return Fail(
+            name,
+            absl::StrCat("--time_limit=", limit, ", seed ", rollout.seed,
+                         ": a step after the episode's end gave ",
+                         after.ok() ? "a result" : after.status().ToString(),
+                         ", not a FailedPrecondition error"));
       }
     }
     return Pass(name,
@@ -367,7 +362,8 @@ class Checker {
       return static_cast<int>(rng() % env->num_actions());
     };
     for (int i = 0; i < kBatchOperations / 4; ++i) {
-      PONDER_ASSIGN_OR_RETURN(const StepResult step, env->Step(random_action()));
+      PONDER_ASSIGN_OR_RETURN(const StepResult step,
+                              env->Step(random_action()));
       if (step.terminated || step.truncated) env->Reset(options_.seed + i + 1);
     }
     const Snapshot middle = env->Save();
@@ -498,8 +494,8 @@ std::string EnvCheckReport::Text() const {
   if (!file_hash.empty()) {
     absl::StrAppend(&text, "  library hash ", file_hash, "\n");
   }
-  absl::StrAppend(&text, "  observation ", spec.observation_size,
-                  " values, ", spec.num_actions, " actions, time limit ",
+  absl::StrAppend(&text, "  observation ", spec.observation_size, " values, ",
+                  spec.num_actions, " actions, time limit ",
                   spec.max_episode_steps, ", reward in [", spec.reward.low,
                   ", ", spec.reward.high, "]\n");
   int passed_checks = 0;

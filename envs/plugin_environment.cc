@@ -76,8 +76,8 @@ absl::Status Broken(const std::string& label, absl::string_view function,
 absl::Status Checked(const std::string& label, absl::string_view function,
                      int32_t code, CallError& error) {
   if (code == PONDER_ENV_OK) return absl::OkStatus();
-  const std::string text = absl::StrCat(label, ": ", function, ": ",
-                                        error.message());
+  const std::string text =
+      absl::StrCat(label, ": ", function, ": ", error.message());
   switch (code) {
     case PONDER_ENV_INVALID_ARGUMENT:
       return absl::InvalidArgumentError(text);
@@ -132,8 +132,8 @@ absl::StatusOr<Description> Describe(const PluginLibrary& library,
                             " is not in [1, ", kMaxObservationSize, "]"));
   }
   if (!in(raw.num_actions, 1, kMaxActions)) {
-    return bad(absl::StrCat("num_actions ", raw.num_actions,
-                            " is not in [1, ", kMaxActions, "]"));
+    return bad(absl::StrCat("num_actions ", raw.num_actions, " is not in [1, ",
+                            kMaxActions, "]"));
   }
   if (!in(raw.time_limit, 1, kMaxTimeLimit)) {
     return bad(absl::StrCat("time_limit ", raw.time_limit, " is not in [1, ",
@@ -142,8 +142,7 @@ absl::StatusOr<Description> Describe(const PluginLibrary& library,
   if (!std::isfinite(raw.reward_low) || !std::isfinite(raw.reward_high) ||
       raw.reward_low > raw.reward_high) {
     return bad(absl::StrCat("the reward range [", raw.reward_low, ", ",
-                            raw.reward_high,
-                            "] is not finite low <= high"));
+                            raw.reward_high, "] is not finite low <= high"));
   }
   if (raw.observation_low == nullptr || raw.observation_high == nullptr) {
     return bad("observation_low or observation_high is NULL");
@@ -154,8 +153,7 @@ absl::StatusOr<Description> Describe(const PluginLibrary& library,
   }
   if ((raw.state_size > 0) != (api.reset_to != nullptr)) {
     return bad(absl::StrCat("state_size is ", raw.state_size, " but reset_to ",
-                            api.reset_to != nullptr ? "is given"
-                                                    : "is NULL"));
+                            api.reset_to != nullptr ? "is given" : "is NULL"));
   }
   if (!in(raw.diagnostics_count, 0, kMaxDiagnostics)) {
     return bad(absl::StrCat("diagnostics_count ", raw.diagnostics_count,
@@ -185,8 +183,8 @@ absl::StatusOr<Description> Describe(const PluginLibrary& library,
     // NaN fails both comparisons.
     if (!(bounds.low <= bounds.high) || bounds.low == INFINITY ||
         bounds.high == -INFINITY) {
-      return bad(absl::StrCat("observation bounds ", i, " [", bounds.low,
-                              ", ", bounds.high, "] are not low <= high"));
+      return bad(absl::StrCat("observation bounds ", i, " [", bounds.low, ", ",
+                              bounds.high, "] are not low <= high"));
     }
     spec.observation_bounds.push_back(bounds);
   }
@@ -248,9 +246,10 @@ class PluginEnvironment final : public Environment {
   absl::Status ResetTo(absl::Span<const double> state) override {
     const int size = description_.state_size;
     if (api_.reset_to == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          config_.label, ": the plugin cannot reset to a given state (its "
-                         "reset_to is NULL)"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(config_.label,
+                       ": the plugin cannot reset to a given state (its "
+                       "reset_to is NULL)"));
     }
     if (state.size() != static_cast<size_t>(size)) {
       return absl::InvalidArgumentError(
@@ -266,8 +265,7 @@ class PluginEnvironment final : public Environment {
     CallError error;
     absl::Status status = Checked(
         config_.label, "reset_to",
-        api_.reset_to(instance_.get(), state.data(), size, error.get()),
-        error);
+        api_.reset_to(instance_.get(), state.data(), size, error.get()), error);
     Settle(std::move(status), "reset_to");
     return fault_;
   }
@@ -279,21 +277,21 @@ class PluginEnvironment final : public Environment {
           config_.label, ": step after the episode ended (reset first)"));
     }
     if (action < 0 || action >= num_actions()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          config_.label, ": action ", action, " outside [0, ", num_actions(),
-          ")"));
+      return absl::InvalidArgumentError(absl::StrCat(config_.label, ": action ",
+                                                     action, " outside [0, ",
+                                                     num_actions(), ")"));
     }
     double reward = NAN;
     int32_t terminated = -1;
     CallError error;
-    fault_ = Checked(config_.label, "step",
-                     api_.step(instance_.get(), action, &reward, &terminated,
-                               error.get()),
-                     error);
+    fault_ = Checked(
+        config_.label, "step",
+        api_.step(instance_.get(), action, &reward, &terminated, error.get()),
+        error);
     if (fault_.ok() && terminated != 0 && terminated != 1) {
-      fault_ = Broken(config_.label, "step",
-                      absl::StrCat("set terminated to ", terminated,
-                                   " (0 or 1)"));
+      fault_ =
+          Broken(config_.label, "step",
+                 absl::StrCat("set terminated to ", terminated, " (0 or 1)"));
     }
     if (fault_.ok() && !description_.spec.reward.Contains(reward)) {
       fault_ = Broken(
@@ -340,18 +338,19 @@ class PluginEnvironment final : public Environment {
     }
     if (fault_.ok() && size > save_buffer_.size()) {
       fault_ = Broken(config_.label, "save",
-                      absl::StrCat("reports ", size, " bytes written into a "
+                      absl::StrCat("reports ", size,
+                                   " bytes written into a "
                                    "buffer of ",
                                    save_buffer_.size()));
     }
     if (!fault_.ok()) {
       return Snapshot(owner_, std::make_shared<const PluginState>(fault_));
     }
-    return Snapshot(owner_, std::make_shared<const PluginState>(
-                                std::vector<uint8_t>(save_buffer_.begin(),
-                                                     save_buffer_.begin() +
-                                                         size),
-                                steps_, done_));
+    return Snapshot(owner_,
+                    std::make_shared<const PluginState>(
+                        std::vector<uint8_t>(save_buffer_.begin(),
+                                             save_buffer_.begin() + size),
+                        steps_, done_));
   }
 
   absl::Status Restore(const Snapshot& snapshot) override {
@@ -364,11 +363,11 @@ class PluginEnvironment final : public Environment {
     const auto& state = static_cast<const PluginState&>(*snapshot.payload());
     PONDER_RETURN_IF_ERROR(state.failure);
     CallError error;
-    absl::Status status = Checked(
-        config_.label, "restore",
-        api_.restore(instance_.get(), state.bytes.data(), state.bytes.size(),
-                     error.get()),
-        error);
+    absl::Status status =
+        Checked(config_.label, "restore",
+                api_.restore(instance_.get(), state.bytes.data(),
+                             state.bytes.size(), error.get()),
+                error);
     if (status.ok()) status = Refresh("restore");
     fault_ = status;
     PONDER_RETURN_IF_ERROR(fault_);
@@ -382,11 +381,11 @@ class PluginEnvironment final : public Environment {
     if (names.empty() || !fault_.ok()) return {};
     std::vector<double> values(names.size(), 0.0);
     CallError error;
-    fault_ = Checked(config_.label, "diagnostics",
-                     api_.diagnostics(instance_.get(), values.data(),
-                                      static_cast<int32_t>(values.size()),
-                                      error.get()),
-                     error);
+    fault_ = Checked(
+        config_.label, "diagnostics",
+        api_.diagnostics(instance_.get(), values.data(),
+                         static_cast<int32_t>(values.size()), error.get()),
+        error);
     if (!fault_.ok()) return {};
     std::vector<NamedValue> named;
     for (size_t i = 0; i < names.size(); ++i) {
@@ -405,8 +404,8 @@ class PluginEnvironment final : public Environment {
                      static_cast<int32_t>(observation_.size()), error.get());
     // The function's name is composed only on failure: this runs every step.
     if (code != PONDER_ENV_OK) {
-      return Checked(config_.label, absl::StrCat("observe after ", after),
-                     code, error);
+      return Checked(config_.label, absl::StrCat("observe after ", after), code,
+                     error);
     }
     const std::vector<Interval>& bounds = description_.spec.observation_bounds;
     for (size_t i = 0; i < observation_.size(); ++i) {

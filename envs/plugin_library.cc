@@ -16,25 +16,24 @@ namespace ponder {
 namespace {
 
 absl::Status Refused(const std::string& path, absl::string_view why) {
-  return absl::InvalidArgumentError(
-      absl::StrCat("plugin:", path, ": ", why));
+  return absl::InvalidArgumentError(absl::StrCat("plugin:", path, ": ", why));
 }
 
 // The table's required entries, by the names the header gives them.
 absl::Status CheckTable(const std::string& path, const ponder_env_api& api) {
   if (api.abi_version != PONDER_ENV_ABI_VERSION) {
-    return Refused(path, absl::StrCat("built for plugin ABI version ",
-                                      api.abi_version,
-                                      "; this Ponder loads version ",
-                                      PONDER_ENV_ABI_VERSION,
-                                      " (rebuild it against this Ponder's "
-                                      "include/ponder_env_plugin.h)"));
+    return Refused(
+        path,
+        absl::StrCat("built for plugin ABI version ", api.abi_version,
+                     "; this Ponder loads version ", PONDER_ENV_ABI_VERSION,
+                     " (rebuild it against this Ponder's "
+                     "include/ponder_env_plugin.h)"));
   }
   if (api.struct_size < sizeof(ponder_env_api)) {
-    return Refused(path, absl::StrCat("its function table is ",
-                                      api.struct_size, " bytes, version ",
-                                      PONDER_ENV_ABI_VERSION, "'s is ",
-                                      sizeof(ponder_env_api)));
+    return Refused(
+        path, absl::StrCat("its function table is ", api.struct_size,
+                           " bytes, version ", PONDER_ENV_ABI_VERSION, "'s is ",
+                           sizeof(ponder_env_api)));
   }
   const std::pair<const char*, bool> required[] = {
       {"name", api.name != nullptr},
@@ -49,8 +48,8 @@ absl::Status CheckTable(const std::string& path, const ponder_env_api& api) {
   };
   for (const auto& [field, present] : required) {
     if (!present) {
-      return Refused(path, absl::StrCat("its function table leaves ", field,
-                                        " NULL"));
+      return Refused(
+          path, absl::StrCat("its function table leaves ", field, " NULL"));
     }
   }
   return absl::OkStatus();
@@ -74,13 +73,13 @@ absl::StatusOr<std::shared_ptr<const PluginLibrary>> Open(
   absl::Status status;
   const ponder_env_api* api = nullptr;
   if (entry == nullptr) {
-    status = Refused(path, absl::StrCat("exports no function ",
-                                        PONDER_ENV_ENTRY_NAME,
-                                        " (not a Ponder plugin, or built "
-                                        "without PONDER_ENV_EXPORT)"));
+    status = Refused(path,
+                     absl::StrCat("exports no function ", PONDER_ENV_ENTRY_NAME,
+                                  " (not a Ponder plugin, or built "
+                                  "without PONDER_ENV_EXPORT)"));
   } else if ((api = entry()) == nullptr) {
-    status = Refused(path, absl::StrCat(PONDER_ENV_ENTRY_NAME,
-                                        "() returned NULL"));
+    status =
+        Refused(path, absl::StrCat(PONDER_ENV_ENTRY_NAME, "() returned NULL"));
   } else {
     status = CheckTable(path, *api);
   }

@@ -37,10 +37,9 @@ absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name) {
   for (const EnvRegistration* environment : Environments()) {
     if (name == environment->name) return environment;
   }
-  return absl::InvalidArgumentError(
-      absl::StrCat("unknown environment '", std::string(name),
-                   "' (known: ", absl::StrJoin(EnvironmentNames(), ", "),
-                   ", or plugin:PATH)"));
+  return absl::InvalidArgumentError(absl::StrCat(
+      "unknown environment '", std::string(name), "' (known: ",
+      absl::StrJoin(EnvironmentNames(), ", "), ", or plugin:PATH)"));
 }
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(

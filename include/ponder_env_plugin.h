@@ -69,8 +69,9 @@ typedef struct ponder_env_error {
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
-static inline int32_t ponder_env_fail(ponder_env_error* error, int32_t code,
-                                      const char* format, ...) {
+static inline int32_t
+ponder_env_fail(ponder_env_error* error, int32_t code, const char* format,
+                ...) {
   if (error != NULL) {
     va_list args;
     va_start(args, format);

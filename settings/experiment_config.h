@@ -65,7 +65,7 @@ struct ExperimentConfig {
   // from (a plugin's library; envs/registry.h EnvironmentFileHash), empty
   // for a built-in one. ResolveEnvFileHash fills it in.
   std::string env_file_hash;
-  uint64_t seed = 1;              // --seed
+  uint64_t seed = 1;  // --seed
   // --n_mcts: traces per real step, >= 1; the target mean of an adaptive
   // planning rule.
   int n_mcts = 8;

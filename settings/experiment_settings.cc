@@ -257,6 +257,13 @@ ExperimentSetting Row(
   return setting;
 }
 
+// EnvironmentFileHash's form (envs/registry.h), or unset.
+bool IsEmptyOrFileHash(const std::string& hash) {
+  return hash.empty() ||
+         (hash.size() == 16 &&
+          hash.find_first_not_of("0123456789abcdef") == std::string::npos);
+}
+
 // "a, b or c".
 std::string Alternatives(const std::vector<std::string>& names) {
   if (names.size() < 2) return absl::StrJoin(names, "");
@@ -340,14 +347,8 @@ std::vector<ExperimentSetting> MakeTable() {
           "as one text handed to its create(), e.g. rows=8,columns=5 "
           "(docs/environments.md)."),
       Row("env_file_hash", kAgreed, Member(&Config::env_file_hash),
-          Requirement<std::string>{
-              "empty or 16 lowercase hex digits",
-              [](const std::string& hash) {
-                return hash.empty() ||
-                       (hash.size() == 16 &&
-                        hash.find_first_not_of("0123456789abcdef") ==
-                            std::string::npos);
-              }},
+          Requirement<std::string>{"empty or 16 lowercase hex digits",
+                                   &IsEmptyOrFileHash},
           "The content hash (XXH3-64) of a plugin's library: empty, it is "
           "the file's when the plugin is loaded; given, the file must have "
           "it. Actors with another build of the plugin are refused."),

@@ -61,10 +61,10 @@ static uint64_t mt_next(mt19937_64* mt) {
   const uint64_t upper = 0xFFFFFFFF80000000ull, lower = 0x7FFFFFFFull;
   if (mt->next >= kMtSize) {
     for (int i = 0; i < kMtSize; ++i) {
-      const uint64_t x = (mt->words[i] & upper) |
-                         (mt->words[(i + 1) % kMtSize] & lower);
-      mt->words[i] = mt->words[(i + kMtMiddle) % kMtSize] ^ (x >> 1) ^
-                     kMatrix[x & 1];
+      const uint64_t x =
+          (mt->words[i] & upper) | (mt->words[(i + 1) % kMtSize] & lower);
+      mt->words[i] =
+          mt->words[(i + kMtMiddle) % kMtSize] ^ (x >> 1) ^ kMatrix[x & 1];
     }
     mt->next = 0;
   }
@@ -138,7 +138,8 @@ static int32_t cartpole_step(ponder_env* env, int32_t action, double* reward,
   const double thetaacc =
       (kGravity * sintheta - costheta * temp) /
       (kLength * (4.0 / 3.0 - kMassPole * (costheta * costheta) / total_mass));
-  const double xacc = temp - pole_mass_length * thetaacc * costheta / total_mass;
+  const double xacc =
+      temp - pole_mass_length * thetaacc * costheta / total_mass;
   s[0] = s[0] + kTau * s[1];
   s[1] = s[1] + kTau * xacc;
   s[2] = s[2] + kTau * s[3];
@@ -164,23 +165,30 @@ static int32_t cartpole_save(const ponder_env* env, void* buffer,
   return PONDER_ENV_OK;
 }
 
-static int32_t cartpole_restore(ponder_env* env, const void* bytes,
-                                size_t size, ponder_env_error* error) {
+static int32_t cartpole_restore(ponder_env* env, const void* bytes, size_t size,
+                                ponder_env_error* error) {
   if (size != sizeof(env->state)) {
     return ponder_env_fail(error, PONDER_ENV_INVALID_ARGUMENT,
-                           "a state is %zu bytes, not %zu",
-                           sizeof(env->state), size);
+                           "a state is %zu bytes, not %zu", sizeof(env->state),
+                           size);
   }
   memcpy(env->state, bytes, sizeof(env->state));
   return PONDER_ENV_OK;
 }
 
-static const ponder_env_api kCartPoleApi = {
-    PONDER_ENV_ABI_VERSION, sizeof(ponder_env_api), "cartpole",
-    cartpole_create,        cartpole_destroy,       cartpole_describe,
-    cartpole_reset,         cartpole_reset_to,      cartpole_step,
-    cartpole_observe,       cartpole_save,          cartpole_restore,
-    NULL};
+static const ponder_env_api kCartPoleApi = {PONDER_ENV_ABI_VERSION,
+                                            sizeof(ponder_env_api),
+                                            "cartpole",
+                                            cartpole_create,
+                                            cartpole_destroy,
+                                            cartpole_describe,
+                                            cartpole_reset,
+                                            cartpole_reset_to,
+                                            cartpole_step,
+                                            cartpole_observe,
+                                            cartpole_save,
+                                            cartpole_restore,
+                                            NULL};
 
 PONDER_ENV_EXPORT const ponder_env_api* ponder_env_plugin(void) {
   return &kCartPoleApi;

@@ -33,7 +33,7 @@ struct ponder_env {
   int32_t ball_row;
   int32_t ball_column;
   int32_t paddle_column;
-  double* low;  /* the observation's bounds: 0 and 1 everywhere */
+  double* low; /* the observation's bounds: 0 and 1 everywhere */
   double* high;
 };
 
@@ -181,7 +181,7 @@ static int32_t catch_step(ponder_env* env, int32_t action, double* reward,
   env->paddle_column = paddle;
   env->ball_row += 1;
   *terminated = env->ball_row == env->rows - 1;
-  *reward = !*terminated                          ? 0.0
+  *reward = !*terminated                             ? 0.0
             : env->ball_column == env->paddle_column ? 1.0
                                                      : -1.0;
   return PONDER_ENV_OK;
@@ -195,9 +195,8 @@ static int32_t catch_observe(const ponder_env* env, double* out, int32_t size,
   return PONDER_ENV_OK;
 }
 
-static int32_t catch_save(const ponder_env* env, void* buffer,
-                          size_t capacity, size_t* size,
-                          ponder_env_error* error) {
+static int32_t catch_save(const ponder_env* env, void* buffer, size_t capacity,
+                          size_t* size, ponder_env_error* error) {
   const int32_t state[3] = {env->ball_row, env->ball_column,
                             env->paddle_column};
   *size = sizeof(state);
@@ -234,12 +233,19 @@ static int32_t catch_diagnostics(const ponder_env* env, double* values,
   return PONDER_ENV_OK;
 }
 
-static const ponder_env_api kCatchApi = {
-    PONDER_ENV_ABI_VERSION, sizeof(ponder_env_api), "catch",
-    catch_create,           catch_destroy,          catch_describe,
-    catch_reset,            catch_reset_to,         catch_step,
-    catch_observe,          catch_save,             catch_restore,
-    catch_diagnostics};
+static const ponder_env_api kCatchApi = {PONDER_ENV_ABI_VERSION,
+                                         sizeof(ponder_env_api),
+                                         "catch",
+                                         catch_create,
+                                         catch_destroy,
+                                         catch_describe,
+                                         catch_reset,
+                                         catch_reset_to,
+                                         catch_step,
+                                         catch_observe,
+                                         catch_save,
+                                         catch_restore,
+                                         catch_diagnostics};
 
 PONDER_ENV_EXPORT const ponder_env_api* ponder_env_plugin(void) {
   return &kCatchApi;

@@ -40,17 +40,16 @@ std::vector<std::string> CatchRunFlags(const std::string& env_path) {
 
 TEST(PluginCliTest, CheckEnvPassesTheExampleAndNamesABrokenPluginsFault) {
   const std::string dir = FreshDir("plugin_check_env");
-  PonderResult good =
-      RunPonder({"check-env", "--env=plugin:" + kCatch}, dir);
+  PonderResult good = RunPonder({"check-env", "--env=plugin:" + kCatch}, dir);
   EXPECT_EQ(good.exit_code, 0) << good.output;
   EXPECT_THAT(good.output, HasSubstr("PASS save_restore_exact"));
   EXPECT_THAT(good.output, HasSubstr("6 of 6 checks passed"));
   EXPECT_THAT(good.output, HasSubstr("cost (medians): step "));
 
-  PonderResult broken = RunPonder(
-      {"check-env",
-       "--env=plugin:" PONDER_TEST_PLUGIN_DIR "/broken_catch_restore.so"},
-      dir);
+  PonderResult broken =
+      RunPonder({"check-env", "--env=plugin:" PONDER_TEST_PLUGIN_DIR
+                              "/broken_catch_restore.so"},
+                dir);
   EXPECT_EQ(broken.exit_code, 1) << broken.output;
   EXPECT_THAT(broken.output, HasSubstr("FAIL save_restore_exact"));
 
@@ -68,7 +67,8 @@ TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
   ASSERT_TRUE(doc.ok()) << doc.status();
   std::string line;
   for (absl::string_view candidate : absl::StrSplit(*doc, '\n')) {
-    if (absl::StartsWith(candidate, "cc -std=c99 ")) line = std::string(candidate);
+    if (absl::StartsWith(candidate, "cc -std=c99 "))
+      line = std::string(candidate);
   }
   ASSERT_FALSE(line.empty()) << "no 'cc -std=c99 ...' line in the doc";
   const std::string dir = FreshDir("plugin_doc_build");
@@ -78,7 +78,8 @@ TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
        .log_path = dir + "/cc.log",
        .name = "cc"});
   ASSERT_TRUE(compiler.ok()) << compiler.status();
-  ASSERT_EQ(compiler->WaitFor(120), 0) << ReadFile(dir + "/cc.log").value_or("");
+  ASSERT_EQ(compiler->WaitFor(120), 0)
+      << ReadFile(dir + "/cc.log").value_or("");
   PonderResult check =
       RunPonder({"check-env", "--env=plugin:" + dir + "/catch.so"}, dir);
   EXPECT_EQ(check.exit_code, 0) << check.output;
@@ -88,14 +89,12 @@ TEST(PluginCliTest, TheDocumentedBuildLineBuildsAPluginThatPasses) {
 // paddle moving right under it; the diagnostics follow.
 TEST(PluginCliTest, RolloutStepsAPluginFromAState) {
   const std::string dir = FreshDir("plugin_rollout");
-  PonderResult result =
-      RunPonder({"rollout", "--env=plugin:" + kCatch, "--init_state=0,4,2",
-                 "--actions=2,2,2"},
-                dir);
+  PonderResult result = RunPonder({"rollout", "--env=plugin:" + kCatch,
+                                   "--init_state=0,4,2", "--actions=2,2,2"},
+                                  dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(result.output,
-              HasSubstr("\"ball_row\":3.0,\"ball_column\":4.0,"
-                        "\"paddle_column\":4.0"));
+  EXPECT_THAT(result.output, HasSubstr("\"ball_row\":3.0,\"ball_column\":4.0,"
+                                       "\"paddle_column\":4.0"));
 }
 
 double FinalPerformance(const std::string& run_dir) {
@@ -110,9 +109,9 @@ double FinalPerformance(const std::string& run_dir) {
 // The mean return of a run's first `count` episodes (episodes.csv's column
 // "return").
 double FirstEpisodesMean(const std::string& run_dir, int count) {
-  const std::vector<std::string> lines = absl::StrSplit(
-      ReadFile(run_dir + "/episodes.csv").value_or(""), '\n',
-      absl::SkipEmpty());
+  const std::vector<std::string> lines =
+      absl::StrSplit(ReadFile(run_dir + "/episodes.csv").value_or(""), '\n',
+                     absl::SkipEmpty());
   EXPECT_GT(static_cast<int>(lines.size()), count);
   if (static_cast<int>(lines.size()) <= count) return 0.0;
   const std::vector<std::string> header = absl::StrSplit(lines[0], ',');
@@ -168,8 +167,8 @@ TEST(PluginCliTest, AnActorWithAnotherBuildIsRefused) {
   Cluster cluster("plugin_build");
   const std::string plugin = cluster.run_dir() + "-catch.so";
   fs::copy_file(kCatch, plugin, fs::copy_options::overwrite_existing);
-  cluster.StartLearner({"--env=plugin:" + plugin, "--actors=1",
-                        "--budget=60s", "--n_mcts=2"});
+  cluster.StartLearner(
+      {"--env=plugin:" + plugin, "--actors=1", "--budget=60s", "--n_mcts=2"});
   // Replaced as a rebuild replaces it: a new file renamed over the old one.
   fs::copy_file(PONDER_TEST_PLUGIN_DIR "/catch_variant.so", plugin + ".new");
   fs::rename(plugin + ".new", plugin);

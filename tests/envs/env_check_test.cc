@@ -53,9 +53,8 @@ TEST(EnvCheckTest, OptionsReachTheEnvironment) {
 }
 
 EnvCheckReport CheckBroken(const std::string& fault) {
-  return CheckOrDie({"plugin:" PONDER_TEST_PLUGIN_DIR "/broken_catch_" +
-                         fault + ".so",
-                     {}});
+  return CheckOrDie(
+      {"plugin:" PONDER_TEST_PLUGIN_DIR "/broken_catch_" + fault + ".so", {}});
 }
 
 TEST(EnvCheckTest, ARestoreThatForgetsAFieldFails) {
@@ -99,9 +98,8 @@ TEST(EnvCheckTest, ANonDeterministicResetFails) {
 TEST(EnvCheckTest, AnEnvironmentThatCannotBeMadeIsAnError) {
   EXPECT_FALSE(CheckEnvironment({"nosuchenv", {}}, {}).ok());
   EXPECT_FALSE(
-      CheckEnvironment({"plugin:" PONDER_TEST_PLUGIN_DIR "/faulty_create.so",
-                        {}},
-                       {})
+      CheckEnvironment(
+          {"plugin:" PONDER_TEST_PLUGIN_DIR "/faulty_create.so", {}}, {})
           .ok());
 }
 

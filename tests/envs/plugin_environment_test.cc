@@ -51,9 +51,8 @@ TEST(PluginEnvironmentTest, CatchIsDescribedAsDocumented) {
   ASSERT_EQ(spec->observation_bounds.size(), 50u);
   EXPECT_EQ(spec->observation_bounds[17], (Interval{0.0, 1.0}));
 
-  absl::StatusOr<EnvSpec> small =
-      DescribeEnvironment({kCatch, {{"options", "rows=4,columns=3"},
-                                    {"time_limit", "7"}}});
+  absl::StatusOr<EnvSpec> small = DescribeEnvironment(
+      {kCatch, {{"options", "rows=4,columns=3"}, {"time_limit", "7"}}});
   ASSERT_TRUE(small.ok()) << small.status();
   EXPECT_EQ(small->observation_size, 12);
   EXPECT_EQ(small->max_episode_steps, 7);
@@ -98,8 +97,9 @@ TEST(PluginEnvironmentTest, CatchRefusesBadOptionsStatesAndActions) {
   EXPECT_TRUE(absl::IsInvalidArgument(bad.status()));
   EXPECT_THAT(bad.status().message(), HasSubstr("create(\"rows=1\")"));
   EXPECT_THAT(bad.status().message(), HasSubstr("rows=1: expected 2 to 64"));
-  EXPECT_THAT(MakeEnvironment({kCatch, {{"reward", "paper"}}}).status().message(),
-              HasSubstr("no option 'reward'"));
+  EXPECT_THAT(
+      MakeEnvironment({kCatch, {{"reward", "paper"}}}).status().message(),
+      HasSubstr("no option 'reward'"));
   EXPECT_THAT(MakeEnvironment({"plugin:", {}}).status().message(),
               HasSubstr("needs the path"));
 

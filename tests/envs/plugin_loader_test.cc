@@ -15,9 +15,9 @@ namespace {
 using ::testing::HasSubstr;
 
 EnvConfig Faulty(const std::string& fault) {
-  return {absl::StrCat("plugin:" PONDER_TEST_PLUGIN_DIR "/faulty_", fault,
-                       ".so"),
-          {}};
+  return {
+      absl::StrCat("plugin:" PONDER_TEST_PLUGIN_DIR "/faulty_", fault, ".so"),
+      {}};
 }
 
 std::string MakeError(const EnvConfig& config) {
@@ -120,8 +120,9 @@ TEST(PluginLoaderTest, ValuesOutsideTheDeclaredOnesAreRefused) {
   ASSERT_NE(env, nullptr);
   env->Reset(1);
   const Snapshot snapshot = env->Save();
-  EXPECT_THAT(env->Restore(snapshot).message(),
-              HasSubstr("save: reports 257 bytes written into a buffer of 256"));
+  EXPECT_THAT(
+      env->Restore(snapshot).message(),
+      HasSubstr("save: reports 257 bytes written into a buffer of 256"));
 }
 
 }  // namespace

@@ -20,12 +20,11 @@ using ::testing::Pair;
 // needs 17 digits, durations below a second, environment options.
 ExperimentConfig EveryFieldChanged() {
   ExperimentConfig config;
-  config.env = {
-      "mountaincar",
-      {{"time_limit", "300"},
-       {"reward", "classic"},
-       {"episode", "upstream"},
-       {"options", "rows=8"}}};
+  config.env = {"mountaincar",
+                {{"time_limit", "300"},
+                 {"reward", "classic"},
+                 {"episode", "upstream"},
+                 {"options", "rows=8"}}};
   config.env_file_hash = "0123456789abcdef";
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;

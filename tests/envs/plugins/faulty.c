@@ -84,8 +84,8 @@ static int32_t counter_step(ponder_env* env, int32_t action, double* reward,
 }
 #endif
 
-static int32_t counter_observe(const ponder_env* env, double* out,
-                               int32_t size, ponder_env_error* error) {
+static int32_t counter_observe(const ponder_env* env, double* out, int32_t size,
+                               ponder_env_error* error) {
 #ifdef FAULT_NAN
   out[0] = env->count == 2 ? NAN : env->count;
 #else
