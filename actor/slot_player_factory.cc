@@ -25,13 +25,17 @@ absl::StatusOr<std::unique_ptr<EpisodePlayer>> SlotPlayerFactory::Make(
   PONDER_ASSIGN_OR_RETURN(rule_,
                           MakePlanningRule(config_->planning, config_->n_mcts,
                                            envs_.real->num_actions()));
-  // Slot `slot` draws its search from stream 2 * slot and its episode
-  // resets from stream 2 * slot + 1, so no two actors share a stream.
   return std::make_unique<EpisodePlayer>(
       player_options, envs_.real.get(), envs_.model.get(), evaluator,
-      rule_.get(), clock_,
-      PlayerSeeds{.search = MixSeed(config_->seed, 2 * slot),
-                  .reset = MixSeed(config_->seed, 2 * slot + 1)});
+      rule_.get(), clock_, SlotSeeds(*config_, slot));
+}
+
+PlayerSeeds SlotPlayerFactory::SlotSeeds(const ExperimentConfig& config,
+                                         uint64_t slot) {
+  // Slot `slot` draws its search from stream 2 * slot and its episode
+  // resets from stream 2 * slot + 1, so no two actors share a stream.
+  return {.search = MixSeed(config.seed, 2 * slot),
+          .reset = MixSeed(config.seed, 2 * slot + 1)};
 }
 
 }  // namespace ponder

@@ -41,6 +41,10 @@ class SlotPlayerFactory {
   absl::StatusOr<std::unique_ptr<EpisodePlayer>> Make(uint64_t slot,
                                                       Evaluator* evaluator);
 
+  // The seeds the player of slot `slot` plays with: episode e of the slot
+  // resets its real environment with `reset + e` (PlayerSeeds).
+  static PlayerSeeds SlotSeeds(const ExperimentConfig& config, uint64_t slot);
+
  private:
   SlotPlayerFactory(const ExperimentConfig& config, const Clock* clock,
                     EpisodeEnvironments envs)

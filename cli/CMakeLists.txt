@@ -3,6 +3,7 @@ add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
   connect_flag.cc
+  eval_command.cc
   experiment_flags.cc
   key_flags.cc
   keygen_command.cc
@@ -20,7 +21,7 @@ add_executable(ponder main.cc
 target_link_libraries(ponder PRIVATE ponder_base
   ponder_common ponder_envs ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
-  ponder_experiment ponder_paper_defaults
+  ponder_experiment ponder_paper_defaults ponder_run_evaluation
   absl::status absl::statusor absl::strings absl::str_format absl::time
   absl::flags absl::flags_commandlineflag absl::flags_marshalling
   absl::flags_parse

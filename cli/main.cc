@@ -20,6 +20,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
@@ -31,9 +32,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,     &kSweepCommand,
-    &kPlotCommand,    &kLearnerCommand, &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,     &kSweepCommand,     &kEvalCommand,
+    &kPlotCommand,    &kLearnerCommand, &kActorCommand,     &kProbeCommand,
+    &kKeygenCommand,  &kCalibrateCommand,
 };
 
 std::string Usage() {

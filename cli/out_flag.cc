@@ -3,6 +3,7 @@
 #include "absl/flags/flag.h"
 
 ABSL_FLAG(std::string, out, "",
-          "Output folder: the run directory (run, learner) or the sweep "
-          "directory (sweep). `ponder run` and `ponder sweep` refuse a folder "
-          "that exists and holds something else.");
+          "Output folder: the run directory (run, learner), the sweep "
+          "directory (sweep), or where eval.csv goes (eval; default: the run "
+          "directory). `ponder run` and `ponder sweep` refuse a folder that "
+          "exists and holds something else.");

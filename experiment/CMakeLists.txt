@@ -2,16 +2,19 @@
 # display, sweeps over n_mcts and seeds, their tables and figures.
 
 # plot/plot_sweep.py and the modules it imports, plot/run_files.py and
-# plot/sweep_files.py, are compiled in, so `ponder plot` needs no source tree.
+# plot/sweep_files.py, and plot/plot_eval_paths.py are compiled in, so
+# `ponder plot` and `ponder eval` need no source tree.
 set(PONDER_PLOT_SCRIPT_SOURCE ${CMAKE_SOURCE_DIR}/plot/plot_sweep.py)
+set(PONDER_PLOT_EVAL_PATHS_SOURCE ${CMAKE_SOURCE_DIR}/plot/plot_eval_paths.py)
 set(PONDER_RUN_FILES_SOURCE ${CMAKE_SOURCE_DIR}/plot/run_files.py)
 set(PONDER_SWEEP_FILES_SOURCE ${CMAKE_SOURCE_DIR}/plot/sweep_files.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PONDER_PLOT_SCRIPT_SOURCE} ${PONDER_RUN_FILES_SOURCE}
-             ${PONDER_SWEEP_FILES_SOURCE})
+             ${PONDER_SWEEP_FILES_SOURCE} ${PONDER_PLOT_EVAL_PATHS_SOURCE})
 file(READ ${PONDER_PLOT_SCRIPT_SOURCE} PONDER_PLOT_SCRIPT)
 file(READ ${PONDER_RUN_FILES_SOURCE} PONDER_RUN_FILES_MODULE)
 file(READ ${PONDER_SWEEP_FILES_SOURCE} PONDER_SWEEP_FILES_MODULE)
+file(READ ${PONDER_PLOT_EVAL_PATHS_SOURCE} PONDER_PLOT_EVAL_PATHS_SCRIPT)
 configure_file(plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
                @ONLY)
 

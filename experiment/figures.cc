@@ -92,7 +92,38 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
   return WriteFileAtomically(sweep.entropy_index(), index);
 }
 
+// Runs a figure script (argv[0] is the Python) to its end, its output to
+// `log`.
+absl::Status RunFigureScript(const std::vector<std::string>& argv,
+                             const std::string& name, const std::string& log) {
+  PONDER_ASSIGN_OR_RETURN(
+      ChildProcess python,
+      ChildProcess::Spawn({.argv = argv, .log_path = log, .name = name}));
+  const int code = *python.WaitFor(1e9);
+  if (code == kMatplotlibMissing) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "matplotlib is missing for ", argv[0],
+        " (Debian: apt-get install python3-matplotlib); see ", log));
+  }
+  if (code != 0) {
+    return absl::InternalError(absl::StrCat(name, " exited with code ", code,
+                                            "; last lines of ", log, ":\n",
+                                            TailOfFile(log, 15)));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
+
+absl::StatusOr<std::vector<std::string>> MakeEvalPathsFigure(
+    const std::string& eval_csv, const std::string& steps_csv,
+    const std::string& figure, const std::string& log,
+    const std::string& python) {
+  PONDER_RETURN_IF_ERROR(RunFigureScript(
+      {python, "-c", kPlotEvalPathsScript, eval_csv, steps_csv, figure},
+      "plot_eval_paths.py", log));
+  return std::vector<std::string>{figure + ".png", figure + ".svg"};
+}
 
 absl::StatusOr<std::vector<std::string>> MakeFigures(
     const std::string& sweep_dir, const FigureOptions& options) {
@@ -122,23 +153,8 @@ absl::StatusOr<std::vector<std::string>> MakeFigures(
       WriteFileAtomically(sweep.FigureScript("run_files.py"), kRunFilesModule));
   PONDER_RETURN_IF_ERROR(WriteFileAtomically(
       sweep.FigureScript("sweep_files.py"), kSweepFilesModule));
-  const std::string log = sweep.plot_log();
-  PONDER_ASSIGN_OR_RETURN(
-      ChildProcess python,
-      ChildProcess::Spawn({.argv = {options.python, script, sweep_dir},
-                           .log_path = log,
-                           .name = "plot_sweep.py"}));
-  const int code = *python.WaitFor(1e9);
-  if (code == kMatplotlibMissing) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "matplotlib is missing for ", options.python,
-        " (Debian: apt-get install python3-matplotlib); see ", log));
-  }
-  if (code != 0) {
-    return absl::InternalError(absl::StrCat("plot_sweep.py exited with code ",
-                                            code, "; last lines of ", log,
-                                            ":\n", TailOfFile(log, 15)));
-  }
+  PONDER_RETURN_IF_ERROR(RunFigureScript({options.python, script, sweep_dir},
+                                         "plot_sweep.py", sweep.plot_log()));
   std::vector<std::string> written;
   for (const fs::directory_entry& entry :
        fs::directory_iterator(figures, error)) {

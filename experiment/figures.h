@@ -1,4 +1,5 @@
-// Makes a sweep's figures: `ponder plot DIR` and the end of `ponder sweep`.
+// Makes a sweep's figures (`ponder plot DIR` and the end of `ponder sweep`)
+// and the figure of the paths `ponder eval` drove.
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<std::string> files,
 //                           MakeFigures("sweeps/cartpole", FigureOptions()));
@@ -21,8 +22,11 @@
 
 namespace ponder {
 
+// Debian's Python, which has matplotlib.
+inline constexpr char kFigurePython[] = "/usr/bin/python3";
+
 struct FigureOptions {
-  std::string python = "/usr/bin/python3";  // Debian's, which has matplotlib
+  std::string python = kFigurePython;
   // RaceCar: the n_mcts values whose policy entropy is drawn; empty: all.
   std::vector<int> entropy_n_mcts;
   int entropy_checkpoints = 4;  // checkpoints per run, spread over the budget
@@ -32,6 +36,15 @@ struct FigureOptions {
 // The figure files written (PNG and SVG), sorted.
 absl::StatusOr<std::vector<std::string>> MakeFigures(
     const std::string& sweep_dir, const FigureOptions& options);
+
+// RaceCar's paths in `ponder eval` (agent/run_evaluation.h):
+// plot/plot_eval_paths.py on its eval.csv and eval_steps.csv, written as
+// `figure`.png and .svg, the script's output to `log`. Returns the two
+// files; FailedPrecondition if matplotlib is missing.
+absl::StatusOr<std::vector<std::string>> MakeEvalPathsFigure(
+    const std::string& eval_csv, const std::string& steps_csv,
+    const std::string& figure, const std::string& log,
+    const std::string& python = kFigurePython);
 
 }  // namespace ponder
 

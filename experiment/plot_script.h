@@ -1,8 +1,8 @@
 // The figure script plot/plot_sweep.py and the modules of run- and
 // sweep-directory names it imports (plot/run_files.py, plot/sweep_files.py),
-// compiled into the binary so that `ponder plot` works from any copy of
-// `ponder` (experiment/figures.h writes all three next to the figures it
-// makes and runs the script).
+// and plot/plot_eval_paths.py, compiled into the binary so that `ponder plot`
+// and `ponder eval` work from any copy of `ponder` (experiment/figures.h
+// writes the first three next to the figures it makes and runs the script).
 #ifndef PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 #define PONDER_EXPERIMENT_PLOT_SCRIPT_H_
 
@@ -11,6 +11,8 @@ namespace ponder {
 extern const char kPlotSweepScript[];
 extern const char kRunFilesModule[];
 extern const char kSweepFilesModule[];
+// plot/plot_eval_paths.py, which `ponder eval` runs with `python3 -c`.
+extern const char kPlotEvalPathsScript[];
 
 }  // namespace ponder
 

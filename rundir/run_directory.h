@@ -43,6 +43,13 @@ class RunDirectory {
     return Path("logs/" + process + ".log");
   }
 
+  // `ponder eval`'s (agent/evaluation_files.h), in the run directory or
+  // its --out: a row per episode; with an environment's diagnostics a row
+  // per state; for RaceCar the figure of the paths (.png and .svg).
+  std::string eval_csv() const { return Path("eval.csv"); }
+  std::string eval_steps() const { return Path("eval_steps.csv"); }
+  std::string eval_paths_figure() const { return Path("eval_paths"); }
+
   // Where a resumed run continues (learner/resume_point.h): the session's
   // state, naming the training state written with it.
   std::string resume_state() const { return Path("checkpoints/resume.pb"); }

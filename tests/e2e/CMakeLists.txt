@@ -28,6 +28,12 @@ ponder_test(modeled_run_test modeled_run_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+# `ponder eval` on a real short run: eval.csv, determinism, the raw
+# policy, bad input.
+ponder_test(eval_cli_test eval_cli_test.cc
+  LIBS ponder_rundir ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
 # MountainCar must keep learning (a short deterministic modeled run).
 ponder_test(mountaincar_learning_test mountaincar_learning_test.cc
   LIBS ponder_common ponder_testing_ponder_process absl::strings
