@@ -51,7 +51,7 @@ absl::Status ReadChosenCheckpoint(const RunDirectory& run,
                                   const std::string& requested,
                                   LoadedRun* loaded) {
   std::string path;
-  if (requested.empty()) {
+  if (requested.empty() || requested == "final") {
     path = run.final_checkpoint();
     loaded->checkpoint_name = "final";
   } else {
@@ -72,7 +72,8 @@ absl::Status ReadChosenCheckpoint(const RunDirectory& run,
     }
   }
   absl::StatusOr<Checkpoint> checkpoint = ReadCheckpoint(path);
-  if (absl::IsNotFound(checkpoint.status()) && requested.empty()) {
+  if (absl::IsNotFound(checkpoint.status()) &&
+      !loaded->checkpoint_seconds.has_value()) {
     return absl::NotFoundError(
         absl::StrCat(run.dir(),
                      " has no final network (checkpoint.bin); its "

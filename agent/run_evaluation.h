@@ -43,8 +43,9 @@ inline constexpr uint64_t kEvaluationSlot = uint64_t{1} << 59;
 
 struct EvaluationOptions {
   std::string run_dir;
-  // Empty: the final network (checkpoint.bin). Otherwise an intermediate
-  // checkpoint of the run: t<S>, t<S>.bin or checkpoints/t<S>.bin.
+  // Empty or "final": the final network (checkpoint.bin). Otherwise an
+  // intermediate checkpoint of the run: t<S>, t<S>.bin or
+  // checkpoints/t<S>.bin.
   std::string checkpoint;
   int episodes = 10;  // >= 1
   // Traces per real step; unset: the run's n_mcts; 0: the raw policy.

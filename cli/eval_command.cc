@@ -32,7 +32,7 @@ ABSL_FLAG(std::string, run, "",
           "largest prior). eval.csv goes into the run directory unless --out "
           "names another folder.");
 ABSL_FLAG(std::string, checkpoint, "",
-          "The network to play: empty for the run's final one "
+          "The network to play: empty or final for the run's final one "
           "(checkpoint.bin), or an intermediate checkpoint, t<SECONDS> as in "
           "its checkpoints/ folder.");
 ABSL_FLAG(int, episodes, 10, "Episodes to play, >= 1.");

@@ -153,9 +153,12 @@ TEST_F(EvalCliTest, PlaysTheNetworkWithSearchAndTheRawPolicy) {
     SCOPED_TRACE("the same file again");
     const std::string a = *dir_ + "/same-a";
     const std::string b = *dir_ + "/same-b";
-    for (const std::string& out : {a, b}) {
-      const PonderResult result = Eval(
-          {"--run=" + *run_, "--episodes=4", "--n_mcts=6", "--out=" + out});
+    // --checkpoint=final names the default, the final network.
+    for (const auto& [out, checkpoint] :
+         {std::pair{a, "--checkpoint="}, std::pair{b, "--checkpoint=final"}}) {
+      const PonderResult result =
+          Eval({"--run=" + *run_, "--episodes=4", "--n_mcts=6", "--out=" + out,
+                checkpoint});
       ASSERT_EQ(result.exit_code, 0) << result.output;
     }
     const std::string first = ReadFile(a + "/eval.csv").value_or("a");
