@@ -116,12 +116,16 @@ int EvalMain(const std::vector<char*>& args) {
   absl::StatusOr<std::vector<std::string>> files =
       WriteEvaluationFiles(*evaluation, out);
   if (!files.ok()) return Fail(files.status(), 1);
+  for (const std::string& file : *files) {
+    std::printf("wrote %s\n", file.c_str());
+  }
+  // As `ponder sweep`'s figures: a figure that cannot be drawn fails the
+  // command, after the results are written.
   absl::StatusOr<std::vector<std::string>> figures =
       DrawEvaluationPaths(*evaluation, out);
   if (!figures.ok()) return Fail(figures.status(), 1);
-  files->insert(files->end(), figures->begin(), figures->end());
-  for (const std::string& file : *files) {
-    std::printf("wrote %s\n", file.c_str());
+  for (const std::string& figure : *figures) {
+    std::printf("wrote %s\n", figure.c_str());
   }
   return 0;
 }

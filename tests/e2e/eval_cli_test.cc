@@ -1,8 +1,11 @@
 // `ponder eval` end to end: one real short `ponder run` (CartPole, modeled
 // budget, about a second), then its network played again with search and
-// with the raw policy, and every kind of bad input refused.
+// with the raw policy, and every kind of bad input refused; a short RaceCar
+// run's poses and the figure of its paths.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -276,6 +279,44 @@ TEST_F(EvalCliTest, BadInputIsRefusedNamingWhatIsWrong) {
     EXPECT_THAT(result.output, HasSubstr(bad.says));
   }
   EXPECT_FALSE(fs::exists(*dir_ + "/refused/eval.csv"));
+}
+
+bool HaveMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") ==
+         0;
+}
+
+// RaceCar's episodes also leave the car's pose at every state, and the
+// figure of the paths.
+TEST(EvalRaceCarTest, WritesThePosesAndTheFigureOfThePaths) {
+  const std::string dir = FreshDir("eval_racecar");
+  const std::string run = dir + "/run";
+  PonderResult result =
+      RunPonder({"run", "--env=racecar", "--n_mcts=2", "--seed=1",
+                 "--budget_kind=modeled", "--cost_profile=paper2019",
+                 "--budget=40s", "--out=" + run},
+                dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = RunPonder({"eval", "--run=" + run, "--episodes=2"}, dir);
+  const bool figure = HaveMatplotlib();
+  ASSERT_EQ(result.exit_code, figure ? 0 : 1) << result.output;
+  const auto rows = ReadEvalCsv(run + "/eval.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const std::string steps = ReadFile(run + "/eval_steps.csv").value_or("");
+  EXPECT_TRUE(steps.starts_with("episode,t,x,y,yaw,ball_x,ball_y\n"))
+      << steps.substr(0, 80);
+  // A state after the reset and after each step.
+  EXPECT_EQ(
+      std::count(steps.begin(), steps.end(), '\n'),
+      1 + Number(rows[0].at("steps")) + 1 + Number(rows[1].at("steps")) + 1);
+  if (!figure) {
+    GTEST_SKIP() << "matplotlib is missing for /usr/bin/python3 "
+                    "(apt-get install python3-matplotlib)";
+  }
+  for (const char* extension : {".png", ".svg"}) {
+    const std::string path = run + "/eval_paths" + std::string(extension);
+    EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 0) << path;
+  }
 }
 
 }  // namespace
