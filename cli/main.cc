@@ -21,6 +21,7 @@ namespace ponder::cli {
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
 extern const Subcommand kCheckEnvCommand;
+extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
@@ -32,9 +33,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand,   &kRunCommand,      &kSweepCommand, &kPlotCommand,
-    &kLearnerCommand,   &kActorCommand,    &kProbeCommand, &kKeygenCommand,
-    &kCalibrateCommand, &kCheckEnvCommand,
+    &kRolloutCommand, &kRunCommand,       &kSweepCommand,    &kEvalCommand,
+    &kPlotCommand,    &kLearnerCommand,   &kActorCommand,    &kProbeCommand,
+    &kKeygenCommand,  &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {
