@@ -147,7 +147,17 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
   }
   EXPECT_EQ(FindEnvironment("pong").status().message(),
             "unknown environment 'pong' (known: acrobot, cartpole, "
-            "mountaincar, racecar)");
+            "mountaincar, racecar, or plugin:PATH)");
+  // Every plugin has the one registration of plugins, which is not listed.
+  absl::StatusOr<const EnvRegistration*> plugin =
+      FindEnvironment("plugin:./any.so");
+  ASSERT_TRUE(plugin.ok()) << plugin.status();
+  EXPECT_STREQ((*plugin)->name, "plugin");
+  EXPECT_NE((*plugin)->file_hash, nullptr);
+  for (const EnvRegistration* environment : Environments()) {
+    EXPECT_NE(environment, *plugin);
+    EXPECT_EQ(environment->file_hash, nullptr) << environment->name;
+  }
 }
 
 }  // namespace
