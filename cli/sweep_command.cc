@@ -1,10 +1,12 @@
 // `ponder sweep`: every (rule, n_mcts, seed) triple of the grid as a `ponder
-// run`, resumable, then sweep.csv, results.md (its table printed too) and the
-// figures (experiment/sweep_runner.h, sweep_report.h, figures.h; the sweep
-// directory's names and files are sweepdir/'s). Or one part of
-// that: --only_index=I does run I of the grid alone (one Kubernetes pod of
-// --emit=k8s, experiment/sweep_manifests.h), --aggregate=DIR only the
-// tables and figures of the runs DIR holds.
+// run`, resumable, then sweep.csv, results.md (its table and recommendation
+// printed too) and the figures (experiment/sweep_runner.h, sweep_report.h,
+// figures.h; the sweep directory's names and files are sweepdir/'s). Or one
+// part of that: --only_index=I does run I of the grid alone (one Kubernetes
+// pod of --emit=k8s, experiment/sweep_manifests.h), --aggregate=DIR only
+// the tables and figures of the runs DIR holds.
+#include "cli/sweep_command.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -38,6 +40,7 @@
 #include "experiment/sweep_presets.h"
 #include "experiment/sweep_report.h"
 #include "experiment/sweep_runner.h"
+#include "sweepdir/recommendation.h"
 #include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_directory.h"
 #include "sweepdir/sweep_lock.h"
@@ -99,13 +102,8 @@ std::vector<std::string_view> SweepFlagNames() {
   return names;
 }
 
-struct ValidatedSweep {
-  SweepConfig spec;
-  ExperimentConfig base;  // every run's configuration but rule, n_mcts, seed
-};
+}  // namespace
 
-// The flags, read once: a preset fills in what the command line did not
-// give, the budget is scaled, and the base configuration validated.
 absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   SettingTexts texts = ExperimentFlagTexts();
   std::string grid = texts.at("n_mcts");
@@ -163,13 +161,11 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
       base};
 }
 
-// What the runs' budget charges (a meter that counts nothing here).
 std::unique_ptr<BudgetMeter> RunsBudget(const ExperimentConfig& config) {
   return BudgetMeter::Make(config.budget_kind, config.budget_seconds,
                            /*clock=*/nullptr);
 }
 
-// --parallel as a number of runs at a time.
 absl::StatusOr<int> ResolveParallel(const std::string& text,
                                     const ExperimentConfig& config) {
   if (text == "auto") {
@@ -185,7 +181,6 @@ absl::StatusOr<int> ResolveParallel(const std::string& text,
   return parallel;
 }
 
-// Whether --parallel is fair here; the sentence results.md records.
 absl::StatusOr<std::string> FairnessNote(int parallel,
                                          const ExperimentConfig& config) {
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
@@ -225,6 +220,8 @@ absl::StatusOr<std::string> FairnessNote(int parallel,
       cores));
 }
 
+namespace {
+
 // Whether `dir` holds nothing but what sweeps that have not yet written
 // their spec leave.
 bool EmptyButLocks(const std::string& dir) {
@@ -261,8 +258,8 @@ absl::Status MakeSweepDir(const std::string& dir) {
   return absl::OkStatus();
 }
 
-// A new sweep directory, or one this sweep's settings have run in before,
-// locked for this process's lifetime.
+}  // namespace
+
 absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
                                           const SweepConfig& spec) {
   PONDER_RETURN_IF_ERROR(MakeSweepDir(dir));
@@ -277,8 +274,11 @@ absl::StatusOr<SweepLock> PrepareSweepDir(const std::string& dir,
   return lock;
 }
 
-// The same for run `run` of the grid alone: other runs may be under way in
-// `dir`, so its spec is written only if absent and must hold this grid.
+namespace {
+
+// The same as PrepareSweepDir for run `run` of the grid alone: other runs
+// may be under way in `dir`, so its spec is written only if absent and must
+// hold this grid.
 absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
                                         const SweepConfig& spec,
                                         const SweepRun& run) {
@@ -294,27 +294,56 @@ absl::StatusOr<SweepLock> PrepareRunDir(const std::string& dir,
   return lock;
 }
 
-// Writes the tables and prints results.md's table of final performance.
-// `finish_hint` tells how to finish an incomplete sweep.
+}  // namespace
+
+SweepRunnerOptions RunnerOptions(const std::string& dir,
+                                 const ValidatedSweep& sweep, int parallel) {
+  SweepRunnerOptions options;
+  options.out_dir = dir;
+  options.base = sweep.base;
+  options.runs = sweep.spec.Runs();
+  options.parallel = parallel;
+  // A run takes about its budget plus start-up and reporting (a CPU budget
+  // too: in the sync schedule one process computes at a time); a modeled
+  // run's real length has no such guess. Measured durations replace this
+  // as runs finish.
+  options.expected_run_s = RunsBudget(sweep.base)->ChargesMachineTime()
+                               ? sweep.base.budget_seconds + 3.0
+                               : 30.0;
+  options.rewrite_line = isatty(STDOUT_FILENO) != 0;
+  return options;
+}
+
 absl::Status WriteTables(const std::string& dir, const SweepConfig& spec,
-                         const std::string& note,
+                         const std::vector<SweepRun>& grid,
+                         std::vector<std::string> notes,
                          const std::string& finish_hint) {
   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
-                          CollectFinishedRuns(dir, spec));
-  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir, runs));
-  std::vector<std::string> notes = {note};
-  const int expected = static_cast<int>(spec.Runs().size());
-  if (static_cast<int>(runs.size()) < expected) {
-    notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
-                                 expected, " runs finished; ", finish_hint));
-  }
+                          CollectFinishedRuns(dir, grid));
   const std::vector<BudgetRow> rows = AggregateByBudget(runs);
+  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir, runs, rows));
+  if (runs.size() < grid.size()) {
+    notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
+                                 grid.size(), " runs finished; ", finish_hint));
+  }
   PONDER_RETURN_IF_ERROR(WriteResultsMarkdown(dir, spec, rows, runs, notes));
   const SweepDirectory sweep(dir);
-  std::printf("\n%s\nresults: %s, %s\n", ResultsTable(rows).c_str(),
-              sweep.results().c_str(), sweep.sweep_csv().c_str());
+  std::printf("\n%s\n%s\n\nresults: %s, %s\n", ResultsTable(rows).c_str(),
+              Recommendation(rows).c_str(), sweep.results().c_str(),
+              sweep.sweep_csv().c_str());
   return absl::OkStatus();
 }
+
+absl::Status WriteSweepFigures(const std::string& dir) {
+  if (!absl::GetFlag(FLAGS_plot)) return absl::OkStatus();
+  PONDER_ASSIGN_OR_RETURN(std::vector<std::string> figures,
+                          MakeFigures(dir, FigureOptions()));
+  std::printf("figures: %s/ (%zu files)\n",
+              SweepDirectory(dir).figures().c_str(), figures.size());
+  return absl::OkStatus();
+}
+
+namespace {
 
 int Fail(const absl::Status& status, int code) {
   std::fprintf(stderr, "ponder sweep: %s\n",
@@ -324,13 +353,8 @@ int Fail(const absl::Status& status, int code) {
 
 // The figures unless --noplot: 0, or the exit code of a failure.
 int WriteFigures(const std::string& dir) {
-  if (!absl::GetFlag(FLAGS_plot)) return 0;
-  absl::StatusOr<std::vector<std::string>> figures =
-      MakeFigures(dir, FigureOptions());
-  if (!figures.ok()) return Fail(figures.status(), 1);
-  std::printf("figures: %s/ (%zu files)\n",
-              SweepDirectory(dir).figures().c_str(), figures->size());
-  return 0;
+  absl::Status written = WriteSweepFigures(dir);
+  return written.ok() ? 0 : Fail(written, 1);
 }
 
 // --only_index as an index of `runs`: the flag's number, or with `env`
@@ -450,8 +474,9 @@ int Aggregate(const std::string& dir) {
                 "the machine it ran on."
               : "Under a wall or CPU budget the runs compare fairly only if "
                 "every one had the same resources.");
-  if (absl::Status written = WriteTables(
-          dir, *spec, note, "run the missing indexes and aggregate again.");
+  if (absl::Status written =
+          WriteTables(dir, *spec, spec->Runs(), {note},
+                      "run the missing indexes and aggregate again.");
       !written.ok()) {
     return Fail(written, 1);
   }
@@ -502,23 +527,11 @@ int SweepMain(const std::vector<char*>& args) {
   std::printf("%s\n", fairness->c_str());
 
   InstallInterruptHandler();
-  SweepRunnerOptions options;
-  options.out_dir = dir;
-  options.base = sweep->base;
-  options.runs = sweep->spec.Runs();
-  options.parallel = *parallel;
-  // A run takes about its budget plus start-up and reporting (a CPU budget
-  // too: in the sync schedule one process computes at a time); a modeled
-  // run's real length has no such guess. Measured durations replace this
-  // as runs finish.
-  options.expected_run_s = RunsBudget(sweep->base)->ChargesMachineTime()
-                               ? sweep->base.budget_seconds + 3.0
-                               : 30.0;
-  options.rewrite_line = isatty(STDOUT_FILENO) != 0;
-  absl::StatusOr<SweepRunnerReport> report = RunSweep(options);
+  absl::StatusOr<SweepRunnerReport> report =
+      RunSweep(RunnerOptions(dir, *sweep, *parallel));
   if (!report.ok()) return Fail(report.status(), 1);
   if (absl::Status written =
-          WriteTables(dir, sweep->spec, *fairness,
+          WriteTables(dir, sweep->spec, sweep->spec.Runs(), {*fairness},
                       "rerun the same command to finish the rest.");
       !written.ok()) {
     return Fail(written, 1);

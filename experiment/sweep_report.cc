@@ -56,8 +56,13 @@ absl::StatusOr<std::optional<double>> ReadTracesPerStep(
 
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const SweepConfig& spec) {
+  return CollectFinishedRuns(sweep_dir, spec.Runs());
+}
+
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const std::vector<SweepRun>& runs) {
   std::vector<RunRecord> records;
-  for (const SweepRun& run : spec.Runs()) {
+  for (const SweepRun& run : runs) {
     const std::string dir = SweepDirectory::RunFolder(run.Name());
     const std::string path = SweepDirectory(sweep_dir).Run(run.Name());
     if (!RunFinished(path)) continue;
@@ -140,17 +145,20 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
     by_budget[{rule - rules.begin(), record.run.n_mcts}].push_back(&record);
   }
   std::vector<BudgetRow> rows;
+  std::vector<SeedValues> finals_by_seed;  // one per row
   for (const auto& [key, records] : by_budget) {
     BudgetRow row;
     row.planning = rules[key.first];
     row.n_mcts = key.second;
     row.runs = static_cast<int>(records.size());
     std::vector<double> finals;
+    SeedValues& by_seed = finals_by_seed.emplace_back();
     std::vector<double> traces;
     const double weight = 1.0 / records.size();
     for (const RunRecord* record : records) {
       if (record->summary.final_performance.has_value()) {
         finals.push_back(*record->summary.final_performance);
+        by_seed[record->run.seed] = *record->summary.final_performance;
       }
       if (record->traces_per_step.has_value()) {
         traces.push_back(*record->traces_per_step);
@@ -180,7 +188,14 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
       row.fixed_at_same_traces = FixedCurveAt(rows, *row.mean_traces_per_step);
     }
   }
-  if (best != nullptr) best->best = true;
+  if (best != nullptr) {
+    best->best = true;
+    const std::vector<BudgetStatistics> statistics =
+        CompareWithBest(finals_by_seed, best - rows.data());
+    for (size_t i = 0; i < rows.size(); ++i) {
+      rows[i].statistics = statistics[i];
+    }
+  }
   return rows;
 }
 

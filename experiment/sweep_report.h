@@ -2,12 +2,13 @@
 // (sweepdir/sweep_tables.h writes them): one RunRecord per run, one
 // BudgetRow per planning rule and n_mcts (mean and standard error over seeds
 // of the final performance, the best marked, the realised traces per step
-// and, for an adaptive rule, the fixed-budget curve at those traces).
+// and, for an adaptive rule, the fixed-budget curve at those traces; the
+// bootstrap intervals and paired differences to the best).
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
 //                           CollectFinishedRuns(sweep_dir, spec));
 //   std::vector<BudgetRow> rows = AggregateByBudget(runs);
-//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs));
+//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs, rows));
 #ifndef PONDER_EXPERIMENT_SWEEP_REPORT_H_
 #define PONDER_EXPERIMENT_SWEEP_REPORT_H_
 
@@ -32,10 +33,14 @@ std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
 // parse is an error naming the file.
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const SweepConfig& spec);
+// The same for some of a spec's runs (`ponder tune`'s), in their order.
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const std::vector<SweepRun>& runs);
 
 // One row per (rule, n_mcts) present in `runs`: rules in the order they
 // first appear, n_mcts ascending; marks the best and fills in
-// fixed_at_same_traces.
+// fixed_at_same_traces and each row's statistics against the best (paired
+// by seed, sweepdir/sweep_statistics.h).
 std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs);
 
 // The fixed-budget curve of `rows` (the fixed rows' mean final performance

@@ -31,7 +31,9 @@ SWEEP_COLUMNS = [
     "traces", "traces_per_step", "updates", "weights_version",
     "samples_dropped", "bad_messages", "overshoot_s", "budget_s",
     "budget_kind", "plan_s", "act_s", "learn_s", "messaging_s", "waiting_s",
-    "other_s", "total_s", "dir",
+    "other_s", "total_s", "dir", "seed_difference_to_best", "mean_ci_low",
+    "mean_ci_high", "difference_to_best", "difference_ci_low",
+    "difference_ci_high", "paired_seeds", "tied_with_best",
 ]
 
 

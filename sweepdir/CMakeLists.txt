@@ -7,6 +7,8 @@ add_library(ponder_sweepdir
   sweep_records.cc
   sweep_config_file.cc
   sweep_tables.cc
+  sweep_statistics.cc
+  recommendation.cc
 )
 target_link_libraries(ponder_sweepdir PUBLIC ponder_base ponder_common
   ponder_rundir absl::status absl::statusor absl::strings absl::str_format)

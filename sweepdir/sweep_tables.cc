@@ -4,6 +4,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/file_util.h"
+#include "sweepdir/recommendation.h"
 #include "sweepdir/sweep_directory.h"
 
 namespace ponder {
@@ -24,6 +25,51 @@ std::string NmctsText(const SweepRun& run) {
 std::string RowLabel(const BudgetRow& row) {
   return absl::StrCat(row.planning, " | ",
                       row.n_mcts > 0 ? absl::StrCat(row.n_mcts) : "own");
+}
+
+// Whether `run` is one of the runs `row` aggregates.
+bool SameBudget(const SweepRun& run, const BudgetRow& row) {
+  return run.planning == row.planning && run.n_mcts == row.n_mcts;
+}
+
+std::optional<double> Low(const std::optional<ConfidenceInterval>& interval) {
+  if (!interval.has_value()) return std::nullopt;
+  return interval->low;
+}
+
+std::optional<double> High(const std::optional<ConfidenceInterval>& interval) {
+  if (!interval.has_value()) return std::nullopt;
+  return interval->high;
+}
+
+// sweep.csv's cells from mean_ci_low to tied_with_best.
+std::string StatisticsCells(const BudgetStatistics& stats) {
+  return absl::StrCat(Optional(Low(stats.mean_interval), "%.6g"), ",",
+                      Optional(High(stats.mean_interval), "%.6g"), ",",
+                      Optional(stats.difference_to_best, "%.6g"), ",",
+                      Optional(Low(stats.difference_interval), "%.6g"), ",",
+                      Optional(High(stats.difference_interval), "%.6g"), ",",
+                      stats.paired_seeds, ",", stats.tied_with_best ? 1 : 0);
+}
+
+// "140.21 to 187.30"; empty without an interval.
+std::string IntervalText(const std::optional<ConfidenceInterval>& interval) {
+  if (!interval.has_value()) return "";
+  return absl::StrFormat("%.2f to %.2f", interval->low, interval->high);
+}
+
+// How many seeds the difference to the best pairs.
+std::string PairedSeedsText(const BudgetRow& row) {
+  if (row.best || !row.statistics.difference_to_best.has_value()) return "";
+  if (row.statistics.paired_seeds == 0) return "unpaired";
+  return absl::StrCat(row.statistics.paired_seeds);
+}
+
+// The last cell of a row: how it compares with the best at 95%.
+std::string VersusBest(const BudgetRow& row) {
+  if (row.best) return "best";
+  if (!row.mean_final.has_value()) return "";
+  return row.statistics.tied_with_best ? "tied" : "worse";
 }
 
 std::string Share(double part, double total) {
@@ -59,15 +105,44 @@ const std::vector<std::string>& SweepCsvColumns() {
                                    "waiting_s",
                                    "other_s",
                                    "total_s",
-                                   "dir"};
+                                   "dir",
+                                   "seed_difference_to_best",
+                                   "mean_ci_low",
+                                   "mean_ci_high",
+                                   "difference_to_best",
+                                   "difference_ci_low",
+                                   "difference_ci_high",
+                                   "paired_seeds",
+                                   "tied_with_best"};
   return *columns;
 }
 
 absl::Status WriteSweepCsv(const std::string& sweep_dir,
-                           const std::vector<RunRecord>& runs) {
+                           const std::vector<RunRecord>& runs,
+                           const std::vector<BudgetRow>& rows) {
+  const BudgetRow* best = nullptr;
+  for (const BudgetRow& row : rows) {
+    if (row.best) best = &row;
+  }
+  SeedValues best_finals;
+  for (const RunRecord& r : runs) {
+    if (best != nullptr && SameBudget(r.run, *best) &&
+        r.summary.final_performance.has_value()) {
+      best_finals[r.run.seed] = *r.summary.final_performance;
+    }
+  }
   std::string text = absl::StrCat(absl::StrJoin(SweepCsvColumns(), ","), "\n");
   for (const RunRecord& r : runs) {
     const RunSummary& s = r.summary;
+    std::optional<double> seed_difference;
+    auto paired = best_finals.find(r.run.seed);
+    if (s.final_performance.has_value() && paired != best_finals.end()) {
+      seed_difference = *s.final_performance - paired->second;
+    }
+    const BudgetStatistics* stats = nullptr;
+    for (const BudgetRow& row : rows) {
+      if (SameBudget(r.run, row)) stats = &row.statistics;
+    }
     absl::StrAppend(
         &text,
         absl::StrFormat(
@@ -79,11 +154,13 @@ absl::Status WriteSweepCsv(const std::string& sweep_dir,
             s.samples_dropped, s.bad_messages, s.overshoot_s, s.budget_s,
             BudgetKindName(s.budget_kind)),
         absl::StrFormat(
-            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n",
+            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,",
             r.split[TimeCategory::kPlan], r.split[TimeCategory::kAct],
             r.split[TimeCategory::kLearn], r.split[TimeCategory::kMessaging],
             r.split[TimeCategory::kWaiting], r.split[TimeCategory::kOther],
-            r.split.Total(), r.dir));
+            r.split.Total(), r.dir),
+        Optional(seed_difference, "%.17g"), ",",
+        stats == nullptr ? ",,,,,,," : StatisticsCells(*stats), "\n");
   }
   return WriteFileAtomically(SweepDirectory(sweep_dir).sweep_csv(), text);
 }
@@ -92,7 +169,9 @@ std::string ResultsTable(const std::vector<BudgetRow>& rows) {
   std::string text =
       "| planning | n_mcts | runs | final performance | +- s.e. | "
       "traces / step | fixed at same traces | difference | episodes / run | "
-      "real steps / run |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      "real steps / run | 95% interval | difference to best | its 95% "
+      "interval | paired seeds | at 95% |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BudgetRow& row : rows) {
     std::string mean = Optional(row.mean_final, "%.2f");
     if (mean.empty()) mean = "n/a";
@@ -106,13 +185,21 @@ std::string ResultsTable(const std::vector<BudgetRow>& rows) {
     if (row.mean_final.has_value() && row.fixed_at_same_traces.has_value()) {
       difference = *row.mean_final - *row.fixed_at_same_traces;
     }
-    absl::StrAppend(&text, "| ", RowLabel(row), " | ", runs_text, " | ", mean,
-                    " | ", Optional(row.standard_error, "%.2f"), " | ",
-                    Optional(row.mean_traces_per_step, "%.1f"), " | ",
-                    Optional(row.fixed_at_same_traces, "%.2f"), " | ",
-                    Optional(difference, "%+.2f"), " | ",
-                    absl::StrFormat("%.1f", row.mean_episodes), " | ",
-                    absl::StrFormat("%.0f", row.mean_real_steps), " |\n");
+    absl::StrAppend(
+        &text, "| ", RowLabel(row), " | ", runs_text, " | ", mean, " | ",
+        Optional(row.standard_error, "%.2f"), " | ",
+        Optional(row.mean_traces_per_step, "%.1f"), " | ",
+        Optional(row.fixed_at_same_traces, "%.2f"), " | ",
+        Optional(difference, "%+.2f"), " | ",
+        absl::StrFormat("%.1f", row.mean_episodes), " | ",
+        absl::StrFormat("%.0f", row.mean_real_steps), " | ",
+        IntervalText(row.statistics.mean_interval), " | ",
+        row.best ? std::string()
+                 : Optional(row.statistics.difference_to_best, "%+.2f"),
+        " | ",
+        row.best ? std::string()
+                 : IntervalText(row.statistics.difference_interval),
+        " | ", PairedSeedsText(row), " | ", VersusBest(row), " |\n");
   }
   return text;
 }
@@ -139,8 +226,21 @@ absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
       "Traces / step: the realised mean traces per real step, mean over "
       "seeds. Fixed at same traces: the fixed rows' final performance at "
       "that mean, linear in log n between the neighbouring fixed budgets "
-      "(blank outside them); difference: the rule's minus that.\n\n",
-      ResultsTable(rows),
+      "(blank outside them); difference: the rule's minus that. 95% "
+      "interval: of the mean, by bootstrap over seeds (",
+      kBootstrapResamples,
+      " resamples, fixed seed; Hesterberg's expanded percentiles, which "
+      "widen it for few seeds as a t interval is widened). Difference to "
+      "best: the mean over the seeds both rows ran of this row's final "
+      "performance minus the best's (paired seeds; unpaired: the difference "
+      "of the means), with its bootstrap interval; at 95%: worse if that "
+      "interval lies below 0, else tied. A shared seed gives both runs the "
+      "same initial network, start state of every episode and random "
+      "streams, not the same episodes: they differ from the first search "
+      "on. The best is the highest mean, so it is chosen with its own luck; "
+      "a bootstrap interval never leaves the seeds' range, so with n seeds "
+      "it covers at most 1 - 2^(1-n) (75% at 3 seeds, 94% at 5).\n\n",
+      ResultsTable(rows), "\n", Recommendation(rows), "\n",
       "\n## Where the time went\n\nSeconds per run in the clock the budget "
       "charges, summed over the run's processes (learner and actors), with "
       "the share of that sum. In the sync schedule the learner waits while "

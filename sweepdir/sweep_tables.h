@@ -1,11 +1,13 @@
-// The sweep directory's tables: sweep.csv (one row per finished run) and
-// results.md (per planning rule and n_mcts: mean and standard error over
-// seeds of the final performance, the best marked, the realised traces per
-// step and, for an adaptive rule, the fixed-budget curve at those traces,
-// episodes and real steps per run, and where the time went), written by
+// The sweep directory's tables: sweep.csv (one row per finished run, with
+// its budget's statistics) and results.md (per planning rule and n_mcts:
+// mean and standard error over seeds of the final performance, the best
+// marked, the realised traces per step and, for an adaptive rule, the
+// fixed-budget curve at those traces, episodes and real steps per run, the
+// bootstrap interval of the mean and the paired difference to the best with
+// its interval, the recommendation, and where the time went), written by
 // `ponder sweep` from the rows experiment/sweep_report.h aggregates.
 //
-//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs));
+//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs, rows));
 //   PONDER_RETURN_IF_ERROR(
 //       WriteResultsMarkdown(sweep_dir, spec, rows, runs, notes));
 //   std::printf("%s", ResultsTable(rows).c_str());  // results.md's table
@@ -20,6 +22,7 @@
 #include "budget/time_ledger.h"
 #include "rundir/records.h"
 #include "sweepdir/sweep_records.h"
+#include "sweepdir/sweep_statistics.h"
 
 namespace ponder {
 
@@ -59,14 +62,19 @@ struct BudgetRow {
   double mean_real_wall_s = 0.0;
   double mean_real_cpu_s = 0.0;
   bool best = false;  // highest mean_final of the table
+  // Against the best row, paired by seed (sweepdir/sweep_statistics.h).
+  BudgetStatistics statistics;
 };
 
 // sweep.csv's header, in column order.
 const std::vector<std::string>& SweepCsvColumns();
 
-// `sweep_dir`/sweep.csv: one row per run of `runs`, in their order.
+// `sweep_dir`/sweep.csv: one row per run of `runs`, in their order, each
+// with its row of `rows` (AggregateByBudget(runs)): the run's difference to
+// the best row's run of the same seed, and its row's statistics.
 absl::Status WriteSweepCsv(const std::string& sweep_dir,
-                           const std::vector<RunRecord>& runs);
+                           const std::vector<RunRecord>& runs,
+                           const std::vector<BudgetRow>& rows);
 
 // results.md's table of final performance: a header line, the separator and
 // one line per row of `rows`, each ending in a newline; what `ponder sweep`
@@ -74,7 +82,8 @@ absl::Status WriteSweepCsv(const std::string& sweep_dir,
 std::string ResultsTable(const std::vector<BudgetRow>& rows);
 
 // `sweep_dir`/results.md. `notes` are printed under the title (e.g. how the
-// runs shared the machine).
+// runs shared the machine); the recommendation (sweepdir/recommendation.h)
+// follows the table.
 absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
                                   const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,

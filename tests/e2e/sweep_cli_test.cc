@@ -156,6 +156,12 @@ TEST_F(SweepCliTest, PrintsTheResultsTable) {
   EXPECT_TRUE(written[2].starts_with("| fixed | 1 | 2 |")) << written[2];
   EXPECT_TRUE(written[3].starts_with("| fixed | 8 | 2 |")) << written[3];
   EXPECT_EQ(TableLines(first_->output, header), written) << first_->output;
+  // The recommendation follows the table, in both.
+  const size_t at = first_->output.find("Recommendation: ");
+  ASSERT_NE(at, std::string::npos) << first_->output;
+  const std::string line =
+      first_->output.substr(at, first_->output.find('\n', at) - at);
+  EXPECT_THAT(*results, HasSubstr(written.back() + "\n\n" + line + "\n"));
 }
 
 TEST_F(SweepCliTest, RerunSkipsFinishedRunsAndRedoesADeletedOne) {

@@ -155,7 +155,7 @@ TEST_F(RuleSweepReportTest, RowsPerRuleAndBudgetWithTheFixedCurveAtTheirMean) {
   EXPECT_TRUE(rows[4].best);
 
   const std::string csv_path = SweepDirectory(dir_).sweep_csv();
-  ASSERT_TRUE(WriteSweepCsv(dir_, *runs).ok());
+  ASSERT_TRUE(WriteSweepCsv(dir_, *runs, rows).ok());
   std::vector<std::string> lines =
       absl::StrSplit(*ReadFile(csv_path), '\n', absl::SkipEmpty());
   ASSERT_EQ(lines.size(), 10u);

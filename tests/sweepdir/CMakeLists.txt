@@ -5,6 +5,8 @@ ponder_test(sweepdir_test
   sweep_lock_test.cc
   sweep_config_file_test.cc
   sweep_tables_test.cc
+  sweep_statistics_test.cc
+  recommendation_test.cc
   LIBS ponder_sweepdir ponder_testing_python_names)
 target_compile_definitions(sweepdir_test PRIVATE
   PONDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

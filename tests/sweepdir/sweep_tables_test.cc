@@ -11,6 +11,7 @@
 #include "common/file_util.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "sweepdir/recommendation.h"
 #include "sweepdir/sweep_directory.h"
 
 namespace ponder {
@@ -52,7 +53,7 @@ class SweepTablesTest : public ::testing::Test {
 };
 
 TEST_F(SweepTablesTest, TheCsvHasOneRowPerRunUnderItsColumns) {
-  ASSERT_TRUE(WriteSweepCsv(dir_, runs_).ok());
+  ASSERT_TRUE(WriteSweepCsv(dir_, runs_, rows_).ok());
   absl::StatusOr<std::string> csv = ReadFile(SweepDirectory(dir_).sweep_csv());
   ASSERT_TRUE(csv.ok()) << csv.status();
   const std::vector<std::string> lines =
@@ -60,7 +61,9 @@ TEST_F(SweepTablesTest, TheCsvHasOneRowPerRunUnderItsColumns) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], absl::StrJoin(SweepCsvColumns(), ","));
   EXPECT_TRUE(lines[2].starts_with("fixed,8,2,20,")) << lines[2];
-  EXPECT_TRUE(lines[2].ends_with(",runs/n8-s2")) << lines[2];
+  // The statistics follow dir: seed 2's difference to the best's seed 2
+  // (itself), then its row's (none computed here: the rows are given).
+  EXPECT_TRUE(lines[2].ends_with(",runs/n8-s2,0,,,,,,0,1")) << lines[2];
 }
 
 TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
@@ -82,8 +85,9 @@ TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
       "| paper | own | 1 (0 with episodes in the final window) | n/a |"))
       << lines[3];
   // The table, whole, between the explanation and the time split.
-  EXPECT_THAT(*results, HasSubstr("minus that.\n\n" + table +
-                                  "\n## Where the time went"));
+  EXPECT_THAT(*results,
+              HasSubstr("\n\n" + table + "\n" + Recommendation(rows_) +
+                        "\n\n## Where the time went"));
   EXPECT_THAT(*results, HasSubstr("A note."));
 }
 
