@@ -15,6 +15,7 @@ add_executable(ponder main.cc
   plot_command.cc
   run_command.cc
   sweep_command.cc
+  tune_command.cc
   rollout_command.cc
 )
 target_link_libraries(ponder PRIVATE ponder_base

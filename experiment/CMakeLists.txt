@@ -35,6 +35,7 @@ add_library(ponder_experiment
   sweep_presets.cc
   sweep_report.cc
   sweep_runner.cc
+  tuner.cc
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cc
 )
 # net/ is an implementation detail: policy_entropy.cc reads checkpoints.

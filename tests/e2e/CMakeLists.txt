@@ -23,6 +23,10 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+ponder_test(tune_cli_test tune_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
 # A modeled budget makes a run the same under any load.
 ponder_test(modeled_run_test modeled_run_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process

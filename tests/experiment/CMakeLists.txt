@@ -8,4 +8,5 @@ ponder_test(experiment_test
   run_launcher_test.cc
   sweep_report_test.cc
   sweep_config_test.cc
+  tuner_test.cc
   LIBS ponder_experiment ponder_paper_defaults ponder_net ponder_common)
