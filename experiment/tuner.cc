@@ -156,7 +156,10 @@ bool Tuner::Advance(const std::vector<RunRecord>& finished) {
   const auto at = std::find(grid.begin(), grid.end(), best->n_mcts);
   auto add_point = [&](std::optional<int> n) {
     if (n.has_value() && *n >= 1 && *n <= kTuneMaxNmcts &&
-        !seeds_.contains(*n)) {
+        !seeds_.contains(*n) &&
+        std::find_if(wanted.begin(), wanted.end(), [&](const auto& want) {
+          return want.first == *n;
+        }) == wanted.end()) {
       wanted.emplace_back(*n, settings_.first_seeds);
     }
   };
@@ -164,6 +167,20 @@ bool Tuner::Advance(const std::vector<RunRecord>& finished) {
                                : NiceMidpoint(*(at - 1), best->n_mcts));
   add_point(at + 1 == grid.end() ? std::optional<int>(best->n_mcts * 4)
                                  : NiceMidpoint(best->n_mcts, *(at + 1)));
+  // Between neighbours that are both tied with the best, the optimum may
+  // lie anywhere: the plateau is refined too, from the best outwards.
+  std::vector<std::pair<double, int>> plateau;  // (distance from best, n)
+  for (size_t i = 0; i + 1 < grid.size(); ++i) {
+    if (std::find(tied_n.begin(), tied_n.end(), grid[i]) != tied_n.end() &&
+        std::find(tied_n.begin(), tied_n.end(), grid[i + 1]) != tied_n.end()) {
+      if (std::optional<int> n = NiceMidpoint(grid[i], grid[i + 1])) {
+        plateau.emplace_back(std::abs(std::log2(*n) - std::log2(best->n_mcts)),
+                             *n);
+      }
+    }
+  }
+  std::sort(plateau.begin(), plateau.end());
+  for (const auto& [distance, n] : plateau) add_point(n);
   std::stable_sort(tied.begin(), tied.end(),
                    [](const BudgetRow* a, const BudgetRow* b) {
                      return *a->mean_final > *b->mean_final;
@@ -187,8 +204,8 @@ bool Tuner::Advance(const std::vector<RunRecord>& finished) {
             : absl::StrCat("Stopped: ", tied.size(),
                            " budgets cannot be told apart at 95% with up to ",
                            settings_.max_seeds,
-                           " seeds each, and no grid point is left beside "
-                           "the best (",
+                           " seeds each, and no grid point is left between "
+                           "them or beside the best (",
                            standing, ").");
     return false;
   }

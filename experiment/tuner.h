@@ -2,11 +2,11 @@
 // of one planning rule with few runs. It starts on a coarse log grid with
 // few seeds, then, round by round, gives more seeds only to the budgets that
 // cannot yet be told apart from the best at 95% (racing, with the paired
-// bootstrap of sweepdir/sweep_statistics.h) and adds grid points between the
-// best and its neighbours, until no budget is left to refine or to race, or
-// the run cap is reached. The runs are ordinary sweep runs (SweepRun, in
-// one sweep directory); the decisions depend only on the finished runs'
-// results, so a tune rerun over the same directory asks for the same runs
+// bootstrap of sweepdir/sweep_statistics.h) and adds grid points beside the
+// best and inside the range tied with it, until no budget is left to refine
+// or to race, or the run cap is reached. The runs are ordinary sweep runs
+// (SweepRun, in one sweep directory); the decisions depend only on the finished
+// runs' results, so a tune rerun over the same directory asks for the same runs
 // and a resumed tune continues where it stopped.
 //
 //   PONDER_ASSIGN_OR_RETURN(Tuner tuner, Tuner::Make(settings));
@@ -15,14 +15,16 @@
 //   } while (tuner.Advance(finished_records));
 //   std::puts(tuner.StopReason().c_str());
 //
-// A round: every budget whose row is tied with the best (the best included)
-// and has fewer than max_seeds seeds gets twice its seeds (at most
-// max_seeds); the grid points halfway in log n between the best and its
-// neighbours (NiceMidpoint) join with first_seeds seeds, and above the
-// grid's top when the top is best (x4, up to kTuneMaxNmcts). Budgets worse
-// at 95%, or without a final performance, get nothing more, but are judged
-// again every round with the others. New grid points come first when the
-// cap cuts a round short, then the tied budgets by mean, best first.
+// A round: the grid points halfway in log n (NiceMidpoint) between the best
+// and its neighbours join with first_seeds seeds (beyond the grid's end by
+// a factor of 4 when the best is at that end, within 1..kTuneMaxNmcts), and
+// so do those between any two neighbours that are both tied with the best
+// (the optimum may lie anywhere on a plateau), nearest the best first; then
+// every budget tied with the best (the best included) with fewer than
+// max_seeds seeds gets twice its seeds, at most max_seeds, best mean first.
+// Budgets worse at 95%, or without a final performance, get nothing more,
+// but are judged again every round with the others. When the cap cuts a
+// round short, the runs are served in that order.
 #ifndef PONDER_EXPERIMENT_TUNER_H_
 #define PONDER_EXPERIMENT_TUNER_H_
 

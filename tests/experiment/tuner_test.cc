@@ -140,6 +140,20 @@ TEST(TunerTest, ABestAtTheGridsEdgeExtendsIt) {
   EXPECT_NE(std::find(grid.begin(), grid.end(), 8), grid.end());
 }
 
+// Between two budgets both tied with the best the optimum may lie anywhere.
+TEST(TunerTest, APlateauIsRefinedWhereverItIsTied) {
+  absl::StatusOr<Tuner> tuner = Tuner::Make({.coarse_grid = {1, 4, 16, 64}});
+  ASSERT_TRUE(tuner.ok());
+  ASSERT_TRUE(tuner->Advance(Finished(*tuner, [](int n, int seed) {
+    return n == 1 ? 0.0 : 100.0 + (n == 4 ? 3.0 : 0.0) + 5 * std::sin(seed * n);
+  })));
+  ASSERT_EQ(Best(*tuner)->n_mcts, 4);
+  const std::vector<int> grid = tuner->Grid();
+  EXPECT_EQ(grid, (std::vector<int>{1, 2, 4, 8, 16, 32, 64}));
+  EXPECT_EQ(SeedsOf(*tuner, 1), 5);    // worse: no more seeds
+  EXPECT_EQ(SeedsOf(*tuner, 64), 10);  // tied: raced on
+}
+
 TEST(TunerTest, RunsOfOtherRulesAndSeedsAreIgnored) {
   absl::StatusOr<Tuner> tuner =
       Tuner::Make({.planning = "kl", .coarse_grid = {4, 16}});
