@@ -86,23 +86,21 @@ ABSL_FLAG(double, budget_scale, 1.0,
 ABSL_FLAG(bool, plot, true, "Make the figures at the end (ponder plot).");
 
 namespace ponder::cli {
-namespace {
 
-std::vector<std::string_view> SweepFlagNames() {
+std::vector<std::string_view> SweepFlagNames(
+    std::initializer_list<std::string_view> extra) {
   std::vector<std::string_view> names;
   for (std::string_view name : ExperimentFlagNames()) {
     // The sweep sets every run's seed; its --n_mcts is the grid.
     if (name != "seed") names.push_back(name);
   }
   for (std::string_view name :
-       {"out", "seeds", "parallel", "preset", "budget_scale", "plot",
-        "only_index", "emit", "aggregate", "allow_missing"}) {
+       {"out", "parallel", "preset", "budget_scale", "plot"}) {
     names.push_back(name);
   }
+  names.insert(names.end(), extra.begin(), extra.end());
   return names;
 }
-
-}  // namespace
 
 absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   SettingTexts texts = ExperimentFlagTexts();
@@ -555,7 +553,8 @@ extern const Subcommand kSweepCommand = {
         "run a (planning x n_mcts x seeds) grid of experiments and "
         "aggregate it; or one run of it, its Kubernetes Job, or only "
         "its tables",
-    .flags = SweepFlagNames(),
+    .flags = SweepFlagNames(
+        {"seeds", "only_index", "emit", "aggregate", "allow_missing"}),
     .run = SweepMain,
 };
 

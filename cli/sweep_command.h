@@ -13,8 +13,10 @@
 #ifndef PONDER_CLI_SWEEP_COMMAND_H_
 #define PONDER_CLI_SWEEP_COMMAND_H_
 
+#include <initializer_list>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -32,6 +34,12 @@ struct ValidatedSweep {
   SweepConfig spec;
   ExperimentConfig base;  // every run's configuration but rule, n_mcts, seed
 };
+
+// The flags of a command that reads ReadSweepFlags(): the experiment's but
+// --seed, the sweep's shared ones (--out, --parallel, --preset,
+// --budget_scale, --plot), then `extra`.
+std::vector<std::string_view> SweepFlagNames(
+    std::initializer_list<std::string_view> extra);
 
 // The flags, read once: a preset fills in what the command line did not
 // give, the budget is scaled, and the base configuration validated.

@@ -14,7 +14,6 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "cli/experiment_flags.h"
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
@@ -34,19 +33,6 @@ ABSL_DECLARE_FLAG(std::string, parallel);
 
 namespace ponder::cli {
 namespace {
-
-std::vector<std::string_view> TuneFlagNames() {
-  std::vector<std::string_view> names;
-  for (std::string_view name : ExperimentFlagNames()) {
-    if (name != "seed") names.push_back(name);
-  }
-  for (std::string_view name :
-       {"out", "parallel", "preset", "budget_scale", "plot", "first_seeds",
-        "max_seeds", "max_runs"}) {
-    names.push_back(name);
-  }
-  return names;
-}
 
 int Fail(const absl::Status& status, int code) {
   std::fprintf(stderr, "ponder tune: %s\n",
@@ -171,7 +157,7 @@ extern const Subcommand kTuneCommand = {
         "find the best n_mcts of one planning rule with few runs (a coarse "
         "grid, then racing and refinement around the best) and recommend "
         "it with its interval",
-    .flags = TuneFlagNames(),
+    .flags = SweepFlagNames({"first_seeds", "max_seeds", "max_runs"}),
     .run = TuneMain,
 };
 
