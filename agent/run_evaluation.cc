@@ -90,6 +90,10 @@ absl::Status ReadChosenCheckpoint(const RunDirectory& run,
 // builds changes it) and a network of the sizes this build's environment
 // has.
 absl::Status CheckSameBuild(const RunDirectory& run, const LoadedRun& loaded) {
+  // A plugin's library may have been rebuilt since the run: its file is
+  // hashed again and checked against the run's, as an actor's is.
+  ExperimentConfig on_disk = loaded.config;
+  PONDER_RETURN_IF_ERROR(ResolveEnvFileHash(&on_disk));
   PONDER_ASSIGN_OR_RETURN(const std::string text, ReadFile(run.config()));
   PONDER_ASSIGN_OR_RETURN(const Json json, ParseJson(text));
   PONDER_ASSIGN_OR_RETURN(const std::string recorded,

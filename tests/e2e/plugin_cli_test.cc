@@ -161,6 +161,29 @@ TEST(PluginCliTest, SweepOverAPluginFinishes) {
   EXPECT_TRUE(fs::exists(dir + "/sweep/results.md"));
 }
 
+// `ponder eval` plays a plugin run's network, but not with another build of
+// the plugin than the one the run was made with.
+TEST(PluginCliTest, EvalRefusesARunWhosePluginWasRebuilt) {
+  const std::string dir = FreshDir("plugin_eval");
+  const std::string plugin = dir + "/catch.so";
+  fs::copy_file(kCatch, plugin, fs::copy_options::overwrite_existing);
+  std::vector<std::string> args = {"run", "--n_mcts=2", "--seed=1",
+                                   "--out=" + dir + "/run"};
+  for (const std::string& flag : CatchRunFlags(plugin)) args.push_back(flag);
+  args.push_back("--budget=30s");
+  PonderResult run = RunPonder(args, dir);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  PonderResult played =
+      RunPonder({"eval", "--run=" + dir + "/run", "--episodes=3"}, dir);
+  EXPECT_EQ(played.exit_code, 0) << played.output;
+  fs::copy_file(PONDER_TEST_PLUGIN_DIR "/catch_variant.so", plugin,
+                fs::copy_options::overwrite_existing);
+  PonderResult refused =
+      RunPonder({"eval", "--run=" + dir + "/run", "--episodes=3"}, dir);
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("env_file_hash"));
+}
+
 // The learner holds one build of the plugin; an actor started with the same
 // --env path after the file was replaced by another build is refused.
 TEST(PluginCliTest, AnActorWithAnotherBuildIsRefused) {
