@@ -107,6 +107,7 @@ configure_file(common/build_info.h.in ${CMAKE_BINARY_DIR}/common/build_info.h
 add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(envs)
+add_subdirectory(pybridge)
 add_subdirectory(budget)
 add_subdirectory(net)
 add_subdirectory(mcts)

@@ -5,7 +5,9 @@ function(ponder_benchmark name)
 endfunction()
 
 ponder_benchmark(env_bench env_bench.cc)
-target_link_libraries(env_bench PRIVATE ponder_envs)
+target_link_libraries(env_bench PRIVATE ponder_envs ponder_pybridge)
+target_compile_definitions(env_bench PRIVATE
+  PONDER_PYBRIDGE_TEST_DIR="${CMAKE_SOURCE_DIR}/tests/pybridge")
 
 ponder_benchmark(net_bench net_bench.cc)
 target_link_libraries(net_bench PRIVATE ponder_net ponder_common)

@@ -1,5 +1,9 @@
 // Environment step and snapshot costs, one benchmark per registered
-// environment (so a newly registered one appears without edits here).
+// environment (so a newly registered one appears without edits here), and
+// the same for the pure-Python CartPole through the Python bridge
+// (tests/pybridge/cartpole_env.py; python-cartpole snapshots by get_state,
+// python-cartpole-deepcopy by copy.deepcopy): against Step/cartpole, the
+// bridge's cost per step.
 //
 //   env_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -12,9 +16,12 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "envs/registry.h"
+#include "pybridge/python_environment.h"
 
 namespace ponder {
 namespace {
@@ -75,10 +82,20 @@ void BM_SaveRestore(benchmark::State& state, const std::string& name) {
 }  // namespace ponder
 
 int main(int argc, char** argv) {
+  ponder::RegisterPythonEnvironments();
+  std::vector<std::pair<std::string, std::string>> environments;
   for (const std::string& name : ponder::EnvironmentNames()) {
-    benchmark::RegisterBenchmark(("Step/" + name).c_str(), ponder::BM_Step,
+    environments.push_back({name, name});
+  }
+  const std::string python_cartpole =
+      std::string("python:") + PONDER_PYBRIDGE_TEST_DIR + "/cartpole_env.py:";
+  environments.push_back({"python-cartpole", python_cartpole + "CartPole"});
+  environments.push_back(
+      {"python-cartpole-deepcopy", python_cartpole + "DeepCopiedCartPole"});
+  for (const auto& [label, name] : environments) {
+    benchmark::RegisterBenchmark(("Step/" + label).c_str(), ponder::BM_Step,
                                  name);
-    benchmark::RegisterBenchmark(("SaveRestore/" + name).c_str(),
+    benchmark::RegisterBenchmark(("SaveRestore/" + label).c_str(),
                                  ponder::BM_SaveRestore, name);
   }
   benchmark::Initialize(&argc, argv);

@@ -132,11 +132,13 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
     return;
   }
   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
-  if (!profile.ok()) {
-    state.SkipWithError(std::string(profile.status().message()).c_str());
+  absl::StatusOr<ChargeRates> priced =
+      profile.ok() ? profile->RatesFor(env_name, 0.0) : profile.status();
+  if (!priced.ok()) {
+    state.SkipWithError(std::string(priced.status().message()).c_str());
     return;
   }
-  const ChargeRates rates = profile->RatesFor(env_name, 0.0);
+  const ChargeRates rates = *priced;
   RecordingEvaluator evaluator(&*network);
   Mcts search({}, envs->model.get(), &evaluator, /*seed=*/1);
   uint64_t episode = 0;
@@ -206,11 +208,13 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
 // overhead, measured without the noise of comparing two whole searches.
 void BM_ModeledStopCheck(benchmark::State& state) {
   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
-  if (!profile.ok()) {
-    state.SkipWithError(std::string(profile.status().message()).c_str());
+  absl::StatusOr<ChargeRates> priced =
+      profile.ok() ? profile->RatesFor("cartpole", 0.0) : profile.status();
+  if (!priced.ok()) {
+    state.SkipWithError(std::string(priced.status().message()).c_str());
     return;
   }
-  const ChargeRates rates = profile->RatesFor("cartpole", 0.0);
+  const ChargeRates rates = *priced;
   OperationCounts search, acting;
   acting.real_steps = 1;
   double limit = std::numeric_limits<double>::max();

@@ -1,6 +1,5 @@
 #include "budget/cost_profile.h"
 
-#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -159,14 +158,12 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
   }
   absl::StatusOr<const Json*> costs = JsonGetObject(json, "costs");
   if (!costs.ok()) return Bad(origin, "'costs' must be an object");
-  std::vector<std::string> environments = EnvironmentNames();
   for (const auto& [section, costs_of_section] : (*costs)->items()) {
-    if (section != kDefaultSection &&
-        std::find(environments.begin(), environments.end(), section) ==
-            environments.end()) {
+    if (section != kDefaultSection && !FindEnvironment(section).ok()) {
       return Bad(origin, absl::StrCat("costs.", section,
                                       ": not an environment (known: default, ",
-                                      absl::StrJoin(environments, ", "), ")"));
+                                      absl::StrJoin(EnvironmentNames(), ", "),
+                                      " and python:FILE.py:CLASS)"));
     }
     PONDER_ASSIGN_OR_RETURN(profile.sections_[section],
                             ParseSection(costs_of_section, section, origin));
@@ -201,12 +198,26 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
   return profile;
 }
 
-ChargeRates CostProfile::RatesFor(absl::string_view env,
-                                  double forward_flops) const {
+absl::Status CostProfile::CheckPrices(absl::string_view env) const {
+  if (sections_.contains(std::string(env))) return absl::OkStatus();
+  std::vector<std::string> priced;
+  for (const auto& [section, costs] : sections_) {
+    if (section != kDefaultSection) priced.push_back(section);
+  }
+  return absl::InvalidArgumentError(absl::StrCat(
+      "cost profile ", name_, " does not price environment ", env,
+      " (it prices ", priced.empty() ? "none" : absl::StrJoin(priced, ", "),
+      "); measure it with `ponder calibrate --env=", env,
+      " --out=FILE` and run with --cost_profile=FILE"));
+}
+
+absl::StatusOr<ChargeRates> CostProfile::RatesFor(absl::string_view env,
+                                                  double forward_flops) const {
+  PONDER_RETURN_IF_ERROR(CheckPrices(env));
   std::map<std::string, double> values =
       sections_.at(std::string(kDefaultSection));
-  if (auto it = sections_.find(std::string(env)); it != sections_.end()) {
-    for (const auto& [key, value] : it->second) values[key] = value;
+  for (const auto& [key, value] : sections_.at(std::string(env))) {
+    values[key] = value;
   }
   const double flop = values.at("flop_s");
   ChargeRates rates;

@@ -10,7 +10,8 @@
 // ones are compiled into the binary, any other is read from a file:
 //
 //   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
-//   ChargeRates rates = profile->RatesFor("cartpole", forward_flops);
+//   absl::StatusOr<ChargeRates> rates =
+//       profile->RatesFor("cartpole", forward_flops);
 //   double seconds = rates.Seconds(counts);
 #ifndef PONDER_BUDGET_COST_PROFILE_H_
 #define PONDER_BUDGET_COST_PROFILE_H_
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "budget/operation_counts.h"
@@ -68,17 +70,25 @@ class CostProfile {
   static absl::StatusOr<CostProfile> Load(absl::string_view name_or_path);
   // Parses and validates profile text; `origin` names it in errors. Every
   // key is checked: unknown keys, a missing or negative or non-finite cost,
-  // an environment section for an unknown environment, a source for a key
-  // that does not exist.
+  // an environment section for an unknown environment (a name the registry
+  // does not know, envs/registry.h; a loader's, e.g. python:FILE.py:CLASS,
+  // is known by its prefix), a source for a key that does not exist.
   static absl::StatusOr<CostProfile> Parse(absl::string_view text,
                                            absl::string_view origin);
   // The names of the built-in profiles.
   static std::vector<std::string> BuiltinNames();
 
+  // Whether the profile prices `env`: it must have a section for it (which
+  // may leave costs to the default section). Another environment's costs
+  // are never taken for it: InvalidArgument naming the profile, the
+  // environment and `ponder calibrate`, which measures one.
+  absl::Status CheckPrices(absl::string_view env) const;
   // The rates for `env` (the default section overridden by the
   // environment's), with flop_s charged on `forward_flops` per evaluation
-  // and three times that per sample of an update (forward and backward).
-  ChargeRates RatesFor(absl::string_view env, double forward_flops) const;
+  // and three times that per sample of an update (forward and backward);
+  // CheckPrices' error if the profile does not price `env`.
+  absl::StatusOr<ChargeRates> RatesFor(absl::string_view env,
+                                       double forward_flops) const;
 
   const std::string& name() const { return name_; }
   BudgetCheck budget_check() const { return check_; }

@@ -73,11 +73,11 @@ struct EnvironmentCosts {
 };
 
 absl::StatusOr<EnvironmentCosts> MeasureEnvironment(
-    const CalibrationOptions& options, const std::string& name) {
+    const CalibrationOptions& options, const EnvConfig& config) {
   // The actor's pair: the model has no time limit (the search must not
   // see one), the real world has the episode cap.
   PONDER_ASSIGN_OR_RETURN(EpisodeEnvironments envs,
-                          MakeEpisodeEnvironments({name, {}}));
+                          MakeEpisodeEnvironments(config));
   Environment* model = envs.model.get();
   Environment* real = envs.real.get();
   PONDER_ASSIGN_OR_RETURN(
@@ -249,13 +249,21 @@ absl::StatusOr<Json> CalibrateNativeProfile(const CalibrationOptions& options) {
         "calibration: batch_seconds must be > 0, batches and n_mcts >= 1");
   }
   PONDER_ASSIGN_OR_RETURN(TrainingCosts training, MeasureTraining(options));
+  std::vector<EnvConfig> environments = options.environments;
+  if (environments.empty()) {
+    for (const std::string& name : EnvironmentNames()) {
+      environments.push_back({name, {}});
+    }
+  }
   // The default section first, then one per environment.
   Json costs = {{"default", Json::object()}};
-  for (const std::string& name : EnvironmentNames()) {
+  for (const EnvConfig& config : environments) {
     PONDER_ASSIGN_OR_RETURN(EnvironmentCosts env,
-                            MeasureEnvironment(options, name));
-    if (name == "cartpole") costs["default"] = Section(env);
-    costs[name] = Section(env);
+                            MeasureEnvironment(options, config));
+    if (config.name == "cartpole" || costs.size() == 1) {
+      costs["default"] = Section(env);
+    }
+    costs[config.name] = Section(env);
   }
   Json& default_section = costs["default"];
   default_section["update_s"] = Rounded(training.update);

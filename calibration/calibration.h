@@ -10,19 +10,24 @@
 // this machine spends its CPU seconds.
 //
 //   CalibrationOptions options;
+//   options.environments = {{"python:my_env.py:MyEnv", {}}};  // or all
 //   PONDER_ASSIGN_OR_RETURN(Json profile, CalibrateNativeProfile(options));
 //   WriteFileAtomically("native.json", DumpJson(profile));
 #ifndef PONDER_CALIBRATION_CALIBRATION_H_
 #define PONDER_CALIBRATION_CALIBRATION_H_
 
 #include <cstdint>
+#include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/env_config.h"
 #include "common/json.h"
 
 namespace ponder {
 
 struct CalibrationOptions {
+  // The environments to measure; empty: every built-in one.
+  std::vector<EnvConfig> environments;
   // CPU seconds each batch of one measurement runs for, > 0.
   double batch_seconds = 0.1;
   // Batches per measurement, >= 1; the median is kept.
@@ -32,8 +37,10 @@ struct CalibrationOptions {
   uint64_t seed = 1;
 };
 
-// The "native" profile: a default section (CartPole's costs and the
-// training costs) and one section per environment, every number's source
+// The "native" profile: a default section (CartPole's costs, or those of the
+// first environment measured if CartPole is not among them, and the
+// training costs) and one section per environment, named as --env names it
+// (so that `--cost_profile=FILE` prices a run of it), every number's source
 // and the machine it was measured on in the profile.
 absl::StatusOr<Json> CalibrateNativeProfile(const CalibrationOptions& options);
 

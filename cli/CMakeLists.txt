@@ -18,7 +18,7 @@ add_executable(ponder main.cc
   rollout_command.cc
 )
 target_link_libraries(ponder PRIVATE ponder_base
-  ponder_common ponder_envs ponder_mcts ponder_budget ponder_calibration
+  ponder_common ponder_envs ponder_pybridge ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
   ponder_experiment ponder_paper_defaults
   absl::status absl::statusor absl::strings absl::str_format absl::time

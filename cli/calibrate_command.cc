@@ -1,9 +1,12 @@
 // `ponder calibrate`: measures this build's operation costs and writes them
 // as the "native" cost profile (calibration/calibration.h), for
-// --budget_kind=modeled --cost_profile=FILE. Run it on a quiet machine:
+// --budget_kind=modeled --cost_profile=FILE: every built-in environment's,
+// or with --env only that one's (an environment of one's own, which no
+// built-in profile prices). Run it on a quiet machine:
 //
 //   ponder calibrate --out=native.json
-//   ponder run --budget_kind=modeled --cost_profile=native.json ...
+//   ponder calibrate --env=python:my_env.py:MyEnv --out=my_env.json
+//   ponder run --budget_kind=modeled --cost_profile=my_env.json ...
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -12,6 +15,8 @@
 #include "absl/strings/str_cat.h"
 #include "budget/cost_profile.h"
 #include "calibration/calibration.h"
+#include "cli/env_flags.h"
+#include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
 #include "common/file_util.h"
@@ -45,6 +50,11 @@ int CalibrateMain(const std::vector<char*>& args) {
                     "--batch_seconds must be > 0 and --batches >= 1"),
                 2);
   }
+  if (FlagGivenOnCommandLine("env")) {
+    absl::StatusOr<EnvConfig> env = EnvConfigFromFlags();
+    if (!env.ok()) return Fail(env.status(), 2);
+    options.environments = {*env};
+  }
   absl::StatusOr<Json> profile = CalibrateNativeProfile(options);
   if (!profile.ok()) return Fail(profile.status(), 1);
   const std::string text = DumpJson(*profile) + "\n";
@@ -65,12 +75,19 @@ int CalibrateMain(const std::vector<char*>& args) {
   return 0;
 }
 
+std::vector<std::string_view> CalibrateFlags() {
+  std::vector<std::string_view> flags(std::begin(kEnvFlags),
+                                      std::end(kEnvFlags));
+  flags.insert(flags.end(), {"out", "batch_seconds", "batches"});
+  return flags;
+}
+
 }  // namespace
 
 extern const Subcommand kCalibrateCommand = {
     .name = "calibrate",
     .summary = "measure this build's operation costs as a cost profile",
-    .flags = {"out", "batch_seconds", "batches"},
+    .flags = CalibrateFlags(),
     .run = CalibrateMain,
 };
 

@@ -156,8 +156,12 @@ absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
   }
   PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
                           ExperimentConfigFromTexts(texts));
-  PONDER_RETURN_IF_ERROR(
-      CostProfileFor(config.budget_kind, config.cost_profile).status());
+  PONDER_ASSIGN_OR_RETURN(
+      std::optional<CostProfile> profile,
+      CostProfileFor(config.budget_kind, config.cost_profile));
+  if (profile.has_value()) {
+    PONDER_RETURN_IF_ERROR(profile->CheckPrices(config.env.name));
+  }
   return config;
 }
 

@@ -12,6 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
+#include "pybridge/python_environment.h"
 #include "settings/experiment_config.h"
 #include "settings/experiment_settings.h"
 
@@ -148,6 +149,8 @@ std::string BadFlagValue(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using ponder::cli::Subcommand;
+  // Every subcommand that takes --env takes python:FILE.py:CLASS too.
+  ponder::RegisterPythonEnvironments();
   absl::SetProgramUsageMessage(ponder::cli::Usage());
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 ||
       std::strcmp(argv[1], "help") == 0) {

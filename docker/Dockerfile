@@ -34,6 +34,7 @@ FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 libxxhash0 \
+      libpython3.11 \
  && rm -rf /var/lib/apt/lists/*
 # A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs and /keys
 # belong to it so that a fresh named volume mounted there is writable (the

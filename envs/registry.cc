@@ -31,13 +31,33 @@ const std::vector<const EnvRegistration*>& Environments() {
   return *environments;
 }
 
+namespace {
+
+std::vector<const EnvRegistration*>& Loaders() {
+  static auto* const loaders = new std::vector<const EnvRegistration*>;
+  return *loaders;
+}
+
+}  // namespace
+
+void RegisterEnvironmentLoader(const EnvRegistration* loader) {
+  if (std::find(Loaders().begin(), Loaders().end(), loader) == Loaders().end())
+    Loaders().push_back(loader);
+}
+
 absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name) {
   for (const EnvRegistration* environment : Environments()) {
     if (name == environment->name) return environment;
   }
+  std::vector<std::string> known = EnvironmentNames();
+  for (const EnvRegistration* loader : Loaders()) {
+    const std::string prefix = absl::StrCat(loader->name, ":");
+    if (name.starts_with(prefix)) return loader;
+    known.push_back(absl::StrCat(prefix, "..."));
+  }
   return absl::InvalidArgumentError(
       absl::StrCat("unknown environment '", std::string(name),
-                   "' (known: ", absl::StrJoin(EnvironmentNames(), ", "), ")"));
+                   "' (known: ", absl::StrJoin(known, ", "), ")"));
 }
 
 absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(

@@ -14,6 +14,15 @@
 //
 // Adding an environment: its files, with its registration, one line in
 // registry.cc's list and its source in envs/CMakeLists.txt.
+//
+// Environments from outside Ponder are named "PREFIX:WHAT"
+// (python:FILE.py:CLASS): a loader, an EnvRegistration named PREFIX, makes
+// and describes every name that starts with "PREFIX:". Its library
+// registers it once at start, before any lookup (the `ponder` binary's main
+// does), so that only what needs it links it:
+//
+//   RegisterEnvironmentLoader(&kPythonRegistration);
+//   MakeEnvironment({"python:tests/pybridge/cartpole_env.py:CartPole", {}});
 #ifndef PONDER_ENVS_REGISTRY_H_
 #define PONDER_ENVS_REGISTRY_H_
 
@@ -37,13 +46,17 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
 // would set up a physics world).
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config);
 
-// Every registration, sorted by name.
+// Every built-in registration, sorted by name.
 const std::vector<const EnvRegistration*>& Environments();
-// The registration called `name`; InvalidArgument listing the known names
-// otherwise.
+// The registration called `name`, or the loader of its prefix;
+// InvalidArgument listing the known names and prefixes otherwise.
 absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name);
-// Names MakeEnvironment accepts, sorted.
+// Names of the built-in environments, sorted.
 std::vector<std::string> EnvironmentNames();
+
+// Adds a loader for the names "loader->name:...". Not thread-safe: call it
+// before the first lookup. Registering the same loader again does nothing.
+void RegisterEnvironmentLoader(const EnvRegistration* loader);
 
 }  // namespace ponder
 

@@ -10,7 +10,6 @@
 #include "absl/strings/str_format.h"
 #include "budget/budget_meter.h"
 #include "common/clock.h"
-#include "settings/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -121,10 +120,11 @@ absl::Status RunLearner(const ExperimentConfig& config,
       std::optional<CostProfile> profile,
       CostProfileFor(config.budget_kind, config.cost_profile));
   if (profile.has_value()) {
-    parts.prices = Prices{
-        profile->name(),
+    PONDER_ASSIGN_OR_RETURN(
+        const ChargeRates rates,
         profile->RatesFor(config.env.name,
-                          Layout::For(parts.shape.network).ForwardFlops())};
+                          Layout::For(parts.shape.network).ForwardFlops()));
+    parts.prices = Prices{profile->name(), rates};
   }
   // Bind first: a taken port then leaves no half-made run directory.
   PONDER_ASSIGN_OR_RETURN(

@@ -31,6 +31,7 @@ packages=(
   libxxhash-dev
   libbullet-dev
   libabsl-dev
+  pybind11-dev python3-dev
 )
 # The tests and benchmarks, the plots, and the deployment and multi-host
 # tests' tools.

@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
+#include "envs/cartpole.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -29,6 +30,7 @@ constexpr char kProfile[] = R"({
       "update_s": 2, "update_sample_s": 0.5, "training_call_s": 7,
       "flop_s": 0
     },
+    "cartpole": {},
     "racecar": {"search_step_s": 20, "replay_path": false}
   },
   "sources": {"default.trace_s": "chosen", "racecar.search_step_s": "chosen"}
@@ -40,8 +42,15 @@ CostProfile HandProfile() {
   return *profile;
 }
 
+ChargeRates HandRates(absl::string_view env, double forward_flops = 0.0) {
+  absl::StatusOr<ChargeRates> rates =
+      HandProfile().RatesFor(env, forward_flops);
+  EXPECT_TRUE(rates.ok()) << rates.status();
+  return rates.value_or(ChargeRates());
+}
+
 TEST(ChargeRatesTest, ChargesEachCategoryAtItsRates) {
-  const ChargeRates rates = HandProfile().RatesFor("cartpole", 0.0);
+  const ChargeRates rates = HandRates("cartpole");
   OperationCounts counts;
   counts.traces = 3;
   counts.path_steps = 6;
@@ -61,7 +70,7 @@ TEST(ChargeRatesTest, ChargesEachCategoryAtItsRates) {
 }
 
 TEST(ChargeRatesTest, EnvironmentSectionOverridesTheDefault) {
-  const ChargeRates rates = HandProfile().RatesFor("racecar", 0.0);
+  const ChargeRates rates = HandRates("racecar");
   EXPECT_EQ(rates.search_step, 20.0);
   EXPECT_FALSE(rates.replay_path);
   EXPECT_EQ(rates.trace, 1.0);  // from the default
@@ -72,12 +81,53 @@ TEST(ChargeRatesTest, EnvironmentSectionOverridesTheDefault) {
   EXPECT_EQ(rates.ChargedSearchSteps(counts), 3);
 }
 
+// The default section fills in what an environment's section leaves out,
+// but never prices an environment the profile has no section for: another
+// environment's costs would be charged for it unseen.
+TEST(ChargeRatesTest, AnEnvironmentWithoutASectionIsRefusedNamingBoth) {
+  EXPECT_EQ(HandRates("cartpole").search_step, 10.0);  // its empty section
+  for (const char* env : {"mountaincar", "python:my_env.py:MyEnv"}) {
+    absl::StatusOr<ChargeRates> rates = HandProfile().RatesFor(env, 0.0);
+    EXPECT_EQ(rates.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(rates.status().message(),
+                HasSubstr(absl::StrCat("cost profile hand does not price "
+                                       "environment ",
+                                       env, " (it prices cartpole, racecar)")));
+    EXPECT_THAT(rates.status().message(),
+                HasSubstr(absl::StrCat("ponder calibrate --env=", env)));
+    EXPECT_EQ(HandProfile().CheckPrices(env), rates.status());
+  }
+}
+
+// Environments from outside Ponder have no names to list: a section for
+// one is known by its loader's prefix (envs/registry.h).
+TEST(CostProfileTest, AnExternalEnvironmentsSectionIsKnownByItsLoader) {
+  static constexpr EnvRegistration kOutside = {.name = "outside",
+                                               .state_layout = "",
+                                               .paper_exploration = {},
+                                               .make = &MakeCartPole,
+                                               .describe = &DescribeCartPole};
+  RegisterEnvironmentLoader(&kOutside);
+  const auto with_section = [](absl::string_view env) {
+    return CostProfile::Parse(
+        absl::StrReplaceAll(kProfile, {{"\"cartpole\": {}",
+                                        absl::StrCat("\"", env, "\": {}")}}),
+        "t");
+  };
+  absl::StatusOr<CostProfile> outside = with_section("outside:my_env");
+  ASSERT_TRUE(outside.ok()) << outside.status();
+  EXPECT_TRUE(outside->CheckPrices("outside:my_env").ok());
+  EXPECT_FALSE(outside->CheckPrices("outside:your_env").ok());
+  EXPECT_THAT(with_section("elsewhere:my_env").status().message(),
+              HasSubstr("costs.elsewhere:my_env: not an environment"));
+}
+
 TEST(ChargeRatesTest, FlopsAreChargedPerEvaluationAndThreeTimesPerSample) {
   std::string text =
       absl::StrReplaceAll(kProfile, {{"\"flop_s\": 0", "\"flop_s\": 0.001"}});
   absl::StatusOr<CostProfile> profile = CostProfile::Parse(text, "flops");
   ASSERT_TRUE(profile.ok()) << profile.status();
-  const ChargeRates rates = profile->RatesFor("cartpole", 1000.0);
+  const ChargeRates rates = *profile->RatesFor("cartpole", 1000.0);
   EXPECT_DOUBLE_EQ(rates.evaluation, 100 + 1.0);
   EXPECT_DOUBLE_EQ(rates.update_sample, 0.5 + 3.0);
 }
@@ -99,9 +149,9 @@ TEST(ChargeRatesTest, ATraceOfDepthDCostsDSearchStepsWhenReplaying) {
   EXPECT_EQ(counts.path_steps, 1 + 2 + 3);
   EXPECT_EQ(counts.model_steps, 3);
   EXPECT_EQ(counts.evaluations, 1 + 3);  // the root, then each new node
-  const ChargeRates replaying = HandProfile().RatesFor("cartpole", 0.0);
+  const ChargeRates replaying = HandRates("cartpole");
   EXPECT_DOUBLE_EQ(replaying.Seconds(counts), 3 * 1 + 6 * 10 + 4 * 100);
-  const ChargeRates stored = HandProfile().RatesFor("racecar", 0.0);
+  const ChargeRates stored = HandRates("racecar");
   EXPECT_DOUBLE_EQ(stored.Seconds(counts), 3 * 1 + 3 * 20 + 4 * 100);
 }
 
@@ -175,7 +225,9 @@ TEST(CostProfileTest, EveryBuiltinProfileLoadsForEveryEnvironment) {
     ASSERT_TRUE(profile.ok()) << name << ": " << profile.status();
     EXPECT_EQ(profile->name(), name);
     for (const std::string& env : EnvironmentNames()) {
-      const ChargeRates rates = profile->RatesFor(env, 1.35e5);
+      absl::StatusOr<ChargeRates> priced = profile->RatesFor(env, 1.35e5);
+      ASSERT_TRUE(priced.ok()) << priced.status();
+      const ChargeRates& rates = *priced;
       EXPECT_GT(rates.evaluation + rates.search_step + rates.trace, 0.0)
           << name << " charges nothing for planning in " << env;
       EXPECT_GT(rates.update + rates.update_sample, 0.0) << name;

@@ -91,3 +91,11 @@ ponder_test(attack_test attack_test.cc
 # The image and the compose cluster on a real Docker engine (label
 # containers, not e2e: they need root and the engine).
 add_subdirectory(containers)
+
+# Python environments (tests/pybridge/'s classes) through the real binary.
+ponder_test(python_env_test python_env_test.cc
+  LIBS ponder_rundir ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+target_compile_definitions(python_env_test PRIVATE
+  PONDER_PYBRIDGE_TEST_DIR="${CMAKE_SOURCE_DIR}/tests/pybridge")

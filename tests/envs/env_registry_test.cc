@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/cartpole.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -131,9 +132,9 @@ TEST(DescribeEnvironmentTest, UnknownNameIsTheRegistrysError) {
 }
 
 TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
-  EXPECT_THAT(EnvironmentNames(),
-              ::testing::ElementsAre("acrobot", "cartpole", "mountaincar",
-                                     "racecar"));
+  EXPECT_THAT(
+      EnvironmentNames(),
+      ::testing::ElementsAre("acrobot", "cartpole", "mountaincar", "racecar"));
   for (const EnvRegistration* environment : Environments()) {
     absl::StatusOr<const EnvRegistration*> found =
         FindEnvironment(environment->name);
@@ -148,6 +149,28 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
   EXPECT_EQ(FindEnvironment("pong").status().message(),
             "unknown environment 'pong' (known: acrobot, cartpole, "
             "mountaincar, racecar)");
+}
+
+// A loader makes and describes every name of its prefix, and only those;
+// it never joins the built-ins' list.
+TEST(EnvironmentsTest, ALoaderHandlesTheNamesOfItsPrefix) {
+  static constexpr EnvRegistration kOutside = {.name = "outside",
+                                               .state_layout = "",
+                                               .paper_exploration = {},
+                                               .make = &MakeCartPole,
+                                               .describe = &DescribeCartPole};
+  RegisterEnvironmentLoader(&kOutside);
+  RegisterEnvironmentLoader(&kOutside);  // once is enough
+  EXPECT_EQ(*FindEnvironment("outside:a.so"), &kOutside);
+  EXPECT_EQ(*FindEnvironment("outside:"), &kOutside);
+  EXPECT_FALSE(FindEnvironment("outside").ok());
+  EXPECT_FALSE(FindEnvironment("outsider:a.so").ok());
+  EXPECT_EQ(FindEnvironment("pong").status().message(),
+            "unknown environment 'pong' (known: acrobot, cartpole, "
+            "mountaincar, racecar, outside:...)");
+  EXPECT_THAT(
+      EnvironmentNames(),
+      ::testing::Not(::testing::Contains(::testing::HasSubstr("outside"))));
 }
 
 }  // namespace

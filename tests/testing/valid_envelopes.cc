@@ -125,10 +125,11 @@ absl::StatusOr<ValidEnvelopes> MakeValidEnvelopes(
   valid.to_actor.push_back(WeightsMessage(network.parameters(), 1));
   PONDER_ASSIGN_OR_RETURN(const CostProfile profile,
                           CostProfile::Load(config.cost_profile));
-  const Prices prices{
-      profile.name(),
+  PONDER_ASSIGN_OR_RETURN(
+      const ChargeRates rates,
       profile.RatesFor(config.env.name,
-                       Layout::For(shape.network).ForwardFlops())};
+                       Layout::For(shape.network).ForwardFlops()));
+  const Prices prices{profile.name(), rates};
   for (BudgetKind kind :
        {BudgetKind::kWall, BudgetKind::kCpu, BudgetKind::kModeled}) {
     valid.to_actor.push_back(StartMessage(
