@@ -6,4 +6,4 @@ ponder_test(budget_test
   cost_profile_test.cc
   time_ledger_test.cc
   LIBS ponder_budget ponder_mcts ponder_envs ponder_net ponder_common
-  ponder_proto absl::strings)
+  ponder_proto ponder_testing_outside_loader absl::strings)

@@ -6,12 +6,12 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
-#include "envs/cartpole.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "mcts/mcts.h"
 #include "net/evaluator.h"
+#include "tests/testing/outside_loader.h"
 
 namespace ponder {
 namespace {
@@ -102,12 +102,7 @@ TEST(ChargeRatesTest, AnEnvironmentWithoutASectionIsRefusedNamingBoth) {
 // Environments from outside Ponder have no names to list: a section for
 // one is known by its loader's prefix (envs/registry.h).
 TEST(CostProfileTest, AnExternalEnvironmentsSectionIsKnownByItsLoader) {
-  static constexpr EnvRegistration kOutside = {.name = "outside",
-                                               .state_layout = "",
-                                               .paper_exploration = {},
-                                               .make = &MakeCartPole,
-                                               .describe = &DescribeCartPole};
-  RegisterEnvironmentLoader(&kOutside);
+  RegisterEnvironmentLoader(&kOutsideLoader);
   const auto with_section = [](absl::string_view env) {
     return CostProfile::Parse(
         absl::StrReplaceAll(kProfile, {{"\"cartpole\": {}",

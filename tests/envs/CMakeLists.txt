@@ -7,5 +7,5 @@ ponder_test(envs_test
   env_registry_test.cc
   env_restore_test.cc
   racecar_test.cc
-  LIBS ponder_envs ponder_common
+  LIBS ponder_envs ponder_common ponder_testing_outside_loader
   READS_SHARED)

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "envs/cartpole.h"
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/testing/outside_loader.h"
 
 namespace ponder {
 namespace {
@@ -154,15 +154,10 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
 // A loader makes and describes every name of its prefix, and only those;
 // it never joins the built-ins' list.
 TEST(EnvironmentsTest, ALoaderHandlesTheNamesOfItsPrefix) {
-  static constexpr EnvRegistration kOutside = {.name = "outside",
-                                               .state_layout = "",
-                                               .paper_exploration = {},
-                                               .make = &MakeCartPole,
-                                               .describe = &DescribeCartPole};
-  RegisterEnvironmentLoader(&kOutside);
-  RegisterEnvironmentLoader(&kOutside);  // once is enough
-  EXPECT_EQ(*FindEnvironment("outside:a.so"), &kOutside);
-  EXPECT_EQ(*FindEnvironment("outside:"), &kOutside);
+  RegisterEnvironmentLoader(&kOutsideLoader);
+  RegisterEnvironmentLoader(&kOutsideLoader);  // once is enough
+  EXPECT_EQ(*FindEnvironment("outside:a.so"), &kOutsideLoader);
+  EXPECT_EQ(*FindEnvironment("outside:"), &kOutsideLoader);
   EXPECT_FALSE(FindEnvironment("outside").ok());
   EXPECT_FALSE(FindEnvironment("outsider:a.so").ok());
   EXPECT_EQ(FindEnvironment("pong").status().message(),

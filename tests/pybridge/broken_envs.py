@@ -91,10 +91,11 @@ class ForgetfulSetState(CartPole):
 
 
 class OutOfBounds(CartPole):
-    """Observes the cart's position ten times too far."""
+    """Observes the cart 10 m to the right of where it is, beyond the
+    observation space's 4.8."""
     def step(self, action):
         obs, reward, terminated, truncated, info = super().step(action)
-        return ((obs[0] * 10.0,) + obs[1:], reward, terminated, truncated,
+        return ((obs[0] + 10.0,) + obs[1:], reward, terminated, truncated,
                 info)
 
 

@@ -4,6 +4,7 @@
 // its snapshots carrying the error to the environment that restores them.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "envs/registry.h"
 #include "gmock/gmock.h"
@@ -120,6 +121,37 @@ TEST(PythonErrorsTest, ClassesThatCannotBeUsedAreRefusedWhenMade) {
                 AllOf(HasSubstr(name), HasSubstr(expected)));
     EXPECT_EQ(DescribeEnvironment({name, {}}).status(), env.status());
   }
+}
+
+// Faults that raise nothing reach Ponder as they are, for `ponder
+// check-env` to find: the bridge neither clamps an observation, nor
+// reseeds a reset, nor completes a state.
+TEST(PythonErrorsTest, SilentFaultsPassThroughUnmasked) {
+  RegisterPythonEnvironments();
+  std::unique_ptr<Environment> wide = MakeOrNull(Broken("OutOfBounds"));
+  const EnvSpec spec = *DescribeEnvironment({Broken("OutOfBounds"), {}});
+  wide->Reset(1);
+  ASSERT_TRUE(wide->Step(1).ok());
+  EXPECT_FALSE(spec.observation_bounds[0].Contains(wide->Observation()[0]));
+
+  std::unique_ptr<Environment> random =
+      MakeOrNull(Broken("NondeterministicReset"));
+  random->Reset(1);
+  const std::vector<double> first = random->Observation();
+  random->Reset(1);
+  EXPECT_NE(random->Observation(), first);
+
+  std::unique_ptr<Environment> forgetful =
+      MakeOrNull(Broken("ForgetfulSetState"));
+  forgetful->Reset(1);
+  const Snapshot start = forgetful->Save();
+  ASSERT_TRUE(forgetful->Step(1).ok());
+  ASSERT_TRUE(forgetful->Step(1).ok());
+  const std::vector<double> after_two = forgetful->Observation();
+  ASSERT_TRUE(forgetful->Restore(start).ok());
+  ASSERT_TRUE(forgetful->Step(1).ok());
+  ASSERT_TRUE(forgetful->Step(1).ok());
+  EXPECT_NE(forgetful->Observation(), after_two);
 }
 
 TEST(PythonErrorsTest, OptionsAreCheckedAsTheBuiltInsAre) {

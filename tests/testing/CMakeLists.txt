@@ -13,6 +13,8 @@ target_link_libraries(ponder_testing_toy_mdp INTERFACE
 add_library(ponder_testing_ponder_process INTERFACE)  # ponder_process.h
 target_link_libraries(ponder_testing_ponder_process INTERFACE
   ponder_experiment ponder_common GTest::gtest)
+add_library(ponder_testing_outside_loader INTERFACE)  # outside_loader.h
+target_link_libraries(ponder_testing_outside_loader INTERFACE ponder_envs)
 add_library(ponder_testing_sanitizers INTERFACE)  # sanitizers.h
 add_library(ponder_testing_python_names INTERFACE)  # python_names.h
 add_library(ponder_testing_processes INTERFACE)  # processes.h
