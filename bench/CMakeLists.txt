@@ -6,7 +6,10 @@ endfunction()
 
 ponder_benchmark(env_bench env_bench.cc)
 target_link_libraries(env_bench PRIVATE ponder_envs ponder_pybridge)
+# The example plugins and the pure-Python CartPole, beside the built-ins.
+add_dependencies(env_bench catch_plugin cartpole_plugin)
 target_compile_definitions(env_bench PRIVATE
+  PONDER_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples"
   PONDER_PYBRIDGE_TEST_DIR="${CMAKE_SOURCE_DIR}/tests/pybridge")
 
 ponder_benchmark(net_bench net_bench.cc)

@@ -1,6 +1,9 @@
 // Environment step and snapshot costs, one benchmark per registered
 // environment (so a newly registered one appears without edits here), and
-// the same for the pure-Python CartPole through the Python bridge
+// the example plugins (examples/): plugin:cartpole is the built-in CartPole
+// bit for bit behind the plugin ABI, so Step/cartpole against
+// Step/plugin:cartpole is what calling through the ABI costs, and the
+// pure-Python CartPole through the Python bridge
 // (tests/pybridge/cartpole_env.py; python-cartpole snapshots by get_state,
 // python-cartpole-deepcopy by copy.deepcopy): against Step/cartpole, the
 // bridge's cost per step.
@@ -86,6 +89,11 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> environments;
   for (const std::string& name : ponder::EnvironmentNames()) {
     environments.push_back({name, name});
+  }
+  for (const char* plugin : {"cartpole", "catch"}) {
+    environments.push_back(
+        {std::string("plugin:") + plugin,
+         std::string("plugin:" PONDER_EXAMPLES_DIR "/") + plugin + ".so"});
   }
   const std::string python_cartpole =
       std::string("python:") + PONDER_PYBRIDGE_TEST_DIR + "/cartpole_env.py:";

@@ -21,6 +21,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kCheckEnvCommand;
 extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
@@ -33,9 +34,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,     &kSweepCommand,     &kEvalCommand,
-    &kPlotCommand,    &kLearnerCommand, &kActorCommand,     &kProbeCommand,
-    &kKeygenCommand,  &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,       &kSweepCommand,    &kEvalCommand,
+    &kPlotCommand,    &kLearnerCommand,   &kActorCommand,    &kProbeCommand,
+    &kKeygenCommand,  &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {

@@ -10,6 +10,7 @@
 #include "envs/acrobot.h"
 #include "envs/cartpole.h"
 #include "envs/mountaincar.h"
+#include "envs/plugin_environment.h"
 #include "envs/racecar.h"
 
 namespace ponder {
@@ -46,10 +47,12 @@ void RegisterEnvironmentLoader(const EnvRegistration* loader) {
 }
 
 absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name) {
+  if (IsPluginName(name)) return &kPluginRegistration;
   for (const EnvRegistration* environment : Environments()) {
     if (name == environment->name) return environment;
   }
   std::vector<std::string> known = EnvironmentNames();
+  known.push_back("plugin:PATH");
   for (const EnvRegistration* loader : Loaders()) {
     const std::string prefix = absl::StrCat(loader->name, ":");
     if (name.starts_with(prefix)) return loader;
@@ -71,6 +74,13 @@ absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
                           FindEnvironment(config.name));
   return environment->describe(config);
+}
+
+absl::StatusOr<std::string> EnvironmentFileHash(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(const EnvRegistration* environment,
+                          FindEnvironment(config.name));
+  if (environment->file_hash == nullptr) return std::string();
+  return environment->file_hash(config);
 }
 
 std::vector<std::string> EnvironmentNames() {

@@ -13,9 +13,12 @@
 // same error.
 //
 // Adding an environment: its files, with its registration, one line in
-// registry.cc's list and its source in envs/CMakeLists.txt.
+// registry.cc's list and its source in envs/CMakeLists.txt. A name
+// "plugin:PATH" is an environment loaded from a C plugin
+// (envs/plugin_environment.h); FindEnvironment gives every plugin one
+// registration, which Environments() does not list.
 //
-// Environments from outside Ponder are named "PREFIX:WHAT"
+// Other environments from outside Ponder are named "PREFIX:WHAT"
 // (python:FILE.py:CLASS): a loader, an EnvRegistration named PREFIX, makes
 // and describes every name that starts with "PREFIX:". Its library
 // registers it once at start, before any lookup (the `ponder` binary's main
@@ -45,6 +48,10 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
 // MakeEnvironment(config) would build. Cheap: builds nothing (a RaceCar
 // would set up a physics world).
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config);
+
+// The content hash of the file the environment is loaded from (a plugin's
+// library, envs/plugin_environment.h); empty for a built-in environment.
+absl::StatusOr<std::string> EnvironmentFileHash(const EnvConfig& config);
 
 // Every built-in registration, sorted by name.
 const std::vector<const EnvRegistration*>& Environments();

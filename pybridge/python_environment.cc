@@ -8,7 +8,10 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "common/checksum.h"
+#include "common/file_util.h"
 #include "common/status_macros.h"
 #include "envs/options.h"
 #include "envs/registry.h"
@@ -424,6 +427,19 @@ absl::StatusOr<EnvSpec> DescribePythonEnvironment(const EnvConfig& config) {
   PONDER_ASSIGN_OR_RETURN(Loaded loaded, Load(config));
   Release(loaded);
   return loaded.spec;
+}
+
+absl::StatusOr<std::string> PythonFileHash(const EnvConfig& config) {
+  PONDER_ASSIGN_OR_RETURN(PythonClassName name,
+                          ParsePythonClassName(config.name));
+  if (!name.is_file) return std::string();
+  absl::StatusOr<std::string> bytes = ReadFile(name.source);
+  if (!bytes.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(name.label, ": cannot read ",
+                                                   name.source, ": ",
+                                                   bytes.status().message()));
+  }
+  return absl::StrFormat("%016x", Checksum64(*bytes));
 }
 
 void RegisterPythonEnvironments() {

@@ -29,6 +29,7 @@
 #define PONDER_PYBRIDGE_PYTHON_ENVIRONMENT_H_
 
 #include <memory>
+#include <string>
 
 #include "absl/status/statusor.h"
 #include "common/env_config.h"
@@ -42,6 +43,9 @@ namespace ponder {
 absl::StatusOr<std::unique_ptr<Environment>> MakePythonEnvironment(
     const EnvConfig& config);
 absl::StatusOr<EnvSpec> DescribePythonEnvironment(const EnvConfig& config);
+// The content hash of FILE.py (16 hex digits), an agreed setting as a
+// plugin's is (--env_file_hash); empty for python:MODULE:CLASS.
+absl::StatusOr<std::string> PythonFileHash(const EnvConfig& config);
 
 // A Python environment's exploration schedule, unless the run sets one, is
 // CartPole's: the paper has none for it.
@@ -50,7 +54,8 @@ inline constexpr EnvRegistration kPythonRegistration = {
     .state_layout = "the values the class's reset_to(state) takes",
     .paper_exploration = kCartPoleRegistration.paper_exploration,
     .make = &MakePythonEnvironment,
-    .describe = &DescribePythonEnvironment};
+    .describe = &DescribePythonEnvironment,
+    .file_hash = &PythonFileHash};
 
 // Registers the loader of "python:..." names with envs/registry.h.
 void RegisterPythonEnvironments();

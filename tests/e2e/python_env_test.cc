@@ -1,11 +1,13 @@
 // Python environments through the real binary: `ponder rollout` and
 // `ponder run` on the pure-Python CartPole (tests/pybridge/) give the
-// built-in CartPole's files byte for byte when both are priced alike; a
+// built-in CartPole's files byte for byte when both are priced alike;
+// `ponder check-env` passes it and names each broken class's fault; a
 // modeled budget is refused with a profile that does not price the
 // environment and runs with one `ponder calibrate --env` measured; and a
 // class that raises mid-run fails the run with an error naming the call and
 // the exception, its files intact.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -103,6 +105,27 @@ TEST(PythonEnvTest, ARunOnThePythonCartPoleIsTheBuiltInsRun) {
   absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodes(dir + "/python");
   ASSERT_TRUE(rows.ok()) << rows.status();
   EXPECT_GE(rows->size(), 3u);
+}
+
+// `ponder check-env` on Python classes: the pure-Python CartPole passes
+// every check; each broken class fails the one its fault breaks.
+TEST(PythonEnvTest, CheckEnvPassesCartPoleAndNamesEachBrokenClassesFault) {
+  const std::string dir = FreshDir("python_check_env");
+  const PonderResult good = RunPonder({"check-env", "--env=" + kCartPole}, dir);
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_THAT(good.output, AllOf(HasSubstr("PASS save_restore_exact"),
+                                 HasSubstr("6 of 6 checks passed")));
+  for (const auto& [name, failed] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"ForgetfulSetState", "FAIL save_restore_exact"},
+           {"OutOfBounds", "FAIL observation_bounds"},
+           {"NondeterministicReset", "FAIL reset_deterministic"}}) {
+    SCOPED_TRACE(name);
+    const PonderResult broken =
+        RunPonder({"check-env", "--env=" + Broken(name)}, dir);
+    EXPECT_EQ(broken.exit_code, 1) << broken.output;
+    EXPECT_THAT(broken.output, HasSubstr(failed));
+  }
 }
 
 TEST(PythonEnvTest, AClassRaisingMidRunFailsTheRunNamingTheException) {
