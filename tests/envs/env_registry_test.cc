@@ -148,7 +148,7 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
   }
   EXPECT_EQ(FindEnvironment("pong").status().message(),
             "unknown environment 'pong' (known: acrobot, cartpole, "
-            "mountaincar, racecar)");
+            "mountaincar, racecar, plugin:PATH)");
 }
 
 // A loader makes and describes every name of its prefix, and only those;
@@ -162,7 +162,7 @@ TEST(EnvironmentsTest, ALoaderHandlesTheNamesOfItsPrefix) {
   EXPECT_FALSE(FindEnvironment("outsider:a.so").ok());
   EXPECT_EQ(FindEnvironment("pong").status().message(),
             "unknown environment 'pong' (known: acrobot, cartpole, "
-            "mountaincar, racecar, outside:...)");
+            "mountaincar, racecar, plugin:PATH, outside:...)");
   EXPECT_THAT(
       EnvironmentNames(),
       ::testing::Not(::testing::Contains(::testing::HasSubstr("outside"))));
