@@ -29,14 +29,15 @@ extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
 extern const Subcommand kRunCommand;
 extern const Subcommand kSweepCommand;
+extern const Subcommand kTuneCommand;
 extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,       &kSweepCommand,    &kEvalCommand,
-    &kPlotCommand,    &kLearnerCommand,   &kActorCommand,    &kProbeCommand,
-    &kKeygenCommand,  &kCalibrateCommand, &kCheckEnvCommand,
+    &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,   &kLearnerCommand,   &kActorCommand,
+    &kProbeCommand,   &kKeygenCommand, &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {
