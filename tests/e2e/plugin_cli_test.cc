@@ -28,14 +28,34 @@ using ::testing::HasSubstr;
 
 const std::string kCatch = PONDER_EXAMPLES_DIR "/catch.so";
 
+// paper2019 with a section for the plugin at `env_path` that takes every
+// cost from its default section (CartPole's in the original), as
+// docs/environments.md writes it: no profile prices a plugin unasked.
+std::string Paper2019ForPlugin(const std::string& dir,
+                               const std::string& env_path) {
+  absl::StatusOr<Json> profile =
+      ParseJson(ReadFile(PONDER_SOURCE_DIR "/budget/profiles/paper2019.json")
+                    .value_or(""));
+  EXPECT_TRUE(profile.ok()) << profile.status();
+  if (!profile.ok()) return "";
+  (*profile)["costs"]["plugin:" + env_path] = Json::object();
+  const std::string path = dir + "/catch_paper2019.json";
+  EXPECT_TRUE(WriteFileAtomically(path, DumpJson(*profile)).ok());
+  return path;
+}
+
 // A short modeled Catch run: small enough to learn in a few real seconds,
-// the same on every machine. paper2019 has no section for a plugin, so its
-// default section prices it.
-std::vector<std::string> CatchRunFlags(const std::string& env_path) {
-  return {"--env=plugin:" + env_path, "--budget=150s",
-          "--budget_kind=modeled",    "--cost_profile=paper2019",
-          "--schedule=sync",          "--hidden_units=64",
-          "--replay_capacity=500",    "--checkpoint_every=50s"};
+// the same on every machine.
+std::vector<std::string> CatchRunFlags(const std::string& dir,
+                                       const std::string& env_path) {
+  return {"--env=plugin:" + env_path,
+          "--budget=150s",
+          "--budget_kind=modeled",
+          "--cost_profile=" + Paper2019ForPlugin(dir, env_path),
+          "--schedule=sync",
+          "--hidden_units=64",
+          "--replay_capacity=500",
+          "--checkpoint_every=50s"};
 }
 
 TEST(PluginCliTest, CheckEnvPassesTheExampleAndNamesABrokenPluginsFault) {
@@ -135,7 +155,9 @@ TEST(PluginCliTest, RunLearnsCatch) {
   const std::string dir = FreshDir("plugin_run");
   std::vector<std::string> args = {"run", "--n_mcts=8", "--seed=1",
                                    "--out=" + dir + "/run"};
-  for (const std::string& flag : CatchRunFlags(kCatch)) args.push_back(flag);
+  for (const std::string& flag : CatchRunFlags(dir, kCatch)) {
+    args.push_back(flag);
+  }
   PonderResult result = RunPonder(args, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const double first = FirstEpisodesMean(dir + "/run", 50);
@@ -154,7 +176,9 @@ TEST(PluginCliTest, SweepOverAPluginFinishes) {
   const std::string dir = FreshDir("plugin_sweep");
   std::vector<std::string> args = {"sweep", "--n_mcts=2,8", "--seeds=1",
                                    "--noplot", "--out=" + dir + "/sweep"};
-  for (const std::string& flag : CatchRunFlags(kCatch)) args.push_back(flag);
+  for (const std::string& flag : CatchRunFlags(dir, kCatch)) {
+    args.push_back(flag);
+  }
   PonderResult result = RunPonder(args, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("| n_mcts"));

@@ -10,7 +10,7 @@ ponder_test(envs_test
   plugin_environment_test.cc
   plugin_loader_test.cc
   racecar_test.cc
-  LIBS ponder_envs ponder_common absl::str_format
+  LIBS ponder_envs ponder_common ponder_testing_outside_loader absl::str_format
   READS_SHARED)
 
 # Plugins for the loader's and check-env's tests, built with the examples'
