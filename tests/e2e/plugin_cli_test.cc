@@ -193,7 +193,9 @@ TEST(PluginCliTest, EvalRefusesARunWhosePluginWasRebuilt) {
   fs::copy_file(kCatch, plugin, fs::copy_options::overwrite_existing);
   std::vector<std::string> args = {"run", "--n_mcts=2", "--seed=1",
                                    "--out=" + dir + "/run"};
-  for (const std::string& flag : CatchRunFlags(plugin)) args.push_back(flag);
+  for (const std::string& flag : CatchRunFlags(dir, plugin)) {
+    args.push_back(flag);
+  }
   args.push_back("--budget=30s");
   PonderResult run = RunPonder(args, dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;
