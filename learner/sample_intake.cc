@@ -1,7 +1,5 @@
 #include "learner/sample_intake.h"
 
-#include <algorithm>
-#include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
@@ -16,6 +14,11 @@ namespace {
 // What a ledger report may claim beyond the wall time that has passed: the
 // actor's clock and ours differ a little, and its report travels.
 constexpr double kLedgerSlack_s = 2.0;
+// An actor plays on one thread: its CPU seconds are at most its wall
+// seconds and a tenth for ZeroMQ's I/O thread, whatever the learner's host
+// has, so that one report cannot charge a CPU budget more than one busy
+// actor does.
+constexpr double kActorCores = 1.1;
 
 }  // namespace
 
@@ -146,9 +149,8 @@ absl::Status SampleIntake::CheckInContext(const proto::Envelope& envelope,
     const proto::LedgerReport& report = envelope.ledger_report();
     const double wall = FromProto(report.wall()).Total();
     const double cpu = FromProto(report.cpu()).Total();
-    const double cores = std::max(1u, std::thread::hardware_concurrency());
     if (wall > passed + kLedgerSlack_s ||
-        cpu > cores * (passed + kLedgerSlack_s)) {
+        cpu > kActorCores * (passed + kLedgerSlack_s)) {
       return absl::InvalidArgumentError(absl::StrCat(
           "a ledger claiming ", wall, " s wall and ", cpu, " s CPU when ",
           passed, " s have passed since the learner began"));
