@@ -6,6 +6,7 @@
 #include "common/log.h"
 #include "common/status_macros.h"
 #include "learner/learner_messages.h"
+#include "transport/protocol_names.h"
 
 namespace ponder {
 ActorAdmission::ActorAdmission(const ExperimentConfig& config,
@@ -23,7 +24,24 @@ ActorAdmission::ActorAdmission(const ExperimentConfig& config,
       stats_(stats),
       training_(training),
       outbox_(outbox),
-      refusal_log_(parts.clock) {}
+      refusal_log_(parts.clock),
+      other_protocol_log_(parts.clock) {}
+
+proto::Refusal ActorAdmission::Told(const proto::Refusal& refusal) const {
+  if (parts_.peers_authenticated) return refusal;
+  // A stranger must not learn the run's settings one Hello at a time from
+  // which one differs: it hears that they differ, the log says which.
+  proto::Refusal told;
+  if (refusal.setting() == kSlotsTakenSetting) {
+    told.set_setting(kSlotsTakenSetting);
+    told.set_reason("every actor slot is held");
+  } else {
+    told.set_reason(
+        "the actor's settings differ from the learner's; the learner's log "
+        "names the first that differs");
+  }
+  return told;
+}
 
 proto::Envelope ActorAdmission::Start() const {
   return StartMessage(budget_);
@@ -53,7 +71,7 @@ absl::Status ActorAdmission::OnHello(const std::string& peer,
     refusal_log_.Record(kLearnerLog,
                         absl::StrCat("refused ", hello.actor_name(), ": ",
                                      admission.refusal->reason()));
-    return outbox_->SendTo(peer, RefusalMessage(*admission.refusal));
+    return outbox_->SendTo(peer, RefusalMessage(Told(*admission.refusal)));
   }
   ActorEntry* actor = admission.actor;
   const proto::Envelope welcome = WelcomeMessage(
@@ -87,7 +105,8 @@ absl::Status ActorAdmission::OnPing(const std::string& peer, uint64_t nonce,
 absl::Status ActorAdmission::RefuseOtherProtocol(const RawMessage& raw) {
   std::optional<proto::Envelope> refusal = OtherProtocolRefusal(raw);
   if (!refusal.has_value()) return absl::OkStatus();
-  Log(kLearnerLog,
+  other_protocol_log_.Record(
+      kLearnerLog,
       absl::StrCat("refused a peer: ", refusal->refusal().reason()));
   return outbox_->SendTo(raw.peer, *refusal);
 }

@@ -1,7 +1,9 @@
 // Who may join a learner's run and what peers learn: a Hello is welcomed
 // into a slot (learner/actor_roster.h) or refused with the reason; a Hello
 // of another protocol version, and a replaced actor that speaks again, are
-// refused too; a Ping is answered. Once config.actors slots hold weights,
+// refused too; a Ping is answered. Peers that are not authenticated (no
+// CURVE) learn nothing of the run from a refusal: the log names the setting
+// that differs. Once config.actors slots hold weights,
 // the quorum is there and the budget starts (the session starts it, then
 // AnnounceStart tells the actors).
 //
@@ -59,6 +61,9 @@ class ActorAdmission {
   proto::Envelope Start() const;
   proto::Envelope Pong(uint64_t nonce, bool reveal_state) const;
   bool running() const { return state_ == proto::RUN_STATE_RUNNING; }
+  // What a peer is told of `refusal`: all of it if peers are authenticated,
+  // else nothing about the run's settings.
+  proto::Refusal Told(const proto::Refusal& refusal) const;
 
   const ExperimentConfig& config_;
   const LearnerParts& parts_;
@@ -69,7 +74,9 @@ class ActorAdmission {
   const RunStatistics& stats_;
   LearnerTraining* training_;
   ActorOutbox* outbox_;
+  // Rate limited: a stranger may say Hello a million times.
   RateLimitedLog refusal_log_;
+  RateLimitedLog other_protocol_log_;
 };
 
 }  // namespace ponder

@@ -153,14 +153,18 @@ TEST(DistributedTest, CpuBudgetChargesEveryProcess) {
   EXPECT_GE(Number(budget, "elapsed_s"), 2.0);
 }
 
-TEST(DistributedTest, MismatchedActorIsRefusedNamingTheSetting) {
+// Without keys the actor is a stranger: its refusal names no setting (an
+// oracle of the run's settings), the learner's log does.
+TEST(DistributedTest, MismatchedActorIsRefusedAndTheLogNamesTheSetting) {
   Cluster cluster("mismatch");
   cluster.StartLearner({"--actors=1", "--budget=60s", "--n_mcts=8"});
   const int actor = cluster.StartActor({"--n_mcts=16"});
   EXPECT_EQ(cluster.WaitActor(actor), 1);
   const std::string log = cluster.ActorLog(actor);
   EXPECT_NE(log.find("refused"), std::string::npos) << log;
-  EXPECT_NE(log.find("n_mcts"), std::string::npos) << log;
+  EXPECT_EQ(log.find("n_mcts"), std::string::npos) << log;
+  EXPECT_NE(cluster.LearnerLog().find("n_mcts differs"), std::string::npos)
+      << cluster.LearnerLog();
   // SIGTERM ends the learner cleanly, with its report written.
   cluster.learner().Signal(SIGTERM);
   EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();

@@ -128,10 +128,11 @@ class LearnerSessionTest : public testing::Test {
     return builder.Finish(counts_);
   }
 
-  proto::Envelope Ledger(bool final, double wall_s = 0.0) {
+  proto::Envelope Ledger(bool final, double wall_s = 0.0, double cpu_s = 0.0) {
     return MakeEnvelope([&](proto::Envelope* e) {
       e->mutable_ledger_report()->set_final(final);
       e->mutable_ledger_report()->mutable_wall()->set_plan(wall_s);
+      e->mutable_ledger_report()->mutable_cpu()->set_plan(cpu_s);
       ToProto(counts_, e->mutable_ledger_report()->mutable_counts());
     });
   }
@@ -154,7 +155,7 @@ class LearnerSessionTest : public testing::Test {
         [](proto::Envelope* e) { e->mutable_weights_ack()->set_version(0); }));
     proto::Envelope start = Next();
     ASSERT_TRUE(start.has_start());
-    EXPECT_EQ(start.start().budget_kind(), proto::BUDGET_KIND_WALL);
+    EXPECT_EQ(start.start().budget_kind(), ToProto(config_.budget_kind));
     EXPECT_DOUBLE_EQ(start.start().remaining_seconds(), config_.budget_seconds);
     EXPECT_EQ(session()->state(), proto::RUN_STATE_RUNNING);
   }
@@ -225,6 +226,7 @@ TEST_F(LearnerSessionTest, RunsAWholeSyncRunOnTheSimulatedClock) {
 }
 
 TEST_F(LearnerSessionTest, RefusesDifferentSettingsNamingTheSetting) {
+  parts_.peers_authenticated = true;
   ExperimentConfig other = config_;
   other.n_mcts = 3;
   Send(Hello(other));
@@ -289,7 +291,23 @@ TEST_F(LearnerSessionTest, AdmittedActorsAndAuthenticatedPeersLearnTheState) {
   EXPECT_EQ(pong.pong().actors_expected(), 1);
 }
 
+// The issue: the refusal named the first differing setting to anyone, an
+// oracle of the run's settings in 22 Hellos.
+TEST_F(LearnerSessionTest, AStrangersRefusalNamesNoSetting) {
+  ExperimentConfig other = config_;
+  other.n_mcts = 37;
+  Send(Hello(other));
+  proto::Envelope refusal = Next();
+  ASSERT_TRUE(refusal.has_refusal());
+  EXPECT_EQ(refusal.refusal().setting(), "");
+  EXPECT_EQ(refusal.refusal().reason().find("n_mcts"), std::string::npos)
+      << refusal.refusal().reason();
+  EXPECT_EQ(refusal.refusal().reason().find("37"), std::string::npos)
+      << refusal.refusal().reason();
+}
+
 TEST_F(LearnerSessionTest, ARefusalNamesTheSettingButNotTheLearnersValue) {
+  parts_.peers_authenticated = true;
   ExperimentConfig other = config_;
   other.n_mcts = 37;
   Send(Hello(other));
@@ -343,6 +361,32 @@ TEST_F(LearnerSessionTest, ClaimsThatCannotBeTrueAreDropped) {
   EXPECT_EQ(session()->statistics().samples_received(), 0);
 }
 
+// The issue: a CPU budget let one report claim the learner's cores x the
+// wall time passed (a 40 CPU-second run ended after 7.5 s on 2 cores, and
+// on 64 cores one report would end it). An actor plays on one core.
+TEST_F(LearnerSessionTest, ACpuClaimIsBoundedByOneCoreOfTheActor) {
+  config_.budget_kind = BudgetKind::kCpu;
+  config_.budget_seconds = 40.0;
+  Join();
+  clock_.AdvanceWall(10.0);
+  // Two cores' worth of the 10 s passed (and the 2 s of slack).
+  Send(Ledger(/*final=*/false, /*wall_s=*/10.0, /*cpu_s=*/23.0));
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().bad_messages(), 1);
+  EXPECT_EQ(session()->state(), proto::RUN_STATE_RUNNING);
+  // One busy core's worth is charged.
+  Send(Ledger(/*final=*/false, /*wall_s=*/10.0, /*cpu_s=*/10.0));
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  EXPECT_EQ(session()->statistics().bad_messages(), 1);
+  Send(MakeEnvelope(
+      [](proto::Envelope* e) { e->mutable_ping()->set_nonce(7); }));
+  proto::Envelope pong = Next();
+  ASSERT_TRUE(pong.has_pong());
+  EXPECT_EQ(pong.pong().state(), proto::RUN_STATE_RUNNING);
+  // The simulated learner spent no CPU time of its own.
+  EXPECT_DOUBLE_EQ(pong.pong().time_s(), 10.0);
+}
+
 TEST_F(LearnerSessionTest, ARunHasNoMoreActorsThanItsSlots) {
   Join();
   absl::StatusOr<std::unique_ptr<Socket>> stranger = Socket::Connect(
@@ -360,8 +404,9 @@ TEST_F(LearnerSessionTest, ARunHasNoMoreActorsThanItsSlots) {
   }
   ASSERT_TRUE(answer.has_value());
   ASSERT_TRUE(answer->has_refusal());
-  EXPECT_NE(answer->refusal().reason().find("all its 1 actor"),
-            std::string::npos);
+  // It may try again later; a stranger is not told how many slots there are.
+  EXPECT_EQ(answer->refusal().setting(), "actor_slots");
+  EXPECT_EQ(answer->refusal().reason(), "every actor slot is held");
 }
 
 TEST_F(LearnerSessionTest, ASilentActorsSlotGoesToAReplacementThatContinues) {
