@@ -14,6 +14,7 @@ add_executable(ponder main.cc
   flag_values.cc
   plot_command.cc
   run_command.cc
+  run_keys.cc
   sweep_command.cc
   rollout_command.cc
 )

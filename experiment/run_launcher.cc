@@ -193,6 +193,8 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
                                            "--bind=tcp://127.0.0.1:*",
                                            "--out=" + options.out_dir};
   if (options.resume) learner_argv.push_back("--resume");
+  learner_argv.insert(learner_argv.end(), options.learner_flags.begin(),
+                      options.learner_flags.end());
   learner_argv.insert(learner_argv.end(), experiment_args.begin(),
                       experiment_args.end());
   PONDER_ASSIGN_OR_RETURN(ChildProcess learner,
@@ -216,6 +218,8 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     slot.name = absl::StrCat("actor-", i);
     slot.argv = {options.binary, "actor", "--connect=" + endpoint,
                  "--actor_name=" + slot.name};
+    slot.argv.insert(slot.argv.end(), options.actor_flags.begin(),
+                     options.actor_flags.end());
     slot.argv.insert(slot.argv.end(), experiment_args.begin(),
                      experiment_args.end());
     if (absl::Status started = StartActor(slot, run); !started.ok()) {

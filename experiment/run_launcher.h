@@ -63,6 +63,10 @@ struct RunLaunchOptions {
   int restart_actors = 0;
   // Continue the run in out_dir rather than start one.
   bool resume = false;
+  // More flags for the learner and for every actor: their CURVE keys
+  // (`ponder run` makes them for each run, cli/run_keys.h).
+  std::vector<std::string> learner_flags;
+  std::vector<std::string> actor_flags;
 };
 
 struct RunOutcome {

@@ -175,6 +175,47 @@ TEST(CurveAuthTest, AKeyedLearnerAdmitsOnlyPeersWithTheRightKeys) {
   ExpectRefusals(cluster.LearnerLog(), summary, 1, 3);
 }
 
+// The issue: a default `ponder run` (loopback, no keys given) let any local
+// user join as a peer. Now every run makes keys of its own: a peer without
+// them is refused at the handshake, and learns nothing.
+TEST(CurveAuthTest, ADefaultRunAdmitsNoPeerWithoutItsKeys) {
+  const std::string dir = FreshDir("default_run");
+  const std::string out = dir + "/run";
+  absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
+      {.argv = {PONDER_BINARY, "run", "--actors=1", "--n_mcts=4",
+                "--budget=6s", "--out=" + out},
+       .log_path = dir + "/run.log",
+       .name = "run"});
+  ASSERT_TRUE(run.ok()) << run.status();
+  std::string endpoint;
+  for (int i = 0; i < 600 && endpoint.empty(); ++i) {
+    endpoint = ReadFile(out + "/endpoint").value_or("");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_FALSE(endpoint.empty()) << ReadFile(dir + "/run.log").value_or("");
+  while (!endpoint.empty() && endpoint.back() == '\n') endpoint.pop_back();
+
+  PonderResult actor = RunPonder({"actor", "--connect=" + endpoint,
+                                  "--n_mcts=4", "--connect_timeout=3s"},
+                                 dir);
+  EXPECT_EQ(actor.exit_code, 1) << actor.output;
+  EXPECT_FALSE(Contains(actor.output, "welcomed")) << actor.output;
+  EXPECT_TRUE(Contains(actor.output, "--curve_key")) << actor.output;
+  PonderResult probe =
+      RunPonder({"probe", "--connect=" + endpoint, "--timeout=2s"}, dir);
+  EXPECT_EQ(probe.exit_code, 1) << probe.output;
+  EXPECT_FALSE(Contains(probe.output, "actors")) << probe.output;
+
+  ASSERT_EQ(run->WaitFor(120.0 * kHangGuardScale), 0)
+      << ReadFile(dir + "/run.log").value_or("");
+  absl::StatusOr<Json> summary =
+      ParseJson(ReadFile(out + "/summary.json").value_or(""));
+  ASSERT_TRUE(summary.ok()) << summary.status();
+  EXPECT_EQ((*summary)["finished"], true);
+  EXPECT_EQ((*summary)["bad_messages"], 0);
+  EXPECT_GE((*summary)["refused_connections"].get<double>(), 2);
+}
+
 TEST(CurveAuthTest, KeysAddedAndRemovedTakeEffectWithoutARestart) {
   Keys keys("reload_keys");
   Cluster cluster("reload");
