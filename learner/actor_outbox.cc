@@ -1,14 +1,16 @@
 #include "learner/actor_outbox.h"
 
 #include "absl/strings/str_cat.h"
-#include "common/log.h"
 #include "learner/learner_parts.h"
 
 namespace ponder {
 
 ActorOutbox::ActorOutbox(Socket* socket, const ActorRoster& roster,
-                         const proto::RunState& state)
-    : socket_(socket), roster_(roster), state_(state) {}
+                         const proto::RunState& state, const Clock* clock)
+    : socket_(socket),
+      roster_(roster),
+      state_(state),
+      failed_send_log_(clock) {}
 
 absl::Status ActorOutbox::SendTo(const std::string& peer,
                                  const proto::Envelope& envelope) {
@@ -18,8 +20,9 @@ absl::Status ActorOutbox::SendTo(const std::string& peer,
                         actor == nullptr || actor->final_report ||
                         actor->departed;
   if (!status.ok() && !expected) {
-    Log(kLearnerLog,
-        absl::StrCat("could not send to ", peer, ": ", status.message()));
+    failed_send_log_.Record(
+        kLearnerLog, absl::StrCat("could not send to ", actor->name, ": ",
+                                  status.message()));
   }
   return absl::OkStatus();
 }
