@@ -12,8 +12,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
+#include "common/file_limit.h"
 #include "settings/experiment_config.h"
 #include "settings/experiment_settings.h"
+#include "transport/protobuf_log.h"
 
 namespace ponder::cli {
 
@@ -190,6 +192,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder %s: %s\n", argv[1], bad.c_str());
     return 2;
   }
+  // Whatever peers send, the log grows by a bounded amount (protobuf logs
+  // every string that is not UTF-8), and the learner keeps descriptors for
+  // its own files however many connections arrive.
+  ponder::RouteProtobufLogs();
+  ponder::RaiseOpenFileLimit();
   // Parse as if the subcommand were the program name.
   std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
   positional.erase(positional.begin());

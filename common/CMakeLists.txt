@@ -1,6 +1,7 @@
 add_library(ponder_common
   checksum.cc
   clock.cc
+  file_limit.cc
   file_util.cc
   interrupt.cc
   json.cc

@@ -1,7 +1,9 @@
 # The actor/learner transport: ZeroMQ sockets carrying validated Envelopes.
 add_library(ponder_transport
+  connection_guard.cc
   convert.cc
   curve_keys.cc
+  protobuf_log.cc
   sample_batch.cc
   socket.cc
   validation.cc

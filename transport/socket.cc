@@ -5,14 +5,15 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
+#include "common/file_limit.h"
 #include "common/status_macros.h"
+#include "transport/connection_guard.h"
 #include "transport/zap_handler.h"
 
 namespace ponder {
@@ -45,6 +46,10 @@ absl::Status CheckKeyPair(const CurveKeyPair& pair) {
 
 // Envelope.run_id is field 14, a fixed64: tag (14 << 3) | 1. A field
 // appended to a serialised message overrides an earlier value of it.
+// How long a learner waits for a new connection's handshake (ZeroMQ's
+// default is 30 s).
+constexpr int kHandshakeMs = 10000;
+
 constexpr char kRunIdTag = static_cast<char>((14 << 3) | 1);
 
 void AppendRunId(uint64_t run_id, std::string* payload) {
@@ -88,6 +93,9 @@ Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
   if (router_) {
     // Report a send to a vanished peer instead of dropping it silently.
     socket_.set(zmq::sockopt::router_mandatory, 1);
+    // A connection that never completes its handshake holds a descriptor
+    // until then; an actor's takes milliseconds.
+    socket_.set(zmq::sockopt::handshake_ivl, kHandshakeMs);
   }
 }
 
@@ -269,42 +277,44 @@ void Socket::Monitor() {
   // Each monitor needs its own inproc name within the process.
   static std::atomic<int> monitors{0};
   const std::string name = absl::StrCat("inproc://monitor-", ++monitors);
-  if (zmq_socket_monitor(socket_.handle(), name.c_str(),
-                         ZMQ_EVENT_DISCONNECTED |
-                             ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
-                             ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
-                             ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) != 0) {
+  const int events = ZMQ_EVENT_DISCONNECTED |
+                     ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
+                     ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                     ZMQ_EVENT_HANDSHAKE_FAILED_AUTH |
+                     (router_ ? ZMQ_EVENT_ACCEPTED : 0);
+  if (zmq_socket_monitor(socket_.handle(), name.c_str(), events) != 0) {
     throw zmq::error_t();
   }
-  monitor_.emplace(ProcessContext(), zmq::socket_type::pair);
-  monitor_->set(zmq::sockopt::linger, 0);
-  monitor_->connect(name);
+  zmq::socket_t monitor(ProcessContext(), zmq::socket_type::pair);
+  monitor.set(zmq::sockopt::linger, 0);
+  monitor.connect(name);
+  if (router_) {
+    guard_ = ConnectionGuard::Start(
+        std::move(monitor), ConnectionGuard::FirstRefused(OpenFileLimit()));
+  } else {
+    monitor_.emplace(std::move(monitor));
+  }
 }
 
 void Socket::DrainMonitor() {
-  try {
-    // Each event is two frames: the event number and its value (the
-    // connection's file descriptor for a drop, an error code for a failed
-    // handshake), then the endpoint.
-    zmq::message_t frame;
-    while (monitor_->recv(frame, zmq::recv_flags::dontwait)) {
-      uint16_t event = 0;
-      uint32_t value = 0;
-      if (frame.size() >= sizeof(event) + sizeof(value)) {
-        std::memcpy(&event, frame.data(), sizeof(event));
-        std::memcpy(&value, frame.data<char>() + sizeof(event), sizeof(value));
-        if (event == ZMQ_EVENT_DISCONNECTED) {
-          dropped_.push_back(static_cast<int>(value));
-        } else {
-          NoteHandshakeFailure(event, value);
-        }
+  std::vector<MonitorEvent> events;
+  if (guard_ != nullptr) {
+    events = guard_->TakeEvents();
+  } else {
+    try {
+      while (std::optional<MonitorEvent> event = ReadMonitorEvent(*monitor_)) {
+        events.push_back(*event);
       }
-      while (monitor_->get(zmq::sockopt::rcvmore)) {
-        if (!monitor_->recv(frame, zmq::recv_flags::dontwait)) break;
-      }
+    } catch (const zmq::error_t&) {
+      // A monitor that fails says nothing; the silence checks still hold.
     }
-  } catch (const zmq::error_t&) {
-    // A monitor that fails says nothing; the silence checks still hold.
+  }
+  for (const MonitorEvent& event : events) {
+    if (event.event == ZMQ_EVENT_DISCONNECTED) {
+      dropped_.push_back(static_cast<int>(event.value));
+    } else {
+      NoteHandshakeFailure(event.event, event.value);
+    }
   }
 }
 

@@ -8,7 +8,9 @@
 // process share one ZeroMQ context, so "inproc://name" endpoints connect a
 // learner and its peers inside one process (tests do). Every peer's queue
 // is bounded (kQueueMessages each way), so no peer can make a process
-// buffer without limit.
+// buffer without limit, and a ROUTER cuts the connections that would leave
+// its process too few descriptors for its files
+// (transport/connection_guard.h).
 //
 // With a SocketSecurity that has `curve` set, the connection is CURVE
 // (encrypted, and authenticated both ways): the learner's ROUTER admits only
@@ -43,7 +45,8 @@
 
 namespace ponder {
 
-class ZapHandler;  // transport/zap_handler.h
+class ConnectionGuard;  // transport/connection_guard.h
+class ZapHandler;       // transport/zap_handler.h
 
 struct RawMessage {
   std::string peer;     // routing id of the sender (ROUTER only)
@@ -154,8 +157,11 @@ class Socket {
   void NotePeerConnection(const std::string& peer, int connection);
 
   uint64_t run_id_ = 0;
-  // Receives the socket's events.
+  // Receives the socket's events: a DEALER's, read when asked; a ROUTER's
+  // guard reads them as they come and cuts the connections the learner
+  // cannot afford (transport/connection_guard.h).
   std::optional<zmq::socket_t> monitor_;
+  std::unique_ptr<ConnectionGuard> guard_;
   std::vector<int> dropped_;  // connections dropped, not yet taken
   absl::Status refusal_;      // DEALER: why the learner refused it
   // ROUTER: the connection each peer was last heard on, and back.

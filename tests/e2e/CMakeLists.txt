@@ -88,6 +88,15 @@ ponder_test(attack_test attack_test.cc
   ponder_proto cppzmq absl::strings absl::time
   RUNS_PONDER)
 
+# Floods that grew the learner's log or killed it (strings that are not
+# UTF-8, old-protocol Hellos, an actor that never reads, 1,100 idle TCP
+# connections under a 1,024 open-file limit), each measured.
+ponder_test(flood_test flood_test.cc
+  LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
+  ponder_proto cppzmq
+  absl::strings absl::time
+  RUNS_PONDER)
+
 # The image and the compose cluster on a real Docker engine (label
 # containers, not e2e: they need root and the engine).
 add_subdirectory(containers)

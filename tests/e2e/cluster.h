@@ -52,6 +52,12 @@ class Cluster {
     fixed_endpoint_ = true;
   }
 
+  // Learners started from now on run under `ulimit -n open_files` (soft
+  // and hard), as on a host with that limit.
+  void LimitLearnerOpenFiles(int open_files) {
+    learner_open_files_ = open_files;
+  }
+
   // A later learner (a resumed run) replaces the first: learner(),
   // WaitLearner() and LearnerLog() then mean it.
   // `refused`: the learner is expected to exit at once, publishing nothing.
@@ -66,9 +72,17 @@ class Cluster {
         args.begin(),
         {"learner", "--bind=" + (publishes ? "tcp://127.0.0.1:*" : endpoint_),
          "--out=" + run_dir()});
+    if (learner_open_files_ > 0) {
+      // The shell execs the learner: it keeps the pid.
+      args.insert(args.begin(),
+                  {"-c",
+                   absl::StrCat("ulimit -n ", learner_open_files_,
+                                " && exec \"$0\" \"$@\""),
+                   PONDER_BINARY});
+    }
     learner_.push_back(Spawn(
         learner_.empty() ? "learner" : absl::StrCat("learner", learner_.size()),
-        std::move(args)));
+        std::move(args), learner_open_files_ > 0 ? "/bin/sh" : PONDER_BINARY));
     if (publishes && !refused) AwaitEndpoint();
   }
   // Returns the actor's position, for WaitActor and ActorLog.
@@ -133,8 +147,9 @@ class Cluster {
     ADD_FAILURE() << "the learner published no endpoint:\n" << LearnerLog();
   }
 
-  ChildProcess Spawn(const std::string& name, std::vector<std::string> args) {
-    args.insert(args.begin(), PONDER_BINARY);
+  ChildProcess Spawn(const std::string& name, std::vector<std::string> args,
+                     const std::string& binary = PONDER_BINARY) {
+    args.insert(args.begin(), binary);
     absl::StatusOr<ChildProcess> child =
         ChildProcess::Spawn({.argv = args,
                              .log_path = dir_ + "/logs/" + name + ".log",
@@ -152,6 +167,7 @@ class Cluster {
   std::string dir_;
   std::string endpoint_;
   bool fixed_endpoint_ = false;
+  int learner_open_files_ = 0;  // 0: the test's own limit
   std::vector<ChildProcess> learner_;
   std::vector<ChildProcess> actors_;
 };
