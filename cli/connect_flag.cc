@@ -2,6 +2,8 @@
 
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
+#include "common/status_macros.h"
+#include "transport/socket.h"
 
 ABSL_FLAG(std::string, connect, "",
           "The learner's endpoint, e.g. tcp://learner:5555.");
@@ -15,6 +17,7 @@ absl::StatusOr<std::string> ConnectEndpointFromFlag() {
         "--connect must name the learner's endpoint, e.g. "
         "--connect=tcp://127.0.0.1:5555");
   }
+  PONDER_RETURN_IF_ERROR(CheckEndpointPort("--connect", endpoint));
   return endpoint;
 }
 

@@ -14,6 +14,7 @@
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
 #include "cli/subcommand.h"
+#include "transport/socket.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
 
@@ -42,6 +43,7 @@ int RunLearnerMain(const std::vector<char*>& args) {
     valid = absl::InvalidArgumentError(
         "--out must name the run directory, e.g. --out=runs/test");
   }
+  if (valid.ok()) valid = CheckEndpointPort("--bind", options.bind);
   if (valid.ok()) {
     absl::StatusOr<SocketSecurity> security =
         LearnerSecurityFromFlags(options.bind);

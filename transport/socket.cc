@@ -2,13 +2,16 @@
 
 #include <arpa/inet.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <utility>
 #include <vector>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
 #include "common/file_limit.h"
@@ -82,6 +85,26 @@ bool IsLocalEndpoint(absl::string_view endpoint) {
          IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
+absl::Status CheckEndpointPort(absl::string_view flag,
+                               absl::string_view endpoint) {
+  absl::string_view address = endpoint;
+  if (!absl::ConsumePrefix(&address, "tcp://")) return absl::OkStatus();
+  const size_t colon = address.rfind(':');
+  if (colon == absl::string_view::npos) return absl::OkStatus();
+  const absl::string_view port = address.substr(colon + 1);
+  if (port.empty() || port.size() > 9 ||
+      !std::all_of(port.begin(), port.end(), absl::ascii_isdigit)) {
+    return absl::OkStatus();  // "*", or for ZeroMQ to refuse
+  }
+  int number = 0;
+  if (absl::SimpleAtoi(port, &number) && number <= 65535) {
+    return absl::OkStatus();
+  }
+  return absl::InvalidArgumentError(
+      absl::StrCat(flag, "=", endpoint, ": port ", port,
+                   " is out of range (0 to 65535, or * for any free one)"));
+}
+
 Socket::Socket(zmq::socket_type type, size_t max_message_bytes)
     : socket_(ProcessContext(), type),
       router_(type == zmq::socket_type::router) {
@@ -105,6 +128,7 @@ Socket::~Socket() = default;
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
     const std::string& endpoint, size_t max_message_bytes,
     const SocketSecurity& security) {
+  PONDER_RETURN_IF_ERROR(CheckEndpointPort("--bind", endpoint));
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::router, max_message_bytes));
   if (security.curve) {
@@ -142,6 +166,7 @@ absl::StatusOr<std::unique_ptr<Socket>> Socket::Bind(
 absl::StatusOr<std::unique_ptr<Socket>> Socket::Connect(
     const std::string& endpoint, const std::string& identity,
     size_t max_message_bytes, const SocketSecurity& security) {
+  PONDER_RETURN_IF_ERROR(CheckEndpointPort("--connect", endpoint));
   std::unique_ptr<Socket> socket(
       new Socket(zmq::socket_type::dealer, max_message_bytes));
   if (security.curve) {

@@ -75,6 +75,12 @@ struct SocketSecurity {
 // interface names are not.
 bool IsLocalEndpoint(absl::string_view endpoint);
 
+// InvalidArgument, naming `flag` (e.g. "--bind"), for a tcp:// endpoint
+// whose port is a number above 65535: ZeroMQ would take it modulo 65536
+// and listen or connect elsewhere without a word. Bind and Connect check it.
+absl::Status CheckEndpointPort(absl::string_view flag,
+                               absl::string_view endpoint);
+
 class Socket {
  public:
   // A ROUTER bound to `endpoint` (e.g. "tcp://*:5555"). ZMQ_MAXMSGSIZE is

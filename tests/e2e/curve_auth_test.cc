@@ -266,6 +266,16 @@ TEST(CurveAuthTest, AnExposedBindNeedsKeysOrInsecure) {
     EXPECT_TRUE(Contains(refused.output, "ponder keygen")) << refused.output;
     EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
   }
+  // The issue: ZeroMQ took port 99999 modulo 65536 and listened on another
+  // port without a word.
+  PonderResult out_of_range = RunPonder(
+      {"learner", "--bind=tcp://127.0.0.1:99999", "--actors=1",
+       "--out=" + dir + "/run"},
+      dir);
+  EXPECT_EQ(out_of_range.exit_code, 2) << out_of_range.output;
+  EXPECT_TRUE(Contains(out_of_range.output, "port 99999 is out of range"))
+      << out_of_range.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
   // The default is loopback.
   PonderResult help = RunPonder({"learner", "--help"}, dir);
   EXPECT_TRUE(Contains(help.output, "default: tcp://127.0.0.1:5555"))

@@ -90,5 +90,20 @@ TEST(SocketTest, EverythingSentCarriesTheStampedRunId) {
   EXPECT_TRUE(received.has_ping());
 }
 
+TEST(CheckEndpointPortTest, RefusesAPortAbove65535) {
+  EXPECT_TRUE(CheckEndpointPort("--bind", "tcp://127.0.0.1:5555").ok());
+  EXPECT_TRUE(CheckEndpointPort("--bind", "tcp://127.0.0.1:*").ok());
+  EXPECT_TRUE(CheckEndpointPort("--bind", "tcp://[::1]:65535").ok());
+  EXPECT_TRUE(CheckEndpointPort("--bind", "ipc:///tmp/x:99999").ok());
+  const absl::Status refused =
+      CheckEndpointPort("--bind", "tcp://127.0.0.1:99999");
+  EXPECT_EQ(refused.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.message().find("--bind=tcp://127.0.0.1:99999: port 99999"),
+            std::string::npos)
+      << refused;
+  EXPECT_FALSE(Socket::Bind("tcp://127.0.0.1:99999", 1024).ok());
+  EXPECT_FALSE(Socket::Connect("tcp://127.0.0.1:65536", "a", 1024).ok());
+}
+
 }  // namespace
 }  // namespace ponder
