@@ -15,6 +15,7 @@
 #include "common/status_macros.h"
 #include "transport/convert.h"
 #include "transport/sample_batch.h"
+#include "transport/validation.h"
 
 namespace ponder {
 
@@ -199,6 +200,17 @@ absl::Status ActorSession::PlayEpisodes() {
     }
     for (const proto::Envelope& part :
          EncodeEpisode(*result, diagnostics, before)) {
+      // What the learner would refuse is not sent: weights it sent, huge
+      // but finite, can make the network's outputs overflow.
+      if (absl::Status sendable =
+              ValidateEnvelope(part, parts_.shape, Receiver::kLearner);
+          !sendable.ok()) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "episode ", part.sample_batch().episode(),
+            " is not sent: the learner would refuse it (", sendable.message(),
+            "); the network with weights version ", *held_version_,
+            " gives numbers out of range"));
+      }
       PONDER_RETURN_IF_ERROR(link_->SendBatch(part, ModeledSeconds()));
     }
     if (!result->finished) break;

@@ -315,6 +315,30 @@ TEST_F(ActorSessionTest, AWelcomeWithAResumePointContinuesTheSlotsPlay) {
   EXPECT_TRUE(ActorEnds().ok()) << status_;
 }
 
+// The issue: after huge finite weights the actor sent batches of NaN.
+TEST_F(ActorSessionTest, AnEpisodeTheLearnerWouldRefuseIsNotSent) {
+  StartActor();
+  ASSERT_TRUE(LearnerReceives().has_hello());
+  LearnerSends(Welcome(proto::SCHEDULE_SYNC));
+  learner_->StampRunId(kRunId);
+  proto::Envelope huge = Weights(0);
+  for (float& value : *huge.mutable_weights()->mutable_values()) {
+    value = 3e38f;
+  }
+  huge.mutable_weights()->set_content_hash(
+      ContentHashOf(huge.weights().values()));
+  LearnerSends(huge);
+  ASSERT_TRUE(LearnerReceives().has_weights_ack());
+  LearnerSends(ModeledStart(1e6, BudgetCheck::kEveryCharge));
+  const proto::LedgerReport report = FinalReport();
+  EXPECT_EQ(report.counts().episodes(), 1);
+  const absl::Status ended = ActorEnds();
+  EXPECT_FALSE(ended.ok());
+  EXPECT_NE(ended.message().find("is not sent: the learner would refuse it"),
+            std::string::npos)
+      << ended;
+}
+
 TEST_F(ActorSessionTest, ARefusalEndsTheSessionWithItsReason) {
   StartActor();
   ASSERT_TRUE(LearnerReceives().has_hello());
