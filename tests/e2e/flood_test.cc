@@ -136,8 +136,11 @@ TEST(FloodTest, OldProtocolHellosAreLoggedRateLimited) {
 }
 
 // The issue: "send queue full" for every message to an admitted actor that
-// never reads (27,833 lines in 15 s).
+// never reads (27,833 lines in 15 s). Its name, with a newline and a
+// terminal escape in it, could also forge a line of the log.
 TEST(FloodTest, AnActorThatNeverReadsIsLoggedRateLimited) {
+  static constexpr char kDeafName[] =
+      "deaf\n2026-12-13T14:55:01.123Z learner: forged\x1b[2J";
   Cluster cluster("never_reads");
   StartWaitingLearner(cluster);
   absl::StatusOr<ExperimentConfig> config = ReadRunConfig(cluster.run_dir());
@@ -147,7 +150,7 @@ TEST(FloodTest, AnActorThatNeverReadsIsLoggedRateLimited) {
     zmq::context_t context;
     Flooder flooder(context, cluster.endpoint());
     const proto::Envelope hello = MakeEnvelope([&](proto::Envelope* e) {
-      e->mutable_hello()->set_actor_name("deaf");
+      e->mutable_hello()->set_actor_name(kDeafName);
       e->mutable_hello()->set_settings_hash(config->SettingsHash());
       ToProto(config->AgreedSettings(), e->mutable_hello()->mutable_settings());
     });
@@ -167,6 +170,12 @@ TEST(FloodTest, AnActorThatNeverReadsIsLoggedRateLimited) {
   EXPECT_NE(log.find("could not send to actor-0: send queue full"),
             std::string::npos)
       << log;
+  EXPECT_NE(log.find("welcomed deaf\\x0a2026-12-13T14:55:01.123Z learner: "
+                     "forged\\x1b[2J as actor-0"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("\n2026-12-13T14:55:01.123Z"), std::string::npos) << log;
+  EXPECT_EQ(log.find('\x1b'), std::string::npos) << log;
   EXPECT_LT(Lines(log), kMaxLogLines) << log;
 }
 
