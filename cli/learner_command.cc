@@ -14,9 +14,9 @@
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
 #include "cli/subcommand.h"
-#include "transport/socket.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
+#include "transport/socket.h"
 
 ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "The one endpoint the learner binds; actors and probes connect to "

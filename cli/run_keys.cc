@@ -36,15 +36,15 @@ absl::StatusOr<RunKeys> RunKeys::Make() {
   // mkdtemp makes it 0700: nobody else may read the secret keys, or add a
   // key to those the learner admits.
   if (::mkdtemp(dir.data()) == nullptr) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "cannot create a directory for the run's keys in ", temp.string(),
-        ": ", std::strerror(errno)));
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot create a directory for the run's keys in ",
+                     temp.string(), ": ", std::strerror(errno)));
   }
   RunKeys keys(dir);
   const std::string clients = absl::StrCat(dir, "/", kClients);
   if (::mkdir(clients.c_str(), 0700) != 0) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "cannot create ", clients, ": ", std::strerror(errno)));
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot create ", clients, ": ", std::strerror(errno)));
   }
   PONDER_ASSIGN_OR_RETURN(const CurveKeyPair learner, GenerateCurveKeyPair());
   PONDER_ASSIGN_OR_RETURN(const CurveKeyPair actor, GenerateCurveKeyPair());
@@ -68,9 +68,9 @@ std::vector<std::string> RunKeys::LearnerFlags() const {
 }
 
 std::vector<std::string> RunKeys::ActorFlags() const {
-  return {absl::StrCat("--curve_key=", dir_, "/", kClients, "/", kActor,
-                       ".key"),
-          absl::StrCat("--learner_key=", dir_, "/", kLearner, ".pub")};
+  return {
+      absl::StrCat("--curve_key=", dir_, "/", kClients, "/", kActor, ".key"),
+      absl::StrCat("--learner_key=", dir_, "/", kLearner, ".pub")};
 }
 
 }  // namespace ponder::cli

@@ -73,14 +73,13 @@ absl::Status CheckSearchCounts(absl::string_view what,
       counts.model_steps - base.model_steps > traces ||
       counts.evaluations - base.evaluations > traces + episodes) {
     return Impossible(
-        what,
-        absl::StrCat("more search steps or evaluations than its "
-                     "traces can make (",
-                     traces, " traces, at most ", most_path_steps,
-                     " path steps; ", counts.path_steps - base.path_steps,
-                     " path steps, ", counts.model_steps - base.model_steps,
-                     " model steps, ", counts.evaluations - base.evaluations,
-                     " evaluations)"));
+        what, absl::StrCat(
+                  "more search steps or evaluations than its "
+                  "traces can make (",
+                  traces, " traces, at most ", most_path_steps, " path steps; ",
+                  counts.path_steps - base.path_steps, " path steps, ",
+                  counts.model_steps - base.model_steps, " model steps, ",
+                  counts.evaluations - base.evaluations, " evaluations)"));
   }
   return absl::OkStatus();
 }
@@ -132,8 +131,7 @@ absl::Status CheckReportClaims(const ActorEntry& actor,
     return Impossible(kWhat, "counts beyond one episode after the newest");
   }
   PathStepBound path_steps;
-  path_steps.AddEarliest(counts.traces - base.traces,
-                         MaxTracesPerStep(config));
+  path_steps.AddEarliest(counts.traces - base.traces, MaxTracesPerStep(config));
   PONDER_RETURN_IF_ERROR(
       CheckSearchCounts(kWhat, base, counts, path_steps.most()));
   if (counts.updates != base.updates ||
@@ -183,8 +181,8 @@ absl::Status CheckBatchClaims(const ActorEntry& actor,
   }
   // The traces of a step cut short, which left no sample.
   if (new_traces > traces) path_steps.AddStep(new_traces - traces);
-  PONDER_RETURN_IF_ERROR(CheckSearchCounts(kWhat, at_last_batch, counts,
-                                           path_steps.most()));
+  PONDER_RETURN_IF_ERROR(
+      CheckSearchCounts(kWhat, at_last_batch, counts, path_steps.most()));
   if (counts.updates != at_last_batch.updates ||
       counts.update_samples != at_last_batch.update_samples ||
       counts.training_calls != at_last_batch.training_calls) {

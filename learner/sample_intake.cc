@@ -1,6 +1,5 @@
 #include "learner/sample_intake.h"
 
-
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "learner/claim_checks.h"

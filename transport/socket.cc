@@ -302,11 +302,10 @@ void Socket::Monitor() {
   // Each monitor needs its own inproc name within the process.
   static std::atomic<int> monitors{0};
   const std::string name = absl::StrCat("inproc://monitor-", ++monitors);
-  const int events = ZMQ_EVENT_DISCONNECTED |
-                     ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
-                     ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
-                     ZMQ_EVENT_HANDSHAKE_FAILED_AUTH |
-                     (router_ ? ZMQ_EVENT_ACCEPTED : 0);
+  const int events =
+      ZMQ_EVENT_DISCONNECTED | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL |
+      ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_AUTH |
+      (router_ ? ZMQ_EVENT_ACCEPTED : 0);
   if (zmq_socket_monitor(socket_.handle(), name.c_str(), events) != 0) {
     throw zmq::error_t();
   }

@@ -17,7 +17,9 @@ TEST(LogSafeTest, ControlCharactersAreShownNotWritten) {
   EXPECT_EQ(LogSafe("\x1b[2Jred\x7f"), "\\x1b[2Jred\\x7f");
   EXPECT_EQ(LogSafe(std::string("nul\0", 4)), "nul\\x00");
   // C1 controls in UTF-8 (a CSI, U+009B) go; other UTF-8 stays.
-  EXPECT_EQ(LogSafe("\xc2\x9b" "31m caf\xc3\xa9"), "\\x9b31m caf\xc3\xa9");
+  EXPECT_EQ(LogSafe("\xc2\x9b"
+                    "31m caf\xc3\xa9"),
+            "\\x9b31m caf\xc3\xa9");
 }
 
 TEST(FileLimitTest, TheSoftLimitIsRaisedToTheHardOne) {

@@ -84,7 +84,8 @@ ponder_test(wire_flood_test wire_flood_test.cc
 # Attacks on the learner (strangers that are never admitted, an admitted
 # impostor that lies), each compared with the same run without the attack.
 ponder_test(attack_test attack_test.cc
-  LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
+  LIBS ponder_transport ponder_rundir ponder_experiment ponder_budget
+  ponder_common
   ponder_proto cppzmq absl::strings absl::time
   RUNS_PONDER)
 

@@ -13,6 +13,7 @@
 // The attacks land while the run goes on: each is followed by a Ping whose
 // Pong proves the learner has handled it, and the run is checked to be
 // still under way after that.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -26,6 +27,8 @@
 #include "absl/strings/str_split.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "budget/cost_profile.h"
+#include "budget/operation_counts.h"
 #include "common/clock.h"
 #include "gtest/gtest.h"
 #include "proto/ponder.pb.h"
@@ -485,20 +488,23 @@ class Impostor {
     return pong_;
   }
 
-  // Until Stop, then the final report with the counts of an actor that
-  // played nothing.
-  bool PlayOut() {
+  // Until Stop, then the final report with `counts` (an actor that played
+  // nothing by default).
+  bool PlayOut(const OperationCounts& counts = OperationCounts()) {
     if (!Pump([&] { return stopped_; })) return false;
-    Send(Ledger(/*cpu_plan_s=*/0.0, /*final=*/true));
+    proto::Envelope report = Ledger(/*cpu_plan_s=*/0.0, /*final=*/true);
+    ToProto(counts, report.mutable_ledger_report()->mutable_counts());
+    Send(report);
     return true;
   }
 
- private:
   void Send(const proto::Envelope& envelope) {
     const absl::Status sent = socket_->Send(envelope);
     EXPECT_TRUE(sent.ok()) << sent;
   }
+  int index() const { return index_; }
 
+ private:
   // Takes the learner's messages until `done`, acknowledging weights and
   // pinging every second so that the learner keeps hearing from it; false
   // after five minutes (more under ASan).
@@ -579,6 +585,210 @@ Outcome ImpostorRun(bool lie) {
 
 TEST(AttackTest, AnAdmittedImpostorsLiesChangeNothingInTheRun) {
   CompareWithBaseline("impostor", ImpostorRun);
+}
+
+}  // namespace
+}  // namespace ponder
+
+namespace ponder {
+namespace {
+
+// Charges no peer can inflate (issue 28), with an impostor admitted beside
+// a real actor: CartPole, n_mcts 8, the paper's prices.
+std::vector<std::string> ChargeRunFlags(const std::string& budget_kind,
+                                        const std::string& budget) {
+  return {"--actors=2",
+          "--schedule=sync",
+          "--env=cartpole",
+          "--n_mcts=8",
+          "--seed=11",
+          "--budget_kind=" + budget_kind,
+          "--cost_profile=paper2019",
+          "--budget=" + budget};
+}
+
+constexpr int kForgedSteps = 200;  // CartPole's time limit
+constexpr int kTraces = 8;         // the run's n_mcts
+
+// A made-up finished episode of 200 steps of 8 traces whose search counts
+// are `search` (traces, path_steps, model_steps, evaluations).
+proto::Envelope ForgedEpisode(uint64_t sequence, int actor_index,
+                              const OperationCounts& search) {
+  SampleBatchBuilder builder({.sequence = sequence,
+                              .episode = 0,
+                              .actor_index = actor_index,
+                              .weights_version = 0});
+  for (int i = 0; i < kForgedSteps; ++i) {
+    builder.AddSample({std::vector<float>(4, 0.01f), {0.5f, 0.5f}, 1.0f},
+                      kTraces);
+  }
+  builder.mutable_result()->set_total_return(kForgedSteps);
+  builder.mutable_result()->set_finished(true);
+  builder.mutable_resume_point()->set_total_real_steps(kForgedSteps);
+  builder.mutable_resume_point()->set_sigma(1.0);
+  OperationCounts counts = search;
+  counts.real_steps = kForgedSteps;
+  counts.episodes = 1;
+  return builder.Finish(counts);
+}
+
+// The most search a fixed-rule episode of `steps` steps of `traces` traces
+// can do (learner/claim_checks.h): the j-th trace at step t walks j - t
+// actions, one model step and one evaluation a trace, one for the root.
+OperationCounts MostSearch(int64_t steps, int64_t traces) {
+  OperationCounts most;
+  most.traces = steps * traces;
+  most.path_steps =
+      most.traces * (most.traces + 1) / 2 - traces * steps * (steps - 1) / 2;
+  most.model_steps = most.traces;
+  most.evaluations = most.traces + 1;
+  most.real_steps = steps;
+  most.episodes = 1;
+  return most;
+}
+
+ChargeRates Paper2019CartPole() {
+  absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
+  EXPECT_TRUE(profile.ok()) << profile.status();
+  return profile->RatesFor("cartpole", 0.0);
+}
+
+double ModeledTotal(const Json& budget, const std::string& name) {
+  for (const Json& process : budget["processes"]) {
+    if (process["name"] == name)
+      return process["modeled"]["total"].get<double>();
+  }
+  ADD_FAILURE() << name << " not in budget.json";
+  return -1.0;
+}
+
+OperationCounts Operations(const Json& budget, const std::string& name) {
+  OperationCounts counts;
+  for (const Json& process : budget["processes"]) {
+    if (process["name"] != name) continue;
+    const Json& o = process["operations"];
+    counts.traces = o["traces"].get<int64_t>();
+    counts.path_steps = o["path_steps"].get<int64_t>();
+    counts.model_steps = o["model_steps"].get<int64_t>();
+    counts.evaluations = o["evaluations"].get<int64_t>();
+    counts.real_steps = o["real_steps"].get<int64_t>();
+    counts.episodes = o["episodes"].get<int64_t>();
+  }
+  return counts;
+}
+
+// The issue: one batch of 200 plausible samples whose counts sat at the old
+// bound (2.9 million evaluations) was charged 9,171 modeled seconds, 30x a
+// 300 s budget. It is refused now; one at the new bound is taken and
+// charged what a search of its size can cost; the run goes on. An honest
+// actor's episodes are measured against the same bound.
+TEST(AttackTest, NoEpisodeIsChargedMoreThanASearchOfItsSizeCanCost) {
+  Cluster cluster("forged_charges");
+  cluster.StartLearner(ChargeRunFlags("modeled", "300s"));
+  const int actor = cluster.StartActor(ChargeRunFlags("modeled", "300s"));
+  ASSERT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
+  const ExperimentConfig config = RunConfig(cluster);
+  absl::StatusOr<WireShape> shape = WireShape::For(config);
+  ASSERT_TRUE(shape.ok()) << shape.status();
+  Impostor impostor(cluster, config, *shape);
+  ASSERT_TRUE(impostor.Join()) << cluster.LearnerLog();
+
+  const ChargeRates rates = Paper2019CartPole();
+  const OperationCounts most = MostSearch(kForgedSteps, kTraces);
+  OperationCounts old_bound = most;
+  const int64_t traces = most.traces;
+  old_bound.evaluations = traces * (traces + kForgedSteps) + kForgedSteps;
+  old_bound.path_steps = old_bound.evaluations;
+  old_bound.model_steps = old_bound.evaluations;
+  std::printf("forged episode at the old bound: %.0f modeled s\n",
+              rates.Seconds(old_bound));
+  impostor.Send(ForgedEpisode(1, impostor.index(), old_bound));
+  impostor.Send(ForgedEpisode(2, impostor.index(), most));
+  std::optional<proto::Pong> pong = impostor.Ping();
+  ASSERT_TRUE(pong.has_value()) << cluster.LearnerLog();
+  EXPECT_EQ(pong->state(), proto::RUN_STATE_RUNNING) << "one batch ended it";
+  EXPECT_LT(pong->time_s(), config.budget_seconds);
+  ASSERT_TRUE(impostor.PlayOut(most)) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitLearner(300), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
+
+  const Json summary = cluster.ReadJson("summary.json");
+  EXPECT_EQ(summary["bad_messages"], 1);
+  EXPECT_EQ(summary["finished"], true);
+  const Json budget = cluster.ReadJson("budget.json");
+  const double forged = ModeledTotal(budget, "actor-1");
+  EXPECT_NEAR(forged, rates.Seconds(most), 1e-6);
+
+  // The honest actor's episodes, each against the most an episode of its
+  // length could claim; its evaluations per trace from its totals.
+  absl::StatusOr<std::vector<EpisodeRow>> rows =
+      ReadEpisodes(cluster.run_dir());
+  ASSERT_TRUE(rows.ok()) << rows.status();
+  const OperationCounts honest_total = Operations(budget, "actor-0");
+  const double evaluations_per_trace =
+      static_cast<double>(honest_total.evaluations) / honest_total.traces;
+  double honest_s = 0.0;
+  double bound_s = 0.0;
+  int episodes = 0;
+  for (const EpisodeRow& row : *rows) {
+    if (row.actor != "actor-0") continue;
+    const int64_t length = row.result.length();
+    OperationCounts honest;
+    honest.traces = length * kTraces;
+    honest.path_steps = std::llround(row.result.mean_depth() * honest.traces);
+    honest.model_steps = honest.traces;
+    honest.evaluations = std::llround(evaluations_per_trace * honest.traces);
+    honest.real_steps = length;
+    honest.episodes = 1;
+    const OperationCounts bound = MostSearch(length, kTraces);
+    EXPECT_LE(honest.path_steps, bound.path_steps) << "episode " << row.episode;
+    honest_s += rates.Seconds(honest);
+    bound_s += rates.Seconds(bound);
+    ++episodes;
+  }
+  ASSERT_GT(episodes, 0);
+  std::printf(
+      "modeled: forged episode charged %.2f s (the bound of 200 x 8 traces); "
+      "honest actor-0: %d episodes, %.2f s each on average, the bound of "
+      "the same episodes %.2f s (x%.2f); its whole charge %.2f s\n",
+      forged, episodes, honest_s / episodes, bound_s / episodes,
+      bound_s / honest_s, ModeledTotal(budget, "actor-0"));
+}
+
+// The issue: under a CPU budget a report could claim the learner's cores x
+// the wall time passed (a 40 CPU-second run stopped after 7.5 s on 2
+// cores). A report claiming two cores' worth is refused now; the run goes
+// on to spend its budget.
+TEST(AttackTest, ACpuReportClaimsAtMostOneCoreOfItsActor) {
+  Cluster cluster("forged_cpu");
+  const double started_s = MonotonicSeconds();
+  cluster.StartLearner(ChargeRunFlags("cpu", "3s"));
+  const int actor = cluster.StartActor(ChargeRunFlags("cpu", "3s"));
+  ASSERT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
+  const ExperimentConfig config = RunConfig(cluster);
+  absl::StatusOr<WireShape> shape = WireShape::For(config);
+  ASSERT_TRUE(shape.ok()) << shape.status();
+  Impostor impostor(cluster, config, *shape);
+  ASSERT_TRUE(impostor.Join()) << cluster.LearnerLog();
+  // Two cores since the learner began: before, on this host's 2 cores or
+  // more, it was taken.
+  const double passed_s = MonotonicSeconds() - started_s;
+  impostor.Send(Ledger(/*cpu_plan_s=*/2.0 * passed_s + 3.0, /*final=*/false));
+  std::optional<proto::Pong> pong = impostor.Ping();
+  ASSERT_TRUE(pong.has_value()) << cluster.LearnerLog();
+  EXPECT_EQ(pong->state(), proto::RUN_STATE_RUNNING) << "one report ended it";
+  ASSERT_TRUE(impostor.PlayOut()) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitLearner(300), 0) << cluster.LearnerLog();
+  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
+  const Json summary = cluster.ReadJson("summary.json");
+  EXPECT_EQ(summary["bad_messages"], 1);
+  EXPECT_EQ(summary["finished"], true);
+  const Json budget = cluster.ReadJson("budget.json");
+  std::printf(
+      "cpu: forged report of %.1f s refused; the run spent %.2f s "
+      "of CPU, %.2f s of it the honest actor's\n",
+      2.0 * passed_s + 3.0, budget["elapsed_s"].get<double>(),
+      budget["processes"][1]["cpu"]["total"].get<double>());
 }
 
 }  // namespace

@@ -74,11 +74,10 @@ class Cluster {
          "--out=" + run_dir()});
     if (learner_open_files_ > 0) {
       // The shell execs the learner: it keeps the pid.
-      args.insert(args.begin(),
-                  {"-c",
-                   absl::StrCat("ulimit -n ", learner_open_files_,
-                                " && exec \"$0\" \"$@\""),
-                   PONDER_BINARY});
+      args.insert(args.begin(), {"-c",
+                                 absl::StrCat("ulimit -n ", learner_open_files_,
+                                              " && exec \"$0\" \"$@\""),
+                                 PONDER_BINARY});
     }
     learner_.push_back(Spawn(
         learner_.empty() ? "learner" : absl::StrCat("learner", learner_.size()),

@@ -182,8 +182,8 @@ TEST(CurveAuthTest, ADefaultRunAdmitsNoPeerWithoutItsKeys) {
   const std::string dir = FreshDir("default_run");
   const std::string out = dir + "/run";
   absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
-      {.argv = {PONDER_BINARY, "run", "--actors=1", "--n_mcts=4",
-                "--budget=6s", "--out=" + out},
+      {.argv = {PONDER_BINARY, "run", "--actors=1", "--n_mcts=4", "--budget=6s",
+                "--out=" + out},
        .log_path = dir + "/run.log",
        .name = "run"});
   ASSERT_TRUE(run.ok()) << run.status();
@@ -195,9 +195,9 @@ TEST(CurveAuthTest, ADefaultRunAdmitsNoPeerWithoutItsKeys) {
   ASSERT_FALSE(endpoint.empty()) << ReadFile(dir + "/run.log").value_or("");
   while (!endpoint.empty() && endpoint.back() == '\n') endpoint.pop_back();
 
-  PonderResult actor = RunPonder({"actor", "--connect=" + endpoint,
-                                  "--n_mcts=4", "--connect_timeout=3s"},
-                                 dir);
+  PonderResult actor = RunPonder(
+      {"actor", "--connect=" + endpoint, "--n_mcts=4", "--connect_timeout=3s"},
+      dir);
   EXPECT_EQ(actor.exit_code, 1) << actor.output;
   EXPECT_FALSE(Contains(actor.output, "welcomed")) << actor.output;
   EXPECT_TRUE(Contains(actor.output, "--curve_key")) << actor.output;
@@ -268,10 +268,10 @@ TEST(CurveAuthTest, AnExposedBindNeedsKeysOrInsecure) {
   }
   // The issue: ZeroMQ took port 99999 modulo 65536 and listened on another
   // port without a word.
-  PonderResult out_of_range = RunPonder(
-      {"learner", "--bind=tcp://127.0.0.1:99999", "--actors=1",
-       "--out=" + dir + "/run"},
-      dir);
+  PonderResult out_of_range =
+      RunPonder({"learner", "--bind=tcp://127.0.0.1:99999", "--actors=1",
+                 "--out=" + dir + "/run"},
+                dir);
   EXPECT_EQ(out_of_range.exit_code, 2) << out_of_range.output;
   EXPECT_TRUE(Contains(out_of_range.output, "port 99999 is out of range"))
       << out_of_range.output;

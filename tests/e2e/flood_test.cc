@@ -40,17 +40,17 @@ constexpr double kFloodS = 2.0;
 constexpr int kMaxLogLines = 40;
 
 int Lines(const std::string& log) {
-  return static_cast<int>(
-      std::vector<absl::string_view>(absl::StrSplit(log, '\n', absl::SkipEmpty()))
-          .size());
+  return static_cast<int>(std::vector<absl::string_view>(
+                              absl::StrSplit(log, '\n', absl::SkipEmpty()))
+                              .size());
 }
 
 // A raw DEALER that sends as fast as the learner takes (and never reads,
 // unless told to).
 class Flooder {
  public:
-  Flooder(zmq::context_t& context, const std::string& endpoint) :
-      socket_(context, zmq::socket_type::dealer) {
+  Flooder(zmq::context_t& context, const std::string& endpoint)
+      : socket_(context, zmq::socket_type::dealer) {
     socket_.set(zmq::sockopt::routing_id, "flooder");
     socket_.set(zmq::sockopt::linger, 0);
     socket_.set(zmq::sockopt::sndtimeo, 2000);
