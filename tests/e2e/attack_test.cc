@@ -677,21 +677,63 @@ OperationCounts Operations(const Json& budget, const std::string& name) {
   return counts;
 }
 
+// A run of two slots: a real actor in the first, an impostor admitted to
+// the second.
+class ChargeRun {
+ public:
+  ChargeRun(const std::string& name, const std::string& budget_kind,
+            const std::string& budget)
+      : cluster_(name) {
+    cluster_.StartLearner(ChargeRunFlags(budget_kind, budget));
+    actor_ = cluster_.StartActor(ChargeRunFlags(budget_kind, budget));
+    EXPECT_TRUE(AwaitLog(cluster_, "welcomed")) << cluster_.LearnerLog();
+    config_ = RunConfig(cluster_);
+    absl::StatusOr<WireShape> shape = WireShape::For(config_);
+    EXPECT_TRUE(shape.ok()) << shape.status();
+    shape_ = shape.value_or(WireShape());
+    impostor_.emplace(cluster_, config_, shape_);
+    EXPECT_TRUE(impostor_->Join()) << cluster_.LearnerLog();
+  }
+
+  Impostor& impostor() { return *impostor_; }
+  const Cluster& cluster() const { return cluster_; }
+  const ExperimentConfig& config() const { return config_; }
+
+  // The learner's state once it handled what the impostor sent.
+  proto::Pong Ping() {
+    std::optional<proto::Pong> pong = impostor_->Ping();
+    EXPECT_TRUE(pong.has_value()) << cluster_.LearnerLog();
+    return pong.value_or(proto::Pong());
+  }
+
+  // The impostor's final report claims `counts`; the run must end well,
+  // with the one lie counted. Returns budget.json.
+  Json Finish(const OperationCounts& counts = OperationCounts()) {
+    EXPECT_TRUE(impostor_->PlayOut(counts)) << cluster_.LearnerLog();
+    EXPECT_EQ(cluster_.WaitLearner(300), 0) << cluster_.LearnerLog();
+    EXPECT_EQ(cluster_.WaitActor(actor_), 0) << cluster_.ActorLog(actor_);
+    const Json summary = cluster_.ReadJson("summary.json");
+    EXPECT_EQ(summary["bad_messages"], 1);
+    EXPECT_EQ(summary["finished"], true);
+    return cluster_.ReadJson("budget.json");
+  }
+
+ private:
+  Cluster cluster_;
+  int actor_ = -1;
+  ExperimentConfig config_;
+  WireShape shape_;
+  std::optional<Impostor> impostor_;
+};
+
 // The issue: one batch of 200 plausible samples whose counts sat at the old
 // bound (2.9 million evaluations) was charged 9,171 modeled seconds, 30x a
 // 300 s budget. It is refused now; one at the new bound is taken and
 // charged what a search of its size can cost; the run goes on. An honest
 // actor's episodes are measured against the same bound.
 TEST(AttackTest, NoEpisodeIsChargedMoreThanASearchOfItsSizeCanCost) {
-  Cluster cluster("forged_charges");
-  cluster.StartLearner(ChargeRunFlags("modeled", "300s"));
-  const int actor = cluster.StartActor(ChargeRunFlags("modeled", "300s"));
-  ASSERT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
-  const ExperimentConfig config = RunConfig(cluster);
-  absl::StatusOr<WireShape> shape = WireShape::For(config);
-  ASSERT_TRUE(shape.ok()) << shape.status();
-  Impostor impostor(cluster, config, *shape);
-  ASSERT_TRUE(impostor.Join()) << cluster.LearnerLog();
+  ChargeRun run("forged_charges", "modeled", "300s");
+  Impostor& impostor = run.impostor();
 
   const ChargeRates rates = Paper2019CartPole();
   const OperationCounts most = MostSearch(kForgedSteps, kTraces);
@@ -704,25 +746,17 @@ TEST(AttackTest, NoEpisodeIsChargedMoreThanASearchOfItsSizeCanCost) {
               rates.Seconds(old_bound));
   impostor.Send(ForgedEpisode(1, impostor.index(), old_bound));
   impostor.Send(ForgedEpisode(2, impostor.index(), most));
-  std::optional<proto::Pong> pong = impostor.Ping();
-  ASSERT_TRUE(pong.has_value()) << cluster.LearnerLog();
-  EXPECT_EQ(pong->state(), proto::RUN_STATE_RUNNING) << "one batch ended it";
-  EXPECT_LT(pong->time_s(), config.budget_seconds);
-  ASSERT_TRUE(impostor.PlayOut(most)) << cluster.LearnerLog();
-  EXPECT_EQ(cluster.WaitLearner(300), 0) << cluster.LearnerLog();
-  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
-
-  const Json summary = cluster.ReadJson("summary.json");
-  EXPECT_EQ(summary["bad_messages"], 1);
-  EXPECT_EQ(summary["finished"], true);
-  const Json budget = cluster.ReadJson("budget.json");
+  const proto::Pong pong = run.Ping();
+  EXPECT_EQ(pong.state(), proto::RUN_STATE_RUNNING) << "one batch ended it";
+  EXPECT_LT(pong.time_s(), run.config().budget_seconds);
+  const Json budget = run.Finish(most);
   const double forged = ModeledTotal(budget, "actor-1");
   EXPECT_NEAR(forged, rates.Seconds(most), 1e-6);
 
   // The honest actor's episodes, each against the most an episode of its
   // length could claim; its evaluations per trace from its totals.
   absl::StatusOr<std::vector<EpisodeRow>> rows =
-      ReadEpisodes(cluster.run_dir());
+      ReadEpisodes(run.cluster().run_dir());
   ASSERT_TRUE(rows.ok()) << rows.status();
   const OperationCounts honest_total = Operations(budget, "actor-0");
   const double evaluations_per_trace =
@@ -760,35 +794,27 @@ TEST(AttackTest, NoEpisodeIsChargedMoreThanASearchOfItsSizeCanCost) {
 // cores). A report claiming two cores' worth is refused now; the run goes
 // on to spend its budget.
 TEST(AttackTest, ACpuReportClaimsAtMostOneCoreOfItsActor) {
-  Cluster cluster("forged_cpu");
   const double started_s = MonotonicSeconds();
-  cluster.StartLearner(ChargeRunFlags("cpu", "3s"));
-  const int actor = cluster.StartActor(ChargeRunFlags("cpu", "3s"));
-  ASSERT_TRUE(AwaitLog(cluster, "welcomed")) << cluster.LearnerLog();
-  const ExperimentConfig config = RunConfig(cluster);
-  absl::StatusOr<WireShape> shape = WireShape::For(config);
-  ASSERT_TRUE(shape.ok()) << shape.status();
-  Impostor impostor(cluster, config, *shape);
-  ASSERT_TRUE(impostor.Join()) << cluster.LearnerLog();
+  ChargeRun run("forged_cpu", "cpu", "3s");
   // Two cores since the learner began: before, on this host's 2 cores or
   // more, it was taken.
   const double passed_s = MonotonicSeconds() - started_s;
-  impostor.Send(Ledger(/*cpu_plan_s=*/2.0 * passed_s + 3.0, /*final=*/false));
-  std::optional<proto::Pong> pong = impostor.Ping();
-  ASSERT_TRUE(pong.has_value()) << cluster.LearnerLog();
-  EXPECT_EQ(pong->state(), proto::RUN_STATE_RUNNING) << "one report ended it";
-  ASSERT_TRUE(impostor.PlayOut()) << cluster.LearnerLog();
-  EXPECT_EQ(cluster.WaitLearner(300), 0) << cluster.LearnerLog();
-  EXPECT_EQ(cluster.WaitActor(actor), 0) << cluster.ActorLog(actor);
-  const Json summary = cluster.ReadJson("summary.json");
-  EXPECT_EQ(summary["bad_messages"], 1);
-  EXPECT_EQ(summary["finished"], true);
-  const Json budget = cluster.ReadJson("budget.json");
+  run.impostor().Send(
+      Ledger(/*cpu_plan_s=*/2.0 * passed_s + 3.0, /*final=*/false));
+  EXPECT_EQ(run.Ping().state(), proto::RUN_STATE_RUNNING)
+      << "one report ended it";
+  const Json budget = run.Finish();
+  // The honest actor against the bound: its CPU seconds over its wall
+  // seconds (more than 1.1 x wall + 2 s would be refused).
+  const Json& honest = budget["processes"][1];
+  const double cpu_s = honest["cpu"]["total"].get<double>();
+  const double wall_s = honest["wall"]["total"].get<double>();
+  EXPECT_LE(cpu_s, 1.1 * wall_s + 2.0);
   std::printf(
-      "cpu: forged report of %.1f s refused; the run spent %.2f s "
-      "of CPU, %.2f s of it the honest actor's\n",
-      2.0 * passed_s + 3.0, budget["elapsed_s"].get<double>(),
-      budget["processes"][1]["cpu"]["total"].get<double>());
+      "cpu: forged report of %.1f s refused; the run spent %.2f s of CPU; "
+      "honest actor-0 %.2f s CPU in %.2f s wall, the bound %.2f s\n",
+      2.0 * passed_s + 3.0, budget["elapsed_s"].get<double>(), cpu_s, wall_s,
+      1.1 * wall_s + 2.0);
 }
 
 }  // namespace

@@ -257,25 +257,27 @@ TEST(CurveAuthTest, KeysAddedAndRemovedTakeEffectWithoutARestart) {
 
 TEST(CurveAuthTest, AnExposedBindNeedsKeysOrInsecure) {
   const std::string dir = FreshDir("exposed");
-  for (const char* bind : {"tcp://*:5555", "tcp://0.0.0.0:5555"}) {
-    PonderResult refused = RunPonder({"learner", std::string("--bind=") + bind,
-                                      "--actors=1", "--out=" + dir + "/run"},
-                                     dir);
+  struct Case {
+    std::string bind;
+    std::vector<std::string> says;
+  };
+  const std::vector<Case> cases = {
+      {"tcp://*:5555", {"--insecure", "ponder keygen"}},
+      {"tcp://0.0.0.0:5555", {"--insecure", "ponder keygen"}},
+      // The issue: ZeroMQ took port 99999 modulo 65536 and listened on
+      // another port without a word.
+      {"tcp://127.0.0.1:99999", {"port 99999 is out of range"}},
+  };
+  for (const Case& c : cases) {
+    PonderResult refused = RunPonder(
+        {"learner", "--bind=" + c.bind, "--actors=1", "--out=" + dir + "/run"},
+        dir);
     EXPECT_EQ(refused.exit_code, 2) << refused.output;
-    EXPECT_TRUE(Contains(refused.output, "--insecure")) << refused.output;
-    EXPECT_TRUE(Contains(refused.output, "ponder keygen")) << refused.output;
+    for (const std::string& text : c.says) {
+      EXPECT_TRUE(Contains(refused.output, text)) << refused.output;
+    }
     EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
   }
-  // The issue: ZeroMQ took port 99999 modulo 65536 and listened on another
-  // port without a word.
-  PonderResult out_of_range =
-      RunPonder({"learner", "--bind=tcp://127.0.0.1:99999", "--actors=1",
-                 "--out=" + dir + "/run"},
-                dir);
-  EXPECT_EQ(out_of_range.exit_code, 2) << out_of_range.output;
-  EXPECT_TRUE(Contains(out_of_range.output, "port 99999 is out of range"))
-      << out_of_range.output;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
   // The default is loopback.
   PonderResult help = RunPonder({"learner", "--help"}, dir);
   EXPECT_TRUE(Contains(help.output, "default: tcp://127.0.0.1:5555"))
