@@ -14,6 +14,7 @@
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
 #include "cli/subcommand.h"
+#include "common/exit_reason.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
 
@@ -59,6 +60,8 @@ int RunLearnerMain(const std::vector<char*>& args) {
   if (!status.ok()) {
     std::fprintf(stderr, "ponder learner: %s\n",
                  std::string(status.message()).c_str());
+    // To `ponder run` even when the log cannot take it (a full disk).
+    ReportExitReason(status.message());
     // A run that cannot start where asked is a usage error, like a bad flag.
     return absl::IsAlreadyExists(status) || absl::IsFailedPrecondition(status)
                ? 2

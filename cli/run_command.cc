@@ -70,7 +70,8 @@ absl::StatusOr<ExperimentConfig> ResumedConfig(const std::string& dir) {
                      " holds no run to continue: ", ran.status().message()));
   }
   const RunLiveness liveness = RunLivenessNow(dir);
-  if (liveness.liveness == Liveness::kFinished) {
+  if (liveness.liveness == Liveness::kFinished &&
+      !FinishedWithoutCheckpoint(dir)) {
     return absl::FailedPreconditionError(absl::StrCat(
         "--resume: the run in ", dir,
         " has finished; there is nothing to continue (summary.json)"));
@@ -152,6 +153,13 @@ int RunMain(const std::vector<char*>& args) {
       "summary.json, logs/)\n",
       out.c_str());
   if (outcome->interrupted) return 130;
+  if (summary->finished && FinishedWithoutCheckpoint(out)) {
+    std::printf(
+        "note: the run finished, but its final checkpoint could not be "
+        "written (see %s/logs/learner.log); `ponder run --resume --out=%s` "
+        "runs its last part again to write one\n",
+        out.c_str(), out.c_str());
+  }
   if (!summary->finished) {
     std::fflush(stdout);
     std::fprintf(stderr,

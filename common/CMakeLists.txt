@@ -1,6 +1,8 @@
 add_library(ponder_common
   checksum.cc
   clock.cc
+  exit_reason.cc
+  file_lock.cc
   file_util.cc
   interrupt.cc
   json.cc

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
@@ -38,6 +37,12 @@ bool WriteAll(int fd, absl::string_view contents) {
 absl::StatusOr<std::string> ReadFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return SystemError("open", path);
+  absl::StatusOr<std::string> contents = ReadOpenFile(fd, path);
+  ::close(fd);
+  return contents;
+}
+
+absl::StatusOr<std::string> ReadOpenFile(int fd, const std::string& path) {
   std::string contents;
   char buffer[1 << 16];
   while (true) {
@@ -45,39 +50,47 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
     if (n == 0) break;
     if (n < 0) {
       if (errno == EINTR) continue;
-      absl::Status status = SystemError("read", path);
-      ::close(fd);
-      return status;
+      return SystemError("read", path);
     }
     contents.append(buffer, static_cast<size_t>(n));
   }
-  ::close(fd);
   return contents;
 }
 
 absl::Status WriteFileAtomically(const std::string& path,
                                  absl::string_view contents) {
+  const size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "."
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
+  const std::string name =
+      slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string tmp_name = name + ".tmp";
   const std::string tmp = path + ".tmp";
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir < 0) return SystemError("open the folder of", path);
+  // A leftover of a crash, or a link someone planted: removed, not followed.
+  ::unlinkat(dir, tmp_name.c_str(), 0);
   const int fd =
-      ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return SystemError("create", tmp);
+      ::openat(dir, tmp_name.c_str(),
+               O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    absl::Status status = SystemError("create", tmp);
+    ::close(dir);
+    return status;
+  }
+  absl::Status status = absl::OkStatus();
   if (!WriteAll(fd, contents) || ::fsync(fd) != 0) {
-    absl::Status status = SystemError("write", tmp);
+    status = SystemError("write", tmp);
     ::close(fd);
-    ::unlink(tmp.c_str());
-    return status;
+  } else if (::close(fd) != 0) {
+    status = SystemError("close", tmp);
+  } else if (::renameat(dir, tmp_name.c_str(), dir, name.c_str()) != 0) {
+    status = SystemError("rename onto", path);
   }
-  if (::close(fd) != 0) {
-    absl::Status status = SystemError("close", tmp);
-    ::unlink(tmp.c_str());
-    return status;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    absl::Status status = SystemError("rename onto", path);
-    ::unlink(tmp.c_str());
-    return status;
-  }
-  return absl::OkStatus();
+  if (!status.ok()) ::unlinkat(dir, tmp_name.c_str(), 0);
+  ::close(dir);
+  return status;
 }
 
 }  // namespace ponder

@@ -13,10 +13,12 @@
 #include <utility>
 
 #include "absl/status/status.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/clock.h"
+#include "common/exit_reason.h"
 #include "common/file_util.h"
 
 extern char** environ;
@@ -34,8 +36,9 @@ int ExitCodeOf(int wait_status) {
 // the parent only), default signal handling (the parent may ignore or catch
 // signals), SIGTERM when the parent dies, stdin from /dev/null and both
 // output streams to the log; then the program. Only async-signal-safe calls.
-[[noreturn]] void RunChild(char* const* argv, int log_fd, pid_t parent,
-                           int exec_error_fd) {
+[[noreturn]] void RunChild(char* const* argv, char* const* envp, int log_fd,
+                           pid_t parent, int exec_error_fd,
+                           int exit_reason_fd) {
   setpgid(0, 0);
   struct sigaction default_action = {};
   default_action.sa_handler = SIG_DFL;
@@ -57,7 +60,9 @@ int ExitCodeOf(int wait_status) {
   }
   dup2(log_fd, STDOUT_FILENO);
   dup2(log_fd, STDERR_FILENO);
-  execve(argv[0], argv, environ);
+  // The one descriptor the program keeps across exec.
+  if (exit_reason_fd >= 0) fcntl(exit_reason_fd, F_SETFD, 0);
+  execve(argv[0], argv, envp);
   const int error = errno;
   ssize_t ignored = write(exec_error_fd, &error, sizeof(error));
   (void)ignored;
@@ -72,8 +77,10 @@ absl::StatusOr<ChildProcess> ChildProcess::Spawn(const SpawnOptions& options) {
   }
   const std::string name =
       options.name.empty() ? options.argv[0] : options.name;
-  const int log_fd = open(options.log_path.c_str(),
-                          O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // Never through a link planted where the log goes.
+  const int log_fd =
+      open(options.log_path.c_str(),
+           O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (log_fd < 0) {
     return absl::InternalError(absl::StrCat("cannot open log ",
                                             options.log_path, " for ", name,
@@ -95,16 +102,43 @@ absl::StatusOr<ChildProcess> ChildProcess::Spawn(const SpawnOptions& options) {
     argv.push_back(const_cast<char*>(arg.c_str()));
   }
   argv.push_back(nullptr);
+  // The child's last word (common/exit_reason.h): the parent reads what the
+  // child wrote once it has ended, so the pipe never blocks either side
+  // unless the child writes more than the pipe holds.
+  int exit_reason[2] = {-1, -1};
+  if (options.exit_reason && pipe2(exit_reason, O_CLOEXEC | O_NONBLOCK) != 0) {
+    const int error = errno;
+    close(log_fd);
+    close(exec_error[0]);
+    close(exec_error[1]);
+    return absl::InternalError(
+        absl::StrCat("cannot start ", name, ": pipe: ", std::strerror(error)));
+  }
+  std::vector<std::string> environment;
+  for (char** variable = environ; *variable != nullptr; ++variable) {
+    if (!absl::StartsWith(*variable, absl::StrCat(kExitReasonFd, "="))) {
+      environment.push_back(*variable);
+    }
+  }
+  if (options.exit_reason) {
+    environment.push_back(absl::StrCat(kExitReasonFd, "=", exit_reason[1]));
+  }
+  std::vector<char*> envp;
+  for (std::string& variable : environment) envp.push_back(variable.data());
+  envp.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
     close(exec_error[0]);
-    RunChild(argv.data(), log_fd, parent, exec_error[1]);
+    RunChild(argv.data(), envp.data(), log_fd, parent, exec_error[1],
+             exit_reason[1]);
   }
   const int fork_error = errno;
   close(exec_error[1]);
   close(log_fd);
+  if (exit_reason[1] >= 0) close(exit_reason[1]);
   if (pid < 0) {
+    if (exit_reason[0] >= 0) close(exit_reason[0]);
     close(exec_error[0]);
     return absl::InternalError(absl::StrCat(
         "cannot start ", name, ": fork: ", std::strerror(fork_error)));
@@ -119,26 +153,32 @@ absl::StatusOr<ChildProcess> ChildProcess::Spawn(const SpawnOptions& options) {
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
+    if (exit_reason[0] >= 0) close(exit_reason[0]);
     return absl::InternalError(absl::StrCat("cannot start ", name, " (",
                                             options.argv[0],
                                             "): ", std::strerror(child_errno)));
   }
-  return ChildProcess(pid, name, options.log_path);
+  return ChildProcess(pid, name, options.log_path, exit_reason[0]);
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
     : pid_(std::exchange(other.pid_, -1)),
       exit_code_(other.exit_code_),
       name_(std::move(other.name_)),
-      log_path_(std::move(other.log_path_)) {}
+      log_path_(std::move(other.log_path_)),
+      exit_reason_fd_(std::exchange(other.exit_reason_fd_, -1)),
+      exit_reason_(std::move(other.exit_reason_)) {}
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
   if (this != &other) {
     if (pid_ > 0 && !exit_code_.has_value()) Stop(0.0);
+    if (exit_reason_fd_ >= 0) close(exit_reason_fd_);
     pid_ = std::exchange(other.pid_, -1);
     exit_code_ = other.exit_code_;
     name_ = std::move(other.name_);
     log_path_ = std::move(other.log_path_);
+    exit_reason_fd_ = std::exchange(other.exit_reason_fd_, -1);
+    exit_reason_ = std::move(other.exit_reason_);
   }
   return *this;
 }
@@ -150,6 +190,7 @@ ChildProcess::~ChildProcess() {
     while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
   }
+  if (exit_reason_fd_ >= 0) close(exit_reason_fd_);
 }
 
 std::optional<int> ChildProcess::Poll() {
@@ -158,7 +199,20 @@ std::optional<int> ChildProcess::Poll() {
   pid_t done = waitpid(pid_, &status, WNOHANG);
   if (done == pid_) exit_code_ = ExitCodeOf(status);
   if (done < 0 && errno == ECHILD) exit_code_ = 1;  // reaped elsewhere
+  if (exit_code_.has_value()) TakeExitReason();
   return exit_code_;
+}
+
+void ChildProcess::TakeExitReason() {
+  if (exit_reason_fd_ < 0) return;
+  char buffer[4096];
+  ssize_t got = 0;
+  while ((got = read(exit_reason_fd_, buffer, sizeof(buffer))) > 0 ||
+         (got < 0 && errno == EINTR)) {
+    if (got > 0) exit_reason_.append(buffer, static_cast<size_t>(got));
+  }
+  close(exit_reason_fd_);
+  exit_reason_fd_ = -1;
 }
 
 std::optional<int> ChildProcess::WaitFor(double timeout_s) {

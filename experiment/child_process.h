@@ -1,5 +1,6 @@
 // Child processes for `ponder run` and `ponder sweep`: spawn a program with
-// its stdout and stderr appended to a log file, poll it, signal it, reap it.
+// its stdout and stderr appended to a log file, poll it, signal it, reap it,
+// and hear its last word when the log cannot hold it.
 //
 //   PONDER_ASSIGN_OR_RETURN(
 //       ChildProcess learner,
@@ -33,6 +34,10 @@ struct SpawnOptions {
   std::vector<std::string> argv;  // required; argv[0] is the program path
   std::string log_path;           // required; created or appended to
   std::string name;               // for messages; default: argv[0]
+  // Give the child a pipe for its last word (common/exit_reason.h), which
+  // exit_reason() returns once it has ended: it reaches the parent even when
+  // the log cannot be written.
+  bool exit_reason = false;
 };
 
 class ChildProcess {
@@ -50,6 +55,9 @@ class ChildProcess {
   const std::string& name() const { return name_; }
   const std::string& log_path() const { return log_path_; }
   pid_t pid() const { return pid_; }
+  // What the child reported with ReportExitReason, once Poll() has seen it
+  // end; empty if nothing (or not asked for).
+  const std::string& exit_reason() const { return exit_reason_; }
 
   // The exit code once the child has ended (128 + N if signal N killed it),
   // without blocking; nullopt while it runs.
@@ -64,13 +72,21 @@ class ChildProcess {
   int Stop(double grace_s);
 
  private:
-  ChildProcess(pid_t pid, std::string name, std::string log_path)
-      : pid_(pid), name_(std::move(name)), log_path_(std::move(log_path)) {}
+  ChildProcess(pid_t pid, std::string name, std::string log_path,
+               int exit_reason_fd)
+      : pid_(pid),
+        name_(std::move(name)),
+        log_path_(std::move(log_path)),
+        exit_reason_fd_(exit_reason_fd) {}
+  // Takes what the exit-reason pipe holds, then closes it.
+  void TakeExitReason();
 
   pid_t pid_ = -1;
   std::optional<int> exit_code_;
   std::string name_;
   std::string log_path_;
+  int exit_reason_fd_ = -1;  // the pipe's read end, if asked for
+  std::string exit_reason_;
 };
 
 // The last `max_lines` lines of a file (for a failed child's error), or a

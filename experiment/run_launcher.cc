@@ -64,8 +64,12 @@ std::string ExitDescription(int code) {
 }
 
 std::string ExitWithLog(const ChildProcess& child, int code) {
+  // Its last word arrives even when its log could not be written.
+  const std::string said = child.exit_reason().empty()
+                               ? ""
+                               : absl::StrCat(": ", child.exit_reason());
   return absl::StrCat(child.name(), " exited with ", ExitDescription(code),
-                      "; last lines of ", child.log_path(), ":\n",
+                      said, "; last lines of ", child.log_path(), ":\n",
                       TailOfFile(child.log_path(), kLogTailLines));
 }
 
@@ -181,6 +185,12 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
     return absl::InternalError(
         absl::StrCat("cannot create ", logs, ": ", error.message()));
   }
+  if (std::filesystem::is_symlink(logs, error)) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        logs,
+        " is a symbolic link; the logs are written only inside the run "
+        "directory: remove it"));
+  }
   // Only the learner this call starts may say where it listens.
   std::filesystem::remove(run.endpoint(), error);
   if (error) {
@@ -198,7 +208,8 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
   PONDER_ASSIGN_OR_RETURN(ChildProcess learner,
                           ChildProcess::Spawn({.argv = learner_argv,
                                                .log_path = run.log("learner"),
-                                               .name = "learner"}));
+                                               .name = "learner",
+                                               .exit_reason = true}));
   absl::StatusOr<std::optional<std::string>> published =
       AwaitEndpoint(learner, options);
   if (!published.ok()) {

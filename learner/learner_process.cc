@@ -10,7 +10,6 @@
 #include "absl/strings/str_format.h"
 #include "budget/budget_meter.h"
 #include "common/clock.h"
-#include "settings/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
@@ -18,6 +17,7 @@
 #include "learner/resume_point.h"
 #include "learner/training_schedule.h"
 #include "net/layout.h"
+#include "rundir/run_lock.h"
 #include "rundir/run_reader.h"
 #include "rundir/run_writer.h"
 #include "settings/experiment_settings.h"
@@ -48,10 +48,12 @@ RunConfig RunConfigOf(const ExperimentConfig& config, const WireShape& shape,
 }
 
 // A resumed run must be the same experiment: its settings agree with those
-// the run recorded, and it has not finished.
+// the run recorded, and it has not finished (unless without its final
+// checkpoint, which resuming writes).
 absl::Status CheckResumable(const RunDirectory& directory,
                             const ExperimentConfig& settings) {
-  if (RunFinished(directory.dir())) {
+  if (RunFinished(directory.dir()) &&
+      !FinishedWithoutCheckpoint(directory.dir())) {
     return absl::FailedPreconditionError(
         absl::StrCat("the run in --out=", directory.dir(),
                      " has finished; there is nothing to resume"));
@@ -74,8 +76,9 @@ absl::Status CheckResumable(const RunDirectory& directory,
   return absl::OkStatus();
 }
 
-// Opens the run directory: a new run, or with --resume an existing one
-// continued from its resume point (none yet: from the start).
+// Opens the run directory, which this process has locked: a new run, or
+// with --resume an existing one continued from its resume point (none yet:
+// from the start), which must be this run's.
 absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
     const LearnerOptions& options, const RunConfig& run_config,
     TrainingSchedule* training, std::optional<proto::SessionState>* resumed) {
@@ -87,21 +90,27 @@ absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
   PONDER_RETURN_IF_ERROR(CheckResumable(directory, run_config.settings));
   absl::StatusOr<proto::SessionState> state =
       ReadResumePoint(directory.resume_state());
+  if (!state.ok() && !absl::IsNotFound(state.status())) return state.status();
+  if (!state.ok()) {
+    Log(kLearnerLog, "the run has no resume point yet: it starts again");
+  }
+  PONDER_ASSIGN_OR_RETURN(
+      std::unique_ptr<RunWriter> writer,
+      RunWriter::Reopen(options.out_dir, state.ok()
+                                             ? std::optional(MarkOf(*state))
+                                             : std::nullopt));
   if (state.ok()) {
     PONDER_RETURN_IF_ERROR(
         training->LoadState(directory.ResumeTraining(state->number())));
     *resumed = *state;
-  } else if (!absl::IsNotFound(state.status())) {
-    return state.status();
-  } else {
-    Log(kLearnerLog, "the run has no resume point yet: it starts again");
   }
-  // The reports of the earlier process would describe a run that goes on.
-  std::filesystem::remove(directory.summary(), error);
-  std::filesystem::remove(directory.budget(), error);
-  return RunWriter::Reopen(options.out_dir,
-                           state.ok() ? state->episode_rows() : 0,
-                           state.ok() ? state->learner_rows() : 0);
+  // The reports and final checkpoint of the earlier process would describe
+  // a run that goes on.
+  for (const std::string& earlier : {directory.summary(), directory.budget(),
+                                     directory.final_checkpoint()}) {
+    std::filesystem::remove(earlier, error);
+  }
+  return writer;
 }
 
 }  // namespace
@@ -133,6 +142,9 @@ absl::Status RunLearner(const ExperimentConfig& config,
                    options.security));
   parts.socket = socket.get();
   parts.peers_authenticated = options.security.curve;
+  // Held until this process ends: no second learner writes the run.
+  PONDER_ASSIGN_OR_RETURN(const FileLock lock,
+                          LockRunDirectory(options.out_dir));
   std::optional<proto::SessionState> resumed;
   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
                           OpenRun(options,

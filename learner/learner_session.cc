@@ -1,10 +1,11 @@
 #include "learner/learner_session.h"
 
 #include <optional>
-#include <random>
+#include <string>
 
 #include "absl/strings/str_cat.h"
 #include "common/log.h"
+#include "common/random_id.h"
 #include "common/status_macros.h"
 #include "transport/validation.h"
 
@@ -16,13 +17,6 @@ constexpr int kMessagesPerStep = 64;
 // How long an idle turn waits for a message.
 constexpr double kIdleWait_s = 0.005;
 
-uint64_t NewRunId() {
-  std::random_device entropy;
-  uint64_t id = 0;
-  while (id == 0) id = static_cast<uint64_t>(entropy()) << 32 | entropy();
-  return id;
-}
-
 }  // namespace
 
 LearnerSession::LearnerSession(const ExperimentConfig& config,
@@ -32,7 +26,7 @@ LearnerSession::LearnerSession(const ExperimentConfig& config,
     : config_(config),
       parts_(parts),
       interrupted_(interrupted),
-      run_id_(NewRunId()),
+      run_id_(RandomId()),
       ledger_(parts.clock),
       budget_(BudgetMeter::Make(config.budget_kind, config.budget_seconds,
                                 parts.clock, parts.prices)),
@@ -156,17 +150,22 @@ absl::Status LearnerSession::Step() {
   // long training pass leaves the actors' messages waiting, not missing.
   if (drained) finishing_.DepartLostActors();
   if (interrupted_() && state_ != proto::RUN_STATE_FINISHING) {
-    finishing_.MarkInterrupted();
+    finishing_.MarkStopped();
     BeginFinishing("interrupted by a signal");
   }
   PONDER_RETURN_IF_ERROR(MaybeStartBudget());
   if (running()) {
     PONDER_RETURN_IF_ERROR(training_.TrainAsync());
     PONDER_RETURN_IF_ERROR(checkpoints_.MaybeCheckpoint());
-    if (budget_->Exhausted()) BeginFinishing("the budget is spent");
+    if (std::optional<std::string> reason = checkpoints_.StopReason()) {
+      finishing_.MarkStopped();
+      BeginFinishing(*reason);
+    } else if (budget_->Exhausted()) {
+      BeginFinishing("the budget is spent");
+    }
   }
   const double now = parts_.clock->WallSeconds();
-  PONDER_RETURN_IF_ERROR(finishing_.WriteProgressIfDue(now));
+  finishing_.WriteProgressIfDue(now);
   if (state_ == proto::RUN_STATE_FINISHING && finishing_.Over(now)) {
     state_ = proto::RUN_STATE_DONE;
   }

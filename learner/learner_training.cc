@@ -65,7 +65,8 @@ absl::Status LearnerTraining::Publish() {
   row.weights_version = weights_version_;
   row.samples_received = stats_.samples_received();
   row.samples_dropped = stats_.samples_dropped();
-  return parts_.writer->AppendLearner(row);
+  parts_.writer->AppendLearner(row);
+  return absl::OkStatus();
 }
 
 void LearnerTraining::ChargeTraining() {

@@ -11,7 +11,8 @@
 namespace ponder {
 namespace {
 
-constexpr uint32_t kFormat = 1;
+// 2: bound to its run (RunMark).
+constexpr uint32_t kFormat = 2;
 
 }  // namespace
 
@@ -55,6 +56,31 @@ absl::StatusOr<proto::SessionState> ReadResumePoint(const std::string& path) {
         absl::StrCat(path, " holds a session state that does not parse"));
   }
   return state;
+}
+
+RunMark MarkOf(const proto::SessionState& state) {
+  RunMark mark;
+  mark.run_id = state.run_id();
+  for (const proto::Setting& setting : state.settings()) {
+    mark.settings[setting.name()] = setting.value();
+  }
+  mark.episodes = {state.episode_rows(), state.episodes_checksum()};
+  mark.learner = {state.learner_rows(), state.learner_checksum()};
+  return mark;
+}
+
+void SetMark(const RunMark& mark, proto::SessionState* state) {
+  state->set_run_id(mark.run_id);
+  state->clear_settings();
+  for (const auto& [name, text] : mark.settings) {
+    proto::Setting* setting = state->add_settings();
+    setting->set_name(name);
+    setting->set_value(text);
+  }
+  state->set_episode_rows(mark.episodes.rows);
+  state->set_episodes_checksum(mark.episodes.checksum);
+  state->set_learner_rows(mark.learner.rows);
+  state->set_learner_checksum(mark.learner.checksum);
 }
 
 }  // namespace ponder

@@ -1,5 +1,6 @@
 #include "learner/run_checkpoints.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -12,6 +13,13 @@
 #include "transport/convert.h"
 
 namespace ponder {
+namespace {
+
+// After the first few, failures are logged at most this often (wall time).
+constexpr double kFailureLogIntervalS = 30.0;
+
+}  // namespace
+
 RunCheckpoints::RunCheckpoints(const ExperimentConfig& config,
                                const LearnerParts& parts,
                                const proto::RunState& state, TimeLedger* ledger,
@@ -25,7 +33,9 @@ RunCheckpoints::RunCheckpoints(const ExperimentConfig& config,
       budget_(budget),
       roster_(roster),
       stats_(stats),
-      training_(training) {}
+      training_(training),
+      failure_log_(parts.clock,
+                   {.burst = 3, .interval_s = kFailureLogIntervalS}) {}
 
 void RunCheckpoints::Restore(const proto::SessionState& state) {
   learner_carried_.wall = FromProto(state.learner_wall());
@@ -81,17 +91,50 @@ absl::Status RunCheckpoints::MaybeCheckpoint() {
   if (seconds <= 0) return absl::OkStatus();
   LedgerScope scope(ledger_, TimeCategory::kOther);
   absl::Status status = WriteCheckpoint(seconds);
-  if (!status.ok()) {
-    // A full disk or a flaky volume must not end a run that can still
-    // finish: the final checkpoint and reports may yet be written.
-    ++checkpoint_failures_;
-    next_checkpoint_ = budget_->Used() + every / 10.0;
-    Log(kLearnerLog, absl::StrCat("the checkpoint at ", seconds,
-                                  " s failed (trying again at ",
-                                  std::llround(next_checkpoint_),
-                                  " s): ", status.message()));
+  if (status.ok()) {
+    failures_in_a_row_ = 0;
+    return absl::OkStatus();
   }
+  // A full disk or a flaky volume must not end a run that can still
+  // finish: the final checkpoint and reports may yet be written. Tried
+  // again after a tenth of the interval, then after twice as long each
+  // time, up to the interval.
+  ++checkpoint_failures_;
+  ++failures_in_a_row_;
+  const int doublings = std::min(failures_in_a_row_ - 1, 4);
+  const double retry_after =
+      std::min(every, every / 10.0 * std::ldexp(1.0, doublings));
+  next_checkpoint_ = budget_->Used() + retry_after;
+  failure_log_.Record(
+      kLearnerLog,
+      absl::StrCat("the checkpoint at ", seconds, " s failed (trying again at ",
+                   std::llround(next_checkpoint_), " s): ", status.message()));
   return absl::OkStatus();
+}
+
+std::optional<std::string> RunCheckpoints::StopReason() {
+  if (parts_.writer->unwritten_rows() == 0) {
+    unwritten_since_.reset();
+    return std::nullopt;
+  }
+  const absl::Status flushed = parts_.writer->Flush();
+  if (flushed.ok()) {
+    Log(kLearnerLog, "the records that waited are written");
+    unwritten_since_.reset();
+    return std::nullopt;
+  }
+  const double every = config_.ResolvedCheckpointEvery();
+  if (!unwritten_since_.has_value()) {
+    unwritten_since_ = budget_->Used();
+    Log(kLearnerLog,
+        absl::StrCat(flushed.message(),
+                     "; the rows are kept and written once "
+                     "there is room; the run stops if they still wait after ",
+                     every, " s of the budget"));
+  }
+  if (budget_->Used() - *unwritten_since_ < every) return std::nullopt;
+  return absl::StrCat("its records could not be written for ", every,
+                      " s of the budget (", flushed.message(), ")");
 }
 
 absl::Status RunCheckpoints::WriteFinal(bool resume_point) {
@@ -128,6 +171,8 @@ absl::Status RunCheckpoints::WriteCheckpoint(int64_t seconds) {
 
 absl::Status RunCheckpoints::WriteResumePoint() {
   const RunDirectory& directory = parts_.writer->directory();
+  // The rows it counts must be on disk, or resuming would find them missing.
+  PONDER_RETURN_IF_ERROR(parts_.writer->Flush());
   const int64_t number = resume_points_ + 1;
   PONDER_RETURN_IF_ERROR(
       parts_.training->SaveState(directory.ResumeTraining(number)));
@@ -140,8 +185,7 @@ absl::Status RunCheckpoints::WriteResumePoint() {
   ToProto(learner.cpu, state.mutable_learner_cpu());
   roster_.SaveTo(state.mutable_slots());
   *state.mutable_statistics() = stats_.State();
-  state.set_episode_rows(parts_.writer->episode_rows());
-  state.set_learner_rows(parts_.writer->learner_rows());
+  SetMark(parts_.writer->Mark(), &state);
   state.set_next_checkpoint_s(next_checkpoint_);
   state.set_departures(roster_.departures());
   state.set_checkpoint_failures(checkpoint_failures_);

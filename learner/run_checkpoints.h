@@ -10,24 +10,32 @@
 //   checkpoints.OnBudgetStarted();
 //   PONDER_RETURN_IF_ERROR(checkpoints.MaybeCheckpoint());  // each turn
 //
-// A checkpoint that fails is counted and retried; it never ends a run that
-// can still finish.
+// A checkpoint that fails is counted and retried, ever less often (up to
+// once a checkpoint interval) and logged at most once per interval of wall
+// time after the first few; it never ends a run that can still finish. A
+// resume point is written only once every row recorded before it is on
+// disk, so resuming from it never finds rows missing. Rows that cannot be
+// written (a full disk) wait in the RunWriter; once they have waited for a
+// whole checkpoint interval of the budget, StopReason() says the run must
+// stop: it then resumes from its last resume point once there is room.
 #ifndef PONDER_LEARNER_RUN_CHECKPOINTS_H_
 #define PONDER_LEARNER_RUN_CHECKPOINTS_H_
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "absl/status/status.h"
-#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
+#include "common/rate_limited_log.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
 #include "learner/learner_training.h"
 #include "learner/run_statistics.h"
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -55,6 +63,9 @@ class RunCheckpoints {
   void OnBudgetStarted();
   // While running: the checkpoint that is due, if any.
   absl::Status MaybeCheckpoint();
+  // While running: why the run must stop now, if its records have waited
+  // to be written for a whole checkpoint interval of the budget.
+  std::optional<std::string> StopReason();
   // The final checkpoint, and with `resume_point` also a resume point (a
   // stopped run resumes from there); returns the checkpoint's status.
   absl::Status WriteFinal(bool resume_point);
@@ -81,6 +92,10 @@ class RunCheckpoints {
   LearnerTraining* training_;
   double next_checkpoint_ = 0.0;
   int64_t checkpoint_failures_ = 0;
+  int failures_in_a_row_ = 0;  // of intermediate checkpoints
+  RateLimitedLog failure_log_;
+  // Budget used when rows first waited to be written, while they wait.
+  std::optional<double> unwritten_since_;
   int64_t refused_before_resume_ = 0;  // by the learners before a resume
   int64_t resume_points_ = 0;
   // A resumed run: what its earlier learner processes spent.

@@ -29,10 +29,12 @@ RunFinishing::RunFinishing(const ExperimentConfig& config,
       stats_(stats),
       training_(training),
       checkpoints_(checkpoints),
-      outbox_(outbox) {}
+      outbox_(outbox),
+      progress_failures_(parts.clock, {.burst = 1, .interval_s = 30.0}) {}
 
 void RunFinishing::Begin(const std::string& reason) {
   Log(kLearnerLog, absl::StrCat("stopping: ", reason));
+  reason_ = reason;
   finishing_since_ = parts_.clock->WallSeconds();
   used_at_finishing_ = budget_.Used();
   const proto::Envelope stop = StopMessage(reason);
@@ -113,11 +115,16 @@ double RunFinishing::overshoot_s() const {
   return std::max(0.0, final_used_ - config_.budget_seconds);
 }
 
-absl::Status RunFinishing::WriteProgressIfDue(double now) {
-  if (now < next_progress_) return absl::OkStatus();
+void RunFinishing::WriteProgressIfDue(double now) {
+  if (now < next_progress_) return;
   next_progress_ = now + options_.progress_every_s;
   LedgerScope scope(ledger_, TimeCategory::kOther);
-  return WriteProgress(state_);
+  const absl::Status written = WriteProgress(state_);
+  if (!written.ok()) {
+    progress_failures_.Record(
+        kLearnerLog,
+        absl::StrCat("progress.json is not up to date: ", written.message()));
+  }
 }
 
 absl::Status RunFinishing::WriteProgress(proto::RunState state) {
@@ -143,8 +150,9 @@ absl::Status RunFinishing::Finish() {
   // The reports are written even when the checkpoint cannot be: they hold
   // the run's result. A stopped run (SIGTERM: a preempted pod, Ctrl-C)
   // resumes from its resume point.
+  const bool finished = !stopped_ && budget_.started();
   const absl::Status checkpoint = checkpoints_->WriteFinal(
-      /*resume_point=*/interrupted_run_ && budget_.started());
+      /*resume_point=*/stopped_ && budget_.started());
   RunReportInputs inputs{
       .config = config_,
       .parts = parts_,
@@ -156,12 +164,24 @@ absl::Status RunFinishing::Finish() {
       .elapsed_s = final_used_,
       .checkpoint_failures = checkpoints_->checkpoint_failures(),
       .refused_connections = checkpoints_->RefusedConnections()};
-  PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudget(MakeBudgetReport(inputs)));
   RunSummary summary = MakeRunSummary(inputs);
-  summary.finished = !interrupted_run_ && budget_.started();
-  PONDER_RETURN_IF_ERROR(parts_.writer->WriteSummary(summary));
-  PONDER_RETURN_IF_ERROR(WriteProgress(proto::RUN_STATE_DONE));
-  return checkpoint;
+  summary.finished = finished;
+  absl::Status reports = parts_.writer->WriteBudget(MakeBudgetReport(inputs));
+  if (reports.ok()) reports = parts_.writer->WriteSummary(summary);
+  if (reports.ok()) reports = WriteProgress(proto::RUN_STATE_DONE);
+  if (!reports.ok()) {
+    return absl::UnavailableError(absl::StrCat(
+        "the run's reports could not be written (", reports.message(),
+        "); it was ending: ", reason_,
+        ". It resumes from its last resume point with --resume once there "
+        "is room"));
+  }
+  if (finished && !checkpoint.ok()) {
+    Log(kLearnerLog,
+        "the run finished, but without its final checkpoint (checkpoint.bin); "
+        "--resume runs its last part again to write one");
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace ponder

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
+#include "common/rate_limited_log.h"
 #include "learner/actor_outbox.h"
 #include "learner/actor_roster.h"
 #include "learner/learner_parts.h"
@@ -27,6 +27,7 @@
 #include "learner/run_checkpoints.h"
 #include "learner/run_statistics.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -40,9 +41,9 @@ class RunFinishing {
                const LearnerTraining& training, RunCheckpoints* checkpoints,
                ActorOutbox* outbox);
 
-  // The run was stopped by a signal: it ends unfinished, with a resume
-  // point.
-  void MarkInterrupted() { interrupted_run_ = true; }
+  // The run stops before its budget is spent (a signal, records that cannot
+  // be written): it ends unfinished, with a resume point.
+  void MarkStopped() { stopped_ = true; }
   // Finishing begins (the state is FINISHING): Stop to every actor still
   // expected to report.
   void Begin(const std::string& reason);
@@ -56,10 +57,15 @@ class RunFinishing {
   // unreported departed); the run then ends.
   bool Over(double now);
 
-  // progress.json, every options.progress_every_s of wall time `now`.
-  absl::Status WriteProgressIfDue(double now);
+  // progress.json, every options.progress_every_s of wall time `now`. One
+  // that cannot be written (a full disk) is logged and left for the next.
+  void WriteProgressIfDue(double now);
   absl::Status WriteProgress(proto::RunState state);
-  // The final checkpoint, budget.json, summary.json and progress.json.
+  // The final checkpoint, budget.json, summary.json and progress.json. A
+  // checkpoint that fails is logged and counted, not an error: the reports
+  // hold the run's result (and a finished run without its final checkpoint
+  // can be resumed to write one, rundir/run_reader.h). Reports that cannot
+  // be written are, naming why the run was ending.
   absl::Status Finish();
   double overshoot_s() const;
 
@@ -79,7 +85,9 @@ class RunFinishing {
   const LearnerTraining& training_;
   RunCheckpoints* checkpoints_;
   ActorOutbox* outbox_;
-  bool interrupted_run_ = false;
+  bool stopped_ = false;
+  std::string reason_;  // why the run is finishing
+  RateLimitedLog progress_failures_;
   double next_progress_ = 0.0;
   double finishing_since_ = 0.0;
   // Peers whose connection dropped while the run finished (a final report

@@ -92,7 +92,7 @@ absl::Status SampleIntake::OnEpisode(ActorEntry* actor,
     row.result = result;
     row.replay_terminated_share = parts_.training->replay_terminated_share();
     stats_->AddEpisode(row.time_s, result.total_return());
-    PONDER_RETURN_IF_ERROR(parts_.writer->AppendEpisode(row));
+    parts_.writer->AppendEpisode(row);
   } else {
     stats_->AddUnfinishedEpisode();
   }

@@ -5,6 +5,7 @@ add_library(ponder_rundir
   records.cc
   run_directory.cc
   run_reader.cc
+  run_lock.cc
   run_writer.cc
 )
 target_link_libraries(ponder_rundir PUBLIC ponder_base ponder_common

@@ -8,8 +8,8 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "common/build_info.h"
-#include "settings/experiment_settings.h"
 #include "common/status_macros.h"
+#include "settings/experiment_settings.h"
 
 namespace ponder {
 namespace {
@@ -349,6 +349,7 @@ absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name) {
 
 Json ToJson(const RunConfig& config) {
   Json json = Json::object();
+  json["run_id"] = absl::StrCat(absl::Hex(config.run_id, absl::kZeroPad16));
   json["settings"] = SettingsToJson(config.settings);
   json["settings_hash"] =
       absl::StrCat(absl::Hex(config.settings_hash, absl::kZeroPad16));

@@ -26,7 +26,6 @@
 #include "budget/budget_kind.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "proto/ponder.pb.h"
 #include "settings/experiment_config.h"
@@ -45,6 +44,10 @@ absl::StatusOr<proto::RunState> ParseRunState(absl::string_view name);
 // rundir/run_reader.h) and what ran it (its network, and the build and
 // library versions of this binary, which ToJson adds).
 struct RunConfig {
+  // The run's identity, the same for each of its learner processes (each
+  // has its own on the wire, proto/ponder.proto): a resume point records it,
+  // so one copied in from another run is refused (RunWriter::Reopen).
+  uint64_t run_id = 0;
   // Every setting as in force: the schedule, checkpoint interval and updates
   // per sample resolved, so that the settings run the same again.
   ExperimentConfig settings;

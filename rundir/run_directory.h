@@ -33,6 +33,8 @@ class RunDirectory {
   std::string learner() const { return Path("learner.csv"); }
   std::string budget() const { return Path("budget.json"); }
   std::string summary() const { return Path("summary.json"); }
+  // Held by the run's learner for its whole life (rundir/run_lock.h).
+  std::string lock() const { return Path("learner.lock"); }
   // The endpoint the learner bound, for a launcher that let it pick a port.
   std::string endpoint() const { return Path("endpoint"); }
   // The network at the end of the run.

@@ -4,9 +4,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <filesystem>
+#include <system_error>
 
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/time/clock.h"
@@ -16,6 +19,7 @@
 #include "common/status_macros.h"
 #include "rundir/csv_rows.h"
 #include "rundir/run_directory.h"
+#include "rundir/run_lock.h"
 #include "settings/experiment_settings.h"
 
 namespace ponder {
@@ -82,6 +86,21 @@ absl::StatusOr<Json> ReadRecordedSettings(const std::string& run_dir) {
   return **settings;
 }
 
+absl::StatusOr<uint64_t> ReadRunId(const std::string& run_dir) {
+  const std::string path = RunDirectory(run_dir).config();
+  PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  absl::StatusOr<Json> json = ParseJson(text);
+  if (!json.ok()) return InFile(path, json.status());
+  absl::StatusOr<std::string> hex = JsonGet<std::string>(*json, "run_id");
+  if (!hex.ok()) return InFile(path, hex.status());
+  uint64_t id = 0;
+  if (!absl::SimpleHexAtoi(*hex, &id) || id == 0) {
+    return absl::DataLossError(
+        absl::StrCat(path, ": run_id is not a run's id: '", *hex, "'"));
+  }
+  return id;
+}
+
 absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir) {
   PONDER_ASSIGN_OR_RETURN(Json settings, ReadRecordedSettings(run_dir));
   absl::StatusOr<ExperimentConfig> config = SettingsFromJson(settings);
@@ -100,6 +119,13 @@ absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir) {
 bool RunFinished(const std::string& run_dir) {
   absl::StatusOr<RunSummary> summary = ReadRunSummary(run_dir);
   return summary.ok() && summary->finished;
+}
+
+bool FinishedWithoutCheckpoint(const std::string& run_dir) {
+  std::error_code error;
+  return RunFinished(run_dir) &&
+         !std::filesystem::is_regular_file(
+             RunDirectory(run_dir).final_checkpoint(), error);
 }
 
 const char* LivenessName(Liveness liveness) {
@@ -130,8 +156,7 @@ bool ProcessRuns(int64_t pid) {
          (*stat)[close + 2] != 'Z';
 }
 
-RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s,
-                          double stale_after_s) {
+RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s) {
   // Progress first: the learner writes the summary before its last progress,
   // so a final state read here comes with the summary that preceded it.
   absl::StatusOr<RunProgress> progress = ReadRunProgress(run_dir);
@@ -141,41 +166,33 @@ RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s,
             .pid = 0,
             .progress = std::nullopt};
   }
+  std::string heartbeat;
+  if (progress.ok()) {
+    heartbeat = absl::StrFormat(
+        "last heartbeat from pid %d on %s %.0f s ago, in state %s",
+        progress->pid, progress->host, now_unix_s - progress->heartbeat_unix_s,
+        RunStateName(progress->state));
+  }
+  const std::string lock = RunDirectory(run_dir).lock();
+  if (std::optional<std::string> holder = RunLockHolder(run_dir)) {
+    return {
+        .liveness = Liveness::kLive,
+        .reason = absl::StrCat(*holder, " holds ", lock,
+                               heartbeat.empty() ? "" : "; ", heartbeat),
+        .pid = progress.ok() ? progress->pid : 0,
+        .progress = progress.ok() ? std::optional(*progress) : std::nullopt};
+  }
   if (!progress.ok()) {
     return {.liveness = Liveness::kNotStarted,
             .reason = std::string(progress.status().message()),
             .pid = 0,
             .progress = std::nullopt};
   }
-  RunLiveness dead{.liveness = Liveness::kDead,
-                   .reason = "",
-                   .pid = progress->pid,
-                   .progress = *progress};
-  if (progress->state == proto::RUN_STATE_DONE ||
-      progress->state == proto::RUN_STATE_FAILED) {
-    dead.reason = absl::StrCat("its learner stopped (state ",
-                               RunStateName(progress->state),
-                               ") without finishing the run");
-    return dead;
-  }
-  const double age = now_unix_s - progress->heartbeat_unix_s;
-  if (age > stale_after_s) {
-    dead.reason = absl::StrFormat(
-        "no heartbeat from its learner (pid %d on %s) for %.0f s",
-        progress->pid, progress->host, age);
-    return dead;
-  }
-  if (progress->host == ThisHost() && !ProcessRuns(progress->pid)) {
-    dead.reason = absl::StrCat("its learner (pid ", progress->pid,
-                               ") is no longer running");
-    return dead;
-  }
-  return {.liveness = Liveness::kLive,
-          .reason = absl::StrCat("learner pid ", progress->pid, " on ",
-                                 progress->host, " is ",
-                                 RunStateName(progress->state)),
-          .pid = progress->pid,
-          .progress = *progress};
+  return {
+      .liveness = Liveness::kDead,
+      .reason = absl::StrCat("no learner holds ", lock, " (", heartbeat, ")"),
+      .pid = progress->pid,
+      .progress = *progress};
 }
 
 RunLiveness RunLivenessNow(const std::string& run_dir) {

@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "rundir/records.h"
 #include "settings/experiment_config.h"
@@ -38,42 +37,43 @@ absl::StatusOr<ExperimentConfig> ReadRunConfig(const std::string& run_dir);
 // comparing them key by key with another run's, even when they would not
 // read as a configuration of this binary.
 absl::StatusOr<Json> ReadRecordedSettings(const std::string& run_dir);
+// config.json's run_id (RunConfig::run_id).
+absl::StatusOr<uint64_t> ReadRunId(const std::string& run_dir);
 // The endpoint the learner published, without the newline.
 absl::StatusOr<std::string> ReadEndpoint(const std::string& run_dir);
 
 // Whether `run_dir` holds a summary.json that says the run finished.
 bool RunFinished(const std::string& run_dir);
+// Whether it finished but its final checkpoint could not be written (there
+// is no checkpoint.bin file): `--resume` runs it again from its last resume
+// point to write one.
+bool FinishedWithoutCheckpoint(const std::string& run_dir);
 
-// Whether a run's learner still works on it, from summary.json and
-// progress.json's heartbeat: so that a display shows a dead run as dead, and
-// a launcher never starts a second learner into a live run's directory.
+// Whether a run's learner still works on it: so that a display shows a dead
+// run as dead, and a launcher never starts a second learner into a live
+// run's directory. The learner's lock (rundir/run_lock.h) decides; the
+// heartbeat in progress.json only informs the reason.
 enum class Liveness {
-  kNotStarted,  // no readable progress.json: nothing ran, or not yet
-  kLive,        // a fresh heartbeat from a learner that still runs
-  kDead,        // not finished, and its learner ended or vanished
+  kNotStarted,  // no lock held and no readable progress.json: nothing ran
+  kLive,        // a learner holds the run's lock
+  kDead,        // not finished, and no learner holds its lock
   kFinished,    // summary.json says finished
 };
 // "not started", "live", "dead", "finished".
 const char* LivenessName(Liveness liveness);
 
-// A heartbeat older than this means its learner is gone (it writes one
-// about every 0.5 s), wherever it ran.
-inline constexpr double kStaleHeartbeatS = 10.0;
-
 struct RunLiveness {
   Liveness liveness = Liveness::kNotStarted;
-  // Why, for a person: e.g. "pid 4242 is not running",
-  // "no heartbeat for 31 s", "stopped in state done without finishing".
+  // Why, for a person: e.g. "pid 4242 on host-a holds runs/x/learner.lock
+  // (last heartbeat 31 s ago)", "no learner holds runs/x/learner.lock; its
+  // last one stopped in state done without finishing".
   std::string reason;
   int64_t pid = 0;                      // the learner's, from progress.json
   std::optional<RunProgress> progress;  // as read, if it was
 };
 
-// Dead if progress.json's state says the learner ended, if its heartbeat is
-// older than `stale_after_s` at `now_unix_s` (wall-clock UNIX seconds), or
-// if it ran on this host (RunProgress.host) and its pid no longer runs.
-RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s,
-                          double stale_after_s = kStaleHeartbeatS);
+// The heartbeat's age is taken at `now_unix_s` (wall-clock UNIX seconds).
+RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s);
 // At the current time.
 RunLiveness RunLivenessNow(const std::string& run_dir);
 

@@ -1,7 +1,7 @@
 // The locks that keep `ponder sweep` processes from working on the same
-// runs: flocks, held as long as the SweepLock lives (the process's lifetime
-// in `ponder sweep`) and released by the kernel however the process ends,
-// even by SIGKILL.
+// runs: flocks (common/file_lock.h), held as long as the SweepLock lives (the
+// process's lifetime in `ponder sweep`) and released by the kernel however
+// the process ends, even by SIGKILL.
 //
 // A whole sweep holds DIR/sweep.lock (SweepDirectory::lock()) exclusively: it
 // is the only sweep in DIR. A process doing one run of the grid (`ponder sweep
@@ -9,8 +9,8 @@
 // number of them work side by side but never beside a whole sweep, and
 // DIR/locks/<run>.lock exclusively, so no two do the same run (a retried pod
 // whose predecessor still runs). On a shared volume the locks need a file
-// system whose flock reaches across nodes (NFSv4, CephFS); the run directory's
-// heartbeat (rundir/run_reader.h) is the second guard either way.
+// system whose flock reaches across nodes (NFSv4, CephFS), as does each run's
+// own learner lock (rundir/run_lock.h).
 //
 //   PONDER_ASSIGN_OR_RETURN(SweepLock lock, SweepLock::Acquire(dir));
 //   PONDER_ASSIGN_OR_RETURN(SweepLock one, SweepLock::AcquireRun(dir, name));
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/file_lock.h"
 
 namespace ponder {
 
@@ -39,17 +40,13 @@ class SweepLock {
   static absl::StatusOr<SweepLock> AcquireRun(const std::string& dir,
                                               const std::string& run_name);
 
-  SweepLock(SweepLock&& other) noexcept;
-  SweepLock& operator=(SweepLock&& other) noexcept;
-  SweepLock(const SweepLock&) = delete;
-  SweepLock& operator=(const SweepLock&) = delete;
-  ~SweepLock();
+  SweepLock(SweepLock&& other) noexcept = default;
+  SweepLock& operator=(SweepLock&& other) noexcept = default;
 
  private:
-  explicit SweepLock(std::vector<int> fds) : fds_(std::move(fds)) {}
-  void Release();
+  SweepLock() = default;
 
-  std::vector<int> fds_;
+  std::vector<FileLock> locks_;
 };
 
 }  // namespace ponder

@@ -15,6 +15,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
 
@@ -47,6 +48,26 @@ absl::Status WriteNewFile(const std::string& path, const std::string& text,
     return ErrnoError("write", path);
   }
   return absl::OkStatus();
+}
+
+// "0644".
+std::string ModeText(mode_t mode) {
+  return absl::StrFormat("%04o", mode & 07777);
+}
+
+// Refused, as ssh refuses them, if users other than the owner may change
+// `path` (a directory or a file): they could put in a key of their own.
+// `what` names it ("the authorized keys directory").
+absl::Status CheckNotWritableByOthers(const std::string& path,
+                                      absl::string_view what) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0) return ErrnoError("read", path);
+  if ((info.st_mode & (S_IWGRP | S_IWOTH)) == 0) return absl::OkStatus();
+  return absl::FailedPreconditionError(absl::StrCat(
+      what, " ", path, " has mode ", ModeText(info.st_mode),
+      ": other users could put their own keys there; restrict it with "
+      "`chmod go-w ",
+      path, "`"));
 }
 
 absl::StatusOr<std::string> ReadKeyText(const std::string& path,
@@ -121,12 +142,16 @@ absl::Status WriteCurveKeyPair(const CurveKeyPair& pair, const std::string& dir,
 
 absl::StatusOr<CurveKeyPair> ReadCurveSecretKey(const std::string& path) {
   PONDER_RETURN_IF_ERROR(CheckCurveAvailable());
+  // Owner-only, but for the group read a Kubernetes Secret with fsGroup
+  // arrives with (0440).
   struct stat info;
-  if (::stat(path.c_str(), &info) == 0 && (info.st_mode & S_IRWXO) != 0) {
+  if (::stat(path.c_str(), &info) == 0 &&
+      (info.st_mode & (S_IWGRP | S_IXGRP | S_IRWXO)) != 0) {
     return absl::FailedPreconditionError(absl::StrCat(
-        "the secret key file ", path,
-        " is readable by other users; restrict it with `chmod 600 ", path,
-        "` (or 0400/0440 in a Kubernetes Secret's defaultMode)"));
+        "the secret key file ", path, " has mode ", ModeText(info.st_mode),
+        ": it is readable by other users, or others may change it; restrict "
+        "it with `chmod 600 ",
+        path, "` (or 0400/0440 in a Kubernetes Secret's defaultMode)"));
   }
   CurveKeyPair pair;
   PONDER_ASSIGN_OR_RETURN(pair.secret_key, ReadKeyText(path, "secret"));
@@ -145,6 +170,8 @@ absl::StatusOr<std::string> ReadCurvePublicKey(const std::string& path) {
 
 absl::StatusOr<std::vector<std::string>> ReadAuthorizedKeys(
     const std::string& dir) {
+  PONDER_RETURN_IF_ERROR(
+      CheckNotWritableByOthers(dir, "the authorized keys directory"));
   std::error_code error;
   std::filesystem::directory_iterator entries(dir, error);
   if (error) {
@@ -159,6 +186,8 @@ absl::StatusOr<std::vector<std::string>> ReadAuthorizedKeys(
         !entry.is_regular_file(error)) {
       continue;
     }
+    PONDER_RETURN_IF_ERROR(CheckNotWritableByOthers(entry.path().string(),
+                                                    "the authorized key file"));
     PONDER_ASSIGN_OR_RETURN(std::string key,
                             ReadCurvePublicKey(entry.path().string()));
     keys.push_back(std::move(key));

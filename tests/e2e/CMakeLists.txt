@@ -23,6 +23,17 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+# One learner per run directory, links never followed, a resume bound to
+# its run, a finished run without its final checkpoint.
+ponder_test(run_files_test run_files_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  ponder_testing_processes absl::strings absl::time
+  RUNS_PONDER)
+# A full disk on a small tmpfs (skipped without root).
+ponder_test(full_disk_test full_disk_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  ponder_testing_processes absl::strings absl::time
+  RUNS_PONDER)
 # A modeled budget makes a run the same under any load.
 ponder_test(modeled_run_test modeled_run_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process

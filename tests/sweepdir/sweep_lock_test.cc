@@ -34,7 +34,7 @@ TEST(SweepLockTest, ASecondLockIsRefusedNamingTheHolder) {
   absl::StatusOr<SweepLock> first = SweepLock::Acquire(dir);
   ASSERT_TRUE(first.ok()) << first.status();
   EXPECT_EQ(ReadFile(SweepDirectory(dir).lock()).value_or(""),
-            absl::StrCat(getpid(), "\n"));
+            absl::StrCat("pid ", getpid(), "\n"));
   // flock locks belong to the open file, so even this process is refused.
   absl::StatusOr<SweepLock> second = SweepLock::Acquire(dir);
   ASSERT_FALSE(second.ok());

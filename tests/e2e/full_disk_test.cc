@@ -1,0 +1,192 @@
+// A full disk pauses a run and never loses it, end to end with real
+// processes on a small tmpfs (mounted here; skipped without root): rows that
+// cannot be appended wait and are written once there is room; a disk that
+// stays full stops the run cleanly, resumably, with the reason on the
+// terminal and few log lines; a disk full from the start is named.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
+#include "common/file_util.h"
+#include "experiment/child_process.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "rundir/records.h"
+#include "rundir/run_directory.h"
+#include "rundir/run_reader.h"
+#include "tests/testing/ponder_process.h"
+#include "tests/testing/processes.h"
+
+namespace ponder {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// A tmpfs of `size` at a fresh folder, unmounted when destroyed.
+class SmallDisk {
+ public:
+  SmallDisk(const std::string& name, const std::string& size)
+      : dir_(FreshDir(name)), disk_(dir_ + "/disk") {
+    fs::create_directories(disk_);
+    const std::string options = "size=" + size;
+    mounted_ =
+        ::mount("tmpfs", disk_.c_str(), "tmpfs", 0, options.c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(disk_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& dir() const { return dir_; }  // not on the disk
+  const std::string& disk() const { return disk_; }
+
+  // Fills what is left of the disk.
+  void Fill() {
+    const int fd = ::open((disk_ + "/filler").c_str(),
+                          O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    const std::string block(1 << 16, 'x');
+    while (::write(fd, block.data(), block.size()) > 0) {
+    }
+    // The last pages a partial write left.
+    while (::write(fd, block.data(), 1) > 0) {
+    }
+    EXPECT_EQ(errno, ENOSPC);
+    ::close(fd);
+  }
+  void Free() { fs::remove(disk_ + "/filler"); }
+
+ private:
+  std::string dir_;
+  std::string disk_;
+  bool mounted_ = false;
+};
+
+#define SKIP_WITHOUT_DISK(disk)                                               \
+  if (!(disk).mounted()) {                                                    \
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root): " << strerror(errno); \
+  }
+
+std::vector<std::string> Experiment(const std::string& checkpoint_every) {
+  return {"--env=cartpole",
+          "--n_mcts=4",
+          "--seed=5",
+          "--budget_kind=modeled",
+          "--cost_profile=paper2019",
+          "--budget=120s",
+          "--checkpoint_every=" + checkpoint_every};
+}
+
+bool Running(const std::string& out) {
+  absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
+  return progress.ok() && progress->state == proto::RUN_STATE_RUNNING &&
+         progress->episodes >= 1;
+}
+
+void ExpectNoEpisodeLost(const std::string& out) {
+  absl::StatusOr<RunSummary> summary = ReadRunSummary(out);
+  ASSERT_TRUE(summary.ok()) << summary.status();
+  EXPECT_TRUE(summary->finished);
+  absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodes(out);
+  ASSERT_TRUE(rows.ok()) << rows.status();
+  EXPECT_EQ(static_cast<int64_t>(rows->size()), summary->episodes);
+}
+
+int CountOf(const std::string& text, const std::string& part) {
+  int count = 0;
+  for (size_t at = text.find(part); at != std::string::npos;
+       at = text.find(part, at + 1)) {
+    ++count;
+  }
+  return count;
+}
+
+TEST(FullDiskTest, ADiskFullFromTheStartIsNamedOnTheTerminal) {
+  SmallDisk disk("full_start", "256k");
+  SKIP_WITHOUT_DISK(disk);
+  disk.Fill();
+  std::vector<std::string> args = {"run", "--out=" + disk.disk() + "/run"};
+  for (const std::string& flag : Experiment("20s")) args.push_back(flag);
+  PonderResult result = RunPonder(args, disk.dir());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("learner exited with code"));
+  EXPECT_THAT(result.output, HasSubstr("No space left on device"));
+}
+
+TEST(FullDiskTest, ADiskFullForAWhilePausesTheRecordsAndLosesNone) {
+  SmallDisk disk("full_pause", "32m");
+  SKIP_WITHOUT_DISK(disk);
+  const std::string out = disk.disk() + "/run";
+  std::vector<std::string> argv = {PONDER_BINARY, "run", "--out=" + out};
+  // Rows may wait a whole interval, 60 s of the budget.
+  for (const std::string& flag : Experiment("60s")) argv.push_back(flag);
+  absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
+      {.argv = argv, .log_path = disk.dir() + "/run.log", .name = "run"});
+  ASSERT_TRUE(run.ok()) << run.status();
+  ASSERT_TRUE(WaitUntil(*run, [&] { return Running(out); }))
+      << TailOfFile(disk.dir() + "/run.log", 20);
+  disk.Fill();
+  absl::SleepFor(absl::Milliseconds(500));
+  disk.Free();
+  EXPECT_EQ(run->WaitFor(kPatienceS), 0)
+      << TailOfFile(disk.dir() + "/run.log", 20);
+  EXPECT_THAT(ReadFile(out + "/logs/learner.log").value_or(""),
+              HasSubstr("the records that waited are written"));
+  ExpectNoEpisodeLost(out);
+}
+
+TEST(FullDiskTest, ADiskThatStaysFullStopsTheRunResumably) {
+  SmallDisk disk("full_stays", "32m");
+  SKIP_WITHOUT_DISK(disk);
+  const std::string out = disk.disk() + "/run";
+  // The learner's log lies off the disk, as a container's does.
+  std::vector<std::string> learner_argv = {
+      PONDER_BINARY, "learner", "--out=" + out, "--bind=tcp://127.0.0.1:*"};
+  for (const std::string& flag : Experiment("20s")) {
+    learner_argv.push_back(flag);
+  }
+  const std::string learner_log = disk.dir() + "/learner.log";
+  absl::StatusOr<ChildProcess> learner = ChildProcess::Spawn(
+      {.argv = learner_argv, .log_path = learner_log, .name = "learner"});
+  ASSERT_TRUE(learner.ok()) << learner.status();
+  ASSERT_TRUE(WaitUntil(*learner, [&] { return ReadEndpoint(out).ok(); }));
+  std::vector<std::string> actor_argv = {PONDER_BINARY, "actor",
+                                         "--connect=" + *ReadEndpoint(out)};
+  for (const std::string& flag : Experiment("20s")) actor_argv.push_back(flag);
+  absl::StatusOr<ChildProcess> actor =
+      ChildProcess::Spawn({.argv = actor_argv,
+                           .log_path = disk.dir() + "/actor.log",
+                           .name = "actor"});
+  ASSERT_TRUE(actor.ok()) << actor.status();
+  ASSERT_TRUE(WaitUntil(*learner, [&] {
+    return fs::exists(RunDirectory(out).resume_state()) && Running(out);
+  })) << TailOfFile(learner_log, 20);
+  disk.Fill();
+  EXPECT_EQ(learner->WaitFor(kPatienceS), 1) << TailOfFile(learner_log, 20);
+  actor->Stop(10.0);
+  const std::string log = ReadFile(learner_log).value_or("");
+  EXPECT_THAT(log, HasSubstr("stopping: its records could not be written"));
+  EXPECT_THAT(log, HasSubstr("No space left on device"));
+  EXPECT_THAT(log, HasSubstr("--resume"));
+  // Checkpoints retried ever less often, and only the first few logged.
+  EXPECT_LE(CountOf(log, "the checkpoint at"), 3) << log;
+  EXPECT_FALSE(RunFinished(out));
+
+  disk.Free();
+  PonderResult resumed =
+      RunPonder({"run", "--resume", "--out=" + out}, disk.dir());
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  ExpectNoEpisodeLost(out);
+}
+
+}  // namespace
+}  // namespace ponder
