@@ -78,14 +78,15 @@ absl::Status WriteRunFiles(const std::string& dir) {
     episode.result.set_finished(true);
     episode.result.set_traces_per_step(8.0);
     episode.result.set_mean_depth(2.5);
-    PONDER_RETURN_IF_ERROR(writer->AppendEpisode(episode));
+    writer->AppendEpisode(episode);
     LearnerRow learner;
     learner.time_s = 0.75 + i;
     learner.updates = 37 * (i + 1);
     learner.loss = 0.5;
     learner.weights_version = 2 + i;
-    PONDER_RETURN_IF_ERROR(writer->AppendLearner(learner));
+    writer->AppendLearner(learner);
   }
+  PONDER_RETURN_IF_ERROR(writer->Flush());
   RunProgress progress;
   progress.state = proto::RUN_STATE_RUNNING;
   progress.episodes = 3;

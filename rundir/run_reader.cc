@@ -1,9 +1,6 @@
 #include "rundir/run_reader.h"
 
-#include <signal.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <filesystem>
 #include <system_error>
 
@@ -140,20 +137,6 @@ const char* LivenessName(Liveness liveness) {
       return "finished";
   }
   return "unknown";
-}
-
-bool ProcessRuns(int64_t pid) {
-  if (pid <= 0) return false;
-  // Signal 0 only asks whether the process exists; EPERM means it does.
-  if (kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
-  absl::StatusOr<std::string> stat =
-      ReadFile(absl::StrCat("/proc/", pid, "/stat"));
-  // Without /proc kill's answer stands; with it, the process just ended.
-  if (!stat.ok()) return access("/proc/self/stat", F_OK) != 0;
-  // "PID (COMMAND) STATE ...", and COMMAND may hold spaces or parentheses.
-  const size_t close = stat->rfind(')');
-  return close == std::string::npos || close + 2 >= stat->size() ||
-         (*stat)[close + 2] != 'Z';
 }
 
 RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s) {

@@ -77,10 +77,6 @@ RunLiveness RunLivenessOf(const std::string& run_dir, double now_unix_s);
 // At the current time.
 RunLiveness RunLivenessNow(const std::string& run_dir);
 
-// Whether process `pid` of this host exists and has not ended: a zombie
-// (ended, not yet reaped by its parent) has ended.
-bool ProcessRuns(int64_t pid);
-
 }  // namespace ponder
 
 #endif  // PONDER_RUNDIR_RUN_READER_H_

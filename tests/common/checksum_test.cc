@@ -62,5 +62,18 @@ TEST(ChecksumTest, StringAndByteSpansAgree) {
   EXPECT_NE(Checksum64("ab"), Checksum64("ba"));
 }
 
+TEST(ChecksumTest, StreamedPiecesSumAsTheWhole) {
+  const std::string whole = "time_s,return\n" + std::string(5000, 'x') + "\n";
+  StreamingChecksum64 streamed;
+  EXPECT_EQ(streamed.Digest(), Checksum64(""));
+  for (size_t at = 0; at < whole.size(); at += 300) {
+    streamed.Update(absl::string_view(whole).substr(at, 300));
+    EXPECT_EQ(streamed.Digest(), Checksum64(whole.substr(0, at + 300)));
+  }
+  StreamingChecksum64 moved = std::move(streamed);
+  moved.Update("more");
+  EXPECT_EQ(moved.Digest(), Checksum64(whole + "more"));
+}
+
 }  // namespace
 }  // namespace ponder

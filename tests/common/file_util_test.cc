@@ -49,5 +49,21 @@ TEST(FileUtilTest, UnwritableFolderIsAnErrorNamingThePath) {
   EXPECT_THAT(status.message(), HasSubstr("no_such_dir"));
 }
 
+TEST(FileUtilTest, LinksAtEitherNameAreReplacedNeverFollowed) {
+  const std::string path = TempPath("linked");
+  const std::string victim = TempPath("victim");
+  ASSERT_TRUE(WriteFileAtomically(victim, "the victim's\n").ok());
+  for (const std::string& link : {path + ".tmp", path}) {
+    ASSERT_EQ(symlink(victim.c_str(), link.c_str()), 0);
+  }
+  ASSERT_TRUE(WriteFileAtomically(path, "mine\n").ok());
+  EXPECT_EQ(ReadFile(victim).value_or(""), "the victim's\n");
+  EXPECT_EQ(ReadFile(path).value_or(""), "mine\n");
+  struct stat info;
+  ASSERT_EQ(lstat(path.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISREG(info.st_mode));
+  EXPECT_NE(lstat((path + ".tmp").c_str(), &info), 0);
+}
+
 }  // namespace
 }  // namespace ponder

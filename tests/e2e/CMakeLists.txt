@@ -14,6 +14,7 @@ ponder_test(run_cli_test run_cli_test.cc
 ponder_test(run_crash_test run_crash_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
   RUNS_PONDER)
 ponder_test(sweep_crash_test sweep_crash_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
@@ -28,11 +29,13 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
 ponder_test(run_files_test run_files_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
   RUNS_PONDER)
 # A full disk on a small tmpfs (skipped without root).
 ponder_test(full_disk_test full_disk_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
   RUNS_PONDER)
 # A modeled budget makes a run the same under any load.
 ponder_test(modeled_run_test modeled_run_test.cc
@@ -66,7 +69,7 @@ ponder_test(episode_meaning_test episode_meaning_test.cc
 # keys, an exposed bind refused without keys, bad key files.
 ponder_test(curve_auth_test curve_auth_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
-  absl::strings
+  absl::strings absl::str_format
   RUNS_PONDER)
 
 # The learner and two actors on separate network hosts (ip netns), compared

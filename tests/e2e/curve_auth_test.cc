@@ -13,6 +13,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "common/file_util.h"
 #include "gtest/gtest.h"
 #include "tests/e2e/cluster.h"
@@ -296,6 +297,31 @@ TEST(CurveAuthTest, BadKeyFilesAreUsageErrorsNamingTheFile) {
   EXPECT_TRUE(Contains(exposed.output, "readable by other users"))
       << exposed.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
+}
+
+// A folder of authorized keys others could drop a key into is refused at
+// the start (a key dropped into a world-writable one was once admitted 1.5 s
+// later), naming the path and its mode, as ssh refuses one.
+TEST(CurveAuthTest, AuthorizedKeysOthersCouldWriteAreRefused) {
+  Keys keys("writable_keys");
+  const std::string clients = keys.dir() + "/clients";
+  struct Case {
+    std::string path;
+    mode_t mode;
+  };
+  for (const Case& c : {Case{clients, 01777}, Case{clients, 0775},
+                        Case{clients + "/actor.pub", 0666}}) {
+    ASSERT_EQ(::chmod(c.path.c_str(), c.mode), 0);
+    std::vector<std::string> args = {"learner", "--out=" + keys.dir() + "/run"};
+    for (const std::string& flag : keys.Learner()) args.push_back(flag);
+    PonderResult refused = RunPonder(args, keys.dir());
+    EXPECT_EQ(refused.exit_code, 2) << refused.output;
+    EXPECT_TRUE(Contains(refused.output,
+                         absl::StrFormat("%s has mode %04o", c.path, c.mode)))
+        << refused.output;
+    EXPECT_FALSE(std::filesystem::exists(keys.dir() + "/run"));
+    ASSERT_EQ(::chmod(c.path.c_str(), c.path == clients ? 0755 : 0644), 0);
+  }
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "rundir/run_reader.h"
 #include "tests/testing/ponder_process.h"
 #include "tests/testing/processes.h"
+#include "tests/testing/run_checks.h"
 
 namespace ponder {
 namespace {
@@ -86,30 +87,6 @@ std::vector<std::string> Experiment(const std::string& checkpoint_every) {
           "--checkpoint_every=" + checkpoint_every};
 }
 
-bool Running(const std::string& out) {
-  absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
-  return progress.ok() && progress->state == proto::RUN_STATE_RUNNING &&
-         progress->episodes >= 1;
-}
-
-void ExpectNoEpisodeLost(const std::string& out) {
-  absl::StatusOr<RunSummary> summary = ReadRunSummary(out);
-  ASSERT_TRUE(summary.ok()) << summary.status();
-  EXPECT_TRUE(summary->finished);
-  absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodes(out);
-  ASSERT_TRUE(rows.ok()) << rows.status();
-  EXPECT_EQ(static_cast<int64_t>(rows->size()), summary->episodes);
-}
-
-int CountOf(const std::string& text, const std::string& part) {
-  int count = 0;
-  for (size_t at = text.find(part); at != std::string::npos;
-       at = text.find(part, at + 1)) {
-    ++count;
-  }
-  return count;
-}
-
 TEST(FullDiskTest, ADiskFullFromTheStartIsNamedOnTheTerminal) {
   SmallDisk disk("full_start", "256k");
   SKIP_WITHOUT_DISK(disk);
@@ -132,7 +109,7 @@ TEST(FullDiskTest, ADiskFullForAWhilePausesTheRecordsAndLosesNone) {
   absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
       {.argv = argv, .log_path = disk.dir() + "/run.log", .name = "run"});
   ASSERT_TRUE(run.ok()) << run.status();
-  ASSERT_TRUE(WaitUntil(*run, [&] { return Running(out); }))
+  ASSERT_TRUE(WaitUntil(*run, [&] { return BudgetRuns(out); }))
       << TailOfFile(disk.dir() + "/run.log", 20);
   disk.Fill();
   absl::SleepFor(absl::Milliseconds(500));
@@ -168,7 +145,7 @@ TEST(FullDiskTest, ADiskThatStaysFullStopsTheRunResumably) {
                            .name = "actor"});
   ASSERT_TRUE(actor.ok()) << actor.status();
   ASSERT_TRUE(WaitUntil(*learner, [&] {
-    return fs::exists(RunDirectory(out).resume_state()) && Running(out);
+    return fs::exists(RunDirectory(out).resume_state()) && BudgetRuns(out);
   })) << TailOfFile(learner_log, 20);
   disk.Fill();
   EXPECT_EQ(learner->WaitFor(kPatienceS), 1) << TailOfFile(learner_log, 20);

@@ -20,10 +20,12 @@
 #include "gtest/gtest.h"
 #include "rundir/records.h"
 #include "rundir/run_directory.h"
+#include "rundir/run_lock.h"
 #include "rundir/run_reader.h"
 #include "settings/experiment_settings.h"
 #include "tests/testing/ponder_process.h"
 #include "tests/testing/processes.h"
+#include "tests/testing/run_checks.h"
 
 namespace ponder {
 namespace {
@@ -31,13 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-// True once the learner's budget runs and it has recorded an episode.
-bool Running(const std::string& out) {
-  absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
-  return progress.ok() && progress->state == proto::RUN_STATE_RUNNING &&
-         progress->episodes >= 1;
-}
 
 // `ponder run` in dir/run with `flags`, its output in dir/run.log, once
 // its budget runs and it has recorded an episode.
@@ -49,7 +44,7 @@ absl::StatusOr<ChildProcess> StartRunning(const std::string& dir,
   argv.insert(argv.end(), flags.begin(), flags.end());
   absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
       {.argv = argv, .log_path = dir + "/run.log", .name = "ponder run"});
-  if (run.ok() && !WaitUntil(*run, [&] { return Running(out); })) {
+  if (run.ok() && !WaitUntil(*run, [&] { return BudgetRuns(out); })) {
     return absl::DeadlineExceededError(absl::StrCat(
         "the run never got going:\n", TailOfFile(dir + "/run.log", 20)));
   }
@@ -63,15 +58,6 @@ bool KillActor(const std::string& out, const std::string& name) {
   std::optional<pid_t> actor =
       FindProcess({"actor", "--connect=" + *endpoint, "--actor_name=" + name});
   return actor.has_value() && kill(*actor, SIGKILL) == 0;
-}
-
-int CountOf(const std::string& text, const std::string& part) {
-  int count = 0;
-  for (size_t at = text.find(part); at != std::string::npos;
-       at = text.find(part, at + 1)) {
-    ++count;
-  }
-  return count;
 }
 
 TEST(RunCrashTest, AKilledActorLeavesTheRunGoing) {
@@ -137,10 +123,10 @@ TEST(RunCrashTest, AKilledLearnerReadsAsDead) {
   EXPECT_EQ(run->WaitFor(kPatienceS), 1);
   EXPECT_THAT(ReadFile(dir + "/run.log").value_or(""),
               HasSubstr("learner exited with code 137"));
-  // Its last heartbeat is fresh, but its pid is gone.
+  // Its last heartbeat is fresh, but nobody holds its lock.
   const RunLiveness dead = RunLivenessNow(out);
   EXPECT_EQ(dead.liveness, Liveness::kDead);
-  EXPECT_THAT(dead.reason, HasSubstr("no longer running"));
+  EXPECT_THAT(dead.reason, HasSubstr("no learner holds"));
 }
 
 TEST(RunCrashTest, AKilledRunLeavesNoProcessBehind) {
@@ -197,8 +183,10 @@ TEST(RunCrashTest, ResumeRefusesWhatItCannotContinue) {
       {"conflict", "--n_mcts=9 (the run has 4)"},
   };
   FakeRun(dir + "/finished", config, proto::RUN_STATE_DONE, 1, true);
-  // This test's own pid stands for a learner that still runs.
+  // This test stands for a learner that still runs: it holds the lock.
   FakeRun(dir + "/live", config, proto::RUN_STATE_RUNNING, getpid(), false);
+  absl::StatusOr<FileLock> live = LockRunDirectory(dir + "/live");
+  ASSERT_TRUE(live.ok()) << live.status();
   FakeRun(dir + "/conflict", config, proto::RUN_STATE_DONE, 1, false);
   for (const auto& [name, expected] : cases) {
     const std::string out = dir + "/" + name;

@@ -28,6 +28,7 @@
 #include "settings/experiment_settings.h"
 #include "tests/testing/ponder_process.h"
 #include "tests/testing/processes.h"
+#include "tests/testing/run_checks.h"
 
 namespace ponder {
 namespace {
@@ -59,28 +60,12 @@ absl::StatusOr<ChildProcess> StartRun(const std::string& dir,
                               .name = "ponder run"});
 }
 
-bool Running(const std::string& out) {
-  absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
-  return progress.ok() && progress->state == proto::RUN_STATE_RUNNING &&
-         progress->episodes >= 1;
-}
-
-// Every episode the summary counts is a row of episodes.csv.
-void ExpectNoEpisodeLost(const std::string& out) {
-  absl::StatusOr<RunSummary> summary = ReadRunSummary(out);
-  ASSERT_TRUE(summary.ok()) << summary.status();
-  EXPECT_TRUE(summary->finished);
-  absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodes(out);
-  ASSERT_TRUE(rows.ok()) << rows.status();
-  EXPECT_EQ(static_cast<int64_t>(rows->size()), summary->episodes);
-}
-
 // A run stopped (SIGTERM to its learner) after its first resume point.
 void MakeStoppedRun(const std::string& dir, const std::string& out) {
   absl::StatusOr<ChildProcess> run = StartRun(dir, out);
   ASSERT_TRUE(run.ok()) << run.status();
   ASSERT_TRUE(WaitUntil(*run, [&] {
-    return fs::exists(RunDirectory(out).resume_state()) && Running(out);
+    return fs::exists(RunDirectory(out).resume_state()) && BudgetRuns(out);
   })) << TailOfFile(dir + "/run.log", 20);
   absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
   ASSERT_TRUE(progress.ok());
@@ -98,7 +83,7 @@ TEST(RunFilesTest, ALearnerStoppedForLongKeepsItsRunToItself) {
   const std::string out = dir + "/run";
   absl::StatusOr<ChildProcess> run = StartRun(dir, out);
   ASSERT_TRUE(run.ok()) << run.status();
-  ASSERT_TRUE(WaitUntil(*run, [&] { return Running(out); }))
+  ASSERT_TRUE(WaitUntil(*run, [&] { return BudgetRuns(out); }))
       << TailOfFile(dir + "/run.log", 20);
   absl::StatusOr<RunProgress> progress = ReadRunProgress(out);
   ASSERT_TRUE(progress.ok());
@@ -299,7 +284,7 @@ TEST(RunFilesTest, AFinishedRunWithoutItsFinalCheckpointSucceedsAndResumes) {
   absl::StatusOr<ChildProcess> run = StartRun(dir, out);
   ASSERT_TRUE(run.ok()) << run.status();
   // A folder where the final checkpoint goes: it cannot be written.
-  ASSERT_TRUE(WaitUntil(*run, [&] { return Running(out); }));
+  ASSERT_TRUE(WaitUntil(*run, [&] { return BudgetRuns(out); }));
   fs::create_directories(RunDirectory(out).final_checkpoint());
   ASSERT_EQ(run->WaitFor(kPatienceS), 0) << TailOfFile(dir + "/run.log", 20);
   const std::string output = Text(dir + "/run.log");

@@ -19,6 +19,7 @@
 #include "gtest/gtest.h"
 #include "rundir/records.h"
 #include "rundir/run_directory.h"
+#include "rundir/run_lock.h"
 #include "rundir/run_reader.h"
 #include "sweepdir/sweep_directory.h"
 #include "tests/testing/ponder_process.h"
@@ -77,14 +78,18 @@ TEST(SweepCrashTest, TheNextSweepWaitsForARunThatIsStillLive) {
   args.erase(args.begin());
   PonderResult done = RunPonder(args, dir);
   ASSERT_EQ(done.exit_code, 0) << done.output;
-  // Make the run look unfinished and live: a fresh heartbeat from a process
-  // that runs on this host, as a learner of a sweep killed a moment ago.
+  // Make the run unfinished and live: a process that holds its lock, as a
+  // learner of a sweep killed a moment ago.
   std::filesystem::remove(RunDirectory(run).summary());
-  absl::StatusOr<ChildProcess> stand_in =
-      ChildProcess::Spawn({.argv = {"/bin/sleep", "600"},
-                           .log_path = dir + "/stand_in.log",
-                           .name = "stand-in"});
+  const std::string lock = RunDirectory(run).lock();
+  absl::StatusOr<ChildProcess> stand_in = ChildProcess::Spawn(
+      {.argv = {"/bin/sh", "-c",
+                "exec 9>>\"$0\" && flock -x 9 && exec sleep 600", lock},
+       .log_path = dir + "/stand_in.log",
+       .name = "stand-in"});
   ASSERT_TRUE(stand_in.ok()) << stand_in.status();
+  ASSERT_TRUE(
+      WaitUntil(*stand_in, [&] { return RunLockHolder(run).has_value(); }));
   RunProgress progress;
   progress.state = proto::RUN_STATE_RUNNING;
   progress.pid = stand_in->pid();

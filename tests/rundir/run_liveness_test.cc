@@ -1,17 +1,20 @@
-// RunLivenessOf tells a live run from a dead or finished one by what the
-// run directory holds: summary.json, progress.json's state and heartbeat.
-#include <sys/wait.h>
+// RunLivenessOf tells a live run from a dead or finished one: summary.json,
+// then the learner's lock (rundir/run_lock.h); progress.json's state and
+// heartbeat only inform the reason.
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
+#include "absl/strings/str_cat.h"
+#include "common/file_lock.h"
 #include "common/file_util.h"
 #include "common/json.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "rundir/records.h"
 #include "rundir/run_directory.h"
+#include "rundir/run_lock.h"
 #include "rundir/run_reader.h"
 
 namespace ponder {
@@ -54,55 +57,50 @@ TEST_F(RunLivenessTest, NothingWrittenIsNotStarted) {
   EXPECT_EQ(LivenessNow(), Liveness::kNotStarted);
 }
 
-TEST_F(RunLivenessTest, AFreshHeartbeatFromARunningLearnerIsLive) {
-  Write(Beat(1.0));
+TEST_F(RunLivenessTest, ARunWhoseLockIsHeldIsLiveHoweverOldItsHeartbeat) {
+  absl::StatusOr<FileLock> lock = LockRunDirectory(dir_);
+  ASSERT_TRUE(lock.ok()) << lock.status();
+  // A learner that has locked the run but written no progress yet.
+  EXPECT_EQ(LivenessNow(), Liveness::kLive);
+  // One stopped (SIGSTOP, a stalled disk) for longer than any heartbeat.
+  Write(Beat(100.0));
   const RunLiveness liveness = RunLivenessOf(dir_, kNow);
   EXPECT_EQ(liveness.liveness, Liveness::kLive);
+  EXPECT_THAT(liveness.reason,
+              HasSubstr(absl::StrCat("pid ", getpid(), " on ", ThisHost(),
+                                     " holds ", RunDirectory(dir_).lock())));
+  EXPECT_THAT(liveness.reason, HasSubstr("100 s ago"));
   EXPECT_EQ(liveness.pid, getpid());
   ASSERT_TRUE(liveness.progress.has_value());
   EXPECT_EQ(liveness.progress->state, proto::RUN_STATE_RUNNING);
 }
 
-TEST_F(RunLivenessTest, AStaleHeartbeatIsDeadWhereverItRan) {
-  RunProgress progress = Beat(kStaleHeartbeatS + 1.0);
-  progress.host = "another-host";
-  Write(progress);
+TEST_F(RunLivenessTest,
+       ARunWhoseLockNobodyHoldsIsDeadHoweverFreshItsHeartbeat) {
+  {
+    absl::StatusOr<FileLock> lock = LockRunDirectory(dir_);
+    ASSERT_TRUE(lock.ok()) << lock.status();
+    Write(Beat(0.5));
+  }
   const RunLiveness liveness = RunLivenessOf(dir_, kNow);
   EXPECT_EQ(liveness.liveness, Liveness::kDead);
-  EXPECT_THAT(liveness.reason, HasSubstr("no heartbeat"));
+  EXPECT_THAT(liveness.reason, HasSubstr("no learner holds"));
+  EXPECT_THAT(liveness.reason, HasSubstr("in state running"));
 }
 
-TEST_F(RunLivenessTest, AFreshHeartbeatOfAPidThatEndedHereIsDead) {
-  const pid_t child = fork();
-  if (child == 0) _exit(0);
-  ASSERT_GT(child, 0);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  RunProgress progress = Beat(0.5);
-  progress.pid = child;
-  Write(progress);
-  const RunLiveness liveness = RunLivenessOf(dir_, kNow);
-  EXPECT_EQ(liveness.liveness, Liveness::kDead);
-  EXPECT_THAT(liveness.reason, HasSubstr("no longer running"));
-  // On another host that pid says nothing: the heartbeat decides.
-  progress.host = "another-host";
-  Write(progress);
-  EXPECT_EQ(LivenessNow(), Liveness::kLive);
-}
-
-TEST_F(RunLivenessTest, AZombieLearnerIsDead) {
-  const pid_t child = fork();
-  if (child == 0) _exit(0);
-  ASSERT_GT(child, 0);
-  // Not reaped yet: wait for it to end without reaping it.
-  siginfo_t info = {};
-  ASSERT_EQ(waitid(P_PID, child, &info, WEXITED | WNOWAIT), 0);
-  RunProgress progress = Beat(0.5);
-  progress.pid = child;
-  Write(progress);
-  EXPECT_EQ(LivenessNow(), Liveness::kDead);
-  int status = 0;
-  waitpid(child, &status, 0);
+TEST_F(RunLivenessTest, ASecondLearnerIsRefusedNamingTheFirst) {
+  absl::StatusOr<FileLock> first = LockRunDirectory(dir_);
+  ASSERT_TRUE(first.ok()) << first.status();
+  absl::StatusOr<FileLock> second = LockRunDirectory(dir_);
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(second.status().message(),
+              HasSubstr(absl::StrCat("pid ", getpid(), " on ", ThisHost())));
+  EXPECT_EQ(RunLockHolder(dir_),
+            absl::StrCat("pid ", getpid(), " on ", ThisHost()));
+  first = absl::CancelledError("released");  // destroys the lock
+  EXPECT_TRUE(LockRunDirectory(dir_).ok());
+  EXPECT_FALSE(RunLockHolder(dir_).has_value());
 }
 
 TEST_F(RunLivenessTest, ALearnerThatStoppedWithoutFinishingIsDead) {
@@ -113,7 +111,8 @@ TEST_F(RunLivenessTest, ALearnerThatStoppedWithoutFinishingIsDead) {
     Write(progress);
     const RunLiveness liveness = RunLivenessOf(dir_, kNow);
     EXPECT_EQ(liveness.liveness, Liveness::kDead) << RunStateName(state);
-    EXPECT_THAT(liveness.reason, HasSubstr("without finishing"));
+    EXPECT_THAT(liveness.reason,
+                HasSubstr(absl::StrCat("in state ", RunStateName(state))));
   }
 }
 

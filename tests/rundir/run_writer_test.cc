@@ -1,14 +1,20 @@
 // The run directory written by RunWriter reads back through run_reader.h.
 #include "rundir/run_writer.h"
 
+#include <sys/mount.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "common/checksum.h"
+#include "common/file_util.h"
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
@@ -16,6 +22,8 @@
 
 namespace ponder {
 namespace {
+
+using ::testing::HasSubstr;
 
 std::string FreshDir(const std::string& name) {
   const std::string dir = testing::TempDir() + "/" + name;
@@ -39,13 +47,13 @@ TEST(RunWriterTest, EveryRecordReadsBack) {
   episode.actor = "actor-0";
   episode.result.set_total_return(21.0);
   episode.result.set_length(21);
-  ASSERT_TRUE((*writer)->AppendEpisode(episode).ok());
+  (*writer)->AppendEpisode(episode);
   episode.time_s = 1.25;
   episode.episode = 1;
-  ASSERT_TRUE((*writer)->AppendEpisode(episode).ok());
+  (*writer)->AppendEpisode(episode);
   LearnerRow learner;
   learner.updates = 37;
-  ASSERT_TRUE((*writer)->AppendLearner(learner).ok());
+  (*writer)->AppendLearner(learner);
   RunProgress progress;
   progress.state = proto::RUN_STATE_RUNNING;
   progress.episodes = 2;
@@ -145,6 +153,180 @@ TEST(RunWriterTest, StatesAreOneObservationPerLine) {
   std::string text((std::istreambuf_iterator<char>(in)),
                    std::istreambuf_iterator<char>());
   EXPECT_EQ(text, "o0,o1\n0.5,-1\n2,0.25\n");
+}
+
+EpisodeRow Episode(int64_t number) {
+  EpisodeRow row;
+  row.time_s = static_cast<double>(number);
+  row.actor = "actor-0";
+  row.episode = number;
+  return row;
+}
+
+std::vector<int64_t> EpisodeNumbers(const std::string& dir) {
+  std::vector<int64_t> numbers;
+  for (const EpisodeRow& row :
+       ReadEpisodes(dir).value_or(std::vector<EpisodeRow>())) {
+    numbers.push_back(row.episode);
+  }
+  return numbers;
+}
+
+TEST(RunWriterTest, OnlyANewOrEmptyDirectoryGetsARun) {
+  const std::string dir = FreshDir("foreign");
+  std::filesystem::create_directories(dir + "/logs");
+  std::ofstream(RunDirectory(dir).lock()) << "pid 1 on a-host\n";
+  // What `ponder run` and the lock put there first is no run.
+  ASSERT_TRUE(RunWriter::Create(dir, RunConfig()).ok());
+  EXPECT_TRUE(
+      absl::IsAlreadyExists(RunWriter::Create(dir, RunConfig()).status()));
+
+  const std::string theirs = FreshDir("theirs");
+  std::filesystem::create_directories(theirs);
+  std::ofstream(theirs + "/notes.txt") << "mine\n";
+  absl::StatusOr<std::unique_ptr<RunWriter>> refused =
+      RunWriter::Create(theirs, RunConfig());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(refused.status().message(), HasSubstr("it has notes.txt"));
+  EXPECT_FALSE(std::filesystem::exists(RunDirectory(theirs).config()));
+}
+
+TEST(RunWriterTest, AReopenedRunKeepsTheRowsOfItsMarkAndRefusesAnotherRuns) {
+  const std::string dir = FreshDir("reopen");
+  RunConfig config;
+  config.settings.n_mcts = 8;
+  RunMark mark;
+  {
+    absl::StatusOr<std::unique_ptr<RunWriter>> writer =
+        RunWriter::Create(dir, config);
+    ASSERT_TRUE(writer.ok()) << writer.status();
+    for (int64_t i = 0; i < 3; ++i) (*writer)->AppendEpisode(Episode(i));
+    ASSERT_TRUE((*writer)->Flush().ok());
+    mark = (*writer)->Mark();
+    for (int64_t i = 3; i < 5; ++i) (*writer)->AppendEpisode(Episode(i));
+  }
+  EXPECT_NE(mark.run_id, 0u);
+  EXPECT_EQ(mark.run_id, *ReadRunId(dir));
+  EXPECT_EQ(mark.settings.at("n_mcts"), "8");
+  EXPECT_EQ(mark.episodes.rows, 3);
+  ASSERT_EQ(EpisodeNumbers(dir).size(), 5u);
+
+  struct Case {
+    std::string name;
+    RunMark mark;
+    std::string says;
+  };
+  std::vector<Case> cases = {{"run id", mark, "belongs to another run"},
+                             {"setting", mark, "setting n_mcts is 8"},
+                             {"rows", mark, "does not hold the 3 rows"},
+                             {"too many rows", mark, "fewer than the 9 rows"}};
+  cases[0].mark.run_id ^= 1;
+  cases[1].mark.settings["n_mcts"] = "16";
+  cases[2].mark.episodes.checksum ^= 1;
+  cases[3].mark.episodes.rows = 9;
+  const std::string csv = ReadFile(RunDirectory(dir).episodes()).value_or("");
+  for (const Case& c : cases) {
+    absl::StatusOr<std::unique_ptr<RunWriter>> refused =
+        RunWriter::Reopen(dir, c.mark);
+    ASSERT_FALSE(refused.ok()) << c.name;
+    EXPECT_THAT(refused.status().message(), HasSubstr(c.says)) << c.name;
+    EXPECT_EQ(ReadFile(RunDirectory(dir).episodes()).value_or(""), csv)
+        << c.name << " touched episodes.csv";
+  }
+
+  absl::StatusOr<std::unique_ptr<RunWriter>> reopened =
+      RunWriter::Reopen(dir, mark);
+  ASSERT_TRUE(reopened.ok()) << reopened.status();
+  EXPECT_EQ(EpisodeNumbers(dir), (std::vector<int64_t>{0, 1, 2}));
+  (*reopened)->AppendEpisode(Episode(7));
+  EXPECT_EQ(EpisodeNumbers(dir), (std::vector<int64_t>{0, 1, 2, 7}));
+  // The mark goes on from the kept rows, as if they had never been cut.
+  EXPECT_EQ((*reopened)->Mark().episodes.checksum,
+            Checksum64(ReadFile(RunDirectory(dir).episodes()).value_or("")));
+  reopened->reset();
+  ASSERT_TRUE(RunWriter::Reopen(dir, std::nullopt).ok());
+  EXPECT_TRUE(EpisodeNumbers(dir).empty());
+}
+
+TEST(RunWriterTest, LinksInTheRunDirectoryAreRefusedNeverFollowed) {
+  const std::string dir = FreshDir("links");
+  RunMark mark;
+  {
+    absl::StatusOr<std::unique_ptr<RunWriter>> writer =
+        RunWriter::Create(dir, RunConfig());
+    ASSERT_TRUE(writer.ok()) << writer.status();
+    mark = (*writer)->Mark();
+  }
+  const RunDirectory run(dir);
+  const std::string victim = FreshDir("victim");
+  std::ofstream(victim) << "episode,return\n";
+  std::filesystem::remove(run.episodes());
+  std::filesystem::create_symlink(victim, run.episodes());
+  absl::StatusOr<std::unique_ptr<RunWriter>> through_csv =
+      RunWriter::Reopen(dir, mark);
+  ASSERT_FALSE(through_csv.ok());
+  EXPECT_THAT(through_csv.status().message(),
+              HasSubstr(run.episodes() + " is a symbolic link"));
+  EXPECT_FALSE(RunWriter::Reopen(dir, std::nullopt).ok());
+  EXPECT_EQ(ReadFile(victim).value_or(""), "episode,return\n");
+
+  std::filesystem::remove(run.episodes());
+  std::filesystem::rename(run.checkpoints(), victim + ".d");
+  std::filesystem::create_symlink(victim + ".d", run.checkpoints());
+  absl::StatusOr<std::unique_ptr<RunWriter>> through_folder =
+      RunWriter::Reopen(dir, std::nullopt);
+  ASSERT_FALSE(through_folder.ok());
+  EXPECT_THAT(through_folder.status().message(),
+              HasSubstr(run.checkpoints() + " is a symbolic link"));
+}
+
+TEST(RunWriterTest, RowsThatCannotBeWrittenWaitAndAreWrittenLater) {
+  const std::string dir = FreshDir("full");
+  std::filesystem::create_directories(dir);
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=128k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root): "
+                 << std::strerror(errno);
+  }
+  {
+    absl::StatusOr<std::unique_ptr<RunWriter>> writer =
+        RunWriter::Create(dir, RunConfig());
+    ASSERT_TRUE(writer.ok()) << writer.status();
+    (*writer)->AppendEpisode(Episode(0));
+    // The disk fills up.
+    const std::string filler = dir + "/filler";
+    {
+      std::ofstream out(filler);
+      const std::string block(4096, 'x');
+      while (out.write(block.data(), block.size()) && out.flush()) {
+      }
+    }
+    // More than the page the file has begun can take.
+    std::vector<int64_t> all = {0};
+    for (int64_t i = 1; i <= 100; ++i) {
+      EpisodeRow row = Episode(i);
+      row.actor = std::string(100, 'a');
+      (*writer)->AppendEpisode(row);
+      all.push_back(i);
+    }
+    const int64_t waiting = (*writer)->unwritten_rows();
+    EXPECT_GT(waiting, 0);
+    const absl::Status full = (*writer)->Flush();
+    EXPECT_TRUE(absl::IsUnavailable(full)) << full;
+    EXPECT_THAT(full.message(), HasSubstr("No space left on device"));
+    EXPECT_LT(ReadEpisodes(dir).value_or(std::vector<EpisodeRow>()).size(),
+              all.size());
+    // Room again: the rows that waited come first, in order.
+    std::filesystem::remove(filler);
+    (*writer)->AppendEpisode(Episode(101));
+    all.push_back(101);
+    EXPECT_EQ((*writer)->unwritten_rows(), 0);
+    EXPECT_TRUE((*writer)->Flush().ok());
+    EXPECT_EQ(EpisodeNumbers(dir), all);
+    EXPECT_EQ((*writer)->Mark().episodes.checksum,
+              Checksum64(ReadFile(RunDirectory(dir).episodes()).value_or("")));
+  }
+  ::umount2(dir.c_str(), MNT_DETACH);
 }
 
 }  // namespace

@@ -15,6 +15,9 @@ target_link_libraries(ponder_testing_ponder_process INTERFACE
   ponder_experiment ponder_common GTest::gtest)
 add_library(ponder_testing_sanitizers INTERFACE)  # sanitizers.h
 add_library(ponder_testing_python_names INTERFACE)  # python_names.h
+add_library(ponder_testing_run_checks INTERFACE)  # run_checks.h
+target_link_libraries(ponder_testing_run_checks INTERFACE
+  ponder_rundir GTest::gtest)
 add_library(ponder_testing_processes INTERFACE)  # processes.h
 target_link_libraries(ponder_testing_processes INTERFACE
   ponder_experiment ponder_rundir ponder_common absl::strings absl::time)

@@ -1,7 +1,8 @@
 // Finds processes by what /proc says and waits for them, for the
 // end-to-end tests that kill part of a run and check what is left: every
 // descendant of a process, the one whose command line holds given
-// arguments, until a condition holds or every one has ended.
+// arguments, whether one still runs, until a condition holds or every one
+// has ended.
 //
 //   ASSERT_TRUE(WaitUntil(run, [&] { return fs::exists(out); }));
 //   std::vector<pid_t> family = DescendantsOf(run.pid());
@@ -10,9 +11,13 @@
 #ifndef PONDER_TESTS_TESTING_PROCESSES_H_
 #define PONDER_TESTS_TESTING_PROCESSES_H_
 
+#include <signal.h>
 #include <sys/types.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -29,6 +34,22 @@
 #include "tests/testing/sanitizers.h"
 
 namespace ponder {
+
+// Whether process `pid` of this host exists and has not ended: a zombie
+// (ended, not yet reaped by its parent) has ended.
+inline bool ProcessRuns(int64_t pid) {
+  if (pid <= 0) return false;
+  // Signal 0 only asks whether the process exists; EPERM means it does.
+  if (kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+  absl::StatusOr<std::string> stat =
+      ReadFile(absl::StrCat("/proc/", pid, "/stat"));
+  // Without /proc kill's answer stands; with it, the process just ended.
+  if (!stat.ok()) return access("/proc/self/stat", F_OK) != 0;
+  // "PID (COMMAND) STATE ...", and COMMAND may hold spaces or parentheses.
+  const size_t close = stat->rfind(')');
+  return close == std::string::npos || close + 2 >= stat->size() ||
+         (*stat)[close + 2] != 'Z';
+}
 
 // Every process of this host.
 inline std::vector<pid_t> AllProcesses() {

@@ -5,4 +5,4 @@ ponder_test(transport_test
   socket_security_test.cc
   validation_test.cc
   zap_handler_test.cc
-  LIBS ponder_transport ponder_net ponder_common cppzmq)
+  LIBS ponder_transport ponder_net ponder_common cppzmq absl::str_format)

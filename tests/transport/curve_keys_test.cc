@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "absl/strings/str_format.h"
 #include "common/file_util.h"
 #include "gtest/gtest.h"
 
@@ -80,6 +81,38 @@ TEST(CurveKeysTest, RefusesAnExposedSecretKey) {
   // Group-readable is how a Kubernetes Secret with fsGroup arrives.
   ASSERT_EQ(::chmod((dir + "/learner.key").c_str(), 0440), 0);
   EXPECT_TRUE(ReadCurveSecretKey(dir + "/learner.key").ok());
+  // Nothing more: not writable by the group, nor any access for others.
+  for (mode_t mode : {0660, 0604, 0601}) {
+    ASSERT_EQ(::chmod((dir + "/learner.key").c_str(), mode), 0);
+    absl::StatusOr<CurveKeyPair> loose =
+        ReadCurveSecretKey(dir + "/learner.key");
+    ASSERT_FALSE(loose.ok()) << std::oct << mode;
+    EXPECT_NE(loose.status().message().find(absl::StrFormat("mode %04o", mode)),
+              std::string::npos)
+        << loose.status();
+  }
+}
+
+TEST(CurveKeysTest, AuthorizedKeysOthersCouldWriteAreRefused) {
+  const std::string dir = FreshDir("writable") + "/clients";
+  ASSERT_TRUE(WriteCurveKeyPair(*GenerateCurveKeyPair(), dir, "actor").ok());
+  ASSERT_EQ(::chmod(dir.c_str(), 0755), 0);
+  EXPECT_TRUE(ReadAuthorizedKeys(dir).ok());
+  struct Case {
+    std::string path;
+    mode_t mode;
+  };
+  for (const Case& c :
+       {Case{dir, 0777}, Case{dir, 0775}, Case{dir + "/actor.pub", 0666}}) {
+    ASSERT_EQ(::chmod(c.path.c_str(), c.mode), 0);
+    absl::StatusOr<std::vector<std::string>> keys = ReadAuthorizedKeys(dir);
+    ASSERT_FALSE(keys.ok()) << c.path;
+    EXPECT_NE(keys.status().message().find(
+                  absl::StrFormat("%s has mode %04o", c.path, c.mode)),
+              std::string::npos)
+        << keys.status();
+    ASSERT_EQ(::chmod(c.path.c_str(), c.path == dir ? 0755 : 0644), 0);
+  }
 }
 
 TEST(CurveKeysTest, MissingAndMalformedFilesAreNamed) {
