@@ -128,8 +128,8 @@ std::optional<std::string> RunCheckpoints::StopReason() {
     unwritten_since_ = budget_->Used();
     Log(kLearnerLog,
         absl::StrCat(flushed.message(),
-                     "; the rows are kept and written once "
-                     "there is room; the run stops if they still wait after ",
+                     "; the rows are kept and written once there is room; "
+                     "the run stops if they still wait after ",
                      every, " s of the budget"));
   }
   if (budget_->Used() - *unwritten_since_ < every) return std::nullopt;

@@ -147,7 +147,8 @@ TEST(RunCrashTest, AKilledRunLeavesNoProcessBehind) {
 }
 
 // A run directory as a learner leaves it, without running one: config.json,
-// progress.json from `pid` (its heartbeat now) and a summary.
+// progress.json from `pid` (its heartbeat now), a summary and, finished, a
+// final checkpoint.
 void FakeRun(const std::string& out, const ExperimentConfig& config,
              proto::RunState state, int64_t pid, bool finished) {
   fs::create_directories(out);
@@ -168,6 +169,10 @@ void FakeRun(const std::string& out, const ExperimentConfig& config,
     summary.finished = finished;
     ASSERT_TRUE(
         WriteFileAtomically(run.summary(), DumpJson(ToJson(summary))).ok());
+    // A finished run has its final checkpoint (without, it resumes).
+    if (finished) {
+      ASSERT_TRUE(WriteFileAtomically(run.final_checkpoint(), "x").ok());
+    }
   }
 }
 

@@ -36,7 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Sync and modeled: about 5 s of wall time, resume points every 20 s of the
+// Sync and modeled: about 3 s of wall time, resume points every 15 s of the
 // budget.
 std::vector<std::string> RunFlags(const std::string& out,
                                   const std::string& seed = "--seed=5") {
@@ -47,8 +47,8 @@ std::vector<std::string> RunFlags(const std::string& out,
           seed,
           "--budget_kind=modeled",
           "--cost_profile=paper2019",
-          "--budget=120s",
-          "--checkpoint_every=20s",
+          "--budget=60s",
+          "--checkpoint_every=15s",
           "--out=" + out};
 }
 
@@ -226,7 +226,7 @@ TEST(RunFilesTest, AResumePointIsBoundToItsRunItsSettingsAndItsRecords) {
   const std::vector<Case> cases = {
       {"budget_x10",
        [](const std::string& out) {
-         EditSettings(out, [](Json& s) { s["budget_s"] = 1200.0; });
+         EditSettings(out, [](Json& s) { s["budget_s"] = 600.0; });
        },
        "setting budget is "},
       {"n_mcts",
