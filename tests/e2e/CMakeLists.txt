@@ -24,6 +24,10 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+ponder_test(tune_cli_test tune_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
 # One learner per run directory, links never followed, a resume bound to
 # its run, a finished run without its final checkpoint.
 ponder_test(run_files_test run_files_test.cc
@@ -40,6 +44,12 @@ ponder_test(full_disk_test full_disk_test.cc
 # A modeled budget makes a run the same under any load.
 ponder_test(modeled_run_test modeled_run_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+# `ponder eval` on a real short run: eval.csv, determinism, the raw
+# policy, bad input.
+ponder_test(eval_cli_test eval_cli_test.cc
+  LIBS ponder_rundir ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
 # MountainCar must keep learning (a short deterministic modeled run).
