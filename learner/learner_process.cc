@@ -80,13 +80,11 @@ absl::Status CheckResumable(const RunDirectory& directory,
 // with --resume an existing one continued from its resume point (none yet:
 // from the start), which must be this run's.
 absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
-    const LearnerOptions& options, const RunConfig& run_config,
+    const LearnerOptions& options, bool new_run, const RunConfig& run_config,
     TrainingSchedule* training, std::optional<proto::SessionState>* resumed) {
   const RunDirectory directory(options.out_dir);
+  if (new_run) return RunWriter::Create(options.out_dir, run_config);
   std::error_code error;
-  if (!options.resume || !std::filesystem::exists(directory.config(), error)) {
-    return RunWriter::Create(options.out_dir, run_config);
-  }
   PONDER_RETURN_IF_ERROR(CheckResumable(directory, run_config.settings));
   absl::StatusOr<proto::SessionState> state =
       ReadResumePoint(directory.resume_state());
@@ -142,12 +140,21 @@ absl::Status RunLearner(const ExperimentConfig& config,
                    options.security));
   parts.socket = socket.get();
   parts.peers_authenticated = options.security.curve;
+  // Without --resume, or with nothing to resume, the run starts.
+  std::error_code error;
+  const bool new_run =
+      !options.resume ||
+      !std::filesystem::exists(RunDirectory(options.out_dir).config(), error);
+  // A directory that cannot get the run gets no lock file either.
+  if (new_run) {
+    PONDER_RETURN_IF_ERROR(RunWriter::CheckNewRunDirectory(options.out_dir));
+  }
   // Held until this process ends: no second learner writes the run.
   PONDER_ASSIGN_OR_RETURN(const FileLock lock,
                           LockRunDirectory(options.out_dir));
   std::optional<proto::SessionState> resumed;
   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
-                          OpenRun(options,
+                          OpenRun(options, new_run,
                                   RunConfigOf(config, parts.shape, profile,
                                               training->updates_per_sample()),
                                   training.get(), &resumed));

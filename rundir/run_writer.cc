@@ -175,8 +175,7 @@ RunWriter::RunWriter(std::string dir, uint64_t run_id, SettingTexts settings,
       learner_(std::move(learner)),
       host_(ThisHost()) {}
 
-absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
-    const std::string& dir, const RunConfig& config) {
+absl::Status RunWriter::CheckNewRunDirectory(const std::string& dir) {
   const RunDirectory directory(dir);
   std::error_code error;
   if (std::filesystem::exists(directory.config(), error)) {
@@ -196,6 +195,14 @@ absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
           "another --out"));
     }
   }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::unique_ptr<RunWriter>> RunWriter::Create(
+    const std::string& dir, const RunConfig& config) {
+  const RunDirectory directory(dir);
+  PONDER_RETURN_IF_ERROR(CheckNewRunDirectory(dir));
+  std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) {
     return absl::UnavailableError(absl::StrCat(

@@ -63,6 +63,9 @@ class RunWriter {
   // config.run_id is 0, and starts both CSVs with their headers.
   static absl::StatusOr<std::unique_ptr<RunWriter>> Create(
       const std::string& dir, const RunConfig& config);
+  // Create's refusals, without writing anything: for a learner to check
+  // before it puts its lock into `dir`.
+  static absl::Status CheckNewRunDirectory(const std::string& dir);
   // Continues the run in `dir` from `mark`, a resume point's: keeps the rows
   // of both CSVs up to it and drops the rest. Refused (FailedPrecondition,
   // naming what differs) unless the mark is this run's: its run id that of

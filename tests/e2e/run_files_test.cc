@@ -194,6 +194,7 @@ TEST(RunFilesTest, ALearnerRefusesADirectoryThatHoldsNoRunOfItsOwn) {
     EXPECT_THAT(refused.output, HasSubstr("is not empty and holds no run"));
     EXPECT_FALSE(fs::exists(out + "/config.json"));
     EXPECT_FALSE(fs::exists(out + "/checkpoints"));
+    EXPECT_FALSE(fs::exists(out + "/learner.lock"));
     EXPECT_EQ(Text(out + "/notes.txt"), "not a run\n");
   }
 }
