@@ -113,13 +113,14 @@ absl::Status RunCheckpoints::MaybeCheckpoint() {
 }
 
 std::optional<std::string> RunCheckpoints::StopReason() {
-  if (parts_.writer->unwritten_rows() == 0) {
-    unwritten_since_.reset();
-    return std::nullopt;
-  }
-  const absl::Status flushed = parts_.writer->Flush();
+  // The next append may have written the rows that waited, before this.
+  const absl::Status flushed = parts_.writer->unwritten_rows() == 0
+                                   ? absl::OkStatus()
+                                   : parts_.writer->Flush();
   if (flushed.ok()) {
-    Log(kLearnerLog, "the records that waited are written");
+    if (unwritten_since_.has_value()) {
+      Log(kLearnerLog, "the records that waited are written");
+    }
     unwritten_since_.reset();
     return std::nullopt;
   }

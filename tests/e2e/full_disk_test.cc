@@ -77,13 +77,14 @@ class SmallDisk {
     GTEST_SKIP() << "cannot mount a tmpfs (needs root): " << strerror(errno); \
   }
 
-std::vector<std::string> Experiment(const std::string& checkpoint_every) {
+std::vector<std::string> Experiment(const std::string& checkpoint_every,
+                                    const std::string& budget = "120s") {
   return {"--env=cartpole",
           "--n_mcts=4",
           "--seed=5",
           "--budget_kind=modeled",
           "--cost_profile=paper2019",
-          "--budget=120s",
+          "--budget=" + budget,
           "--checkpoint_every=" + checkpoint_every};
 }
 
@@ -99,20 +100,36 @@ TEST(FullDiskTest, ADiskFullFromTheStartIsNamedOnTheTerminal) {
   EXPECT_THAT(result.output, HasSubstr("No space left on device"));
 }
 
+// On a full tmpfs a CSV takes rows until the page it ends in is full: its
+// size is then a whole number of pages, and appends fail.
+bool AppendsFail(const std::string& out) {
+  std::error_code error;
+  for (const std::string& csv :
+       {RunDirectory(out).episodes(), RunDirectory(out).learner()}) {
+    const uintmax_t size = fs::file_size(csv, error);
+    if (!error && size > 0 && size % sysconf(_SC_PAGESIZE) == 0) return true;
+  }
+  return false;
+}
+
 TEST(FullDiskTest, ADiskFullForAWhilePausesTheRecordsAndLosesNone) {
   SmallDisk disk("full_pause", "32m");
   SKIP_WITHOUT_DISK(disk);
   const std::string out = disk.disk() + "/run";
   std::vector<std::string> argv = {PONDER_BINARY, "run", "--out=" + out};
-  // Rows may wait a whole interval, 60 s of the budget.
-  for (const std::string& flag : Experiment("60s")) argv.push_back(flag);
+  // Rows may wait a whole interval, most of the budget.
+  for (const std::string& flag : Experiment("150s", "180s")) {
+    argv.push_back(flag);
+  }
   absl::StatusOr<ChildProcess> run = ChildProcess::Spawn(
       {.argv = argv, .log_path = disk.dir() + "/run.log", .name = "run"});
   ASSERT_TRUE(run.ok()) << run.status();
   ASSERT_TRUE(WaitUntil(*run, [&] { return BudgetRuns(out); }))
       << TailOfFile(disk.dir() + "/run.log", 20);
   disk.Fill();
-  absl::SleepFor(absl::Milliseconds(500));
+  ASSERT_TRUE(WaitUntil(*run, [&] { return AppendsFail(out); }))
+      << TailOfFile(disk.dir() + "/run.log", 20);
+  absl::SleepFor(absl::Milliseconds(200));
   disk.Free();
   EXPECT_EQ(run->WaitFor(kPatienceS), 0)
       << TailOfFile(disk.dir() + "/run.log", 20);
