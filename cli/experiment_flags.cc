@@ -63,6 +63,8 @@ PONDER_SETTING_FLAG(std::string, env);
 PONDER_SETTING_FLAG(std::optional<int>, time_limit);
 PONDER_SETTING_FLAG(std::optional<std::string>, reward);
 PONDER_SETTING_FLAG(std::optional<std::string>, episode);
+PONDER_SETTING_FLAG(std::optional<std::string>, env_options);
+PONDER_SETTING_FLAG(std::string, env_file_hash);
 PONDER_SETTING_FLAG(uint64_t, seed);
 // Text: `ponder sweep` reads it as a list.
 PONDER_SETTING_FLAG(std::string, n_mcts);
@@ -156,8 +158,13 @@ absl::StatusOr<ExperimentConfig> CheckedExperimentConfig(
   }
   PONDER_ASSIGN_OR_RETURN(ExperimentConfig config,
                           ExperimentConfigFromTexts(texts));
-  PONDER_RETURN_IF_ERROR(
-      CostProfileFor(config.budget_kind, config.cost_profile).status());
+  PONDER_RETURN_IF_ERROR(ResolveEnvFileHash(&config));
+  PONDER_ASSIGN_OR_RETURN(
+      std::optional<CostProfile> profile,
+      CostProfileFor(config.budget_kind, config.cost_profile));
+  if (profile.has_value()) {
+    PONDER_RETURN_IF_ERROR(profile->CheckPrices(config.env.name));
+  }
   return config;
 }
 

@@ -12,14 +12,18 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
+#include "common/file_limit.h"
+#include "pybridge/python_environment.h"
 #include "settings/experiment_config.h"
 #include "settings/experiment_settings.h"
+#include "transport/protobuf_log.h"
 
 namespace ponder::cli {
 
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kCheckEnvCommand;
 extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
@@ -35,7 +39,7 @@ namespace {
 const std::vector<const Subcommand*> kSubcommands = {
     &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
     &kEvalCommand,    &kPlotCommand,   &kLearnerCommand,   &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand, &kCalibrateCommand,
+    &kProbeCommand,   &kKeygenCommand, &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {
@@ -150,6 +154,8 @@ std::string BadFlagValue(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using ponder::cli::Subcommand;
+  // Every subcommand that takes --env takes python:FILE.py:CLASS too.
+  ponder::RegisterPythonEnvironments();
   absl::SetProgramUsageMessage(ponder::cli::Usage());
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 ||
       std::strcmp(argv[1], "help") == 0) {
@@ -192,6 +198,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder %s: %s\n", argv[1], bad.c_str());
     return 2;
   }
+  // Whatever peers send, the log grows by a bounded amount (protobuf logs
+  // every string that is not UTF-8), and the learner keeps descriptors for
+  // its own files however many connections arrive.
+  ponder::RouteProtobufLogs();
+  ponder::RaiseOpenFileLimit();
   // Parse as if the subcommand were the program name.
   std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
   positional.erase(positional.begin());

@@ -2,6 +2,7 @@ add_library(ponder_common
   checksum.cc
   clock.cc
   exit_reason.cc
+  file_limit.cc
   file_lock.cc
   file_util.cc
   interrupt.cc

@@ -57,6 +57,19 @@ ponder_test(mountaincar_learning_test mountaincar_learning_test.cc
   LIBS ponder_common ponder_testing_ponder_process absl::strings
   RUNS_PONDER)
 
+# Environments from C plugins: check-env, the documented build line, run,
+# sweep and the refusal of an actor with another build (the test plugins
+# are built in tests/envs/).
+ponder_test(plugin_cli_test plugin_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+add_dependencies(plugin_cli_test ponder_test_plugins)
+target_compile_definitions(plugin_cli_test PRIVATE
+  PONDER_TEST_PLUGIN_DIR="${PONDER_TEST_PLUGIN_DIR}"
+  PONDER_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples"
+  PONDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # The learner and actors as real processes over loopback sockets
 # (cluster.h starts them).
 ponder_test(distributed_test distributed_test.cc
@@ -108,10 +121,28 @@ ponder_test(wire_flood_test wire_flood_test.cc
 # Attacks on the learner (strangers that are never admitted, an admitted
 # impostor that lies), each compared with the same run without the attack.
 ponder_test(attack_test attack_test.cc
-  LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
+  LIBS ponder_transport ponder_rundir ponder_experiment ponder_budget
+  ponder_common
   ponder_proto cppzmq absl::strings absl::time
+  RUNS_PONDER)
+
+# Floods that grew the learner's log or killed it (strings that are not
+# UTF-8, old-protocol Hellos, an actor that never reads, 1,100 idle TCP
+# connections under a 1,024 open-file limit), each measured.
+ponder_test(flood_test flood_test.cc
+  LIBS ponder_transport ponder_rundir ponder_experiment ponder_common
+  ponder_proto cppzmq
+  absl::strings absl::time
   RUNS_PONDER)
 
 # The image and the compose cluster on a real Docker engine (label
 # containers, not e2e: they need root and the engine).
 add_subdirectory(containers)
+
+# Python environments (tests/pybridge/'s classes) through the real binary.
+ponder_test(python_env_test python_env_test.cc
+  LIBS ponder_rundir ponder_common ponder_testing_ponder_process
+  absl::strings
+  RUNS_PONDER)
+target_compile_definitions(python_env_test PRIVATE
+  PONDER_PYBRIDGE_TEST_DIR="${CMAKE_SOURCE_DIR}/tests/pybridge")
