@@ -224,11 +224,12 @@ TEST(PluginCliTest, AnActorWithAnotherBuildIsRefused) {
   const int actor =
       cluster.StartActor({"--env=plugin:" + plugin, "--n_mcts=2"});
   EXPECT_EQ(cluster.WaitActor(actor), 1);
-  const std::string log = cluster.ActorLog(actor);
-  EXPECT_THAT(log, HasSubstr("refused"));
-  EXPECT_THAT(log, HasSubstr("env_file_hash"));
+  EXPECT_THAT(cluster.ActorLog(actor), HasSubstr("refused"));
   cluster.learner().Signal(SIGTERM);
   EXPECT_EQ(cluster.WaitLearner(), 0) << cluster.LearnerLog();
+  // An unauthenticated peer is told only that settings differ; the
+  // learner's own log names which.
+  EXPECT_THAT(cluster.LearnerLog(), HasSubstr("env_file_hash"));
 }
 
 }  // namespace
