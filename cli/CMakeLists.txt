@@ -3,12 +3,14 @@ add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
   connect_flag.cc
+  emit_flag.cc
   experiment_flags.cc
   key_flags.cc
   keygen_command.cc
   learner_command.cc
   out_flag.cc
   resume_flag.cc
+  slurm_flags.cc
   probe_command.cc
   env_flags.cc
   flag_values.cc

@@ -11,6 +11,7 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "cli/flag_values.h"
 #include "cli/subcommand.h"
 #include "settings/experiment_config.h"
 #include "settings/experiment_settings.h"
@@ -190,6 +191,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder %s: %s\n", argv[1], bad.c_str());
     return 2;
   }
+  ponder::cli::RecordCommandLine(std::vector<std::string>(argv + 2, argv + argc));
   // Parse as if the subcommand were the program name.
   std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
   positional.erase(positional.begin());

@@ -1,7 +1,9 @@
 // `ponder run`: one run, a learner and --actors actors on loopback,
 // with live progress and the summary at the end (experiment/run_launcher.h);
-// --resume continues one that stopped unfinished. Exits 0 only if the run
-// finished, 130 if interrupted, 2 for bad flags, 1 otherwise.
+// --resume continues one that stopped unfinished; --emit=slurm runs nothing
+// but writes the Slurm job that runs it on a cluster
+// (experiment/slurm_scripts.h). Exits 0 only if the run finished (or the
+// job was written), 130 if interrupted, 2 for bad flags, 1 otherwise.
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,15 +17,19 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "cli/emit_flag.h"
 #include "cli/experiment_flags.h"
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
+#include "cli/slurm_flags.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/progress_view.h"
 #include "experiment/run_launcher.h"
+#include "experiment/slurm_scripts.h"
+#include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
 
 ABSL_FLAG(int, restart_actors, 0,
@@ -34,6 +40,13 @@ ABSL_FLAG(int, restart_actors, 0,
 
 namespace ponder::cli {
 namespace {
+
+std::vector<std::string_view> RunFlagNames() {
+  std::vector<std::string_view> names =
+      ExperimentFlagNames({"out", "resume", "restart_actors", "emit"});
+  for (std::string_view name : kSlurmFlags) names.push_back(name);
+  return names;
+}
 
 // A run directory may be new or empty; anything else would mix two runs.
 absl::Status CheckFreshRunDir(const std::string& dir) {
@@ -106,10 +119,69 @@ absl::StatusOr<ExperimentConfig> ResumedConfig(const std::string& dir) {
   return ran;
 }
 
+// --emit=slurm: the job script of the run in `out`, which must hold no run.
+int EmitSlurmJob(const std::string& out) {
+  absl::StatusOr<ExperimentConfig> config = ExperimentConfigFromFlags();
+  absl::Status valid = config.status();
+  if (valid.ok() && out.empty()) {
+    valid = absl::InvalidArgumentError(
+        "--out must name the run directory the job creates, e.g. "
+        "--out=runs/exp1 on storage every node sees");
+  }
+  std::error_code error;
+  if (valid.ok() && std::filesystem::exists(RunDirectory(out).config(), error)) {
+    valid = absl::InvalidArgumentError(absl::StrCat(
+        "--out=", out,
+        " already holds a run; a run never overwrites another: choose "
+        "another --out"));
+  }
+  if (valid.ok() &&
+      (absl::GetFlag(FLAGS_resume) || absl::GetFlag(FLAGS_restart_actors) != 0)) {
+    valid = absl::InvalidArgumentError(
+        "--emit=slurm writes a new run's job: it takes no --resume or "
+        "--restart_actors");
+  }
+  absl::StatusOr<SlurmJobOptions> job =
+      valid.ok() ? SlurmJobFromFlags(/*default_cpus=*/1) : valid;
+  if (!job.ok()) {
+    std::fprintf(stderr, "ponder run: %s\n",
+                 std::string(job.status().message()).c_str());
+    return 2;
+  }
+  RunSlurmOptions options;
+  options.config = *config;
+  options.run_dir = std::filesystem::absolute(out).lexically_normal().string();
+  options.job = *std::move(job);
+  if (absl::Status written = WriteRunSlurmScript(options); !written.ok()) {
+    std::fprintf(stderr, "ponder run: %s\n",
+                 std::string(written.message()).c_str());
+    return absl::IsInvalidArgument(written) ? 2 : 1;
+  }
+  const RunDirectory run(options.run_dir);
+  std::printf(
+      "%s: the Slurm job of the run, a learner and %d actor(s) as its %d "
+      "tasks\n"
+      "submit:    sbatch %s\n"
+      "results:   %s (the job's exit status is the learner's)\n",
+      out.c_str(), options.config.actors, options.config.actors + 1,
+      run.slurm_job().c_str(), run.summary().c_str());
+  return 0;
+}
+
 int RunMain(const std::vector<char*>& args) {
   if (!args.empty()) {
     std::fprintf(stderr, "ponder run: unexpected argument '%s'\n", args[0]);
     return 2;
+  }
+  if (const std::string emit = absl::GetFlag(FLAGS_emit); !emit.empty()) {
+    if (emit != "slurm") {
+      std::fprintf(stderr,
+                   "ponder run: --emit must be slurm (a Slurm job), got "
+                   "'%s'\n",
+                   emit.c_str());
+      return 2;
+    }
+    return EmitSlurmJob(absl::GetFlag(FLAGS_out));
   }
   const std::string out = absl::GetFlag(FLAGS_out);
   const bool resume = absl::GetFlag(FLAGS_resume);
@@ -168,8 +240,10 @@ int RunMain(const std::vector<char*>& args) {
 
 extern const Subcommand kRunCommand = {
     .name = "run",
-    .summary = "run one experiment: a learner and actors on this machine",
-    .flags = ExperimentFlagNames({"out", "resume", "restart_actors"}),
+    .summary =
+        "run one experiment: a learner and actors on this machine, or its "
+        "Slurm job",
+    .flags = RunFlagNames(),
     .run = RunMain,
 };
 

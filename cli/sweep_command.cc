@@ -1,10 +1,12 @@
-// `ponder sweep`: every (rule, n_mcts, seed) triple of the grid as a `ponder
-// run`, resumable, then sweep.csv, results.md (its table printed too) and the
-// figures (experiment/sweep_runner.h, sweep_report.h, figures.h; the sweep
-// directory's names and files are sweepdir/'s). Or one part of
-// that: --only_index=I does run I of the grid alone (one Kubernetes pod of
-// --emit=k8s, experiment/sweep_manifests.h), --aggregate=DIR only the
-// tables and figures of the runs DIR holds.
+// `ponder sweep`: every run of the grid (axes x rules x n_mcts x seeds) as a
+// `ponder run`, resumable, then sweep.csv, results.md (its table printed too)
+// and the figures (experiment/sweep_runner.h, sweep_report.h, figures.h; the
+// sweep directory's names and files are sweepdir/'s). Or one part of that:
+// --only_index=I does run I of the grid alone (one Kubernetes pod of
+// --emit=k8s, experiment/sweep_manifests.h, or one Slurm array task of
+// --emit=slurm, experiment/slurm_scripts.h), --aggregate=DIR only the tables
+// and figures of the runs DIR holds, --unfinished=DIR lists the indexes
+// still to run.
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,13 +28,16 @@
 #include "absl/strings/str_join.h"
 #include "absl/time/time.h"
 #include "budget/budget_meter.h"
+#include "cli/emit_flag.h"
 #include "cli/experiment_flags.h"
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
+#include "cli/slurm_flags.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
+#include "experiment/slurm_scripts.h"
 #include "experiment/sweep_config.h"
 #include "experiment/sweep_manifests.h"
 #include "experiment/sweep_presets.h"
@@ -43,24 +48,39 @@
 #include "sweepdir/sweep_lock.h"
 #include "sweepdir/sweep_tables.h"
 
-ABSL_FLAG(int, seeds, 3, "Runs per (rule, n_mcts), with seeds 1..N.");
+ABSL_FLAG(std::string, seeds, "3",
+          "The seeds of every (rule, n_mcts): N (seeds 1..N), A-B, or a "
+          "list (1,3,7). A sweep grows in place: finished runs are kept, so "
+          "--seeds=6 (or 1-6) after --seeds=3 runs seeds 4-6 alone.");
+ABSL_FLAG(std::string, grid, "",
+          "SETTING=v1,v2,...: one more axis of the grid, any experiment flag "
+          "but n_mcts, seed and planning (e.g. --grid=learning_rate=0.01,"
+          "0.001), crossed with the rest; repeat the flag for more axes. The "
+          "tables and figures have one curve per combination.");
+ABSL_FLAG(std::string, rule_n_mcts, "",
+          "RULE=n1,n2,...: the n_mcts list of one rule of --planning, "
+          "instead of --n_mcts (e.g. --planning=fixed,kl --rule_n_mcts=kl=8); "
+          "repeat the flag for more rules.");
+ABSL_FLAG(std::string, unfinished, "",
+          "A sweep directory: print the grid indexes of its runs not yet "
+          "finished, as Slurm's --array takes them (0-3,7; nothing if none), "
+          "and run nothing.");
 ABSL_FLAG(std::string, parallel, "auto",
           "Runs at a time, or auto: every core under a modeled budget (its "
           "runs do not depend on the machine), else 1. More than 1 under a "
           "wall or CPU budget only where it is fair: with --budget_kind=cpu, "
           "or when the cores suffice for every run's learner and actors. "
-          "With --emit=k8s: pods at a time (auto: every run at once).");
+          "With --emit=k8s: pods at a time (auto: every run at once); with "
+          "--emit=slurm: array tasks at a time (auto: no limit).");
 ABSL_FLAG(std::string, only_index, "",
           "Do run I of the grid alone and write no tables (e.g. one pod of "
-          "--emit=k8s); `env` reads I from JOB_COMPLETION_INDEX. Grid order, "
-          "from 0: the rules as --planning lists them, then n_mcts "
+          "--emit=k8s, one array task of --emit=slurm); `env` reads I from "
+          "JOB_COMPLETION_INDEX or else SLURM_ARRAY_TASK_ID. Grid order, "
+          "from 0: the --grid combinations (axes by name, the first "
+          "slowest), then the rules as --planning lists them, then n_mcts "
           "ascending, then seed (the rule paper: one run per seed). Safe "
           "beside other indexes in the same --out; sweep.json must hold the "
           "same grid.");
-ABSL_FLAG(std::string, emit, "",
-          "k8s: run nothing; write the sweep's sweep.json and Kubernetes "
-          "manifests (an Indexed Job, one pod per run, and the aggregation "
-          "Job) to --out (deploy/README.md).");
 ABSL_FLAG(std::string, aggregate, "",
           "A sweep directory: run nothing, write its results.md, sweep.csv "
           "and figures from the finished runs. Fails naming the unfinished "
@@ -92,10 +112,12 @@ std::vector<std::string_view> SweepFlagNames() {
     if (name != "seed") names.push_back(name);
   }
   for (std::string_view name :
-       {"out", "seeds", "parallel", "preset", "budget_scale", "plot",
-        "only_index", "emit", "aggregate", "allow_missing"}) {
+       {"out", "seeds", "grid", "rule_n_mcts", "parallel", "preset",
+        "budget_scale", "plot", "only_index", "emit", "aggregate",
+        "allow_missing", "unfinished"}) {
     names.push_back(name);
   }
+  for (std::string_view name : kSlurmFlags) names.push_back(name);
   return names;
 }
 
@@ -117,7 +139,7 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
     if (!planning->second.empty()) rules = planning->second;
     texts.erase(planning);
   }
-  int seeds = absl::GetFlag(FLAGS_seeds);
+  std::string seeds = absl::GetFlag(FLAGS_seeds);
   std::optional<double> preset_budget;
   if (const std::string name = absl::GetFlag(FLAGS_preset); !name.empty()) {
     PONDER_ASSIGN_OR_RETURN(SweepPreset preset, FindPreset(name));
@@ -130,13 +152,11 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
     if (!FlagGivenOnCommandLine("n_mcts")) {
       grid = absl::StrJoin(preset.n_mcts, ",");
     }
-    if (!FlagGivenOnCommandLine("seeds")) seeds = preset.seeds;
+    if (!FlagGivenOnCommandLine("seeds")) seeds = absl::StrCat(preset.seeds);
   }
-  PONDER_ASSIGN_OR_RETURN(std::vector<int> n_mcts, ParseNmctsList(grid));
-  if (seeds < 1) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--seeds must be at least 1, got ", seeds));
-  }
+  SweepConfig spec;
+  PONDER_ASSIGN_OR_RETURN(spec.n_mcts, ParseNmctsList(grid));
+  PONDER_ASSIGN_OR_RETURN(spec.seeds, ParseSeeds(seeds));
   const double scale = absl::GetFlag(FLAGS_budget_scale);
   if (!(scale > 0)) {
     return absl::InvalidArgumentError(
@@ -149,18 +169,30 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   base.budget_seconds =
       absl::ToDoubleSeconds(absl::Seconds(base.budget_seconds) * scale);
   PONDER_RETURN_IF_ERROR(base.Validate());
-  PONDER_ASSIGN_OR_RETURN(std::vector<std::string> planning,
-                          ParsePlanningList(rules));
-  // Every rule checked now, not when its first run starts.
-  for (const std::string& rule : planning) {
-    PONDER_ASSIGN_OR_RETURN(
-        ExperimentConfig config,
-        (SweepRun{n_mcts.front(), 1, rule}.ConfigFrom(base)));
+  PONDER_ASSIGN_OR_RETURN(spec.planning, ParsePlanningList(rules));
+  PONDER_ASSIGN_OR_RETURN(
+      spec.rule_n_mcts,
+      ParseRuleNmcts(FlagValues("rule_n_mcts"), spec.planning));
+  PONDER_ASSIGN_OR_RETURN(spec.grid,
+                          ParseGridAxes(FlagValues("grid"), base));
+  for (const auto& [name, values] : spec.grid) {
+    if (FlagGivenOnCommandLine(name)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--", name, " and --grid=", name,
+          "=... both set it: give its values in --grid alone"));
+    }
+  }
+  spec = SweepConfigFor(base, std::move(spec));
+  // Every rule and n_mcts in every combination checked now, not when its
+  // first run starts (the seed changes nothing a check sees).
+  for (const SweepRun& run : spec.Runs()) {
+    if (run.seed != spec.seeds.front()) continue;
+    PONDER_ASSIGN_OR_RETURN(ExperimentConfig config, run.ConfigFrom(base));
+    PONDER_ASSIGN_OR_RETURN(config,
+                            CheckedExperimentConfig(ToSettingTexts(config)));
     PONDER_RETURN_IF_ERROR(config.Validate());
   }
-  return ValidatedSweep{
-      SweepConfigFor(base, std::move(n_mcts), seeds, std::move(planning)),
-      base};
+  return ValidatedSweep{std::move(spec), base};
 }
 
 // What the runs' budget charges (a meter that counts nothing here).
@@ -333,16 +365,19 @@ int WriteFigures(const std::string& dir) {
   return 0;
 }
 
-// --only_index as an index of `runs`: the flag's number, or with `env`
-// JOB_COMPLETION_INDEX's.
+// --only_index as an index of `runs`: the flag's number, or with `env` the
+// scheduler's: a Kubernetes Indexed Job's JOB_COMPLETION_INDEX, else a
+// Slurm array's SLURM_ARRAY_TASK_ID.
 absl::StatusOr<size_t> ResolveIndex(const std::string& text, size_t runs) {
   std::string index_text = text;
   if (text == "env") {
     const char* env = std::getenv("JOB_COMPLETION_INDEX");
+    if (env == nullptr) env = std::getenv("SLURM_ARRAY_TASK_ID");
     if (env == nullptr) {
       return absl::InvalidArgumentError(
-          "--only_index=env but JOB_COMPLETION_INDEX is not set (a pod of "
-          "an Indexed Job has it)");
+          "--only_index=env but neither JOB_COMPLETION_INDEX (a pod of an "
+          "Indexed Job has it) nor SLURM_ARRAY_TASK_ID (a task of a Slurm "
+          "job array has it) is set");
     }
     index_text = env;
   }
@@ -381,22 +416,27 @@ int RunOneIndex(const std::string& dir, const ValidatedSweep& sweep,
   return 0;
 }
 
+// --parallel for the emitted jobs: a number, or `auto_value` for auto.
+absl::StatusOr<int> EmittedParallel(int auto_value) {
+  const std::string text = absl::GetFlag(FLAGS_parallel);
+  if (text == "auto") return auto_value;
+  int parallel = 0;
+  if (!absl::SimpleAtoi(text, &parallel) || parallel < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--parallel must be auto or an integer >= 1, got '", text, "'"));
+  }
+  return parallel;
+}
+
 // --emit=k8s: the spec and the manifests in `dir`, nothing run.
 int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
   const size_t runs = sweep.spec.Runs().size();
   SweepManifestOptions options;
   options.spec = sweep.spec;
   options.cpus_per_run = sweep.base.actors + 1;
-  options.parallelism = static_cast<int>(runs);
-  if (const std::string text = absl::GetFlag(FLAGS_parallel); text != "auto") {
-    if (!absl::SimpleAtoi(text, &options.parallelism) ||
-        options.parallelism < 1) {
-      return Fail(
-          absl::InvalidArgumentError(absl::StrCat(
-              "--parallel must be auto or an integer >= 1, got '", text, "'")),
-          2);
-    }
-  }
+  absl::StatusOr<int> parallel = EmittedParallel(static_cast<int>(runs));
+  if (!parallel.ok()) return Fail(parallel.status(), 2);
+  options.parallelism = *parallel;
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep.spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
   if (absl::Status written = WriteSweepManifests(dir, options); !written.ok()) {
@@ -410,6 +450,49 @@ int EmitManifests(const std::string& dir, const ValidatedSweep& sweep) {
       "aggregate: kubectl apply -k %s\n",
       dir.c_str(), kSweepConfigFile, runs, options.parallelism, dir.c_str(),
       SweepDirectory(dir).aggregate().c_str());
+  return 0;
+}
+
+// --emit=slurm: the spec and the Slurm scripts in `dir`, nothing run.
+int EmitSlurmScripts(const std::string& dir, const ValidatedSweep& sweep) {
+  SweepSlurmOptions options;
+  options.spec = sweep.spec;
+  options.plot = absl::GetFlag(FLAGS_plot);
+  absl::StatusOr<int> throttle = EmittedParallel(0);
+  if (!throttle.ok()) return Fail(throttle.status(), 2);
+  options.throttle = *throttle;
+  absl::StatusOr<SlurmJobOptions> job =
+      SlurmJobFromFlags(/*default_cpus=*/sweep.base.actors + 1);
+  if (!job.ok()) return Fail(job.status(), 2);
+  options.job = *std::move(job);
+  absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep.spec);
+  if (!lock.ok()) return Fail(lock.status(), 2);
+  options.sweep_dir = std::filesystem::absolute(dir).lexically_normal().string();
+  if (absl::Status written = WriteSweepSlurmScripts(options); !written.ok()) {
+    return Fail(written, absl::IsInvalidArgument(written) ? 2 : 1);
+  }
+  const SweepDirectory sweep_dir(options.sweep_dir);
+  const std::string at_a_time =
+      options.throttle > 0
+          ? absl::StrCat(", ", options.throttle, " tasks at a time")
+          : "";
+  std::printf(
+      "%s: %s and the Slurm scripts of %zu runs%s\n"
+      "submit:    %s   (the runs not yet finished, then the aggregation)\n"
+      "watch:     squeue --me\n"
+      "results:   %s, %s\n",
+      dir.c_str(), kSweepConfigFile, sweep.spec.Runs().size(),
+      at_a_time.c_str(), sweep_dir.slurm_submit().c_str(),
+      sweep_dir.results().c_str(), sweep_dir.sweep_csv().c_str());
+  return 0;
+}
+
+// --unfinished: the indexes of `dir`'s runs still to run, as --array takes
+// them.
+int PrintUnfinished(const std::string& dir) {
+  absl::StatusOr<SweepConfig> spec = ReadSweepConfig(dir);
+  if (!spec.ok()) return Fail(spec.status(), 2);
+  std::printf("%s\n", SlurmArrayIndexes(UnfinishedIndexes(dir, *spec)).c_str());
   return 0;
 }
 
@@ -450,8 +533,13 @@ int Aggregate(const std::string& dir) {
                 "the machine it ran on."
               : "Under a wall or CPU budget the runs compare fairly only if "
                 "every one had the same resources.");
-  if (absl::Status written = WriteTables(
-          dir, *spec, note, "run the missing indexes and aggregate again.");
+  const std::string hint =
+      unfinished.empty()
+          ? std::string()
+          : absl::StrCat("missing (index name): ",
+                         absl::StrJoin(unfinished, ", "),
+                         "; run those indexes and aggregate again.");
+  if (absl::Status written = WriteTables(dir, *spec, note, hint);
       !written.ok()) {
     return Fail(written, 1);
   }
@@ -466,24 +554,29 @@ int SweepMain(const std::vector<char*>& args) {
   if (const std::string dir = absl::GetFlag(FLAGS_aggregate); !dir.empty()) {
     return Aggregate(dir);
   }
+  if (const std::string dir = absl::GetFlag(FLAGS_unfinished); !dir.empty()) {
+    return PrintUnfinished(dir);
+  }
   absl::StatusOr<ValidatedSweep> sweep = ReadSweepFlags();
   if (!sweep.ok()) return Fail(sweep.status(), 2);
   const std::string dir = absl::GetFlag(FLAGS_out);
   const std::string emit = absl::GetFlag(FLAGS_emit);
   const std::string only_index = absl::GetFlag(FLAGS_only_index);
   if (!emit.empty()) {
-    if (emit != "k8s") {
-      return Fail(
-          absl::InvalidArgumentError(absl::StrCat(
-              "--emit must be k8s (Kubernetes manifests), got '", emit, "'")),
-          2);
+    if (emit != "k8s" && emit != "slurm") {
+      return Fail(absl::InvalidArgumentError(absl::StrCat(
+                      "--emit must be k8s (Kubernetes manifests) or slurm "
+                      "(Slurm job scripts), got '",
+                      emit, "'")),
+                  2);
     }
     if (!only_index.empty()) {
       return Fail(absl::InvalidArgumentError(
                       "--emit runs nothing: it takes no --only_index"),
                   2);
     }
-    return EmitManifests(dir, *sweep);
+    return emit == "k8s" ? EmitManifests(dir, *sweep)
+                         : EmitSlurmScripts(dir, *sweep);
   }
   if (!only_index.empty()) {
     absl::StatusOr<size_t> index =
@@ -539,9 +632,9 @@ int SweepMain(const std::vector<char*>& args) {
 extern const Subcommand kSweepCommand = {
     .name = "sweep",
     .summary =
-        "run a (planning x n_mcts x seeds) grid of experiments and "
-        "aggregate it; or one run of it, its Kubernetes Job, or only "
-        "its tables",
+        "run a (grid x planning x n_mcts x seeds) sweep of experiments and "
+        "aggregate it; or one run of it, its Kubernetes or Slurm jobs, or "
+        "only its tables",
     .flags = SweepFlagNames(),
     .run = SweepMain,
 };

@@ -1,5 +1,6 @@
 # Running experiments: child processes, `ponder run`'s launcher and progress
-# display, sweeps over n_mcts and seeds, their tables and figures.
+# display, sweeps over n_mcts and seeds, their tables and figures, and the
+# files that run them on Kubernetes and Slurm.
 
 # plot/plot_sweep.py and the modules it imports, plot/run_files.py and
 # plot/sweep_files.py, are compiled in, so `ponder plot` needs no source tree.
@@ -30,6 +31,7 @@ add_library(ponder_experiment
   progress_view.cc
   status_line.cc
   run_launcher.cc
+  slurm_scripts.cc
   sweep_config.cc
   sweep_manifests.cc
   sweep_presets.cc

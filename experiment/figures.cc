@@ -50,15 +50,20 @@ absl::Status WriteEntropyGrids(const std::string& sweep_dir,
         absl::StrCat("cannot create ", data_dir, ": ", error.message()));
   }
   std::string index = "n_mcts,seed,time_s,max_entropy,file,states\n";
+  const std::vector<SweepRun> runs = spec.Runs();
+  const SweepSettings first_axes =
+      runs.empty() ? SweepSettings() : runs.front().axes;
   for (int n_mcts : spec.n_mcts) {
     if (!options.entropy_n_mcts.empty() &&
         std::find(options.entropy_n_mcts.begin(), options.entropy_n_mcts.end(),
                   n_mcts) == options.entropy_n_mcts.end()) {
       continue;
     }
-    // The first finished seed: one run's network per budget.
-    for (int seed = 1; seed <= spec.seeds; ++seed) {
-      const std::string run_dir = sweep.Run(SweepRun{n_mcts, seed}.Name());
+    // The first finished seed: one run's network per budget (of the first
+    // combination of the extra axes, if the sweep has any).
+    for (int seed : spec.seeds) {
+      const std::string run_dir = sweep.Run(
+          SweepRun{.n_mcts = n_mcts, .seed = seed, .axes = first_axes}.Name());
       if (!RunFinished(run_dir)) continue;
       for (const CheckpointFile& checkpoint :
            Spread(RunDirectory(run_dir).ListCheckpoints(),

@@ -179,19 +179,9 @@ std::string AggregateJobYaml(const SweepManifestOptions& options) {
 
 std::vector<std::string> IndexRunArgs(const SweepConfig& spec,
                                       const std::string& sweep_dir) {
-  std::vector<std::string> args = {
-      "sweep",
-      "--only_index=env",
-      "--out=" + sweep_dir,
-      "--noplot",
-      absl::StrCat("--n_mcts=", absl::StrJoin(spec.n_mcts, ",")),
-      absl::StrCat("--seeds=", spec.seeds)};
-  // Only when it says more than the default: a binary without rules has no
-  // --planning flag.
-  if (spec.planning != std::vector<std::string>{kFixedPlanning}) {
-    args.push_back(
-        absl::StrCat("--planning=", absl::StrJoin(spec.planning, ",")));
-  }
+  std::vector<std::string> args = {"sweep", "--only_index=env",
+                                   "--out=" + sweep_dir, "--noplot"};
+  for (std::string& arg : spec.GridArgs()) args.push_back(std::move(arg));
   for (std::string& arg : spec.SettingArgs()) args.push_back(std::move(arg));
   return args;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -81,14 +82,24 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
   return records;
 }
 
+std::vector<size_t> UnfinishedIndexes(const std::string& sweep_dir,
+                                      const SweepConfig& spec) {
+  std::vector<size_t> unfinished;
+  const std::vector<SweepRun> runs = spec.Runs();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!RunFinished(SweepDirectory(sweep_dir).Run(runs[i].Name()))) {
+      unfinished.push_back(i);
+    }
+  }
+  return unfinished;
+}
+
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
                                         const SweepConfig& spec) {
   std::vector<std::string> unfinished;
   const std::vector<SweepRun> runs = spec.Runs();
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (!RunFinished(SweepDirectory(sweep_dir).Run(runs[i].Name()))) {
-      unfinished.push_back(absl::StrCat(i, " ", runs[i].Name()));
-    }
+  for (size_t i : UnfinishedIndexes(sweep_dir, spec)) {
+    unfinished.push_back(absl::StrCat(i, " ", runs[i].Name()));
   }
   return unfinished;
 }
@@ -132,18 +143,29 @@ std::optional<double> FixedCurveAt(const std::vector<BudgetRow>& rows,
 }
 
 std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
-  std::vector<std::string> rules;  // in order of first appearance
-  std::map<std::pair<size_t, int>, std::vector<const RunRecord*>> by_budget;
+  // Combinations and rules in order of first appearance.
+  std::vector<SweepSettings> combinations;
+  std::vector<std::string> rules;
+  std::map<std::tuple<size_t, size_t, int>, std::vector<const RunRecord*>>
+      by_budget;
   for (const RunRecord& record : runs) {
+    auto axes = std::find(combinations.begin(), combinations.end(),
+                          record.run.axes);
+    if (axes == combinations.end()) {
+      axes = combinations.insert(axes, record.run.axes);
+    }
     auto rule = std::find(rules.begin(), rules.end(), record.run.planning);
     if (rule == rules.end()) rule = rules.insert(rule, record.run.planning);
-    by_budget[{rule - rules.begin(), record.run.n_mcts}].push_back(&record);
+    by_budget[{axes - combinations.begin(), rule - rules.begin(),
+               record.run.n_mcts}]
+        .push_back(&record);
   }
   std::vector<BudgetRow> rows;
   for (const auto& [key, records] : by_budget) {
     BudgetRow row;
-    row.planning = rules[key.first];
-    row.n_mcts = key.second;
+    row.axes = combinations[std::get<0>(key)];
+    row.planning = rules[std::get<1>(key)];
+    row.n_mcts = std::get<2>(key);
     row.runs = static_cast<int>(records.size());
     std::vector<double> finals;
     std::vector<double> traces;
@@ -170,17 +192,28 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
     if (!traces.empty()) row.mean_traces_per_step = MeanWithError(traces).mean;
     rows.push_back(row);
   }
-  BudgetRow* best = nullptr;
-  for (BudgetRow& row : rows) {
-    if (row.mean_final.has_value() &&
-        (best == nullptr || *row.mean_final > *best->mean_final)) {
-      best = &row;
+  // Each combination is a sweep of its own: its best, its fixed curve.
+  for (const SweepSettings& axes : combinations) {
+    std::vector<BudgetRow*> members;
+    std::vector<BudgetRow> fixed_curve;
+    for (BudgetRow& row : rows) {
+      if (row.axes != axes) continue;
+      members.push_back(&row);
+      fixed_curve.push_back(row);
     }
-    if (row.planning != kFixedPlanning && row.mean_traces_per_step) {
-      row.fixed_at_same_traces = FixedCurveAt(rows, *row.mean_traces_per_step);
+    BudgetRow* best = nullptr;
+    for (BudgetRow* row : members) {
+      if (row->mean_final.has_value() &&
+          (best == nullptr || *row->mean_final > *best->mean_final)) {
+        best = row;
+      }
+      if (row->planning != kFixedPlanning && row->mean_traces_per_step) {
+        row->fixed_at_same_traces =
+            FixedCurveAt(fixed_curve, *row->mean_traces_per_step);
+      }
     }
+    if (best != nullptr) best->best = true;
   }
-  if (best != nullptr) best->best = true;
   return rows;
 }
 

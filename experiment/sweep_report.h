@@ -1,8 +1,10 @@
 // Aggregates a sweep's finished runs into the rows of its tables
 // (sweepdir/sweep_tables.h writes them): one RunRecord per run, one
-// BudgetRow per planning rule and n_mcts (mean and standard error over seeds
-// of the final performance, the best marked, the realised traces per step
-// and, for an adaptive rule, the fixed-budget curve at those traces).
+// BudgetRow per combination of the extra axes, planning rule and n_mcts
+// (mean and standard error over seeds of the final performance, the best of
+// each combination marked, the realised traces per step and, for an
+// adaptive rule, the fixed-budget curve of its combination at those
+// traces).
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
 //                           CollectFinishedRuns(sweep_dir, spec));
@@ -22,8 +24,11 @@
 
 namespace ponder {
 
-// The index and name ("3 n8-s2") of every run of `spec` without a finished
-// summary in `sweep_dir`, in grid order.
+// The grid index of every run of `spec` without a finished summary in
+// `sweep_dir`, ascending.
+std::vector<size_t> UnfinishedIndexes(const std::string& sweep_dir,
+                                      const SweepConfig& spec);
+// The same as index and name ("3 n8-s2").
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
                                         const SweepConfig& spec);
 
@@ -33,9 +38,10 @@ std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const SweepConfig& spec);
 
-// One row per (rule, n_mcts) present in `runs`: rules in the order they
-// first appear, n_mcts ascending; marks the best and fills in
-// fixed_at_same_traces.
+// One row per (axes, rule, n_mcts) present in `runs`: combinations of the
+// axes and rules in the order they first appear, n_mcts ascending; marks
+// each combination's best and fills in fixed_at_same_traces from the fixed
+// rows of the same combination.
 std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs);
 
 // The fixed-budget curve of `rows` (the fixed rows' mean final performance

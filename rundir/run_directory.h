@@ -35,6 +35,16 @@ class RunDirectory {
   std::string summary() const { return Path("summary.json"); }
   // The endpoint the learner bound, for a launcher that let it pick a port.
   std::string endpoint() const { return Path("endpoint"); }
+  // `ponder run --emit=slurm` (experiment/slurm_scripts.h): the job script
+  // and its output (%j: the job id), the CURVE keys the job makes, the host
+  // the learner's task runs on (for the actors) and its exit status (the
+  // job's).
+  std::string slurm() const { return Path("slurm"); }
+  std::string slurm_job() const { return Path("slurm/run.sbatch"); }
+  std::string slurm_job_output() const { return Path("slurm/job-%j.out"); }
+  std::string slurm_keys() const { return Path("slurm/keys"); }
+  std::string slurm_learner_host() const { return Path("slurm/learner-host"); }
+  std::string slurm_learner_exit() const { return Path("slurm/learner-exit"); }
   // The network at the end of the run.
   std::string final_checkpoint() const { return Path("checkpoint.bin"); }
   std::string checkpoints() const { return Path("checkpoints"); }

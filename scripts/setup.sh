@@ -2,24 +2,30 @@
 # Installs the Debian packages Ponder needs to build, test and plot.
 # Idempotent: packages already present are left alone, so it is cheap to rerun.
 #
-#   setup.sh [--build-only] [--sanitize] [--list]
+#   setup.sh [--build-only] [--sanitize] [--slurm] [--list]
 #
 # --build-only: only what building the libraries and the `ponder` binary
 # needs (cmake -DPONDER_BUILD_TESTS=OFF, as docker/Dockerfile builds).
 # --sanitize: also clang and its sanitizer and libFuzzer runtimes, for the
 # build-asan/ and build-fuzz/ trees (scripts/test.sh sanitize, fuzz).
+# --slurm: also Slurm's daemons and clients and munge, for the one-host
+# cluster of the Slurm tests (scripts/test.sh slurm,
+# tests/e2e/slurm/cluster.sh). Installing them starts no service here: the
+# tests start the daemons themselves.
 # --list: print the packages, one a line, and install nothing.
 set -euo pipefail
 
 build_only=false
 sanitize=false
+slurm=false
 list=false
 for arg in "$@"; do
   case $arg in
     --build-only) build_only=true ;;
     --sanitize) sanitize=true ;;
+    --slurm) slurm=true ;;
     --list) list=true ;;
-    *) echo "usage: setup.sh [--build-only] [--sanitize] [--list]" >&2; exit 2 ;;
+    *) echo "usage: setup.sh [--build-only] [--sanitize] [--slurm] [--list]" >&2; exit 2 ;;
   esac
 done
 
@@ -45,6 +51,10 @@ fi
 
 if $sanitize; then
   packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+fi
+
+if $slurm; then
+  packages+=(slurm-wlm munge)
 fi
 
 if $list; then

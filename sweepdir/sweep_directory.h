@@ -24,6 +24,10 @@ inline constexpr char kSweepLockFile[] = "sweep.lock";
 // The Jobs' manifests, which the kustomizations beside them name.
 inline constexpr char kSweepJobFile[] = "sweep-job.yaml";
 inline constexpr char kAggregateJobFile[] = "aggregate-job.yaml";
+// The Slurm scripts, in the folder slurm().
+inline constexpr char kSlurmArrayFile[] = "array.sbatch";
+inline constexpr char kSlurmAggregateFile[] = "aggregate.sbatch";
+inline constexpr char kSlurmSubmitFile[] = "submit.sh";
 
 class SweepDirectory {
  public:
@@ -85,6 +89,18 @@ class SweepDirectory {
     return aggregate() + "/" + kAggregateJobFile;
   }
 
+  // The Slurm scripts of `ponder sweep --emit=slurm`
+  // (experiment/slurm_scripts.h) and the folder of their tasks' output.
+  std::string slurm() const { return Path(kSlurm); }
+  std::string slurm_array() const { return slurm() + "/" + kSlurmArrayFile; }
+  std::string slurm_aggregate() const {
+    return slurm() + "/" + kSlurmAggregateFile;
+  }
+  std::string slurm_submit() const {
+    return slurm() + "/" + kSlurmSubmitFile;
+  }
+  std::string slurm_logs() const { return slurm() + "/logs"; }
+
   // Whether `name`, an entry of a sweep directory, is one that sweeps leave
   // before sweep.json exists: the locks, and drafts of sweep.json being
   // written right now.
@@ -95,6 +111,7 @@ class SweepDirectory {
   static constexpr char kRunLocks[] = "locks";
   static constexpr char kAggregate[] = "aggregate";
   static constexpr char kKustomization[] = "kustomization.yaml";
+  static constexpr char kSlurm[] = "slurm";
 
   std::string Path(const std::string& name) const { return dir_ + "/" + name; }
 

@@ -20,10 +20,41 @@ std::string NmctsText(const SweepRun& run) {
   return run.n_mcts > 0 ? absl::StrCat(run.n_mcts) : std::string();
 }
 
-// The first two cells of a table row: rule and n_mcts ("own" for paper).
+// The first cells of a table row: its axes' values, rule and n_mcts ("own"
+// for paper).
 std::string RowLabel(const BudgetRow& row) {
-  return absl::StrCat(row.planning, " | ",
+  std::string label;
+  for (const auto& [name, value] : row.axes) absl::StrAppend(&label, value, " | ");
+  return absl::StrCat(label, row.planning, " | ",
                       row.n_mcts > 0 ? absl::StrCat(row.n_mcts) : "own");
+}
+
+// The names of the extra axes: every run and row of a sweep has the same.
+std::vector<std::string> AxisNames(const SweepSettings& axes) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : axes) names.push_back(name);
+  return names;
+}
+
+// A table's header and separator lines, with a column per extra axis before
+// `columns` (which start with planning and n_mcts).
+std::string TableHead(const std::vector<BudgetRow>& rows,
+                      const std::vector<std::string>& columns) {
+  std::vector<std::string> names =
+      rows.empty() ? std::vector<std::string>() : AxisNames(rows.front().axes);
+  names.insert(names.end(), columns.begin(), columns.end());
+  std::string head = absl::StrCat("| ", absl::StrJoin(names, " | "), " |\n|");
+  for (size_t i = 0; i < names.size(); ++i) absl::StrAppend(&head, "---|");
+  return absl::StrCat(head, "\n");
+}
+
+// "1..3" for seeds 1..N, as results.md said before seeds could be chosen,
+// else "4..6" or "1, 3, 7".
+std::string SeedsSentence(const std::vector<int>& seeds) {
+  if (!seeds.empty() && seeds == SeedRange(seeds.front(), seeds.back())) {
+    return absl::StrCat(seeds.front(), "..", seeds.back());
+  }
+  return absl::StrJoin(seeds, ", ");
 }
 
 std::string Share(double part, double total) {
@@ -65,9 +96,17 @@ const std::vector<std::string>& SweepCsvColumns() {
 
 absl::Status WriteSweepCsv(const std::string& sweep_dir,
                            const std::vector<RunRecord>& runs) {
-  std::string text = absl::StrCat(absl::StrJoin(SweepCsvColumns(), ","), "\n");
+  std::vector<std::string> header = runs.empty()
+                                        ? std::vector<std::string>()
+                                        : AxisNames(runs.front().run.axes);
+  header.insert(header.end(), SweepCsvColumns().begin(),
+                SweepCsvColumns().end());
+  std::string text = absl::StrCat(absl::StrJoin(header, ","), "\n");
   for (const RunRecord& r : runs) {
     const RunSummary& s = r.summary;
+    for (const auto& [name, value] : r.run.axes) {
+      absl::StrAppend(&text, value, ",");
+    }
     absl::StrAppend(
         &text,
         absl::StrFormat(
@@ -89,10 +128,10 @@ absl::Status WriteSweepCsv(const std::string& sweep_dir,
 }
 
 std::string ResultsTable(const std::vector<BudgetRow>& rows) {
-  std::string text =
-      "| planning | n_mcts | runs | final performance | +- s.e. | "
-      "traces / step | fixed at same traces | difference | episodes / run | "
-      "real steps / run |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string text = TableHead(
+      rows, {"planning", "n_mcts", "runs", "final performance", "+- s.e.",
+             "traces / step", "fixed at same traces", "difference",
+             "episodes / run", "real steps / run"});
   for (const BudgetRow& row : rows) {
     std::string mean = Optional(row.mean_final, "%.2f");
     if (mean.empty()) mean = "n/a";
@@ -130,10 +169,18 @@ absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
     if (arg.back() != '=') absl::StrAppend(&text, " `", arg, "`");
   }
   absl::StrAppend(
-      &text, "; seeds 1..", spec.seeds, ".\n\n",
+      &text, "; seeds ", SeedsSentence(spec.seeds));
+  for (const auto& [name, values] : spec.grid) {
+    absl::StrAppend(&text, "; across `--", name, "=",
+                    absl::StrJoin(values, ","), "`");
+  }
+  absl::StrAppend(
+      &text, ".\n\n",
       "Final performance: mean return of the episodes that finished in the "
       "last 15% of the budget (the paper's figure); mean +- standard error "
-      "over seeds. **Bold**: the best budget. Planning: the rule that chose "
+      "over seeds. **Bold**: the best budget",
+      spec.grid.empty() ? "" : " of each combination of the extra axes",
+      ". Planning: the rule that chose "
       "each step's traces (fixed: n_mcts per step; paper: the original's "
       "adaptive rule at its own budget; the others aim at a mean of n_mcts). "
       "Traces / step: the realised mean traces per real step, mean over "
@@ -149,9 +196,9 @@ absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
       "costs little, and a modeled clock charges only planning, acting and "
       "learning. The last two columns are what the run cost in reality: "
       "wall and CPU seconds summed over its processes.\n\n",
-      "| planning | n_mcts | plan | act | learn | messaging | waiting | other "
-      "| total | real wall s | real CPU s |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+      TableHead(rows, {"planning", "n_mcts", "plan", "act", "learn",
+                       "messaging", "waiting", "other", "total",
+                       "real wall s", "real CPU s"}));
   for (const BudgetRow& row : rows) {
     const CategorySeconds& split = row.mean_split;
     const double total = split.Total();

@@ -1,9 +1,11 @@
 // The sweep directory's tables: sweep.csv (one row per finished run) and
-// results.md (per planning rule and n_mcts: mean and standard error over
-// seeds of the final performance, the best marked, the realised traces per
-// step and, for an adaptive rule, the fixed-budget curve at those traces,
-// episodes and real steps per run, and where the time went), written by
-// `ponder sweep` from the rows experiment/sweep_report.h aggregates.
+// results.md (per combination of the extra axes, planning rule and n_mcts:
+// mean and standard error over seeds of the final performance, the best of
+// each combination marked, the realised traces per step and, for an
+// adaptive rule, the fixed-budget curve at those traces, episodes and real
+// steps per run, and where the time went), written by `ponder sweep` from
+// the rows experiment/sweep_report.h aggregates. A sweep with extra axes
+// (--grid) has one column per axis first in sweep.csv and in the tables.
 //
 //   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs));
 //   PONDER_RETURN_IF_ERROR(
@@ -41,6 +43,7 @@ struct RunRecord {
 
 // One line of the results table.
 struct BudgetRow {
+  SweepSettings axes;  // its combination of the extra axes' values
   std::string planning = kFixedPlanning;
   int n_mcts = 0;  // 0 for the rule `paper`
   int runs = 0;    // finished runs aggregated
@@ -58,10 +61,11 @@ struct BudgetRow {
   CategorySeconds mean_split;  // seconds per run
   double mean_real_wall_s = 0.0;
   double mean_real_cpu_s = 0.0;
-  bool best = false;  // highest mean_final of the table
+  bool best = false;  // highest mean_final of its combination
 };
 
-// sweep.csv's header, in column order.
+// sweep.csv's header, in column order, after the extra axes' columns (each
+// named by its setting, in name order) if the sweep has any.
 const std::vector<std::string>& SweepCsvColumns();
 
 // `sweep_dir`/sweep.csv: one row per run of `runs`, in their order.
