@@ -6,6 +6,7 @@ ponder_test(experiment_test
   policy_entropy_test.cc
   progress_view_test.cc
   run_launcher_test.cc
+  slurm_scripts_test.cc
   sweep_report_test.cc
   sweep_config_test.cc
   LIBS ponder_experiment ponder_paper_defaults ponder_net ponder_common)

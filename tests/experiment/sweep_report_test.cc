@@ -63,6 +63,32 @@ TEST(AggregateByBudgetTest, GroupsByNmctsAndMarksTheBest) {
   EXPECT_FALSE(rows[2].best);
 }
 
+// Each combination of the extra axes is a sweep of its own: its rows, its
+// best, its fixed curve for its adaptive rules.
+TEST(AggregateByBudgetTest, EachCombinationOfTheAxesHasItsOwnBestAndCurve) {
+  auto at = [](const std::string& rate, RunRecord record) {
+    record.run.axes = {{"learning_rate", rate}};
+    return record;
+  };
+  std::vector<RunRecord> runs = {
+      at("0.01", Record(4, 1, 10.0, 1)),  at("0.01", Record(16, 1, 30.0, 1)),
+      at("0.01", Record(8, 1, 5.0, 1, "kl", 8.0)),
+      at("0.1", Record(4, 1, 50.0, 1)),   at("0.1", Record(16, 1, 10.0, 1)),
+      at("0.1", Record(8, 1, 5.0, 1, "kl", 8.0))};
+  std::vector<BudgetRow> rows = AggregateByBudget(runs);
+  ASSERT_EQ(rows.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(rows[i].axes.at("learning_rate"), i < 3 ? "0.01" : "0.1") << i;
+  }
+  EXPECT_EQ(rows[1].n_mcts, 16);
+  EXPECT_TRUE(rows[1].best);
+  EXPECT_TRUE(rows[3].best);
+  EXPECT_FALSE(rows[0].best || rows[2].best || rows[4].best || rows[5].best);
+  // kl at 8 traces: halfway in log n between its own combination's 4 and 16.
+  EXPECT_DOUBLE_EQ(*rows[2].fixed_at_same_traces, 20.0);
+  EXPECT_DOUBLE_EQ(*rows[5].fixed_at_same_traces, 30.0);
+}
+
 TEST(FixedCurveAtTest, LinearInLogNBetweenNeighboursBlankOutside) {
   std::vector<RunRecord> runs = {Record(4, 1, 10.0, 1), Record(16, 1, 30.0, 1),
                                  Record(64, 1, 20.0, 1),
@@ -91,7 +117,7 @@ class RuleSweepReportTest : public ::testing::Test {
     dir_ = ::testing::TempDir() + "/rule_sweep_report";
     std::filesystem::remove_all(dir_);
     spec_.n_mcts = {4, 16};
-    spec_.seeds = 2;
+    spec_.seeds = {1, 2};
     spec_.planning = {"fixed", "paper", "kl"};
     // (run, final performance, traces_per_step.mean or none)
     WriteRun({4, 1}, 10.0, std::nullopt);

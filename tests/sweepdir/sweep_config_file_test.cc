@@ -17,8 +17,8 @@ TEST(WriteSweepConfigIfAbsentTest, WritesOnceAndLeavesNoDrafts) {
   const std::string dir = ::testing::TempDir() + "/sweep_spec_if_absent";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  SweepConfig first{.n_mcts = {2}, .seeds = 1};
-  SweepConfig second{.n_mcts = {4}, .seeds = 1};
+  SweepConfig first{.n_mcts = {2}, .seeds = {1}};
+  SweepConfig second{.n_mcts = {4}, .seeds = {1}};
   EXPECT_EQ(WriteSweepConfigIfAbsent(dir, first).value_or(false), true);
   EXPECT_EQ(WriteSweepConfigIfAbsent(dir, second).value_or(true), false);
   absl::StatusOr<SweepConfig> stored = ReadSweepConfig(dir);

@@ -64,7 +64,7 @@ TEST_F(SweepTablesTest, TheCsvHasOneRowPerRunUnderItsColumns) {
 }
 
 TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
-  ASSERT_TRUE(WriteResultsMarkdown(dir_, SweepConfig{.n_mcts = {8}, .seeds = 2},
+  ASSERT_TRUE(WriteResultsMarkdown(dir_, SweepConfig{.n_mcts = {8}, .seeds = {1, 2}},
                                    rows_, runs_, {"A note."})
                   .ok());
   absl::StatusOr<std::string> results =
@@ -85,6 +85,33 @@ TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
   EXPECT_THAT(*results, HasSubstr("minus that.\n\n" + table +
                                   "\n## Where the time went"));
   EXPECT_THAT(*results, HasSubstr("A note."));
+}
+
+// A sweep with extra axes: a column per axis first, in sweep.csv and in
+// both tables of results.md, which names the axes among the settings.
+TEST_F(SweepTablesTest, TheExtraAxesComeFirst) {
+  for (RunRecord& record : runs_) record.run.axes = {{"batch_size", "32"}};
+  for (BudgetRow& row : rows_) row.axes = {{"batch_size", "32"}};
+  ASSERT_TRUE(WriteSweepCsv(dir_, runs_).ok());
+  const std::vector<std::string> lines = absl::StrSplit(
+      *ReadFile(SweepDirectory(dir_).sweep_csv()), '\n', absl::SkipEmpty());
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "batch_size," + absl::StrJoin(SweepCsvColumns(), ","));
+  EXPECT_TRUE(lines[2].starts_with("32,fixed,8,2,20,")) << lines[2];
+
+  const SweepConfig spec{.n_mcts = {8},
+                         .seeds = {4, 5},
+                         .grid = {{"batch_size", {"32", "64"}}}};
+  ASSERT_TRUE(WriteResultsMarkdown(dir_, spec, rows_, runs_, {}).ok());
+  const std::string results = *ReadFile(SweepDirectory(dir_).results());
+  EXPECT_THAT(results, HasSubstr("; seeds 4..5; across `--batch_size=32,64`."));
+  EXPECT_THAT(results, HasSubstr("the best budget of each combination"));
+  EXPECT_THAT(results,
+              HasSubstr("| batch_size | planning | n_mcts | runs | final "));
+  EXPECT_THAT(results, HasSubstr("\n|---|---|---|---|---|---|---|---|---|---|"
+                                 "---|\n| 32 | fixed | 8 | 2 | **15.00**"));
+  EXPECT_THAT(results, HasSubstr("| batch_size | planning | n_mcts | plan |"));
+  EXPECT_THAT(results, HasSubstr("| 32 | paper | own | 0.0 |"));
 }
 
 }  // namespace
