@@ -12,6 +12,10 @@ sweep's figures folder:
                    marked point at its realised mean traces per step
 
   time_split       stacked plan/act/learn/messaging/waiting per n_mcts
+
+A sweep with extra axes (`ponder sweep --grid`) has one trade-off curve per
+combination of their values, each with its best marked, one panel of
+learning curves per combination, and one group of bars per combination.
   policy_entropy   RaceCar: policy entropy over the ball's (x, y) at
                    several checkpoints (only when the grids exist), with
                    the states visited (the replay buffer at each checkpoint)
@@ -95,6 +99,19 @@ def planning(row):
     return row.get("planning", "fixed")
 
 
+def by_axes(sweep_dir, rows):
+    """[(label, rows)] per combination of the extra axes' values in file
+    order, labelled "learning_rate=0.01, ..."; [(None, rows)] without axes."""
+    axes = sweep_files.axes(sweep_dir)
+    if not axes:
+        return [(None, rows)]
+    parts = {}
+    for row in rows:
+        label = ", ".join("%s=%s" % (a, row[a]) for a in axes)
+        parts.setdefault(label, []).append(row)
+    return list(parts.items())
+
+
 def by_budget(rows):
     groups = {}
     for row in rows:
@@ -118,10 +135,7 @@ def finals_of(rows):
             if r["final_performance"] != ""]
 
 
-def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
-    budget = max(float(r["budget_s"]) for g in groups.values() for r in g)
-    grid = [budget * (i + 1) / CURVE_POINTS for i in range(CURVE_POINTS)]
-    figure, axes = plt.subplots(figsize=(7.5, 4.5))
+def learning_curve_panel(axes, sweep_dir, groups, budget, grid):
     cmap = plt.get_cmap("viridis")
     for i, (n_mcts, rows) in enumerate(groups.items()):
         curves = []
@@ -142,18 +156,42 @@ def learning_curves(sweep_dir, groups, env, kind, out_dir, written):
         axes.fill_between(grid, [m - e for m, e in zip(means, errors)],
                           [m + e for m, e in zip(means, errors)], color=c,
                           alpha=0.2, linewidth=0)
-    axes.set_title("%s: learning curves (mean over seeds, shaded +- s.e.)"
-                   % env)
-    axes.set_xlabel("time into the budget (s, %s clock)" % kind)
-    axes.set_ylabel("episode return (mean over the last %.3g s)"
-                    % (budget / 10))
-    axes.grid(alpha=0.3)
-    axes.legend(fontsize="small")
+
+
+def learning_curves(sweep_dir, combinations, env, kind, out_dir, written):
+    """One panel per combination of the extra axes (one panel if none)."""
+    budget = max(float(r["budget_s"]) for _, groups in combinations
+                 for g in groups.values() for r in g)
+    grid = [budget * (i + 1) / CURVE_POINTS for i in range(CURVE_POINTS)]
+    if len(combinations) == 1:
+        figure, axes = plt.subplots(figsize=(7.5, 4.5))
+        panels = [axes]
+    else:
+        figure, panels = plt.subplots(
+            1, len(combinations), sharey=True, squeeze=False,
+            figsize=(4.5 * len(combinations) + 1, 4.5))
+        panels = panels[0]
+    for axes, (label, groups) in zip(panels, combinations):
+        learning_curve_panel(axes, sweep_dir, groups, budget, grid)
+        if label is not None:
+            axes.set_title(label, fontsize="small")
+        axes.set_xlabel("time into the budget (s, %s clock)" % kind)
+        axes.grid(alpha=0.3)
+        axes.legend(fontsize="small")
+    title = "%s: learning curves (mean over seeds, shaded +- s.e.)" % env
+    if len(combinations) == 1:
+        panels[0].set_title(title)
+    else:
+        figure.suptitle(title)
+    panels[0].set_ylabel("episode return (mean over the last %.3g s)"
+                         % (budget / 10))
     save(figure, out_dir, "learning_curves", written)
 
 
-def tradeoff(groups, rules, env, budget, kind, out_dir, written):
-    figure, axes = plt.subplots(figsize=(6.5, 4.5))
+def tradeoff_curve(axes, groups, label, color, label_seeds):
+    """The fixed rows of one combination: its mean +- s.e. per n_mcts, its
+    seeds, its best; `label` and `color` None for a sweep without extra
+    axes."""
     xs, means, errors = [], [], []
     for n_mcts, rows in groups.items():
         finals = finals_of(rows)
@@ -163,33 +201,35 @@ def tradeoff(groups, rules, env, budget, kind, out_dir, written):
         errors.append(0.0 if math.isnan(e) else e)
         axes.scatter([n_mcts] * len(finals), finals, color="grey", s=12,
                      alpha=0.6, zorder=2,
-                     label="single seed" if n_mcts == xs[0] else None)
+                     label="single seed" if n_mcts == xs[0] and label_seeds
+                     else None)
+    style = {} if color is None else {"color": color}
     axes.errorbar(xs, means, yerr=errors, marker="o", capsize=4, zorder=3,
-                  label="fixed n_mcts: mean over seeds +- s.e.")
+                  label="fixed n_mcts: mean over seeds +- s.e."
+                  if label is None else "fixed n_mcts, " + label, **style)
     finite = [(m, x) for m, x in zip(means, xs) if not math.isnan(m)]
     if finite:
         best_mean, best_x = max(finite)
-        axes.scatter([best_x], [best_mean], marker="*", s=220, color="red",
-                     zorder=4, label="best: n_mcts = %d" % best_x)
-    # Each adaptive rule at the traces per step it realised, one colour and
-    # marker per rule.
-    markers = "sD^vP"
+        star = ({"color": "red"} if color is None
+                else {"color": color, "edgecolors": "red"})
+        axes.scatter([best_x], [best_mean], marker="*", s=220, zorder=4,
+                     **star,
+                     label="best: n_mcts = %d" % best_x if label is None
+                     else "best of %s: n_mcts = %d" % (label, best_x))
+    return xs
+
+
+def tradeoff(combinations, env, budget, kind, out_dir, written):
+    """`combinations`: (label, fixed groups, rule groups) per combination of
+    the extra axes; one, labelled None, if the sweep has none."""
+    figure, axes = plt.subplots(figsize=(6.5, 4.5))
     cmap = plt.get_cmap("tab10")
-    names = list(dict.fromkeys(rule for rule, _ in rules))
-    labelled = set()
-    for (rule, n_mcts), rows in rules.items():
-        m, e = mean_and_error(finals_of(rows))
-        traces, _ = mean_and_error([float(r["traces_per_step"]) for r in rows
-                                    if r.get("traces_per_step", "") != ""])
-        if math.isnan(m) or math.isnan(traces):
-            continue
-        i = names.index(rule)
-        label = None if rule in labelled else rule
-        labelled.add(rule)
-        axes.errorbar([traces], [m], yerr=[0.0 if math.isnan(e) else e],
-                      marker=markers[i % len(markers)], markersize=8,
-                      linestyle="none", capsize=4, color=cmap(1 + i % 9),
-                      zorder=5, label=label)
+    xs = []
+    for k, (label, groups, rules) in enumerate(combinations):
+        color = None if label is None else cmap(k % 10)
+        xs = sorted(set(xs) | set(tradeoff_curve(axes, groups, label, color,
+                                                 label_seeds=k == 0)))
+        rule_points(axes, rules, label, k)
     axes.set_xscale("log", base=2)
     if xs:
         axes.set_xticks(xs)
@@ -203,14 +243,42 @@ def tradeoff(groups, rules, env, budget, kind, out_dir, written):
     save(figure, out_dir, "tradeoff", written)
 
 
-def time_split(groups, env, kind, out_dir, written):
+def rule_points(axes, rules, label, combination):
+    """Each adaptive rule at the traces per step it realised, one marker per
+    rule and, without extra axes, one colour per rule."""
+    markers = "sD^vP"
+    cmap = plt.get_cmap("tab10")
+    names = list(dict.fromkeys(rule for rule, _ in rules))
+    labelled = set()
+    for (rule, n_mcts), rows in rules.items():
+        m, e = mean_and_error(finals_of(rows))
+        traces, _ = mean_and_error([float(r["traces_per_step"]) for r in rows
+                                    if r.get("traces_per_step", "") != ""])
+        if math.isnan(m) or math.isnan(traces):
+            continue
+        i = names.index(rule)
+        name = rule if label is None else "%s, %s" % (rule, label)
+        color = cmap(1 + i % 9) if label is None else cmap(combination % 10)
+        axes.errorbar([traces], [m], yerr=[0.0 if math.isnan(e) else e],
+                      marker=markers[i % len(markers)], markersize=8,
+                      linestyle="none", capsize=4, color=color,
+                      zorder=5, label=None if rule in labelled else name)
+        labelled.add(rule)
+
+
+def time_split(combinations, env, kind, out_dir, written):
+    """Bars per n_mcts, grouped by combination of the extra axes."""
     figure, axes = plt.subplots(figsize=(7, 4.5))
-    labels = [str(n) for n in groups]
-    bottoms = [0.0] * len(groups)
+    labels, columns = [], []
+    for label, groups in combinations:
+        for n, rows in groups.items():
+            labels.append(str(n) if label is None else "%s\n%s" % (n, label))
+            columns.append(rows)
+    bottoms = [0.0] * len(columns)
     cmap = plt.get_cmap("tab10")
     for k, category in enumerate(CATEGORIES):
         heights = []
-        for rows in groups.values():
+        for rows in columns:
             heights.append(sum(float(r[category + "_s"]) for r in rows)
                            / len(rows))
         axes.bar(labels, heights, bottom=bottoms, color=cmap(k),
@@ -323,15 +391,16 @@ def main():
     summary_env = read_env(sweep_dir, rows[0])
     kind = rows[0]["budget_kind"]
     budget = float(rows[0]["budget_s"])
-    groups = by_budget(rows)
+    combinations = [(label, by_budget(part), by_rule(part))
+                    for label, part in by_axes(sweep_dir, rows)]
+    fixed = [(label, groups) for label, groups, _ in combinations if groups]
     written = []
-    if groups:
-        learning_curves(sweep_dir, groups, summary_env, kind, out_dir,
+    if fixed:
+        learning_curves(sweep_dir, fixed, summary_env, kind, out_dir,
                         written)
-    tradeoff(groups, by_rule(rows), summary_env, budget, kind, out_dir,
-             written)
-    if groups:
-        time_split(groups, summary_env, kind, out_dir, written)
+    tradeoff(combinations, summary_env, budget, kind, out_dir, written)
+    if fixed:
+        time_split(fixed, summary_env, kind, out_dir, written)
     policy_entropy(sweep_dir, summary_env, out_dir, written)
     for path in written:
         print(path)

@@ -57,18 +57,26 @@ def write_spec(sweep_dir, spec):
         json.dump(spec, f, indent=2)
 
 
+def axes(sweep_dir):
+    """The settings the sweep's extra axes vary (`ponder sweep --grid`), in
+    sweep.csv's order: its first columns. Empty for a sweep without."""
+    return list(read_spec(sweep_dir).get("grid", {}))
+
+
 def read_runs(sweep_dir):
     """The rows of SWEEP_DIR/sweep.csv (its finished runs, in grid order) as
-    dicts keyed by SWEEP_COLUMNS; ValueError if it has a column this module
-    does not know (another Ponder version). An older file may lack some."""
+    dicts keyed by SWEEP_COLUMNS and the extra axes' settings (axes());
+    ValueError if it has a column this module does not know (another Ponder
+    version). An older file may lack some."""
     import csv
     path = _path(sweep_dir, SWEEP_CSV)
+    known = axes(sweep_dir) + SWEEP_COLUMNS
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
-        unknown = [c for c in reader.fieldnames or [] if c not in SWEEP_COLUMNS]
+        unknown = [c for c in reader.fieldnames or [] if c not in known]
         if unknown or "dir" not in (reader.fieldnames or []):
             raise ValueError("%s: columns %s, expected %s"
-                             % (path, reader.fieldnames, SWEEP_COLUMNS))
+                             % (path, reader.fieldnames, known))
         return list(reader)
 
 
