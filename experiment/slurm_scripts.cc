@@ -209,6 +209,13 @@ std::string RunScript(const RunSlurmOptions& options) {
       "  # The batch step: this job's keys, nothing left from an earlier "
       "job, then\n"
       "  # every task; the job ends as the learner did.\n"
+      "  if [[ -e ",
+      ShellWord(run.config()),
+      " ]]; then\n"
+      "    echo \"$run already holds a run: a run never overwrites another\" "
+      ">&2\n"
+      "    exit 2\n"
+      "  fi\n"
       "  rm -rf \"$keys\" \"$host_file\" \"$exit_file\" \"$endpoint_file\"\n"
       "  mkdir -p \"$run/logs\"\n"
       "  \"$ponder\" keygen --out=\"$keys\" --name=learner >/dev/null &&\n"

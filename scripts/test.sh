@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the tests; CI (.ci/run) runs all four stages.
+# Sets up, builds and runs the tests; CI (.ci/run) runs all five stages.
 #   native    build/ (scripts/build.sh) and the whole suite but the
-#             container tests
+#             container and Slurm tests
 #   containers  a Docker engine (../shared/tools/container-engine, as root),
 #             then the container tests in build/ (label containers): the
 #             image built once, the compose cluster run, stopped and killed
+#   slurm     Slurm and munge (scripts/setup.sh --slurm), a one-host cluster
+#             of their daemons (tests/e2e/slurm/cluster.sh, as root), then
+#             the Slurm tests in build/ (label slurm): sweeps and a
+#             distributed run submitted through the scripts `ponder
+#             --emit=slurm` writes; the daemons stopped by their PIDs
 #   sanitize  build-asan/: clang with AddressSanitizer and UBSan (errors
 #             fatal), the whole suite again
 #   fuzz      build-fuzz/: the libFuzzer targets (fuzz/), a fixed number of
 #             runs each from a fixed seed; any crash fails
 #
-#   test.sh [native|containers|sanitize|fuzz]...   # default: native
+#   test.sh [native|containers|slurm|sanitize|fuzz]...   # default: native
 #
 # Tests read ../shared/reference/.
 set -euo pipefail
@@ -35,7 +40,8 @@ for stage in "${stages[@]}"; do
   case $stage in
     native)
       ./scripts/build.sh
-      ctest --test-dir build --output-on-failure -j"$jobs" -LE containers
+      ctest --test-dir build --output-on-failure -j"$jobs" \
+        -LE "containers|slurm"
       ;;
     containers)
       # Without an engine (not root, no tool, dockerd fails) the container
@@ -47,11 +53,34 @@ for stage in "${stages[@]}"; do
       ./scripts/build.sh
       ctest --test-dir build --output-on-failure -L containers
       ;;
+    slurm)
+      # Only `ponder` is needed (nothing to do after the native stage).
+      ./scripts/setup.sh --slurm
+      cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=ON \
+        >/dev/null
+      cmake --build build --target ponder -j"$jobs"
+      # Without root (the daemons need it) the Slurm tests skip, saying why.
+      cluster=""
+      if [[ $(id -u) -eq 0 ]]; then
+        cluster=$(mktemp -d /tmp/ponder-slurm-cluster.XXXXXX)
+        trap 'tests/e2e/slurm/cluster.sh stop "$cluster"' EXIT
+        eval "$(tests/e2e/slurm/cluster.sh start "$cluster")"
+      fi
+      ctest --test-dir build --output-on-failure -j"$jobs" -L slurm
+      if [[ -n $cluster ]]; then
+        tests/e2e/slurm/cluster.sh stop "$cluster"
+        trap - EXIT
+        rm -rf "$cluster"
+        unset SLURM_CONF
+      fi
+      ;;
     sanitize)
       configure_clang build-asan PONDER_SANITIZE
       cmake --build build-asan -j"$jobs"
-      # The container tests run the image's own (uninstrumented) build.
-      ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE containers
+      # The container tests run the image's own (uninstrumented) build; the
+      # Slurm tests need the slurm stage's cluster.
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" \
+        -LE "containers|slurm"
       ;;
     fuzz)
       configure_clang build-fuzz PONDER_FUZZ
@@ -60,7 +89,7 @@ for stage in "${stages[@]}"; do
       ctest --test-dir build-fuzz -L fuzz --verbose -j"$jobs"
       ;;
     *)
-      echo "usage: test.sh [native|containers|sanitize|fuzz]..." >&2
+      echo "usage: test.sh [native|containers|slurm|sanitize|fuzz]..." >&2
       exit 2
       ;;
   esac

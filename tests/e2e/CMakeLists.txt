@@ -91,3 +91,7 @@ ponder_test(attack_test attack_test.cc
 # The image and the compose cluster on a real Docker engine (label
 # containers, not e2e: they need root and the engine).
 add_subdirectory(containers)
+
+# Sweeps and a distributed run on a real Slurm cluster (label slurm, not
+# e2e: they need the cluster scripts/test.sh slurm starts).
+add_subdirectory(slurm)

@@ -406,6 +406,80 @@ TEST(SweepFanOutTest, EveryIndexAsItsOwnProcessAggregatesToTheSameSweep) {
   EXPECT_EQ(rows.size(), 4u);  // header + 3 runs
 }
 
+// Seeds added to a finished sweep run alone, and the sweep is then the one
+// that had every seed from the start.
+TEST(SweepAxesTest, SeedsExtendedInPlaceRunOnlyTheNewOnes) {
+  const std::string dir = FreshDir("sweep_more_seeds");
+  auto args = [&](const std::string& out, const std::string& seeds) {
+    std::vector<std::string> sweep = ModeledSweepArgs(out);
+    sweep[2] = "--n_mcts=4";
+    sweep[3] = "--seeds=" + seeds;
+    return sweep;
+  };
+  const std::string grown = dir + "/grown";
+  PonderResult first = RunPonder(args(grown, "3"), dir);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto kept = SummaryTime(grown, "n4-s3");
+  PonderResult more = RunPonder(args(grown, "1-6"), dir);
+  ASSERT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_THAT(more.output, HasSubstr("6 runs, 3 already finished, 3 to run"));
+  EXPECT_EQ(SummaryTime(grown, "n4-s3"), kept);
+  const std::string whole = dir + "/whole";
+  PonderResult all = RunPonder(args(whole, "6"), dir);
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  EXPECT_EQ(ReadFile(SweepDirectory(grown).sweep_csv()).value_or("grown"),
+            ReadFile(SweepDirectory(whole).sweep_csv()).value_or("whole"));
+  EXPECT_EQ(ReadFile(SweepDirectory(grown).spec()).value_or("grown"),
+            ReadFile(SweepDirectory(whole).spec()).value_or("whole"));
+}
+
+// --grid=learning_rate: each run has its value, and the tables and figures
+// have one curve per value.
+TEST(SweepAxesTest, AGridOverALearningRateGroupsTheTables) {
+  const std::string dir = FreshDir("sweep_grid");
+  const std::string sweep = dir + "/sweep";
+  std::vector<std::string> args = ModeledSweepArgs(sweep);
+  args[4] = "--budget=1s";
+  args.push_back("--grid=learning_rate=0.01,1e-3");
+  args.erase(std::find(args.begin(), args.end(), "--noplot"));
+  PonderResult result = RunPonder(args, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("8 runs, 0 already finished"));
+  absl::StatusOr<ExperimentConfig> run = ReadRunConfig(
+      SweepDirectory(sweep).Run("learning_rate=0.001_n4-s2"));
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_DOUBLE_EQ(run->learning_rate, 0.001);
+  EXPECT_EQ(run->n_mcts, 4);
+  EXPECT_EQ(run->seed, 2u);
+
+  const std::vector<std::string> csv = absl::StrSplit(
+      ReadFile(SweepDirectory(sweep).sweep_csv()).value_or(""), '\n',
+      absl::SkipEmpty());
+  ASSERT_EQ(csv.size(), 9u);
+  EXPECT_TRUE(csv[0].starts_with("learning_rate,planning,n_mcts,seed,"));
+  EXPECT_TRUE(csv[1].starts_with("0.01,fixed,1,1,")) << csv[1];
+  EXPECT_TRUE(csv[8].starts_with("0.001,fixed,4,2,")) << csv[8];
+  EXPECT_TRUE(csv[8].ends_with(",runs/learning_rate=0.001_n4-s2")) << csv[8];
+  // One best per learning rate.
+  const std::string results =
+      ReadFile(SweepDirectory(sweep).results()).value_or("");
+  const std::vector<std::string> table =
+      TableLines(results, "| learning_rate | planning |");
+  ASSERT_EQ(table.size(), 6u) << results;
+  int best_of_fast = 0, best_of_slow = 0;
+  for (const std::string& line : table) {
+    if (!absl::StrContains(line, "(best)")) continue;
+    (absl::StartsWith(line, "| 0.01 |") ? best_of_fast : best_of_slow) += 1;
+  }
+  EXPECT_EQ(best_of_fast, 1) << results;
+  EXPECT_EQ(best_of_slow, 1) << results;
+  if (!HaveMatplotlib()) {
+    GTEST_SKIP() << "matplotlib is missing for /usr/bin/python3: no figures";
+  }
+  EXPECT_THAT(result.output, HasSubstr("figures: "));
+  EXPECT_TRUE(fs::exists(SweepDirectory(sweep).figures() + "/tradeoff.png"));
+}
+
 // A whole sweep and single indexes exclude each other in one directory.
 TEST(SweepFanOutTest, AnIndexRefusesADirectoryAWholeSweepHolds) {
   const std::string dir = FreshDir("sweep_index_lock");
