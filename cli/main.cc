@@ -191,7 +191,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ponder %s: %s\n", argv[1], bad.c_str());
     return 2;
   }
-  ponder::cli::RecordCommandLine(std::vector<std::string>(argv + 2, argv + argc));
+  ponder::cli::RecordCommandLine(
+      std::vector<std::string>(argv + 2, argv + argc));
   // Parse as if the subcommand were the program name.
   std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
   positional.erase(positional.begin());

@@ -129,14 +129,15 @@ int EmitSlurmJob(const std::string& out) {
         "--out=runs/exp1 on storage every node sees");
   }
   std::error_code error;
-  if (valid.ok() && std::filesystem::exists(RunDirectory(out).config(), error)) {
+  if (valid.ok() &&
+      std::filesystem::exists(RunDirectory(out).config(), error)) {
     valid = absl::InvalidArgumentError(absl::StrCat(
         "--out=", out,
         " already holds a run; a run never overwrites another: choose "
         "another --out"));
   }
-  if (valid.ok() &&
-      (absl::GetFlag(FLAGS_resume) || absl::GetFlag(FLAGS_restart_actors) != 0)) {
+  if (valid.ok() && (absl::GetFlag(FLAGS_resume) ||
+                     absl::GetFlag(FLAGS_restart_actors) != 0)) {
     valid = absl::InvalidArgumentError(
         "--emit=slurm writes a new run's job: it takes no --resume or "
         "--restart_actors");

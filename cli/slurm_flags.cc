@@ -32,9 +32,9 @@ absl::StatusOr<SlurmJobOptions> SlurmJobFromFlags(int default_cpus) {
   std::error_code error;
   job.ponder = std::filesystem::read_symlink("/proc/self/exe", error).string();
   if (error) {
-    return absl::InternalError(absl::StrCat(
-        "cannot find this binary's path for the Slurm scripts: ",
-        error.message()));
+    return absl::InternalError(
+        absl::StrCat("cannot find this binary's path for the Slurm scripts: ",
+                     error.message()));
   }
   job.partition = absl::GetFlag(FLAGS_slurm_partition);
   job.time_limit = absl::GetFlag(FLAGS_slurm_time);

@@ -16,8 +16,8 @@
 namespace ponder::cli {
 
 inline constexpr std::string_view kSlurmFlags[] = {
-    "slurm_partition", "slurm_time", "slurm_cpus_per_task",
-    "slurm_mem_per_cpu", "slurm_sbatch"};
+    "slurm_partition", "slurm_time", "slurm_cpus_per_task", "slurm_mem_per_cpu",
+    "slurm_sbatch"};
 
 // The flags' job, `ponder` named by this binary's absolute path;
 // --slurm_cpus_per_task=0 (its default) is `default_cpus`. Errors name the

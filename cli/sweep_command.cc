@@ -173,13 +173,12 @@ absl::StatusOr<ValidatedSweep> ReadSweepFlags() {
   PONDER_ASSIGN_OR_RETURN(
       spec.rule_n_mcts,
       ParseRuleNmcts(FlagValues("rule_n_mcts"), spec.planning));
-  PONDER_ASSIGN_OR_RETURN(spec.grid,
-                          ParseGridAxes(FlagValues("grid"), base));
+  PONDER_ASSIGN_OR_RETURN(spec.grid, ParseGridAxes(FlagValues("grid"), base));
   for (const auto& [name, values] : spec.grid) {
     if (FlagGivenOnCommandLine(name)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "--", name, " and --grid=", name,
-          "=... both set it: give its values in --grid alone"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("--", name, " and --grid=", name,
+                       "=... both set it: give its values in --grid alone"));
     }
   }
   spec = SweepConfigFor(base, std::move(spec));
@@ -467,7 +466,8 @@ int EmitSlurmScripts(const std::string& dir, const ValidatedSweep& sweep) {
   options.job = *std::move(job);
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep.spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
-  options.sweep_dir = std::filesystem::absolute(dir).lexically_normal().string();
+  options.sweep_dir =
+      std::filesystem::absolute(dir).lexically_normal().string();
   if (absl::Status written = WriteSweepSlurmScripts(options); !written.ok()) {
     return Fail(written, absl::IsInvalidArgument(written) ? 2 : 1);
   }
@@ -536,9 +536,9 @@ int Aggregate(const std::string& dir) {
   const std::string hint =
       unfinished.empty()
           ? std::string()
-          : absl::StrCat("missing (index name): ",
-                         absl::StrJoin(unfinished, ", "),
-                         "; run those indexes and aggregate again.");
+          : absl::StrCat(
+                "missing (index name): ", absl::StrJoin(unfinished, ", "),
+                "; run those indexes and aggregate again.");
   if (absl::Status written = WriteTables(dir, *spec, note, hint);
       !written.ok()) {
     return Fail(written, 1);

@@ -51,9 +51,9 @@ std::string ShellWords(const std::vector<std::string>& words) {
 absl::Status CheckWord(absl::string_view flag, absl::string_view value) {
   for (const char c : value) {
     if (absl::ascii_isspace(c) || c == '"' || c == '\'' || c == '\\') {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--", flag, " must be one word for an #SBATCH line, got '",
-                       value, "'"));
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--", flag, " must be one word for an #SBATCH line, got '", value,
+          "'"));
     }
   }
   return absl::OkStatus();
@@ -92,20 +92,20 @@ std::string ArrayScript(const SweepSlurmOptions& options) {
   if (options.throttle > 0) absl::StrAppend(&array, "%", options.throttle);
   return absl::StrCat(
       "#!/bin/bash\n"
-      "# Written by `ponder sweep --emit=slurm`: the sweep of ",
+      "# Written by `ponder sweep --emit=slurm`: one array task per run of "
+      "the\n"
+      "# sweep of ../",
       kSweepConfigFile,
-      " in this folder's\n"
-      "# parent, one array task per run: task I does run I of the grid order\n"
-      "# (`ponder sweep --help`, --only_index). ",
+      "; task I does run I of the grid order (`ponder\n"
+      "# sweep --help`, --only_index). ",
       kSlurmSubmitFile,
-      " submits it over the runs not\n"
-      "# yet finished; `sbatch ",
+      " submits the runs not yet\n"
+      "# finished; `sbatch ",
       kSlurmArrayFile, "` alone submits every index.\n",
       SbatchLines({"--job-name=ponder-sweep", array,
                    "--output=" + sweep.slurm_logs() + "/array-%A_%a.out"},
                   options.job),
-      "ponder=", ShellWord(options.job.ponder), "\n",
-      "exec \"$ponder\" ",
+      "ponder=", ShellWord(options.job.ponder), "\n", "exec \"$ponder\" ",
       ShellWords(IndexRunArgs(options.spec, options.sweep_dir)), "\n");
 }
 
@@ -120,11 +120,12 @@ std::string AggregateScript(const SweepSlurmOptions& options) {
       "#!/bin/bash\n"
       "# Written by `ponder sweep --emit=slurm`: ",
       kResultsFile, ", ", kSweepCsvFile,
-      " and the figures of the finished\n"
-      "# runs, the missing ones named; ",
+      " and the\n"
+      "# figures of the finished runs, the missing ones named. ",
       kSlurmSubmitFile,
-      " submits it to start once the array\n"
-      "# has ended, however its tasks did.\n",
+      "\n"
+      "# submits it to start once the array has ended, however its tasks "
+      "did.\n",
       SbatchLines({"--job-name=ponder-sweep-aggregate",
                    "--output=" + sweep.slurm_logs() + "/aggregate-%j.out"},
                   job),
@@ -138,18 +139,17 @@ std::string SubmitScript(const SweepSlurmOptions& options) {
       options.throttle > 0 ? absl::StrCat("%", options.throttle) : "";
   return absl::StrCat(
       "#!/bin/sh\n"
-      "# Written by `ponder sweep --emit=slurm`: submits the runs of the sweep "
-      "not yet\n"
-      "# finished as a job array (",
+      "# Written by `ponder sweep --emit=slurm`: submits the runs of the "
+      "sweep\n"
+      "# not yet finished as a job array (",
       kSlurmArrayFile,
-      ") and, once the array has ended\n"
-      "# however its tasks did (afterany), the aggregation (",
+      ") and, once the array has\n"
+      "# ended however its tasks did (afterany), the aggregation\n"
+      "# (",
       kSlurmAggregateFile,
-      ");\n"
-      "# prints both job ids. After a cancelled or failed array, once none of "
-      "its\n"
-      "# tasks is left in squeue, run it again: it submits only what has not\n"
-      "# finished.\n"
+      "); prints both job ids. After a cancelled or failed\n"
+      "# array, once none of its tasks is left in squeue, run it again: it\n"
+      "# submits only what has not finished.\n"
       "set -eu\n"
       "ponder=",
       ShellWord(options.job.ponder), "\nsweep=", ShellWord(sweep.dir()),
@@ -158,17 +158,17 @@ std::string SubmitScript(const SweepSlurmOptions& options) {
       "dependency=\n"
       "if [ -n \"$indexes\" ]; then\n"
       "  array=$(sbatch --parsable --array=\"$indexes",
-      throttle, "\" \"$sweep/slurm/", kSlurmArrayFile,
-      "\")\n"
+      throttle, "\" ", ShellWord(sweep.slurm_array()),
+      ")\n"
       "  array=${array%%;*}\n"
       "  echo \"array job: $array (indexes $indexes)\"\n"
       "  dependency=--dependency=afterany:$array\n"
       "else\n"
       "  echo \"every run has finished: nothing to run\"\n"
       "fi\n"
-      "aggregate=$(sbatch --parsable $dependency \"$sweep/slurm/",
-      kSlurmAggregateFile,
-      "\")\n"
+      "aggregate=$(sbatch --parsable $dependency ",
+      ShellWord(sweep.slurm_aggregate()),
+      ")\n"
       "echo \"aggregation job: ${aggregate%%;*}\"\n");
 }
 
@@ -180,15 +180,14 @@ std::string RunScript(const RunSlurmOptions& options) {
   }
   return absl::StrCat(
       "#!/bin/bash\n"
-      "# Written by `ponder run --emit=slurm`: the run in ",
-      run.dir(),
-      ", its learner and\n"
-      "# its ",
+      "# Written by `ponder run --emit=slurm`: one run, its learner and "
+      "its\n"
+      "# ",
       options.config.actors,
       " actor(s) as the tasks of one job, on any nodes of the allocation\n"
-      "# (experiment/slurm_scripts.h). Submit it with `sbatch ",
-      run.slurm_job(),
-      "`.\n",
+      "# (experiment/slurm_scripts.h). Submit it with\n"
+      "#   sbatch ",
+      run.slurm_job(), "\n",
       SbatchLines({"--job-name=ponder-run",
                    absl::StrCat("--ntasks=", options.config.actors + 1),
                    "--output=" + run.slurm_job_output(), "--no-requeue"},
@@ -199,10 +198,10 @@ std::string RunScript(const RunSlurmOptions& options) {
       "\nsettings=(", absl::StrJoin(settings, " "),
       ")\n"
       "keys=",
-      ShellWord(run.slurm_keys()), "\nhost_file=",
-      ShellWord(run.slurm_learner_host()), "\nexit_file=",
-      ShellWord(run.slurm_learner_exit()), "\nendpoint_file=",
-      ShellWord(run.endpoint()),
+      ShellWord(run.slurm_keys()),
+      "\nhost_file=", ShellWord(run.slurm_learner_host()),
+      "\nexit_file=", ShellWord(run.slurm_learner_exit()),
+      "\nendpoint_file=", ShellWord(run.endpoint()),
       "\n"
       "\n"
       "if [[ ${1:-} != task ]]; then\n"
@@ -267,9 +266,9 @@ std::string RunScript(const RunSlurmOptions& options) {
 
 absl::Status CheckSlurmJobOptions(const SlurmJobOptions& job) {
   if (job.ponder.empty() || job.ponder.front() != '/') {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "the Slurm scripts need ponder's absolute path, got '", job.ponder,
-        "'"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("the Slurm scripts need ponder's absolute path, got '",
+                     job.ponder, "'"));
   }
   if (job.cpus_per_task < 1) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -306,13 +305,14 @@ absl::Status WriteSweepSlurmScripts(const SweepSlurmOptions& options) {
   PONDER_RETURN_IF_ERROR(
       WriteFileAtomically(sweep.slurm_submit(), SubmitScript(options)));
   std::error_code error;
-  fs::permissions(sweep.slurm_submit(),
-                  fs::perms::owner_exec | fs::perms::group_exec |
-                      fs::perms::others_exec,
-                  fs::perm_options::add, error);
+  fs::permissions(
+      sweep.slurm_submit(),
+      fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+      fs::perm_options::add, error);
   if (error) {
-    return absl::InternalError(absl::StrCat(
-        "cannot make ", sweep.slurm_submit(), " executable: ", error.message()));
+    return absl::InternalError(absl::StrCat("cannot make ",
+                                            sweep.slurm_submit(),
+                                            " executable: ", error.message()));
   }
   return absl::OkStatus();
 }

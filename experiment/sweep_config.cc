@@ -66,11 +66,10 @@ absl::StatusOr<std::vector<int>> ParsePositiveList(std::string_view flag,
 absl::StatusOr<std::pair<std::string, std::string>> SplitNamed(
     std::string_view flag, std::string_view form, const std::string& text) {
   const size_t equals = text.find('=');
-  if (equals == std::string::npos || equals == 0 ||
-      equals + 1 == text.size()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--", std::string(flag), " must be ", std::string(form), ", got '",
-        text, "'"));
+  if (equals == std::string::npos || equals == 0 || equals + 1 == text.size()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--", std::string(flag), " must be ", std::string(form),
+                     ", got '", text, "'"));
   }
   return std::make_pair(text.substr(0, equals), text.substr(equals + 1));
 }
@@ -83,17 +82,18 @@ SweepConfig SweepConfigFor(const ExperimentConfig& base, SweepConfig grid) {
 }
 
 absl::StatusOr<std::vector<int>> ParseNmctsList(std::string_view text) {
-  return ParsePositiveList("n_mcts", absl::string_view(text.data(), text.size()));
+  return ParsePositiveList("n_mcts",
+                           absl::string_view(text.data(), text.size()));
 }
 
 absl::StatusOr<std::vector<int>> ParseSeeds(std::string_view text) {
   const absl::string_view given =
       absl::StripAsciiWhitespace(absl::string_view(text.data(), text.size()));
   const auto invalid = [&] {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--seeds must be a count N (seeds 1..N), a range A-B or a "
-        "comma-separated list of seeds, each >= 1, got '",
-        std::string(text), "'"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("--seeds must be a count N (seeds 1..N), a range A-B or a "
+                     "comma-separated list of seeds, each >= 1, got '",
+                     std::string(text), "'"));
   };
   if (absl::StrContains(given, ',')) {
     absl::StatusOr<std::vector<int>> seeds = ParsePositiveList("seeds", given);
@@ -119,13 +119,13 @@ absl::StatusOr<std::map<std::string, std::vector<int>>> ParseRuleNmcts(
     const std::vector<std::string>& planning) {
   std::map<std::string, std::vector<int>> lists;
   for (const std::string& text : texts) {
-    PONDER_ASSIGN_OR_RETURN(
-        auto named, SplitNamed("rule_n_mcts", "RULE=n1,n2,...", text));
+    PONDER_ASSIGN_OR_RETURN(auto named,
+                            SplitNamed("rule_n_mcts", "RULE=n1,n2,...", text));
     const auto& [rule, list] = named;
     if (std::find(planning.begin(), planning.end(), rule) == planning.end()) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "--rule_n_mcts=", text, ": ", rule, " is not one of --planning=",
-          absl::StrJoin(planning, ",")));
+          "--rule_n_mcts=", text, ": ", rule,
+          " is not one of --planning=", absl::StrJoin(planning, ",")));
     }
     const RuleRegistration* registration = FindPlanningRule(rule);
     if (registration != nullptr && !registration->uses_n_mcts) {
@@ -147,8 +147,8 @@ absl::StatusOr<std::map<std::string, std::vector<std::string>>> ParseGridAxes(
     const std::vector<std::string>& texts, const ExperimentConfig& base) {
   std::map<std::string, std::vector<std::string>> grid;
   for (const std::string& text : texts) {
-    PONDER_ASSIGN_OR_RETURN(
-        auto named, SplitNamed("grid", "SETTING=v1,v2,...", text));
+    PONDER_ASSIGN_OR_RETURN(auto named,
+                            SplitNamed("grid", "SETTING=v1,v2,...", text));
     const auto& [name, list] = named;
     const ExperimentSetting* setting = FindExperimentSetting(name);
     if (setting == nullptr ||

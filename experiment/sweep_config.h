@@ -87,7 +87,8 @@ absl::Status CheckSameSettings(const SweepConfig& stored,
 
 // OK if `stored` and `current` have the same grid (axes, rules, n_mcts
 // lists, seeds), so that an index means the same run in both; otherwise
-// FailedPrecondition naming what differs. Runs of one grid made by separate processes
+// FailedPrecondition naming what differs. Runs of one grid made by separate
+// processes
 // (--only_index) need it; a whole sweep may grow its grid instead.
 absl::Status CheckSameGrid(const SweepConfig& stored,
                            const SweepConfig& current);

@@ -149,8 +149,8 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
   std::map<std::tuple<size_t, size_t, int>, std::vector<const RunRecord*>>
       by_budget;
   for (const RunRecord& record : runs) {
-    auto axes = std::find(combinations.begin(), combinations.end(),
-                          record.run.axes);
+    auto axes =
+        std::find(combinations.begin(), combinations.end(), record.run.axes);
     if (axes == combinations.end()) {
       axes = combinations.insert(axes, record.run.axes);
     }

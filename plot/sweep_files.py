@@ -47,16 +47,6 @@ def read_spec(sweep_dir):
         return json.load(f)
 
 
-def write_spec(sweep_dir, spec):
-    """Writes `spec` as SWEEP_DIR/sweep.json (e.g. the union of two sweeps'
-    grids, for `ponder sweep --aggregate`), creating SWEEP_DIR."""
-    import json
-    import os
-    os.makedirs(sweep_dir, exist_ok=True)
-    with open(_path(sweep_dir, SWEEP_JSON), "w") as f:
-        json.dump(spec, f, indent=2)
-
-
 def axes(sweep_dir):
     """The settings the sweep's extra axes vary (`ponder sweep --grid`), in
     sweep.csv's order: its first columns. Empty for a sweep without."""
@@ -98,18 +88,6 @@ def figure_data(sweep_dir, name=None):
     (as entropy_index.csv's `file` and `states` columns name them)."""
     return _path(sweep_dir, FIGURE_DATA if name is None
                  else FIGURE_DATA + "/" + name)
-
-
-def link_runs(source_dir, target_dir):
-    """Links every run folder of sweep SOURCE_DIR into sweep TARGET_DIR's
-    runs/ (created), so one sweep directory aggregates the runs of several."""
-    import os
-    source = _path(source_dir, RUNS)
-    target = _path(target_dir, RUNS)
-    os.makedirs(target, exist_ok=True)
-    for name in sorted(os.listdir(source)):
-        os.symlink(os.path.realpath(os.path.join(source, name)),
-                   os.path.join(target, name))
 
 
 def main(argv):

@@ -96,9 +96,7 @@ class SweepDirectory {
   std::string slurm_aggregate() const {
     return slurm() + "/" + kSlurmAggregateFile;
   }
-  std::string slurm_submit() const {
-    return slurm() + "/" + kSlurmSubmitFile;
-  }
+  std::string slurm_submit() const { return slurm() + "/" + kSlurmSubmitFile; }
   std::string slurm_logs() const { return slurm() + "/logs"; }
 
   // Whether `name`, an entry of a sweep directory, is one that sweeps leave

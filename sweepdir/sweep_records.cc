@@ -85,18 +85,16 @@ std::string SweepRun::Name() const {
   }
   if (n_mcts == 0) return absl::StrCat(prefix, planning, "-s", seed);
   const std::string name = absl::StrCat("n", n_mcts, "-s", seed);
-  return planning == kFixedPlanning
-             ? absl::StrCat(prefix, name)
-             : absl::StrCat(prefix, planning, "-", name);
+  return planning == kFixedPlanning ? absl::StrCat(prefix, name)
+                                    : absl::StrCat(prefix, planning, "-", name);
 }
 
 absl::StatusOr<ExperimentConfig> SweepRun::ConfigFrom(
     const ExperimentConfig& base) const {
   ExperimentConfig config = base;
   if (absl::Status applied = ApplySettingTexts(axes, &config); !applied.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--grid: this binary cannot set it (", applied.message(),
-                     ")"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--grid: this binary cannot set it (", applied.message(), ")"));
   }
   if (n_mcts > 0) config.n_mcts = n_mcts;
   config.seed = static_cast<uint64_t>(seed);
@@ -117,9 +115,8 @@ std::vector<SweepRun> SweepConfig::Runs() const {
       const RuleRegistration* registration = FindPlanningRule(rule);
       const std::vector<int> own_traces = {0};
       const std::vector<int>& budgets =
-          registration != nullptr && !registration->uses_n_mcts
-              ? own_traces
-              : NmctsOf(rule);
+          registration != nullptr && !registration->uses_n_mcts ? own_traces
+                                                                : NmctsOf(rule);
       for (int n : budgets) {
         for (int seed : seeds) {
           runs.push_back(
@@ -139,9 +136,8 @@ const std::vector<int>& SweepConfig::NmctsOf(const std::string& rule) const {
 std::string SweepConfig::SeedsText() const {
   if (seeds.empty()) return "";
   if (seeds == SeedRange(seeds.front(), seeds.back())) {
-    return seeds.front() == 1
-               ? absl::StrCat(seeds.back())
-               : absl::StrCat(seeds.front(), "-", seeds.back());
+    return seeds.front() == 1 ? absl::StrCat(seeds.back())
+                              : absl::StrCat(seeds.front(), "-", seeds.back());
   }
   return absl::StrJoin(seeds, ",");
 }

@@ -24,7 +24,9 @@ std::string NmctsText(const SweepRun& run) {
 // for paper).
 std::string RowLabel(const BudgetRow& row) {
   std::string label;
-  for (const auto& [name, value] : row.axes) absl::StrAppend(&label, value, " | ");
+  for (const auto& [name, value] : row.axes) {
+    absl::StrAppend(&label, value, " | ");
+  }
   return absl::StrCat(label, row.planning, " | ",
                       row.n_mcts > 0 ? absl::StrCat(row.n_mcts) : "own");
 }
@@ -128,10 +130,10 @@ absl::Status WriteSweepCsv(const std::string& sweep_dir,
 }
 
 std::string ResultsTable(const std::vector<BudgetRow>& rows) {
-  std::string text = TableHead(
-      rows, {"planning", "n_mcts", "runs", "final performance", "+- s.e.",
-             "traces / step", "fixed at same traces", "difference",
-             "episodes / run", "real steps / run"});
+  std::string text =
+      TableHead(rows, {"planning", "n_mcts", "runs", "final performance",
+                       "+- s.e.", "traces / step", "fixed at same traces",
+                       "difference", "episodes / run", "real steps / run"});
   for (const BudgetRow& row : rows) {
     std::string mean = Optional(row.mean_final, "%.2f");
     if (mean.empty()) mean = "n/a";
@@ -168,8 +170,7 @@ absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
     // An empty value leaves the setting to its default: not worth a word.
     if (arg.back() != '=') absl::StrAppend(&text, " `", arg, "`");
   }
-  absl::StrAppend(
-      &text, "; seeds ", SeedsSentence(spec.seeds));
+  absl::StrAppend(&text, "; seeds ", SeedsSentence(spec.seeds));
   for (const auto& [name, values] : spec.grid) {
     absl::StrAppend(&text, "; across `--", name, "=",
                     absl::StrJoin(values, ","), "`");
@@ -196,9 +197,9 @@ absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
       "costs little, and a modeled clock charges only planning, acting and "
       "learning. The last two columns are what the run cost in reality: "
       "wall and CPU seconds summed over its processes.\n\n",
-      TableHead(rows, {"planning", "n_mcts", "plan", "act", "learn",
-                       "messaging", "waiting", "other", "total",
-                       "real wall s", "real CPU s"}));
+      TableHead(rows,
+                {"planning", "n_mcts", "plan", "act", "learn", "messaging",
+                 "waiting", "other", "total", "real wall s", "real CPU s"}));
   for (const BudgetRow& row : rows) {
     const CategorySeconds& split = row.mean_split;
     const double total = split.Total();

@@ -445,16 +445,16 @@ TEST(SweepAxesTest, AGridOverALearningRateGroupsTheTables) {
   PonderResult result = RunPonder(args, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("8 runs, 0 already finished"));
-  absl::StatusOr<ExperimentConfig> run = ReadRunConfig(
-      SweepDirectory(sweep).Run("learning_rate=0.001_n4-s2"));
+  absl::StatusOr<ExperimentConfig> run =
+      ReadRunConfig(SweepDirectory(sweep).Run("learning_rate=0.001_n4-s2"));
   ASSERT_TRUE(run.ok()) << run.status();
   EXPECT_DOUBLE_EQ(run->learning_rate, 0.001);
   EXPECT_EQ(run->n_mcts, 4);
   EXPECT_EQ(run->seed, 2u);
 
-  const std::vector<std::string> csv = absl::StrSplit(
-      ReadFile(SweepDirectory(sweep).sweep_csv()).value_or(""), '\n',
-      absl::SkipEmpty());
+  const std::vector<std::string> csv =
+      absl::StrSplit(ReadFile(SweepDirectory(sweep).sweep_csv()).value_or(""),
+                     '\n', absl::SkipEmpty());
   ASSERT_EQ(csv.size(), 9u);
   EXPECT_TRUE(csv[0].starts_with("learning_rate,planning,n_mcts,seed,"));
   EXPECT_TRUE(csv[1].starts_with("0.01,fixed,1,1,")) << csv[1];

@@ -31,10 +31,10 @@ std::string FreshDir(const std::string& name) {
 
 // bash's verdict on `script` without running it.
 int BashSyntaxCheck(const std::string& script) {
-  absl::StatusOr<ChildProcess> bash = ChildProcess::Spawn(
-      {.argv = {"/bin/bash", "-n", script},
-       .log_path = script + ".check.log",
-       .name = "bash"});
+  absl::StatusOr<ChildProcess> bash =
+      ChildProcess::Spawn({.argv = {"/bin/bash", "-n", script},
+                           .log_path = script + ".check.log",
+                           .name = "bash"});
   return bash.ok() ? bash->WaitFor(60.0).value_or(-1) : -1;
 }
 
@@ -81,18 +81,18 @@ TEST(SweepSlurmScriptsTest, TheArrayRunsEachIndexAndTheAggregationWaits) {
                          "'--grid=cost_profile=my profile.json' "
                          "--env=cartpole\n")));
   const std::string aggregate = *ReadFile(sweep.slurm_aggregate());
-  EXPECT_THAT(aggregate, HasSubstr(absl::StrCat(
-                             "sweep --aggregate=", dir,
-                             " --allow_missing --noplot\n")));
+  EXPECT_THAT(aggregate,
+              HasSubstr(absl::StrCat("sweep --aggregate=", dir,
+                                     " --allow_missing --noplot\n")));
   EXPECT_THAT(aggregate, HasSubstr("\n#SBATCH --cpus-per-task=1\n"));
   const std::string submit = *ReadFile(sweep.slurm_submit());
   EXPECT_THAT(submit, HasSubstr("sweep --unfinished=\"$sweep\""));
   EXPECT_THAT(submit, HasSubstr("--array=\"$indexes%2\""));
   EXPECT_THAT(submit, HasSubstr("--dependency=afterany:$array"));
   EXPECT_THAT(submit, Not(HasSubstr("afterok")));
-  EXPECT_NE(fs::status(sweep.slurm_submit()).permissions() &
-                fs::perms::owner_exec,
-            fs::perms::none);
+  EXPECT_NE(
+      fs::status(sweep.slurm_submit()).permissions() & fs::perms::owner_exec,
+      fs::perms::none);
   EXPECT_TRUE(fs::is_directory(sweep.slurm_logs()));
   for (const std::string& script :
        {sweep.slurm_array(), sweep.slurm_aggregate(), sweep.slurm_submit()}) {
@@ -107,18 +107,16 @@ TEST(RunSlurmScriptTest, OneTaskForTheLearnerAndOneForEachActor) {
   config.n_mcts = 8;
   SlurmJobOptions job = Job();
   job.cpus_per_task = 1;
-  ASSERT_TRUE(WriteRunSlurmScript(
-                  {.config = config, .run_dir = dir, .job = job})
-                  .ok());
+  ASSERT_TRUE(
+      WriteRunSlurmScript({.config = config, .run_dir = dir, .job = job}).ok());
   const RunDirectory run(dir);
   const std::string script = *ReadFile(run.slurm_job());
   EXPECT_THAT(script, HasSubstr("\n#SBATCH --ntasks=4\n"));
   EXPECT_THAT(script, HasSubstr("\n#SBATCH --cpus-per-task=1\n"));
   EXPECT_THAT(script, HasSubstr(" --n_mcts=8 "));
   EXPECT_THAT(script, HasSubstr(" --actors=3 "));
-  EXPECT_THAT(script, HasSubstr(absl::StrCat(
-                          "srun --kill-on-bad-exit=1 bash ", run.slurm_job(),
-                          " task\n")));
+  EXPECT_THAT(script, HasSubstr(absl::StrCat("srun --kill-on-bad-exit=1 bash ",
+                                             run.slurm_job(), " task\n")));
   EXPECT_THAT(script, HasSubstr("learner --bind='tcp://*:*'"));
   EXPECT_EQ(BashSyntaxCheck(run.slurm_job()), 0);
 }

@@ -202,8 +202,8 @@ TEST(ParseSeedsTest, ACountARangeOrAList) {
   EXPECT_THAT(*ParseSeeds("4-6"), ElementsAre(4, 5, 6));
   EXPECT_THAT(*ParseSeeds("7-7"), ElementsAre(7));
   EXPECT_THAT(*ParseSeeds("7,1, 3,7"), ElementsAre(1, 3, 7));
-  for (const char* bad : {"", "0", "6-4", "0-2", "a", "1,,2", "1-", "2-x",
-                          "1,0"}) {
+  for (const char* bad :
+       {"", "0", "6-4", "0-2", "a", "1,,2", "1-", "2-x", "1,0"}) {
     absl::StatusOr<std::vector<int>> seeds = ParseSeeds(bad);
     ASSERT_FALSE(seeds.ok()) << bad;
     EXPECT_THAT(seeds.status().message(), HasSubstr("--seeds")) << bad;
@@ -238,10 +238,10 @@ TEST(SweepConfigTest, JsonKeepsSeedListsAxesAndRuleLists) {
   EXPECT_EQ(back->rule_n_mcts, spec.rule_n_mcts);
   EXPECT_EQ(back->grid, spec.grid);
   EXPECT_EQ(back->GridArgs(), spec.GridArgs());
-  EXPECT_THAT(spec.GridArgs(),
-              ElementsAre("--n_mcts=1,4", "--seeds=11,12,20",
-                          "--planning=fixed,kl", "--rule_n_mcts=kl=8",
-                          "--grid=learning_rate=0.01,0.001"));
+  EXPECT_THAT(
+      spec.GridArgs(),
+      ElementsAre("--n_mcts=1,4", "--seeds=11,12,20", "--planning=fixed,kl",
+                  "--rule_n_mcts=kl=8", "--grid=learning_rate=0.01,0.001"));
 }
 
 TEST(SweepConfigTest, AxesAreTheOutermostOfTheGridOrder) {
@@ -252,15 +252,14 @@ TEST(SweepConfigTest, AxesAreTheOutermostOfTheGridOrder) {
   std::vector<std::string> names;
   for (const SweepRun& run : spec.Runs()) names.push_back(run.Name());
   // Axes by name, the first slowest, each in its given order.
-  EXPECT_THAT(names,
-              ElementsAre("batch_size=8_learning_rate=0.01_n4-s1",
-                          "batch_size=8_learning_rate=0.01_n4-s2",
-                          "batch_size=8_learning_rate=0.001_n4-s1",
-                          "batch_size=8_learning_rate=0.001_n4-s2",
-                          "batch_size=32_learning_rate=0.01_n4-s1",
-                          "batch_size=32_learning_rate=0.01_n4-s2",
-                          "batch_size=32_learning_rate=0.001_n4-s1",
-                          "batch_size=32_learning_rate=0.001_n4-s2"));
+  EXPECT_THAT(names, ElementsAre("batch_size=8_learning_rate=0.01_n4-s1",
+                                 "batch_size=8_learning_rate=0.01_n4-s2",
+                                 "batch_size=8_learning_rate=0.001_n4-s1",
+                                 "batch_size=8_learning_rate=0.001_n4-s2",
+                                 "batch_size=32_learning_rate=0.01_n4-s1",
+                                 "batch_size=32_learning_rate=0.01_n4-s2",
+                                 "batch_size=32_learning_rate=0.001_n4-s1",
+                                 "batch_size=32_learning_rate=0.001_n4-s2"));
   absl::StatusOr<ExperimentConfig> config =
       spec.Runs()[6].ConfigFrom(ExperimentConfig());
   ASSERT_TRUE(config.ok()) << config.status();
@@ -323,11 +322,11 @@ TEST(ParseGridAxesTest, ValuesAreTheSettingsOwnTexts) {
     ASSERT_FALSE(parsed.ok()) << text;
     EXPECT_THAT(parsed.status().message(), HasSubstr(error)) << text;
   }
-  EXPECT_THAT(ParseGridAxes({"batch_size=8", "batch_size=16"},
-                            ExperimentConfig())
-                  .status()
-                  .message(),
-              HasSubstr("--grid names batch_size twice"));
+  EXPECT_THAT(
+      ParseGridAxes({"batch_size=8", "batch_size=16"}, ExperimentConfig())
+          .status()
+          .message(),
+      HasSubstr("--grid names batch_size twice"));
 }
 
 // The axes' settings are the runs', not the sweep's: their values may
@@ -349,9 +348,9 @@ TEST(CheckSameSettingsTest, AxesMayChangeTheirValuesButNotTheirSettings) {
 }
 
 TEST(FindPresetTest, KnowsThePapersThreeExperimentsAndAcrobot) {
-  for (const char* name : {"paper-cartpole", "paper-mountaincar",
-                           "mountaincar-return-greedy", "paper-racecar",
-                           "acrobot"}) {
+  for (const char* name :
+       {"paper-cartpole", "paper-mountaincar", "mountaincar-return-greedy",
+        "paper-racecar", "acrobot"}) {
     absl::StatusOr<SweepPreset> preset = FindPreset(name);
     ASSERT_TRUE(preset.ok()) << name;
     EXPECT_GT(preset->budget_seconds, 0);

@@ -70,11 +70,12 @@ TEST(AggregateByBudgetTest, EachCombinationOfTheAxesHasItsOwnBestAndCurve) {
     record.run.axes = {{"learning_rate", rate}};
     return record;
   };
-  std::vector<RunRecord> runs = {
-      at("0.01", Record(4, 1, 10.0, 1)),  at("0.01", Record(16, 1, 30.0, 1)),
-      at("0.01", Record(8, 1, 5.0, 1, "kl", 8.0)),
-      at("0.1", Record(4, 1, 50.0, 1)),   at("0.1", Record(16, 1, 10.0, 1)),
-      at("0.1", Record(8, 1, 5.0, 1, "kl", 8.0))};
+  std::vector<RunRecord> runs = {at("0.01", Record(4, 1, 10.0, 1)),
+                                 at("0.01", Record(16, 1, 30.0, 1)),
+                                 at("0.01", Record(8, 1, 5.0, 1, "kl", 8.0)),
+                                 at("0.1", Record(4, 1, 50.0, 1)),
+                                 at("0.1", Record(16, 1, 10.0, 1)),
+                                 at("0.1", Record(8, 1, 5.0, 1, "kl", 8.0))};
   std::vector<BudgetRow> rows = AggregateByBudget(runs);
   ASSERT_EQ(rows.size(), 6u);
   for (int i = 0; i < 6; ++i) {

@@ -64,7 +64,8 @@ TEST_F(SweepTablesTest, TheCsvHasOneRowPerRunUnderItsColumns) {
 }
 
 TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
-  ASSERT_TRUE(WriteResultsMarkdown(dir_, SweepConfig{.n_mcts = {8}, .seeds = {1, 2}},
+  ASSERT_TRUE(WriteResultsMarkdown(dir_,
+                                   SweepConfig{.n_mcts = {8}, .seeds = {1, 2}},
                                    rows_, runs_, {"A note."})
                   .ok());
   absl::StatusOr<std::string> results =
@@ -99,9 +100,8 @@ TEST_F(SweepTablesTest, TheExtraAxesComeFirst) {
   EXPECT_EQ(lines[0], "batch_size," + absl::StrJoin(SweepCsvColumns(), ","));
   EXPECT_TRUE(lines[2].starts_with("32,fixed,8,2,20,")) << lines[2];
 
-  const SweepConfig spec{.n_mcts = {8},
-                         .seeds = {4, 5},
-                         .grid = {{"batch_size", {"32", "64"}}}};
+  const SweepConfig spec{
+      .n_mcts = {8}, .seeds = {4, 5}, .grid = {{"batch_size", {"32", "64"}}}};
   ASSERT_TRUE(WriteResultsMarkdown(dir_, spec, rows_, runs_, {}).ok());
   const std::string results = *ReadFile(SweepDirectory(dir_).results());
   EXPECT_THAT(results, HasSubstr("; seeds 4..5; across `--batch_size=32,64`."));
