@@ -49,7 +49,7 @@ struct SweepRun {
   int seed = 0;
   std::string planning = kFixedPlanning;
   // Its value of each extra axis; empty in a sweep without --grid.
-  SweepSettings axes;
+  SweepSettings axes = {};
   // Its folder's name under the sweep's runs/ (and of its log and lock):
   // see the names above.
   std::string Name() const;
@@ -62,20 +62,20 @@ struct SweepRun {
 };
 
 struct SweepConfig {
-  std::vector<int> n_mcts;  // ascending, distinct, each >= 1
+  std::vector<int> n_mcts = {};  // ascending, distinct, each >= 1
   // The seeds of every (rule, n_mcts): ascending, distinct, each >= 1.
   std::vector<int> seeds = {1, 2, 3};
   // Rules in --planning's order, distinct; a sweep.json without the key
   // (which sweeps of n_mcts alone write) means fixed only.
   std::vector<std::string> planning = {kFixedPlanning};
   // Rule -> its own n_mcts list (ascending, distinct), instead of n_mcts.
-  std::map<std::string, std::vector<int>> rule_n_mcts;
+  std::map<std::string, std::vector<int>> rule_n_mcts = {};
   // The extra axes (--grid): setting name -> its values' texts, distinct,
   // in the given order; crossed with the rest.
-  std::map<std::string, std::vector<std::string>> grid;
+  std::map<std::string, std::vector<std::string>> grid = {};
   // Flag name -> text shared by every run (everything but n_mcts, seed,
   // planning and the extra axes).
-  SweepSettings settings;
+  SweepSettings settings = {};
 
   // In the grid order (above).
   std::vector<SweepRun> Runs() const;

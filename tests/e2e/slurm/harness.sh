@@ -34,6 +34,21 @@ sweep_flags=(--env=cartpole --n_mcts=1,4 --seeds=2 --budget=2s
              --budget_kind=modeled --schedule=sync --cost_profile=paper2019
              --noplot)
 
+# one_process_sweep DIR: the sweep of sweep_flags in one process, in DIR.
+one_process_sweep() {
+  "$ponder" sweep "${sweep_flags[@]}" --out="$1" >"$1.log" 2>&1 ||
+    fail "the one-process sweep failed: $(tail -n 5 "$1.log")"
+}
+
+# emit_sweep DIR FLAG...: the Slurm scripts of that sweep in DIR, one CPU a
+# task (the cluster's four run four tasks at a time).
+emit_sweep() {
+  local dir=$1
+  shift
+  "$ponder" sweep "${sweep_flags[@]}" --emit=slurm --slurm_cpus_per_task=1 \
+    "$@" --out="$dir" >/dev/null
+}
+
 # submit_sweep DIR: runs DIR's submit.sh, sets array_job (empty if nothing
 # was left to run), array_indexes and aggregate_job, and prints what it
 # printed.

@@ -10,12 +10,10 @@ ponder=${1:?usage: slurm_resubmit_test.sh PONDER}
 slurm_test=slurm_resubmit_test
 source "$(dirname "$0")/harness.sh"
 
-"$ponder" sweep "${sweep_flags[@]}" --out="$work/one" >"$work/one.log" 2>&1 ||
-  fail "the one-process sweep failed: $(tail -n 5 "$work/one.log")"
+one_process_sweep "$work/one"
 # One task at a time, so that the cancel finds runs done, running and
 # waiting.
-"$ponder" sweep "${sweep_flags[@]}" --emit=slurm --slurm_cpus_per_task=1 \
-  --parallel=1 --out="$work/slurm" >/dev/null
+emit_sweep "$work/slurm" --parallel=1
 submit_sweep "$work/slurm"
 first_array=$array_job first_aggregate=$aggregate_job
 deadline=$((SECONDS + 120))

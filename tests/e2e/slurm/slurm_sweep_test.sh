@@ -12,14 +12,11 @@ ponder=${1:?usage: slurm_sweep_test.sh PONDER}
 slurm_test=slurm_sweep_test
 source "$(dirname "$0")/harness.sh"
 
-"$ponder" sweep "${sweep_flags[@]}" --out="$work/one" >"$work/one.log" 2>&1 ||
-  fail "the one-process sweep failed: $(tail -n 5 "$work/one.log")"
+one_process_sweep "$work/one"
 
-"$ponder" sweep "${sweep_flags[@]}" --emit=slurm --slurm_cpus_per_task=1 \
-  --out="$work/slurm" >/dev/null
+emit_sweep "$work/slurm"
 # The failing sweep's index 1 (n1-s2) finds its lock held.
-"$ponder" sweep "${sweep_flags[@]}" --emit=slurm --slurm_cpus_per_task=1 \
-  --out="$work/failing" >/dev/null
+emit_sweep "$work/failing"
 mkdir -p "$work/failing/locks"
 python3 -c 'import fcntl, sys, time
 f = open(sys.argv[1], "a"); fcntl.flock(f, fcntl.LOCK_EX)
