@@ -21,20 +21,22 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
 extern const Subcommand kRunCommand;
 extern const Subcommand kSweepCommand;
+extern const Subcommand kTuneCommand;
 extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,     &kSweepCommand,
-    &kPlotCommand,    &kLearnerCommand, &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,   &kLearnerCommand,   &kActorCommand,
+    &kProbeCommand,   &kKeygenCommand, &kCalibrateCommand,
 };
 
 std::string Usage() {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -57,8 +58,13 @@ absl::StatusOr<std::optional<double>> ReadTracesPerStep(
 
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const SweepConfig& spec) {
+  return CollectFinishedRuns(sweep_dir, spec.Runs());
+}
+
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const std::vector<SweepRun>& runs) {
   std::vector<RunRecord> records;
-  for (const SweepRun& run : spec.Runs()) {
+  for (const SweepRun& run : runs) {
     const std::string dir = SweepDirectory::RunFolder(run.Name());
     const std::string path = SweepDirectory(sweep_dir).Run(run.Name());
     if (!RunFinished(path)) continue;
@@ -161,6 +167,7 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
         .push_back(&record);
   }
   std::vector<BudgetRow> rows;
+  std::vector<SeedValues> finals_by_seed;  // one per row
   for (const auto& [key, records] : by_budget) {
     BudgetRow row;
     row.axes = combinations[std::get<0>(key)];
@@ -168,11 +175,13 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
     row.n_mcts = std::get<2>(key);
     row.runs = static_cast<int>(records.size());
     std::vector<double> finals;
+    SeedValues& by_seed = finals_by_seed.emplace_back();
     std::vector<double> traces;
     const double weight = 1.0 / records.size();
     for (const RunRecord* record : records) {
       if (record->summary.final_performance.has_value()) {
         finals.push_back(*record->summary.final_performance);
+        by_seed[record->run.seed] = *record->summary.final_performance;
       }
       if (record->traces_per_step.has_value()) {
         traces.push_back(*record->traces_per_step);
@@ -192,27 +201,38 @@ std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs) {
     if (!traces.empty()) row.mean_traces_per_step = MeanWithError(traces).mean;
     rows.push_back(row);
   }
-  // Each combination is a sweep of its own: its best, its fixed curve.
+  // Each combination is a sweep of its own: its best, its fixed curve, its
+  // statistics against its best.
   for (const SweepSettings& axes : combinations) {
-    std::vector<BudgetRow*> members;
+    std::vector<size_t> members;
     std::vector<BudgetRow> fixed_curve;
-    for (BudgetRow& row : rows) {
-      if (row.axes != axes) continue;
-      members.push_back(&row);
-      fixed_curve.push_back(row);
+    std::vector<SeedValues> member_finals;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].axes != axes) continue;
+      members.push_back(i);
+      fixed_curve.push_back(rows[i]);
+      member_finals.push_back(finals_by_seed[i]);
     }
-    BudgetRow* best = nullptr;
-    for (BudgetRow* row : members) {
-      if (row->mean_final.has_value() &&
-          (best == nullptr || *row->mean_final > *best->mean_final)) {
-        best = row;
+    std::optional<size_t> best;  // an index of members
+    for (size_t m = 0; m < members.size(); ++m) {
+      BudgetRow& row = rows[members[m]];
+      if (row.mean_final.has_value() &&
+          (!best.has_value() ||
+           *row.mean_final > *rows[members[*best]].mean_final)) {
+        best = m;
       }
-      if (row->planning != kFixedPlanning && row->mean_traces_per_step) {
-        row->fixed_at_same_traces =
-            FixedCurveAt(fixed_curve, *row->mean_traces_per_step);
+      if (row.planning != kFixedPlanning && row.mean_traces_per_step) {
+        row.fixed_at_same_traces =
+            FixedCurveAt(fixed_curve, *row.mean_traces_per_step);
       }
     }
-    if (best != nullptr) best->best = true;
+    if (!best.has_value()) continue;
+    rows[members[*best]].best = true;
+    const std::vector<BudgetStatistics> statistics =
+        CompareWithBest(member_finals, *best);
+    for (size_t m = 0; m < members.size(); ++m) {
+      rows[members[m]].statistics = statistics[m];
+    }
   }
   return rows;
 }

@@ -3,13 +3,14 @@
 // BudgetRow per combination of the extra axes, planning rule and n_mcts
 // (mean and standard error over seeds of the final performance, the best of
 // each combination marked, the realised traces per step and, for an
-// adaptive rule, the fixed-budget curve of its combination at those
-// traces).
+// adaptive rule, the fixed-budget curve of its combination at those traces;
+// the bootstrap intervals and paired differences to its combination's
+// best).
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
 //                           CollectFinishedRuns(sweep_dir, spec));
 //   std::vector<BudgetRow> rows = AggregateByBudget(runs);
-//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs));
+//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs, rows));
 #ifndef PONDER_EXPERIMENT_SWEEP_REPORT_H_
 #define PONDER_EXPERIMENT_SWEEP_REPORT_H_
 
@@ -37,11 +38,15 @@ std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
 // parse is an error naming the file.
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const SweepConfig& spec);
+// The same for some of a spec's runs (`ponder tune`'s), in their order.
+absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
+    const std::string& sweep_dir, const std::vector<SweepRun>& runs);
 
 // One row per (axes, rule, n_mcts) present in `runs`: combinations of the
 // axes and rules in the order they first appear, n_mcts ascending; marks
 // each combination's best and fills in fixed_at_same_traces from the fixed
-// rows of the same combination.
+// rows of the same combination and each row's statistics against its
+// combination's best (paired by seed, sweepdir/sweep_statistics.h).
 std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs);
 
 // The fixed-budget curve of `rows` (the fixed rows' mean final performance

@@ -1,13 +1,16 @@
-// The sweep directory's tables: sweep.csv (one row per finished run) and
-// results.md (per combination of the extra axes, planning rule and n_mcts:
-// mean and standard error over seeds of the final performance, the best of
-// each combination marked, the realised traces per step and, for an
-// adaptive rule, the fixed-budget curve at those traces, episodes and real
-// steps per run, and where the time went), written by `ponder sweep` from
-// the rows experiment/sweep_report.h aggregates. A sweep with extra axes
-// (--grid) has one column per axis first in sweep.csv and in the tables.
+// The sweep directory's tables: sweep.csv (one row per finished run, with
+// its budget's statistics) and results.md (per combination of the extra
+// axes, planning rule and n_mcts: mean and standard error over seeds of the
+// final performance, the best of each combination marked, the realised
+// traces per step and, for an adaptive rule, the fixed-budget curve at those
+// traces, episodes and real steps per run, the bootstrap interval of the
+// mean and the paired difference to the best of its combination with its
+// interval, the recommendation, and where the time went), written by
+// `ponder sweep` from the rows experiment/sweep_report.h aggregates. A sweep
+// with extra axes (--grid) has one column per axis first in sweep.csv and
+// in the tables.
 //
-//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs));
+//   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs, rows));
 //   PONDER_RETURN_IF_ERROR(
 //       WriteResultsMarkdown(sweep_dir, spec, rows, runs, notes));
 //   std::printf("%s", ResultsTable(rows).c_str());  // results.md's table
@@ -22,6 +25,7 @@
 #include "budget/time_ledger.h"
 #include "rundir/records.h"
 #include "sweepdir/sweep_records.h"
+#include "sweepdir/sweep_statistics.h"
 
 namespace ponder {
 
@@ -62,15 +66,22 @@ struct BudgetRow {
   double mean_real_wall_s = 0.0;
   double mean_real_cpu_s = 0.0;
   bool best = false;  // highest mean_final of its combination
+  // Against its combination's best row, paired by seed
+  // (sweepdir/sweep_statistics.h).
+  BudgetStatistics statistics;
 };
 
 // sweep.csv's header, in column order, after the extra axes' columns (each
 // named by its setting, in name order) if the sweep has any.
 const std::vector<std::string>& SweepCsvColumns();
 
-// `sweep_dir`/sweep.csv: one row per run of `runs`, in their order.
+// `sweep_dir`/sweep.csv: one row per run of `runs`, in their order, each
+// with its row of `rows` (AggregateByBudget(runs)): the run's difference to
+// its combination's best row's run of the same seed, and its row's
+// statistics.
 absl::Status WriteSweepCsv(const std::string& sweep_dir,
-                           const std::vector<RunRecord>& runs);
+                           const std::vector<RunRecord>& runs,
+                           const std::vector<BudgetRow>& rows);
 
 // results.md's table of final performance: a header line, the separator and
 // one line per row of `rows`, each ending in a newline; what `ponder sweep`
@@ -78,7 +89,8 @@ absl::Status WriteSweepCsv(const std::string& sweep_dir,
 std::string ResultsTable(const std::vector<BudgetRow>& rows);
 
 // `sweep_dir`/results.md. `notes` are printed under the title (e.g. how the
-// runs shared the machine).
+// runs shared the machine); the recommendation (sweepdir/recommendation.h)
+// follows the table.
 absl::Status WriteResultsMarkdown(const std::string& sweep_dir,
                                   const SweepConfig& spec,
                                   const std::vector<BudgetRow>& rows,
