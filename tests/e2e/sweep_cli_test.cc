@@ -465,7 +465,7 @@ TEST(SweepAxesTest, AGridOverALearningRateGroupsTheTables) {
   EXPECT_TRUE(csv[0].starts_with("learning_rate,planning,n_mcts,seed,"));
   EXPECT_TRUE(csv[1].starts_with("0.01,fixed,1,1,")) << csv[1];
   EXPECT_TRUE(csv[8].starts_with("0.001,fixed,4,2,")) << csv[8];
-  EXPECT_TRUE(csv[8].ends_with(",runs/learning_rate=0.001_n4-s2")) << csv[8];
+  EXPECT_THAT(csv[8], HasSubstr(",runs/learning_rate=0.001_n4-s2,"));
   // One best per learning rate.
   const std::string results =
       ReadFile(SweepDirectory(sweep).results()).value_or("");
@@ -479,6 +479,10 @@ TEST(SweepAxesTest, AGridOverALearningRateGroupsTheTables) {
   }
   EXPECT_EQ(best_of_fast, 1) << results;
   EXPECT_EQ(best_of_slow, 1) << results;
+  EXPECT_THAT(result.output, HasSubstr("\n`--learning_rate=0.01`: "
+                                       "Recommendation: "));
+  EXPECT_THAT(result.output, HasSubstr("\n\n`--learning_rate=0.001`: "
+                                       "Recommendation: "));
   if (!HaveMatplotlib()) {
     GTEST_SKIP() << "matplotlib is missing for /usr/bin/python3: no figures";
   }

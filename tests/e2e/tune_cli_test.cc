@@ -62,7 +62,7 @@ TEST(TuneCliTest, RacesRecommendsAndResumesWithTheSameAnswer) {
   absl::StatusOr<SweepConfig> spec = ReadSweepConfig(sweep);
   ASSERT_TRUE(spec.ok()) << spec.status();
   EXPECT_GT(spec->n_mcts.size(), 2u);
-  EXPECT_EQ(spec->seeds, 2);
+  EXPECT_EQ(spec->seeds, SeedRange(1, 2));
   absl::StatusOr<std::string> csv = ReadFile(SweepDirectory(sweep).sweep_csv());
   ASSERT_TRUE(csv.ok());
   EXPECT_EQ(

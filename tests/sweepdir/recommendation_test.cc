@@ -48,6 +48,20 @@ TEST(RecommendationTest, NamesWorseBudgetsInsideTheRange) {
                         "best"));
 }
 
+// Each combination of a sweep's extra axes is a sweep of its own.
+TEST(RecommendationTest, OnePerCombinationOfTheExtraAxes) {
+  std::vector<BudgetRow> rows;
+  for (const char* rate : {"0.01", "0.1"}) {
+    for (BudgetRow row : Curve()) {
+      row.axes = {{"learning_rate", rate}};
+      rows.push_back(row);
+    }
+  }
+  const std::string one = Recommendation(Curve());
+  EXPECT_EQ(Recommendation(rows), "`--learning_rate=0.01`: " + one +
+                                      "\n\n`--learning_rate=0.1`: " + one);
+}
+
 TEST(RecommendationTest, AnAdaptiveRuleAimsAtAMean) {
   std::vector<BudgetRow> rows = {Row(8, 10, true, "gumbel"),
                                  Row(32, 12, true, "gumbel")};

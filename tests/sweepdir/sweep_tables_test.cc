@@ -97,7 +97,7 @@ TEST_F(SweepTablesTest, ResultsHoldTheTableThatIsPrinted) {
 TEST_F(SweepTablesTest, TheExtraAxesComeFirst) {
   for (RunRecord& record : runs_) record.run.axes = {{"batch_size", "32"}};
   for (BudgetRow& row : rows_) row.axes = {{"batch_size", "32"}};
-  ASSERT_TRUE(WriteSweepCsv(dir_, runs_).ok());
+  ASSERT_TRUE(WriteSweepCsv(dir_, runs_, rows_).ok());
   const std::vector<std::string> lines = absl::StrSplit(
       *ReadFile(SweepDirectory(dir_).sweep_csv()), '\n', absl::SkipEmpty());
   ASSERT_EQ(lines.size(), 3u);
@@ -112,8 +112,7 @@ TEST_F(SweepTablesTest, TheExtraAxesComeFirst) {
   EXPECT_THAT(results, HasSubstr("the best budget of each combination"));
   EXPECT_THAT(results,
               HasSubstr("| batch_size | planning | n_mcts | runs | final "));
-  EXPECT_THAT(results, HasSubstr("\n|---|---|---|---|---|---|---|---|---|---|"
-                                 "---|\n| 32 | fixed | 8 | 2 | **15.00**"));
+  EXPECT_THAT(results, HasSubstr("---|\n| 32 | fixed | 8 | 2 | **15.00**"));
   EXPECT_THAT(results, HasSubstr("| batch_size | planning | n_mcts | plan |"));
   EXPECT_THAT(results, HasSubstr("| 32 | paper | own | 0.0 |"));
 }
