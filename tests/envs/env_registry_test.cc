@@ -10,6 +10,7 @@
 #include "envs/registry.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/testing/outside_loader.h"
 
 namespace ponder {
 namespace {
@@ -131,9 +132,9 @@ TEST(DescribeEnvironmentTest, UnknownNameIsTheRegistrysError) {
 }
 
 TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
-  EXPECT_THAT(EnvironmentNames(),
-              ::testing::ElementsAre("acrobot", "cartpole", "mountaincar",
-                                     "racecar"));
+  EXPECT_THAT(
+      EnvironmentNames(),
+      ::testing::ElementsAre("acrobot", "cartpole", "mountaincar", "racecar"));
   for (const EnvRegistration* environment : Environments()) {
     absl::StatusOr<const EnvRegistration*> found =
         FindEnvironment(environment->name);
@@ -147,7 +148,34 @@ TEST(EnvironmentsTest, EachRegistrationIsFoundByItsNameInNameOrder) {
   }
   EXPECT_EQ(FindEnvironment("pong").status().message(),
             "unknown environment 'pong' (known: acrobot, cartpole, "
-            "mountaincar, racecar)");
+            "mountaincar, racecar, plugin:PATH)");
+  // Every plugin has the one registration of plugins, which is not listed.
+  absl::StatusOr<const EnvRegistration*> plugin =
+      FindEnvironment("plugin:./any.so");
+  ASSERT_TRUE(plugin.ok()) << plugin.status();
+  EXPECT_STREQ((*plugin)->name, "plugin");
+  EXPECT_NE((*plugin)->file_hash, nullptr);
+  for (const EnvRegistration* environment : Environments()) {
+    EXPECT_NE(environment, *plugin);
+    EXPECT_EQ(environment->file_hash, nullptr) << environment->name;
+  }
+}
+
+// A loader makes and describes every name of its prefix, and only those;
+// it never joins the built-ins' list.
+TEST(EnvironmentsTest, ALoaderHandlesTheNamesOfItsPrefix) {
+  RegisterEnvironmentLoader(&kOutsideLoader);
+  RegisterEnvironmentLoader(&kOutsideLoader);  // once is enough
+  EXPECT_EQ(*FindEnvironment("outside:a.so"), &kOutsideLoader);
+  EXPECT_EQ(*FindEnvironment("outside:"), &kOutsideLoader);
+  EXPECT_FALSE(FindEnvironment("outside").ok());
+  EXPECT_FALSE(FindEnvironment("outsider:a.so").ok());
+  EXPECT_EQ(FindEnvironment("pong").status().message(),
+            "unknown environment 'pong' (known: acrobot, cartpole, "
+            "mountaincar, racecar, plugin:PATH, outside:...)");
+  EXPECT_THAT(
+      EnvironmentNames(),
+      ::testing::Not(::testing::Contains(::testing::HasSubstr("outside"))));
 }
 
 }  // namespace
