@@ -16,6 +16,7 @@
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
+#include "transport/socket.h"
 
 ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "The one endpoint the learner binds; actors and probes connect to "
@@ -42,6 +43,7 @@ int RunLearnerMain(const std::vector<char*>& args) {
     valid = absl::InvalidArgumentError(
         "--out must name the run directory, e.g. --out=runs/test");
   }
+  if (valid.ok()) valid = CheckEndpointPort("--bind", options.bind);
   if (valid.ok()) {
     absl::StatusOr<SocketSecurity> security =
         LearnerSecurityFromFlags(options.bind);

@@ -1,9 +1,10 @@
-// `ponder run`: one run, a learner and --actors actors on loopback,
-// with live progress and the summary at the end (experiment/run_launcher.h);
-// --resume continues one that stopped unfinished; --emit=slurm runs nothing
-// but writes the Slurm job that runs it on a cluster
-// (experiment/slurm_scripts.h). Exits 0 only if the run finished (or the
-// job was written), 130 if interrupted, 2 for bad flags, 1 otherwise.
+// `ponder run`: one run, a learner and --actors actors on loopback with
+// CURVE keys of its own (cli/run_keys.h), with live progress and the
+// summary at the end (experiment/run_launcher.h); --resume continues one
+// that stopped unfinished; --emit=slurm runs nothing but writes the Slurm
+// job that runs it on a cluster (experiment/slurm_scripts.h). Exits 0 only
+// if the run finished (or the job was written), 130 if interrupted, 2 for
+// bad flags, 1 otherwise.
 #include <unistd.h>
 
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
+#include "cli/run_keys.h"
 #include "cli/slurm_flags.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
@@ -200,8 +202,17 @@ int RunMain(const std::vector<char*>& args) {
                  std::string(valid.message()).c_str());
     return 2;
   }
+  // Made for this run only, so that no other local user can join it.
+  absl::StatusOr<RunKeys> keys = RunKeys::Make();
+  if (!keys.ok()) {
+    std::fprintf(stderr, "ponder run: %s\n",
+                 std::string(keys.status().message()).c_str());
+    return 1;
+  }
   InstallInterruptHandler();
   RunLaunchOptions options;
+  options.learner_flags = keys->LearnerFlags();
+  options.actor_flags = keys->ActorFlags();
   options.out_dir = out;
   options.config = *config;
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
