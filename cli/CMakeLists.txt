@@ -4,6 +4,7 @@ add_executable(ponder main.cc
   calibrate_command.cc
   check_env_command.cc
   connect_flag.cc
+  emit_flag.cc
   eval_command.cc
   experiment_flags.cc
   key_flags.cc
@@ -11,6 +12,7 @@ add_executable(ponder main.cc
   learner_command.cc
   out_flag.cc
   resume_flag.cc
+  slurm_flags.cc
   probe_command.cc
   env_flags.cc
   flag_values.cc

@@ -11,6 +11,7 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "cli/flag_values.h"
 #include "cli/subcommand.h"
 #include "common/file_limit.h"
 #include "pybridge/python_environment.h"
@@ -203,6 +204,8 @@ int main(int argc, char** argv) {
   // its own files however many connections arrive.
   ponder::RouteProtobufLogs();
   ponder::RaiseOpenFileLimit();
+  ponder::cli::RecordCommandLine(
+      std::vector<std::string>(argv + 2, argv + argc));
   // Parse as if the subcommand were the program name.
   std::vector<char*> positional = absl::ParseCommandLine(argc - 1, argv + 1);
   positional.erase(positional.begin());

@@ -85,7 +85,7 @@ int TuneMain(const std::vector<char*>& args) {
   const std::string dir = absl::GetFlag(FLAGS_out);
   SweepConfig& spec = sweep->spec;
   spec.n_mcts = tuner->Grid();
-  spec.seeds = tuner->MostSeeds();
+  spec.seeds = SeedRange(1, tuner->MostSeeds());
   // Held until this process ends: one sweep or tune at a time in `dir`.
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
@@ -98,7 +98,7 @@ int TuneMain(const std::vector<char*>& args) {
   while (true) {
     std::printf("ponder tune: %s\n", tuner->Rounds().back().c_str());
     spec.n_mcts = tuner->Grid();
-    spec.seeds = tuner->MostSeeds();
+    spec.seeds = SeedRange(1, tuner->MostSeeds());
     if (absl::Status written = WriteSweepConfig(dir, spec); !written.ok()) {
       return Fail(written, 1);
     }

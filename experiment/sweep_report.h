@@ -1,9 +1,11 @@
 // Aggregates a sweep's finished runs into the rows of its tables
 // (sweepdir/sweep_tables.h writes them): one RunRecord per run, one
-// BudgetRow per planning rule and n_mcts (mean and standard error over seeds
-// of the final performance, the best marked, the realised traces per step
-// and, for an adaptive rule, the fixed-budget curve at those traces; the
-// bootstrap intervals and paired differences to the best).
+// BudgetRow per combination of the extra axes, planning rule and n_mcts
+// (mean and standard error over seeds of the final performance, the best of
+// each combination marked, the realised traces per step and, for an
+// adaptive rule, the fixed-budget curve of its combination at those traces;
+// the bootstrap intervals and paired differences to its combination's
+// best).
 //
 //   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
 //                           CollectFinishedRuns(sweep_dir, spec));
@@ -23,8 +25,11 @@
 
 namespace ponder {
 
-// The index and name ("3 n8-s2") of every run of `spec` without a finished
-// summary in `sweep_dir`, in grid order.
+// The grid index of every run of `spec` without a finished summary in
+// `sweep_dir`, ascending.
+std::vector<size_t> UnfinishedIndexes(const std::string& sweep_dir,
+                                      const SweepConfig& spec);
+// The same as index and name ("3 n8-s2").
 std::vector<std::string> UnfinishedRuns(const std::string& sweep_dir,
                                         const SweepConfig& spec);
 
@@ -37,10 +42,11 @@ absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
 absl::StatusOr<std::vector<RunRecord>> CollectFinishedRuns(
     const std::string& sweep_dir, const std::vector<SweepRun>& runs);
 
-// One row per (rule, n_mcts) present in `runs`: rules in the order they
-// first appear, n_mcts ascending; marks the best and fills in
-// fixed_at_same_traces and each row's statistics against the best (paired
-// by seed, sweepdir/sweep_statistics.h).
+// One row per (axes, rule, n_mcts) present in `runs`: combinations of the
+// axes and rules in the order they first appear, n_mcts ascending; marks
+// each combination's best and fills in fixed_at_same_traces from the fixed
+// rows of the same combination and each row's statistics against its
+// combination's best (paired by seed, sweepdir/sweep_statistics.h).
 std::vector<BudgetRow> AggregateByBudget(const std::vector<RunRecord>& runs);
 
 // The fixed-budget curve of `rows` (the fixed rows' mean final performance

@@ -49,28 +49,26 @@ def read_spec(sweep_dir):
         return json.load(f)
 
 
-def write_spec(sweep_dir, spec):
-    """Writes `spec` as SWEEP_DIR/sweep.json (e.g. the union of two sweeps'
-    grids, for `ponder sweep --aggregate`), creating SWEEP_DIR."""
-    import json
-    import os
-    os.makedirs(sweep_dir, exist_ok=True)
-    with open(_path(sweep_dir, SWEEP_JSON), "w") as f:
-        json.dump(spec, f, indent=2)
+def axes(sweep_dir):
+    """The settings the sweep's extra axes vary (`ponder sweep --grid`), in
+    sweep.csv's order: its first columns. Empty for a sweep without."""
+    return list(read_spec(sweep_dir).get("grid", {}))
 
 
 def read_runs(sweep_dir):
     """The rows of SWEEP_DIR/sweep.csv (its finished runs, in grid order) as
-    dicts keyed by SWEEP_COLUMNS; ValueError if it has a column this module
-    does not know (another Ponder version). An older file may lack some."""
+    dicts keyed by SWEEP_COLUMNS and the extra axes' settings (axes());
+    ValueError if it has a column this module does not know (another Ponder
+    version). An older file may lack some."""
     import csv
     path = _path(sweep_dir, SWEEP_CSV)
+    known = axes(sweep_dir) + SWEEP_COLUMNS
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
-        unknown = [c for c in reader.fieldnames or [] if c not in SWEEP_COLUMNS]
+        unknown = [c for c in reader.fieldnames or [] if c not in known]
         if unknown or "dir" not in (reader.fieldnames or []):
             raise ValueError("%s: columns %s, expected %s"
-                             % (path, reader.fieldnames, SWEEP_COLUMNS))
+                             % (path, reader.fieldnames, known))
         return list(reader)
 
 
@@ -92,18 +90,6 @@ def figure_data(sweep_dir, name=None):
     (as entropy_index.csv's `file` and `states` columns name them)."""
     return _path(sweep_dir, FIGURE_DATA if name is None
                  else FIGURE_DATA + "/" + name)
-
-
-def link_runs(source_dir, target_dir):
-    """Links every run folder of sweep SOURCE_DIR into sweep TARGET_DIR's
-    runs/ (created), so one sweep directory aggregates the runs of several."""
-    import os
-    source = _path(source_dir, RUNS)
-    target = _path(target_dir, RUNS)
-    os.makedirs(target, exist_ok=True)
-    for name in sorted(os.listdir(source)):
-        os.symlink(os.path.realpath(os.path.join(source, name)),
-                   os.path.join(target, name))
 
 
 def main(argv):

@@ -38,9 +38,8 @@ std::string CoverageCaveat(const BudgetRow& best) {
       100.0 * (1.0 - std::pow(2.0, 1 - best.runs_with_final)));
 }
 
-}  // namespace
-
-std::string Recommendation(const std::vector<BudgetRow>& rows) {
+// The recommendation of the rows of one combination of the extra axes.
+std::string OneRecommendation(const std::vector<BudgetRow>& rows) {
   std::vector<const BudgetRow*> measured;
   const BudgetRow* best = nullptr;
   for (const BudgetRow& row : rows) {
@@ -108,6 +107,34 @@ std::string Recommendation(const std::vector<BudgetRow>& rows) {
       inside.empty() ? "" : absl::StrCat(" (except ", EnglishList(inside), ")"),
       "; ", BestText(*best, label(best)), ", ", worse_text, ".",
       CoverageCaveat(*best));
+}
+
+}  // namespace
+
+std::string Recommendation(const std::vector<BudgetRow>& rows) {
+  // With extra axes, each combination of their values is a sweep of its own.
+  std::vector<SweepSettings> combinations;
+  for (const BudgetRow& row : rows) {
+    if (std::find(combinations.begin(), combinations.end(), row.axes) ==
+        combinations.end()) {
+      combinations.push_back(row.axes);
+    }
+  }
+  if (combinations.size() <= 1) return OneRecommendation(rows);
+  std::vector<std::string> lines;
+  for (const SweepSettings& axes : combinations) {
+    std::vector<BudgetRow> members;
+    for (const BudgetRow& row : rows) {
+      if (row.axes == axes) members.push_back(row);
+    }
+    std::vector<std::string> values;
+    for (const auto& [name, value] : axes) {
+      values.push_back(absl::StrCat("--", name, "=", value));
+    }
+    lines.push_back(absl::StrCat("`", absl::StrJoin(values, " "),
+                                 "`: ", OneRecommendation(members)));
+  }
+  return absl::StrJoin(lines, "\n\n");
 }
 
 }  // namespace ponder

@@ -21,7 +21,9 @@ namespace ponder {
 // the best, and the budgets worse at 95%, with those inside the range named.
 // For rows of several rules: the best row, those tied with it and those
 // worse, each named "rule n_mcts". A best row of fewer than
-// kSeedsForFullCoverage seeds says how far its intervals can cover.
+// kSeedsForFullCoverage seeds says how far its intervals can cover. Rows of
+// several combinations of a sweep's extra axes get one such recommendation
+// per combination, each after its axes' values, separated by blank lines.
 std::string Recommendation(const std::vector<BudgetRow>& rows);
 
 }  // namespace ponder

@@ -1,11 +1,14 @@
 // The sweep directory's tables: sweep.csv (one row per finished run, with
-// its budget's statistics) and results.md (per planning rule and n_mcts:
-// mean and standard error over seeds of the final performance, the best
-// marked, the realised traces per step and, for an adaptive rule, the
-// fixed-budget curve at those traces, episodes and real steps per run, the
-// bootstrap interval of the mean and the paired difference to the best with
-// its interval, the recommendation, and where the time went), written by
-// `ponder sweep` from the rows experiment/sweep_report.h aggregates.
+// its budget's statistics) and results.md (per combination of the extra
+// axes, planning rule and n_mcts: mean and standard error over seeds of the
+// final performance, the best of each combination marked, the realised
+// traces per step and, for an adaptive rule, the fixed-budget curve at those
+// traces, episodes and real steps per run, the bootstrap interval of the
+// mean and the paired difference to the best of its combination with its
+// interval, the recommendation, and where the time went), written by
+// `ponder sweep` from the rows experiment/sweep_report.h aggregates. A sweep
+// with extra axes (--grid) has one column per axis first in sweep.csv and
+// in the tables.
 //
 //   PONDER_RETURN_IF_ERROR(WriteSweepCsv(sweep_dir, runs, rows));
 //   PONDER_RETURN_IF_ERROR(
@@ -44,6 +47,7 @@ struct RunRecord {
 
 // One line of the results table.
 struct BudgetRow {
+  SweepSettings axes;  // its combination of the extra axes' values
   std::string planning = kFixedPlanning;
   int n_mcts = 0;  // 0 for the rule `paper`
   int runs = 0;    // finished runs aggregated
@@ -61,17 +65,20 @@ struct BudgetRow {
   CategorySeconds mean_split;  // seconds per run
   double mean_real_wall_s = 0.0;
   double mean_real_cpu_s = 0.0;
-  bool best = false;  // highest mean_final of the table
-  // Against the best row, paired by seed (sweepdir/sweep_statistics.h).
+  bool best = false;  // highest mean_final of its combination
+  // Against its combination's best row, paired by seed
+  // (sweepdir/sweep_statistics.h).
   BudgetStatistics statistics;
 };
 
-// sweep.csv's header, in column order.
+// sweep.csv's header, in column order, after the extra axes' columns (each
+// named by its setting, in name order) if the sweep has any.
 const std::vector<std::string>& SweepCsvColumns();
 
 // `sweep_dir`/sweep.csv: one row per run of `runs`, in their order, each
 // with its row of `rows` (AggregateByBudget(runs)): the run's difference to
-// the best row's run of the same seed, and its row's statistics.
+// its combination's best row's run of the same seed, and its row's
+// statistics.
 absl::Status WriteSweepCsv(const std::string& sweep_dir,
                            const std::vector<RunRecord>& runs,
                            const std::vector<BudgetRow>& rows);

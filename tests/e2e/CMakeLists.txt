@@ -146,3 +146,7 @@ ponder_test(python_env_test python_env_test.cc
   RUNS_PONDER)
 target_compile_definitions(python_env_test PRIVATE
   PONDER_PYBRIDGE_TEST_DIR="${CMAKE_SOURCE_DIR}/tests/pybridge")
+
+# Sweeps and a distributed run on a real Slurm cluster (label slurm, not
+# e2e: they need the cluster scripts/test.sh slurm starts).
+add_subdirectory(slurm)
