@@ -38,9 +38,17 @@ absl::StatusOr<Record> ReadRecord(const std::string& path) {
   return record;
 }
 
+enum class Lines { kAll, kComplete };
+
 template <typename Rows, typename Parse>
-absl::StatusOr<Rows> ReadRows(const std::string& path, Parse parse) {
+absl::StatusOr<Rows> ReadRows(const std::string& path, Parse parse,
+                              Lines lines = Lines::kAll) {
   PONDER_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  if (lines == Lines::kComplete) {
+    const size_t last_newline = text.rfind('\n');
+    if (last_newline == std::string::npos) return Rows{};
+    text.resize(last_newline + 1);
+  }
   absl::StatusOr<Rows> rows = parse(text);
   if (!rows.ok()) return InFile(path, rows.status());
   return rows;
@@ -70,6 +78,18 @@ absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
     const std::string& run_dir) {
   return ReadRows<std::vector<LearnerRow>>(RunDirectory(run_dir).learner(),
                                            ParseLearnerCsv);
+}
+
+absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesSoFar(
+    const std::string& run_dir) {
+  return ReadRows<std::vector<EpisodeRow>>(RunDirectory(run_dir).episodes(),
+                                           ParseEpisodesCsv, Lines::kComplete);
+}
+
+absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRowsSoFar(
+    const std::string& run_dir) {
+  return ReadRows<std::vector<LearnerRow>>(RunDirectory(run_dir).learner(),
+                                           ParseLearnerCsv, Lines::kComplete);
 }
 
 absl::StatusOr<Json> ReadRecordedSettings(const std::string& run_dir) {

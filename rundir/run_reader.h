@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "rundir/records.h"
 #include "settings/experiment_config.h"
@@ -30,6 +29,13 @@ absl::StatusOr<BudgetReport> ReadBudgetReport(const std::string& run_dir);
 absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(
     const std::string& run_dir);
 absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(
+    const std::string& run_dir);
+// What a run has written so far, while its learner may be appending (or
+// after it was killed): the rows of the complete lines. A last line without
+// its newline, half written, is left out, and so is a header not yet whole.
+absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesSoFar(
+    const std::string& run_dir);
+absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRowsSoFar(
     const std::string& run_dir);
 // config.json's "settings": the configuration the run had, as in force
 // (SettingsFromJson, settings/experiment_settings.h).

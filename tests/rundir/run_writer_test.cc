@@ -10,6 +10,7 @@
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
 #include "gtest/gtest.h"
+#include "rundir/csv_rows.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
 #include "settings/experiment_settings.h"
@@ -114,6 +115,44 @@ TEST(RunWriterTest, MissingAndMalformedFilesAreNamed) {
   EXPECT_NE(config.status().message().find("config.json: missing key 'env'"),
             std::string::npos)
       << config.status();
+}
+
+// A reader of a live run sees the complete rows, never an error for the
+// line the learner is writing.
+TEST(RunWriterTest, RowsSoFarLeaveOutAHalfWrittenLastLine) {
+  const std::string dir = FreshDir("live");
+  std::filesystem::create_directories(dir);
+  const std::string episodes = RunDirectory(dir).episodes();
+  std::ofstream(episodes) << "time_s,act";
+  absl::StatusOr<std::vector<EpisodeRow>> none = ReadEpisodesSoFar(dir);
+  ASSERT_TRUE(none.ok()) << none.status();
+  EXPECT_TRUE(none->empty());
+
+  RunConfig config;
+  config.settings.budget_seconds = 1.0;
+  std::filesystem::remove_all(dir);
+  absl::StatusOr<std::unique_ptr<RunWriter>> writer =
+      RunWriter::Create(dir, config);
+  ASSERT_TRUE(writer.ok()) << writer.status();
+  EpisodeRow row;
+  row.actor = "actor-0";
+  row.result.set_total_return(9.0);
+  ASSERT_TRUE((*writer)->AppendEpisode(row).ok());
+  const std::string whole = FormatRow(row);
+  std::ofstream(episodes, std::ios::app) << whole.substr(0, whole.size() / 2);
+  EXPECT_FALSE(ReadEpisodes(dir).ok());
+  absl::StatusOr<std::vector<EpisodeRow>> so_far = ReadEpisodesSoFar(dir);
+  ASSERT_TRUE(so_far.ok()) << so_far.status();
+  ASSERT_EQ(so_far->size(), 1u);
+  EXPECT_EQ((*so_far)[0].result.total_return(), 9.0);
+
+  std::ofstream(RunDirectory(dir).learner(), std::ios::app) << "0.5,3";
+  absl::StatusOr<std::vector<LearnerRow>> learner = ReadLearnerRowsSoFar(dir);
+  ASSERT_TRUE(learner.ok()) << learner.status();
+  EXPECT_TRUE(learner->empty());
+  // A complete but malformed line is still an error.
+  std::ofstream(episodes, std::ios::app) << "\n";
+  EXPECT_FALSE(ReadEpisodesSoFar(dir).ok());
 }
 
 TEST(RunWriterTest, CheckpointsAreListedByTimeWithTheirStates) {
