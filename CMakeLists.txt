@@ -37,6 +37,10 @@ option(PONDER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # instruments every target for libFuzzer's coverage). Build them alone:
 # `cmake --build build-fuzz --target ponder_fuzzers` (fuzz/CMakeLists.txt).
 option(PONDER_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# `ponder serve`'s page, with the chart library scripts/setup.sh installs
+# from npm (serve/CMakeLists.txt); OFF serves its JSON only (the Docker image
+# builds so).
+option(PONDER_SERVE_PAGE "Build ponder serve's page (uPlot from scripts/setup.sh)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
@@ -45,6 +49,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(absl CONFIG REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 if(PONDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
@@ -106,6 +111,7 @@ configure_file(common/build_info.h.in ${CMAKE_BINARY_DIR}/common/build_info.h
 
 add_subdirectory(proto)
 add_subdirectory(common)
+add_subdirectory(http)
 add_subdirectory(envs)
 add_subdirectory(budget)
 add_subdirectory(net)
@@ -115,11 +121,13 @@ add_subdirectory(settings)
 add_subdirectory(transport)
 add_subdirectory(rundir)
 add_subdirectory(sweepdir)
+add_subdirectory(metrics)
 add_subdirectory(actor)
 add_subdirectory(learner)
 add_subdirectory(agent)
 add_subdirectory(experiment)
 add_subdirectory(calibration)
+add_subdirectory(serve)
 add_subdirectory(cli)
 
 if(PONDER_BUILD_TESTS)

@@ -14,13 +14,15 @@ add_executable(ponder main.cc
   flag_values.cc
   plot_command.cc
   run_command.cc
+  serve_command.cc
   sweep_command.cc
   rollout_command.cc
+  watch_flags.cc
 )
 target_link_libraries(ponder PRIVATE ponder_base
   ponder_common ponder_envs ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
-  ponder_experiment ponder_paper_defaults
+  ponder_experiment ponder_paper_defaults ponder_metrics ponder_serve
   absl::status absl::statusor absl::strings absl::str_format absl::time
   absl::flags absl::flags_commandlineflag absl::flags_marshalling
   absl::flags_parse

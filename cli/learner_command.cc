@@ -14,6 +14,7 @@
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
 #include "cli/subcommand.h"
+#include "cli/watch_flags.h"
 #include "common/interrupt.h"
 #include "learner/learner_process.h"
 
@@ -22,7 +23,8 @@ ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "it. A port of * lets the system pick one; the endpoint bound is "
           "written to --out's endpoint file. An address other hosts reach "
           "(tcp://*:5555, 0.0.0.0, a host's address) needs --curve_key and "
-          "--authorized_keys (see `ponder keygen`), or --insecure.");
+          "--authorized_keys (see `ponder keygen`), or --insecure. "
+          "`ponder serve`: HOST:PORT of its page (default 127.0.0.1:8080).");
 
 namespace ponder::cli {
 namespace {
@@ -38,9 +40,13 @@ int RunLearnerMain(const std::vector<char*>& args) {
   options.bind = absl::GetFlag(FLAGS_bind);
   options.out_dir = absl::GetFlag(FLAGS_out);
   options.resume = absl::GetFlag(FLAGS_resume);
+  options.metrics_bind = absl::GetFlag(FLAGS_metrics_bind);
   if (valid.ok() && options.out_dir.empty()) {
     valid = absl::InvalidArgumentError(
         "--out must name the run directory, e.g. --out=runs/test");
+  }
+  if (valid.ok() && !options.metrics_bind.empty()) {
+    valid = ParseHttpBind(options.metrics_bind, "--metrics_bind").status();
   }
   if (valid.ok()) {
     absl::StatusOr<SocketSecurity> security =
@@ -73,8 +79,8 @@ extern const Subcommand kLearnerCommand;
 const Subcommand kLearnerCommand = {
     "learner",
     "the learner process: bind --bind, train, write the run directory --out",
-    ExperimentFlagNames(
-        {"bind", "out", "resume", "curve_key", "authorized_keys", "insecure"}),
+    ExperimentFlagNames({"bind", "out", "resume", "curve_key",
+                         "authorized_keys", "insecure", "metrics_bind"}),
     &RunLearnerMain,
 };
 

@@ -26,14 +26,15 @@ extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
 extern const Subcommand kRunCommand;
 extern const Subcommand kSweepCommand;
+extern const Subcommand kServeCommand;
 extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,     &kSweepCommand,
-    &kPlotCommand,    &kLearnerCommand, &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand,  &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,       &kSweepCommand, &kPlotCommand,
+    &kServeCommand,   &kLearnerCommand,   &kActorCommand, &kProbeCommand,
+    &kKeygenCommand,  &kCalibrateCommand,
 };
 
 std::string Usage() {

@@ -20,6 +20,7 @@
 #include "cli/out_flag.h"
 #include "cli/resume_flag.h"
 #include "cli/subcommand.h"
+#include "cli/watch_flags.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/progress_view.h"
@@ -118,6 +119,10 @@ int RunMain(const std::vector<char*>& args) {
   absl::Status valid = config.status();
   if (valid.ok() && !resume) valid = CheckFreshRunDir(out);
   const int restart_actors = absl::GetFlag(FLAGS_restart_actors);
+  if (const std::string metrics = absl::GetFlag(FLAGS_metrics_bind);
+      valid.ok() && !metrics.empty()) {
+    valid = ParseHttpBind(metrics, "--metrics_bind").status();
+  }
   if (valid.ok() && restart_actors < 0) {
     valid = absl::InvalidArgumentError(absl::StrCat(
         "--restart_actors must be at least 0, got ", restart_actors));
@@ -127,6 +132,14 @@ int RunMain(const std::vector<char*>& args) {
                  std::string(valid.message()).c_str());
     return 2;
   }
+  // Up before the run, so the page shows it from its first line.
+  absl::StatusOr<std::unique_ptr<PageServer>> page =
+      ServeIfAsked(out, ServedKind::kRun);
+  if (!page.ok()) {
+    std::fprintf(stderr, "ponder run: --serve: %s\n",
+                 std::string(page.status().message()).c_str());
+    return 2;
+  }
   InstallInterruptHandler();
   RunLaunchOptions options;
   options.out_dir = out;
@@ -134,6 +147,7 @@ int RunMain(const std::vector<char*>& args) {
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   options.restart_actors = restart_actors;
   options.resume = resume;
+  options.learner_metrics_bind = absl::GetFlag(FLAGS_metrics_bind);
   absl::StatusOr<RunOutcome> outcome = LaunchRun(options);
   if (!outcome.ok()) {
     std::fprintf(stderr, "ponder run: %s\n",
@@ -169,7 +183,8 @@ int RunMain(const std::vector<char*>& args) {
 extern const Subcommand kRunCommand = {
     .name = "run",
     .summary = "run one experiment: a learner and actors on this machine",
-    .flags = ExperimentFlagNames({"out", "resume", "restart_actors"}),
+    .flags = ExperimentFlagNames({"out", "resume", "restart_actors",
+                                  "metrics_bind", "serve", "serve_bind"}),
     .run = RunMain,
 };
 

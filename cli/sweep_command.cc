@@ -30,6 +30,7 @@
 #include "cli/flag_values.h"
 #include "cli/out_flag.h"
 #include "cli/subcommand.h"
+#include "cli/watch_flags.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
@@ -93,7 +94,8 @@ std::vector<std::string_view> SweepFlagNames() {
   }
   for (std::string_view name :
        {"out", "seeds", "parallel", "preset", "budget_scale", "plot",
-        "only_index", "emit", "aggregate", "allow_missing"}) {
+        "only_index", "emit", "aggregate", "allow_missing", "metrics_bind",
+        "serve", "serve_bind"}) {
     names.push_back(name);
   }
   return names;
@@ -500,6 +502,12 @@ int SweepMain(const std::vector<char*>& args) {
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep->spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
   std::printf("%s\n", fairness->c_str());
+  absl::StatusOr<std::unique_ptr<MetricsServer>> metrics =
+      SweepMetricsIfAsked(dir);
+  if (!metrics.ok()) return Fail(metrics.status(), 2);
+  absl::StatusOr<std::unique_ptr<PageServer>> page =
+      ServeIfAsked(dir, ServedKind::kSweep);
+  if (!page.ok()) return Fail(page.status(), 2);
 
   InstallInterruptHandler();
   SweepRunnerOptions options;

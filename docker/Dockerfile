@@ -13,7 +13,10 @@
 # has the benchmark ratios.
 
 # Build stage: the same setup step as the README, for building only (no
-# GoogleTest, Google Benchmark or test tools), then a portable Release build.
+# GoogleTest, Google Benchmark or test tools) and without `ponder serve`'s
+# page (its chart library comes from npm, which the image has not; the
+# image's `ponder serve` serves the JSON endpoints and says so on its page),
+# then a portable Release build.
 # No -DPONDER_NATIVE: the image must run on any x86-64 host (or any of the
 # PONDER_CPU level), not only the one that built it. Only the binary is built (-DPONDER_BUILD_TESTS=OFF): the
 # tests read ../shared, which is outside the build context.
@@ -21,11 +24,12 @@ FROM debian:bookworm AS build
 WORKDIR /src
 # Setup first, alone, so the package layer is reused when only sources change.
 COPY scripts/setup.sh scripts/setup.sh
-RUN ./scripts/setup.sh --build-only
+RUN ./scripts/setup.sh --build-only --no-page
 COPY . .
 ARG PONDER_CPU=
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DPONDER_NATIVE=OFF \
       -DPONDER_MARCH="$PONDER_CPU" -DPONDER_BUILD_TESTS=OFF \
+      -DPONDER_SERVE_PAGE=OFF \
  && cmake --build /build --target ponder -j"$(nproc)"
 
 # Runtime stage: the shared libraries the binary links and nothing else
@@ -34,6 +38,7 @@ FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libzmq5 libprotobuf32 libabsl20220623 libbullet3.24 libxxhash0 \
+      libcpp-httplib0.11 \
  && rm -rf /var/lib/apt/lists/*
 # A fixed uid so Kubernetes' runAsUser/fsGroup can name it; /runs and /keys
 # belong to it so that a fresh named volume mounted there is writable (the

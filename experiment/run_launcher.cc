@@ -193,6 +193,9 @@ absl::StatusOr<RunOutcome> LaunchRun(const RunLaunchOptions& options) {
                                            "--bind=tcp://127.0.0.1:*",
                                            "--out=" + options.out_dir};
   if (options.resume) learner_argv.push_back("--resume");
+  if (!options.learner_metrics_bind.empty()) {
+    learner_argv.push_back("--metrics_bind=" + options.learner_metrics_bind);
+  }
   learner_argv.insert(learner_argv.end(), experiment_args.begin(),
                       experiment_args.end());
   PONDER_ASSIGN_OR_RETURN(ChildProcess learner,

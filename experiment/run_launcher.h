@@ -63,6 +63,8 @@ struct RunLaunchOptions {
   int restart_actors = 0;
   // Continue the run in out_dir rather than start one.
   bool resume = false;
+  // The learner's --metrics_bind; empty: none.
+  std::string learner_metrics_bind;
 };
 
 struct RunOutcome {

@@ -31,6 +31,6 @@ add_library(ponder_learner_process
 )
 target_link_libraries(ponder_learner_process
   PUBLIC ponder_base ponder_learner ponder_common ponder_rundir
-  ponder_transport ponder_budget ponder_net ponder_proto absl::function_ref
+  ponder_metrics ponder_transport ponder_budget ponder_net ponder_proto absl::function_ref
   absl::status absl::statusor
   PRIVATE absl::strings absl::str_format)

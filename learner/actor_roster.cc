@@ -51,6 +51,7 @@ ActorRoster::Admission ActorRoster::Admit(const std::string& peer,
                                           diff->theirs, "')")
                            : "the settings hash differs");
     admission.refusal = std::move(refusal);
+    ++refused_hellos_;
     return admission;
   }
   ActorEntry* slot = nullptr;
@@ -69,6 +70,7 @@ ActorRoster::Admission ActorRoster::Admit(const std::string& peer,
       refusal.set_reason(absl::StrCat("the run has all its ", capacity_,
                                       " actor(s); none has departed"));
       admission.refusal = std::move(refusal);
+      ++refused_hellos_;
       return admission;
     }
     slot = &*departed;

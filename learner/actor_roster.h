@@ -26,7 +26,6 @@
 #include "absl/status/status.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "settings/experiment_config.h"
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
 #include "settings/experiment_config.h"
@@ -110,6 +109,8 @@ class ActorRoster {
   bool AllFinal() const;
   int size() const { return static_cast<int>(slots_.size()); }
   int64_t departures() const { return departures_; }
+  // Hellos refused by this process (settings that differ, every slot held).
+  int64_t refused_hellos() const { return refused_hellos_; }
   int64_t reported_bad_messages() const;
   // Slots by index, for broadcasts and reports; departed ones included.
   const std::vector<ActorEntry>& slots() const { return slots_; }
@@ -130,6 +131,7 @@ class ActorRoster {
   std::vector<ActorEntry> slots_;
   std::map<std::string, int> slot_by_peer_;
   int64_t departures_ = 0;
+  int64_t refused_hellos_ = 0;
 };
 
 }  // namespace ponder

@@ -11,9 +11,10 @@
 #include <optional>
 #include <string>
 
-#include "common/clock.h"
 #include "budget/budget_meter.h"
+#include "common/clock.h"
 #include "learner/training_schedule.h"
+#include "metrics/metrics_server.h"
 #include "rundir/run_writer.h"
 #include "transport/socket.h"
 #include "transport/wire_shape.h"
@@ -39,6 +40,9 @@ struct LearnerOptions {
   // Silence after which an actor counts as departed (its slot then goes to
   // the next newcomer). Live actors report at least every second.
   double actor_timeout_s = 10.0;
+  // Where the run's Prometheus metrics are served ("HOST:PORT", or a port
+  // on loopback); empty: nowhere.
+  std::string metrics_bind;
 };
 
 // What a session works with; the pointers must outlive it.
@@ -53,6 +57,9 @@ struct LearnerParts {
   // Whether the socket admits only authenticated peers (CURVE): then any
   // peer's Ping learns the run's state, not only an admitted actor's.
   bool peers_authenticated = false;
+  // Where each progress.json's moment is published as metrics; none
+  // without --metrics_bind.
+  PublishedMetrics* metrics = nullptr;
 };
 
 }  // namespace ponder

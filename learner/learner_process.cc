@@ -10,13 +10,13 @@
 #include "absl/strings/str_format.h"
 #include "budget/budget_meter.h"
 #include "common/clock.h"
-#include "settings/experiment_settings.h"
 #include "common/json.h"
 #include "common/log.h"
 #include "common/status_macros.h"
 #include "learner/learner_session.h"
 #include "learner/resume_point.h"
 #include "learner/training_schedule.h"
+#include "metrics/metrics_server.h"
 #include "net/layout.h"
 #include "rundir/run_reader.h"
 #include "rundir/run_writer.h"
@@ -104,6 +104,13 @@ absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
                            state.ok() ? state->learner_rows() : 0);
 }
 
+// The run directory's own name, the metrics' label `run`.
+std::string RunName(const std::string& out_dir) {
+  std::filesystem::path path(out_dir);
+  if (!path.has_filename()) path = path.parent_path();
+  return path.filename().string();
+}
+
 }  // namespace
 
 absl::Status RunLearner(const ExperimentConfig& config,
@@ -133,6 +140,18 @@ absl::Status RunLearner(const ExperimentConfig& config,
                    options.security));
   parts.socket = socket.get();
   parts.peers_authenticated = options.security.curve;
+  // Bound before the run directory is made, as the socket is.
+  PublishedMetrics published;
+  std::unique_ptr<MetricsServer> metrics;
+  if (!options.metrics_bind.empty()) {
+    PONDER_ASSIGN_OR_RETURN(
+        const HttpBind bind,
+        ParseHttpBind(options.metrics_bind, "--metrics_bind"));
+    PONDER_ASSIGN_OR_RETURN(
+        metrics, MetricsServer::Start(bind, [&] { return published.Text(); }));
+    parts.metrics = &published;
+    Log(kLearnerLog, absl::StrCat("metrics on ", metrics->url()));
+  }
   std::optional<proto::SessionState> resumed;
   PONDER_ASSIGN_OR_RETURN(std::unique_ptr<RunWriter> writer,
                           OpenRun(options,
@@ -144,6 +163,10 @@ absl::Status RunLearner(const ExperimentConfig& config,
   PONDER_RETURN_IF_ERROR(writer->WriteEndpoint(socket->endpoint()));
 
   LearnerSession session(config, options, parts, interrupted);
+  published.SetConstantLabels(
+      {{"run_id", absl::StrFormat("%016x", session.run_id())},
+       {"run", RunName(options.out_dir)},
+       {"env", config.env.Canonical()}});
   absl::Status status =
       resumed.has_value() ? session.Restore(*resumed) : absl::OkStatus();
   if (status.ok()) status = session.Begin();

@@ -8,6 +8,7 @@
 #include "common/status_macros.h"
 #include "learner/learner_messages.h"
 #include "learner/run_report.h"
+#include "metrics/run_metrics.h"
 #include "rundir/records.h"
 
 namespace ponder {
@@ -136,7 +137,35 @@ absl::Status RunFinishing::WriteProgress(proto::RunState state) {
   progress.actors_joined = roster_->size();
   progress.actors_expected = config_.actors;
   progress.state = state;
-  return parts_.writer->WriteProgress(progress);
+  PONDER_RETURN_IF_ERROR(parts_.writer->WriteProgress(progress));
+  if (parts_.metrics != nullptr) PublishMetrics(progress);
+  return absl::OkStatus();
+}
+
+RunReportInputs RunFinishing::ReportInputs(double elapsed_s) const {
+  return {.config = config_,
+          .parts = parts_,
+          .budget = budget_,
+          .ledger = checkpoints_->LearnerLedger(),
+          .roster = *roster_,
+          .stats = stats_,
+          .weights_version = training_.weights_version(),
+          .elapsed_s = elapsed_s,
+          .checkpoint_failures = checkpoints_->checkpoint_failures(),
+          .refused_connections = checkpoints_->RefusedConnections()};
+}
+
+void RunFinishing::PublishMetrics(const RunProgress& progress) const {
+  const RunReportInputs inputs = ReportInputs(budget_.Used());
+  const RunSummary counts = MakeRunSummary(inputs);
+  const BudgetReport budget = MakeBudgetReport(inputs);
+  MetricFamilies metrics;
+  AddRunMetrics({.progress = &progress,
+                 .summary = &counts,
+                 .budget = &budget,
+                 .refused_hellos = roster_->refused_hellos()},
+                {}, &metrics);
+  parts_.metrics->Publish(metrics);
 }
 
 absl::Status RunFinishing::Finish() {
@@ -145,17 +174,7 @@ absl::Status RunFinishing::Finish() {
   // resumes from its resume point.
   const absl::Status checkpoint = checkpoints_->WriteFinal(
       /*resume_point=*/interrupted_run_ && budget_.started());
-  RunReportInputs inputs{
-      .config = config_,
-      .parts = parts_,
-      .budget = budget_,
-      .ledger = checkpoints_->LearnerLedger(),
-      .roster = *roster_,
-      .stats = stats_,
-      .weights_version = training_.weights_version(),
-      .elapsed_s = final_used_,
-      .checkpoint_failures = checkpoints_->checkpoint_failures(),
-      .refused_connections = checkpoints_->RefusedConnections()};
+  const RunReportInputs inputs = ReportInputs(final_used_);
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudget(MakeBudgetReport(inputs)));
   RunSummary summary = MakeRunSummary(inputs);
   summary.finished = !interrupted_run_ && budget_.started();

@@ -1,7 +1,8 @@
 // How a learner session's run ends, and what it reports: Stop to the
 // actors, their final reports and departures while the run finishes, the
 // end of the stop grace, and the records: progress.json as the run goes,
-// budget.json and summary.json at its end (learner/run_report.h).
+// budget.json and summary.json at its end (learner/run_report.h); with
+// --metrics_bind, each progress.json's moment also as metrics.
 //
 //   RunFinishing finishing(config, options, parts, state, ...);
 //   finishing.Begin("the budget is spent");  // once the state is FINISHING
@@ -17,7 +18,6 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "budget/time_ledger.h"
 #include "learner/actor_outbox.h"
@@ -25,8 +25,11 @@
 #include "learner/learner_parts.h"
 #include "learner/learner_training.h"
 #include "learner/run_checkpoints.h"
+#include "learner/run_report.h"
 #include "learner/run_statistics.h"
 #include "proto/ponder.pb.h"
+#include "rundir/records.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -67,6 +70,9 @@ class RunFinishing {
   // At the end of the stop grace: the actors whose connection dropped while
   // the run finished and that never sent their final report departed.
   void DepartDroppedUnreported();
+  RunReportInputs ReportInputs(double elapsed_s) const;
+  // --metrics_bind: the run so far, as the metrics server serves it.
+  void PublishMetrics(const RunProgress& progress) const;
 
   const ExperimentConfig& config_;
   const LearnerOptions& options_;

@@ -20,6 +20,7 @@
 
 #include "proto/ponder.pb.h"
 #include "proto/resume_point.pb.h"
+#include "rundir/records.h"
 
 namespace ponder {
 
@@ -28,7 +29,7 @@ class RunStatistics {
   // Episodes in progress.json's recent mean return.
   static constexpr size_t kRecentEpisodes = 20;
   // The paper's final performance: episodes in the last 15% of the budget.
-  static constexpr double kFinalWindow = 0.15;
+  static constexpr double kFinalWindow = kFinalWindowShare;
 
   // Every batch, counted or not; `dropped` of its samples were too stale.
   void AddBatch(const proto::SampleBatch& batch, int64_t dropped);

@@ -26,7 +26,6 @@
 #include "budget/budget_kind.h"
 #include "budget/operation_counts.h"
 #include "budget/time_ledger.h"
-#include "settings/experiment_config.h"
 #include "common/json.h"
 #include "proto/ponder.pb.h"
 #include "settings/experiment_config.h"
@@ -87,6 +86,10 @@ struct TracesPerStep {
   double mean = 0.0;
   std::vector<double> by_episode_step;  // [t]: mean at episode step t
 };
+
+// The paper's final performance averages the episodes that finished in
+// this last share of the budget.
+inline constexpr double kFinalWindowShare = 0.15;
 
 struct RunSummary {
   std::string env;

@@ -2,10 +2,13 @@
 # Installs the Debian packages Ponder needs to build, test and plot.
 # Idempotent: packages already present are left alone, so it is cheap to rerun.
 #
-#   setup.sh [--build-only] [--sanitize] [--list]
+#   setup.sh [--build-only] [--sanitize] [--no-page] [--list]
 #
 # --build-only: only what building the libraries and the `ponder` binary
 # needs (cmake -DPONDER_BUILD_TESTS=OFF, as docker/Dockerfile builds).
+# --no-page: not the chart library of `ponder serve`'s page (uPlot, from the
+# npm registry into third_party/npm/, which CMake builds into the binary);
+# for builds configured with -DPONDER_SERVE_PAGE=OFF, as docker/Dockerfile's.
 # --sanitize: also clang and its sanitizer and libFuzzer runtimes, for the
 # build-asan/ and build-fuzz/ trees (scripts/test.sh sanitize, fuzz).
 # --list: print the packages, one a line, and install nothing.
@@ -13,13 +16,15 @@ set -euo pipefail
 
 build_only=false
 sanitize=false
+page=true
 list=false
 for arg in "$@"; do
   case $arg in
     --build-only) build_only=true ;;
     --sanitize) sanitize=true ;;
+    --no-page) page=false ;;
     --list) list=true ;;
-    *) echo "usage: setup.sh [--build-only] [--sanitize] [--list]" >&2; exit 2 ;;
+    *) echo "usage: setup.sh [--build-only] [--sanitize] [--no-page] [--list]" >&2; exit 2 ;;
   esac
 done
 
@@ -31,15 +36,18 @@ packages=(
   libxxhash-dev
   libbullet-dev
   libabsl-dev
+  libcpp-httplib-dev
 )
-# The tests and benchmarks, the plots, and the deployment and multi-host
-# tests' tools.
+# The tests and benchmarks, the plots, the deployment and multi-host tests'
+# tools, and the browser and Prometheus that `ponder serve`'s and the
+# metrics' tests run (tests/serve/, tests/metrics/).
 if ! $build_only; then
   packages+=(
     libgtest-dev libgmock-dev libbenchmark-dev
     python3-matplotlib
     iproute2
     python3-yaml docker-compose
+    chromium prometheus
   )
 fi
 
@@ -66,4 +74,26 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present"
+fi
+
+# `ponder serve`'s chart library, at the version serve/CMakeLists.txt pins
+# (with its checksum); nothing is fetched when the page is used.
+uplot_version=1.6.32
+uplot_dir=$(cd "$(dirname "$0")/.." && pwd)/third_party/npm
+if $page; then
+  installed=$(sed -n 's/^ *"version": *"\(.*\)",*$/\1/p' \
+    "$uplot_dir/node_modules/uplot/package.json" 2>/dev/null || true)
+  if [[ $installed == "$uplot_version" ]]; then
+    echo "setup: uplot $uplot_version present"
+  else
+    command -v npm >/dev/null || {
+      echo "setup: npm is needed for uplot (the page of ponder serve); or" \
+        "run setup.sh --no-page and configure with -DPONDER_SERVE_PAGE=OFF" >&2
+      exit 1
+    }
+    echo "setup: installing uplot $uplot_version into $uplot_dir"
+    mkdir -p "$uplot_dir"
+    npm install --no-save --no-package-lock --no-audit --no-fund \
+      --prefix "$uplot_dir" "uplot@$uplot_version" >/dev/null
+  fi
 fi
