@@ -3,7 +3,8 @@
 # on from its last resume point), the Service actors reach it by, and the volume
 # holding the run directory. Its CURVE keys come from the Secret ponder-keys
 # (deploy/README.md makes it with `ponder keygen`): its own secret key, and
-# the actors' public key as the one client it admits.
+# the actors' public key as the one client it admits. Its pod carries the
+# usual prometheus.io annotations for its metrics on port 9100.
 apiVersion: v1
 kind: PersistentVolumeClaim
 metadata:
@@ -42,6 +43,12 @@ spec:
   template:
     metadata:
       labels: {app.kubernetes.io/name: ponder, app.kubernetes.io/component: learner}
+      # A Prometheus that discovers pods by these scrapes the learner's
+      # metrics (--metrics_bind; docs/metrics.md).
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "9100"
+        prometheus.io/path: /metrics
     spec:
       restartPolicy: OnFailure
       # SIGTERM makes the learner write its report and checkpoint first.
@@ -63,9 +70,12 @@ spec:
             - --authorized_keys=/keys/clients
             - --out=/runs/experiment
             - --resume
+            - --metrics_bind=0.0.0.0:9100
           ports:
             - name: ponder
               containerPort: 5555
+            - name: metrics
+              containerPort: 9100
           # The probes hold the actors' key: only admitted clients get an answer.
           readinessProbe:
             exec:

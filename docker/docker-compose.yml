@@ -57,6 +57,8 @@ services:
       - --authorized_keys=/keys/clients
       - --actors=${ACTORS:-2}
       - --out=/runs/${RUN_NAME:-experiment}
+      # Reached only on the compose network (the prometheus service).
+      - --metrics_bind=0.0.0.0:9100
     volumes:
       - ../deploy/experiment.flags:/config/experiment.flags:ro
       - keys:/keys:ro
@@ -106,6 +108,21 @@ services:
     stop_grace_period: 30s
     cpus: 1
     mem_limit: 1g
+
+  # Optional (profile metrics): a Prometheus server scraping the learner's
+  # metrics every 5 s (deploy/prometheus.yml), its page on the host at
+  # 127.0.0.1:${PROMETHEUS_PORT:-9090}:
+  #   docker-compose -f docker/docker-compose.yml --profile metrics up -d
+  prometheus:
+    image: prom/prometheus:v2.42.0
+    profiles: ["metrics"]
+    volumes:
+      - ../deploy/prometheus.yml:/etc/prometheus/prometheus.yml:ro
+    ports:
+      - 127.0.0.1:${PROMETHEUS_PORT:-9090}:9090
+    depends_on:
+      learner:
+        condition: service_started
 
 volumes:
   keys:

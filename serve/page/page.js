@@ -119,26 +119,31 @@
     ]));
   }
 
+  // What the return chart's hooks draw, as of the newest data (a chart made
+  // before the run's settings or summary existed draws them once they do).
+  const returnMarks = { budget: null, windowStart: null, finalValue: null };
+
   function returnChart(host, data) {
     const e = data.episodes;
-    const budget = data.settings ? data.settings.budget_s : null;
-    const windowStart = data.final_window_start_s;
     const summary = data.summary;
+    returnMarks.budget = data.settings ? data.settings.budget_s : null;
+    returnMarks.windowStart = data.final_window_start_s;
+    returnMarks.finalValue = summary ? summary.final_performance : null;
     const note = host.querySelector('.note') ||
                  host.appendChild(el('p', { class: 'note' }));
     note.textContent = summary && summary.final_performance !== null
-      ? 'final performance ' + fmt(summary.final_performance) + ' (mean return of the ' +
+      ? 'final performance ' + fmt(summary.final_performance) + ' (line: the mean return of the ' +
         summary.final_window_episodes + ' episodes in the last 15% of the budget, shaded)'
       : 'the last 15% of the budget (shaded) gives the final performance';
     if (!e) return;
-    const finalValue = summary ? summary.final_performance : null;
     plot('returns', host, (width) => ({
-      width: width, height: 300,
+      width: width, height: 300, legend: { live: false },
       scales: { x: { time: false,
-                     range: (u, min, max) => [0, budget || max] } },
+                     range: (u, min, max) => [0, returnMarks.budget || max] } },
       axes: [{ label: 'budget time (s)' }, { label: 'return' }],
       series: [{ label: 'time (s)' }, points(SERIES_COLORS[0], 'return')],
       hooks: { drawAxes: [(u) => {
+        const { windowStart, finalValue } = returnMarks;
         if (windowStart === null || windowStart === undefined) return;
         const ctx = u.ctx;
         const left = u.valToPos(windowStart, 'x', true);
@@ -149,7 +154,7 @@
         if (finalValue !== null && finalValue !== undefined) {
           const y = u.valToPos(finalValue, 'y', true);
           ctx.strokeStyle = '#d4a72c';
-          ctx.lineWidth = 2;
+          ctx.lineWidth = 3;
           ctx.beginPath();
           ctx.moveTo(left, y);
           ctx.lineTo(right, y);
@@ -164,7 +169,7 @@
     const e = data.episodes;
     if (!e) return;
     plot('traces', host, (width) => ({
-      width: width, height: 200,
+      width: width, height: 200, legend: { live: false },
       scales: { x: { time: false } },
       axes: [{ label: 'budget time (s)' }, { label: 'traces per step' }],
       series: [{ label: 'time (s)' }, points(SERIES_COLORS[2], 'traces/step')],
@@ -175,7 +180,7 @@
     const l = data.learner;
     if (!l) return;
     plot('learner', host, (width) => ({
-      width: width, height: 220,
+      width: width, height: 220, legend: { live: false },
       scales: { x: { time: false } },
       axes: [{ label: 'budget time (s)' }, { label: 'updates' },
              { label: 'weights version', scale: 'version', side: 1,
@@ -324,9 +329,16 @@
     // The rows may gain rules and n_mcts values: a new chart each time.
     if (page.charts.tradeoff) page.charts.tradeoff.destroy();
     delete page.charts.tradeoff;
+    // The y range holds every error bar.
+    const ends = rows.filter((row) => row.mean_final !== null).flatMap((row) =>
+      [row.mean_final - (row.standard_error || 0), row.mean_final + (row.standard_error || 0)]);
+    const low = Math.min(...ends);
+    const high = Math.max(...ends);
+    const pad = 0.05 * (high - low || 1);
     plot('tradeoff', host, (width) => ({
-      width: width, height: 320,
-      scales: { x: { time: false, distr: 3, log: 2 } },
+      width: width, height: 320, legend: { live: false },
+      scales: { x: { time: false, distr: 3, log: 2 },
+                y: ends.length ? { range: () => [low - pad, high + pad] } : {} },
       axes: [{ label: 'n_mcts (traces per real step)' },
              { label: 'final performance' }],
       series: [{ label: 'n_mcts' }, ...rules.map((rule, r) => ({

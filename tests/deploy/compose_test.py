@@ -18,6 +18,8 @@ import os
 import subprocess
 import tempfile
 
+import yaml
+
 from deploy_files import (FLAGFILE, DeployFiles, Failures, ToolMissing,
                           arguments, check_keys, flag_value, parse_endpoint)
 
@@ -185,6 +187,31 @@ def check_compose_keys(failures, files, compose):
                    peers, key_of, keys_in)
 
 
+def check_prometheus(failures, files, compose):
+    """The optional prometheus service (profile metrics) scrapes the port the
+    learner serves its metrics on, with the repository's configuration."""
+    service = files.compose(optional=True)["services"].get("prometheus")
+    if not failures.expect(service and service.get("profiles") == ["metrics"],
+                           "compose has no prometheus service in profile "
+                           "metrics"):
+        return
+    mounts = dict(volumes(service))
+    config = os.path.realpath(files.path("deploy/prometheus.yml"))
+    failures.expect(any(os.path.realpath(source) == config and
+                        target == "/etc/prometheus/prometheus.yml"
+                        for source, target in mounts.items()),
+                    "the prometheus service does not mount deploy/prometheus.yml")
+    with open(config) as f:
+        scraped = yaml.safe_load(f)
+    targets = [t for job in scraped["scrape_configs"]
+               for c in job["static_configs"] for t in c["targets"]]
+    bind = flag_value(compose["services"]["learner"]["command"],
+                      "metrics_bind") or ""
+    failures.expect(targets == ["learner:" + bind.rsplit(":", 1)[-1]],
+                    f"prometheus scrapes {targets}, the learner serves its "
+                    f"metrics at --metrics_bind={bind}")
+
+
 def main():
     args = arguments()
     files = DeployFiles(args.source, args.ponder)
@@ -201,6 +228,7 @@ def main():
         check_learner_and_actor(failures, compose)
         check_actor_count(failures, compose, None)
         check_actor_count(failures, scaled, 3)
+        check_prometheus(failures, files, compose)
         # The flag check must have teeth: a made-up flag is refused.
         failures.expect(
             files.unknown_flags("actor", ["--connect=x", "--no_such_flag=1"])

@@ -119,8 +119,10 @@ class DeployFiles:
     def path(self, relative):
         return os.path.join(self.source_dir, relative)
 
-    def compose(self, **variables):
-        """`docker-compose config` with only `variables` set, parsed."""
+    def compose(self, optional=False, **variables):
+        """`docker-compose config` with only `variables` set, parsed; the
+        optional services (those in a profile, e.g. prometheus) only if
+        `optional`."""
         require_tool("docker-compose", "validate docker/docker-compose.yml "
                      "(scripts/setup.sh installs it)")
         env = {k: v for k, v in os.environ.items()
@@ -129,7 +131,12 @@ class DeployFiles:
         env.update(variables)
         out = run(["docker-compose", "-f", self.path(COMPOSE_FILE), "config"],
                   env=env)
-        return yaml.safe_load(out)
+        rendered = yaml.safe_load(out)
+        if not optional:
+            rendered["services"] = {
+                name: service for name, service in rendered["services"].items()
+                if "profiles" not in service}
+        return rendered
 
     def kustomize(self, directory=None):
         """`kubectl kustomize` of deploy/ (or `directory`), parsed."""

@@ -300,6 +300,22 @@ def check_replica_setting(failures, files, count):
                     f"{got[1]} replicas")
 
 
+def check_metrics_annotations(failures, objects):
+    """The learner's pod carries the usual scrape annotations, at the port of
+    its --metrics_bind."""
+    learner = learner_workload(failures, objects)
+    annotations = learner["spec"]["template"]["metadata"].get(
+        "annotations", {})
+    bind = flag_value(ponder_args(container(learner, "learner")),
+                      "metrics_bind") or ""
+    failures.expect(annotations.get("prometheus.io/scrape") == "true" and
+                    annotations.get("prometheus.io/path") == "/metrics" and
+                    annotations.get("prometheus.io/port") ==
+                    bind.rsplit(":", 1)[-1],
+                    f"the learner pod's scrape annotations {annotations} do "
+                    f"not match its --metrics_bind={bind}")
+
+
 def check_agrees_with_compose(failures, files, k8s):
     services = files.compose()["services"]
     learner = services["learner"]["command"]
@@ -334,6 +350,7 @@ def main():
         check_manifest_keys(failures, files, k8s["workloads"])
         check_replica_setting(failures, files, 5)
         check_agrees_with_compose(failures, files, k8s)
+        check_metrics_annotations(failures, objects)
         failures.expect(
             files.unknown_flags("probe", ["--timeout=1s", "--no_such_flag"])
             == ["no_such_flag"], "the flag check missed an unknown flag")

@@ -3,3 +3,10 @@
 # live run (browser_test.py, label browser).
 ponder_test(serve_test serve_test.cc
   LIBS ponder_serve ponder_rundir ponder_sweepdir)
+add_test(NAME browser_test
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
+    --ponder=$<TARGET_FILE:ponder>
+    --check=${CMAKE_CURRENT_SOURCE_DIR}/page_check.mjs
+    --shots=${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+set_tests_properties(browser_test PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "serve;browser")

@@ -155,7 +155,7 @@ main().catch((error) => {
   console.log(JSON.stringify({ url: args.url, failures }));
 }).finally(() => {
   clearTimeout(watchdog);
-  browser.kill('SIGKILL');
-  rmSync(profile, { recursive: true, force: true });
   process.exitCode = failures.length ? 1 : 0;
+  browser.once('exit', () => rmSync(profile, { recursive: true, force: true }));
+  browser.kill('SIGKILL');
 });
