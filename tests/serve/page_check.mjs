@@ -156,6 +156,11 @@ main().catch((error) => {
 }).finally(() => {
   clearTimeout(watchdog);
   process.exitCode = failures.length ? 1 : 0;
-  browser.once('exit', () => rmSync(profile, { recursive: true, force: true }));
+  // Chromium's helpers may still be writing its profile as it exits.
+  browser.once('exit', () => {
+    try {
+      rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+    } catch {}
+  });
   browser.kill('SIGKILL');
 });
