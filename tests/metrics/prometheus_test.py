@@ -24,14 +24,11 @@ import time
 import urllib.parse
 import urllib.request
 
-SKIP = 77
-MODELED = ["--env=cartpole", "--budget_kind=modeled",
-           "--cost_profile=paper2019", "--schedule=sync"]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "testing"))
+from watch_tests import MODELED, SKIP, failer  # noqa: E402
 
-
-def fail(message):
-    print("prometheus_test: FAILED: " + message)
-    sys.exit(1)
+fail = failer("prometheus_test")
 
 
 def get(url, timeout=5):

@@ -21,14 +21,11 @@ import subprocess
 import sys
 import tempfile
 
-SKIP = 77
-MODELED = ["--env=cartpole", "--budget_kind=modeled",
-           "--cost_profile=paper2019", "--schedule=sync"]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "testing"))
+from watch_tests import MODELED, SKIP, failer  # noqa: E402
 
-
-def fail(message):
-    print("browser_test: FAILED: " + message)
-    sys.exit(1)
+fail = failer("browser_test")
 
 
 def page_check(args, url, *checks):
