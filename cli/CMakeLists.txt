@@ -3,6 +3,7 @@ add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
   connect_flag.cc
+  eval_command.cc
   experiment_flags.cc
   key_flags.cc
   keygen_command.cc
@@ -16,13 +17,15 @@ add_executable(ponder main.cc
   run_command.cc
   serve_command.cc
   sweep_command.cc
+  tune_command.cc
   rollout_command.cc
   watch_flags.cc
 )
 target_link_libraries(ponder PRIVATE ponder_base
   ponder_common ponder_envs ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
-  ponder_experiment ponder_paper_defaults ponder_metrics ponder_serve
+  ponder_experiment ponder_paper_defaults ponder_run_evaluation ponder_metrics
+  ponder_serve
   absl::status absl::statusor absl::strings absl::str_format absl::time
   absl::flags absl::flags_commandlineflag absl::flags_marshalling
   absl::flags_parse

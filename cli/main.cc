@@ -20,6 +20,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
 extern const Subcommand kProbeCommand;
@@ -27,14 +28,15 @@ extern const Subcommand kRolloutCommand;
 extern const Subcommand kRunCommand;
 extern const Subcommand kSweepCommand;
 extern const Subcommand kServeCommand;
+extern const Subcommand kTuneCommand;
 extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,       &kSweepCommand, &kPlotCommand,
-    &kServeCommand,   &kLearnerCommand,   &kActorCommand, &kProbeCommand,
-    &kKeygenCommand,  &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,   &kServeCommand,     &kLearnerCommand,
+    &kActorCommand,   &kProbeCommand,  &kKeygenCommand,    &kCalibrateCommand,
 };
 
 std::string Usage() {
