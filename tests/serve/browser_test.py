@@ -63,7 +63,7 @@ def raw_get(url, path):
 def finished_sweep(args, tmp):
     sweep = os.path.join(tmp, "sweep")
     subprocess.run([args.ponder, "sweep", "--n_mcts=2,8", "--seeds=2",
-                    "--budget=20s", "--noplot", "--out=" + sweep] + MODELED,
+                    "--budget=10s", "--noplot", "--out=" + sweep] + MODELED,
                    check=True, stdout=subprocess.DEVNULL, timeout=300)
     serve = subprocess.Popen([args.ponder, "serve", sweep,
                               "--bind=127.0.0.1:0"], stdout=subprocess.PIPE,
