@@ -34,9 +34,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
-    &kEvalCommand,    &kPlotCommand,   &kServeCommand,     &kLearnerCommand,
-    &kActorCommand,   &kProbeCommand,  &kKeygenCommand,    &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,   &kSweepCommand,  &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,  &kServeCommand,  &kLearnerCommand,
+    &kActorCommand,   &kProbeCommand, &kKeygenCommand, &kCalibrateCommand,
 };
 
 std::string Usage() {
