@@ -2,6 +2,7 @@
 add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
+  check_env_command.cc
   connect_flag.cc
   eval_command.cc
   experiment_flags.cc
@@ -22,7 +23,7 @@ add_executable(ponder main.cc
   watch_flags.cc
 )
 target_link_libraries(ponder PRIVATE ponder_base
-  ponder_common ponder_envs ponder_mcts ponder_budget ponder_calibration
+  ponder_common ponder_envs ponder_pybridge ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
   ponder_experiment ponder_paper_defaults ponder_run_evaluation ponder_metrics
   ponder_serve

@@ -12,6 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/subcommand.h"
+#include "pybridge/python_environment.h"
 #include "settings/experiment_config.h"
 #include "settings/experiment_settings.h"
 
@@ -20,6 +21,7 @@ namespace ponder::cli {
 // Defined in the subcommands' own files; add new ones to kSubcommands.
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
+extern const Subcommand kCheckEnvCommand;
 extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
@@ -34,9 +36,10 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,   &kSweepCommand,  &kTuneCommand,
-    &kEvalCommand,    &kPlotCommand,  &kServeCommand,  &kLearnerCommand,
-    &kActorCommand,   &kProbeCommand, &kKeygenCommand, &kCalibrateCommand,
+    &kRolloutCommand, &kRunCommand,   &kSweepCommand,     &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,  &kServeCommand,     &kLearnerCommand,
+    &kActorCommand,   &kProbeCommand, &kKeygenCommand,    &kCalibrateCommand,
+    &kCheckEnvCommand,
 };
 
 std::string Usage() {
@@ -151,6 +154,8 @@ std::string BadFlagValue(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using ponder::cli::Subcommand;
+  // Every subcommand that takes --env takes python:FILE.py:CLASS too.
+  ponder::RegisterPythonEnvironments();
   absl::SetProgramUsageMessage(ponder::cli::Usage());
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 ||
       std::strcmp(argv[1], "help") == 0) {

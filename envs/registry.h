@@ -13,7 +13,19 @@
 // same error.
 //
 // Adding an environment: its files, with its registration, one line in
-// registry.cc's list and its source in envs/CMakeLists.txt.
+// registry.cc's list and its source in envs/CMakeLists.txt. A name
+// "plugin:PATH" is an environment loaded from a C plugin
+// (envs/plugin_environment.h); FindEnvironment gives every plugin one
+// registration, which Environments() does not list.
+//
+// Other environments from outside Ponder are named "PREFIX:WHAT"
+// (python:FILE.py:CLASS): a loader, an EnvRegistration named PREFIX, makes
+// and describes every name that starts with "PREFIX:". Its library
+// registers it once at start, before any lookup (the `ponder` binary's main
+// does), so that only what needs it links it:
+//
+//   RegisterEnvironmentLoader(&kPythonRegistration);
+//   MakeEnvironment({"python:tests/pybridge/cartpole_env.py:CartPole", {}});
 #ifndef PONDER_ENVS_REGISTRY_H_
 #define PONDER_ENVS_REGISTRY_H_
 
@@ -37,13 +49,21 @@ absl::StatusOr<std::unique_ptr<Environment>> MakeEnvironment(
 // would set up a physics world).
 absl::StatusOr<EnvSpec> DescribeEnvironment(const EnvConfig& config);
 
-// Every registration, sorted by name.
+// The content hash of the file the environment is loaded from (a plugin's
+// library, envs/plugin_environment.h); empty for a built-in environment.
+absl::StatusOr<std::string> EnvironmentFileHash(const EnvConfig& config);
+
+// Every built-in registration, sorted by name.
 const std::vector<const EnvRegistration*>& Environments();
-// The registration called `name`; InvalidArgument listing the known names
-// otherwise.
+// The registration called `name`, or the loader of its prefix;
+// InvalidArgument listing the known names and prefixes otherwise.
 absl::StatusOr<const EnvRegistration*> FindEnvironment(std::string_view name);
-// Names MakeEnvironment accepts, sorted.
+// Names of the built-in environments, sorted.
 std::vector<std::string> EnvironmentNames();
+
+// Adds a loader for the names "loader->name:...". Not thread-safe: call it
+// before the first lookup. Registering the same loader again does nothing.
+void RegisterEnvironmentLoader(const EnvRegistration* loader);
 
 }  // namespace ponder
 

@@ -36,6 +36,7 @@ packages=(
   libxxhash-dev
   libbullet-dev
   libabsl-dev
+  pybind11-dev python3-dev
   libcpp-httplib-dev
 )
 # The tests and benchmarks, the plots, the deployment and multi-host tests'

@@ -20,9 +20,12 @@ using ::testing::Pair;
 // needs 17 digits, durations below a second, environment options.
 ExperimentConfig EveryFieldChanged() {
   ExperimentConfig config;
-  config.env = {
-      "mountaincar",
-      {{"time_limit", "300"}, {"reward", "classic"}, {"episode", "upstream"}}};
+  config.env = {"mountaincar",
+                {{"time_limit", "300"},
+                 {"reward", "classic"},
+                 {"episode", "upstream"},
+                 {"options", "rows=8"}}};
+  config.env_file_hash = "0123456789abcdef";
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
   config.planning = {
@@ -95,6 +98,8 @@ TEST(ExperimentSettingsTest, TextsAreTheFlagsSyntax) {
   const std::pair<const char*, const char*> expected[] = {
       {"env", "mountaincar"},
       {"time_limit", "300"},
+      {"env_options", "rows=8"},
+      {"env_file_hash", "0123456789abcdef"},
       {"seed", "9223372036854775809"},
       {"budget", "100ms"},
       {"budget_kind", "modeled"},
@@ -113,6 +118,8 @@ TEST(ExperimentSettingsTest, TextsAreTheFlagsSyntax) {
   // Empty where empty means the default.
   const SettingTexts defaults = ToSettingTexts(ExperimentConfig());
   EXPECT_EQ(defaults.at("time_limit"), "");
+  EXPECT_EQ(defaults.at("env_options"), "");
+  EXPECT_EQ(defaults.at("env_file_hash"), "");
   EXPECT_EQ(defaults.at("schedule"), "auto");
   EXPECT_EQ(defaults.at("checkpoint_every"), "");
   EXPECT_EQ(defaults.at("budget"), "1m");
@@ -181,7 +188,8 @@ TEST(ExperimentSettingsTest, BadTextsNameTheFlagAndWhatItTakes) {
 
 TEST(ExperimentSettingsTest, HelpListsTheRegisteredEnvironmentsAndRules) {
   EXPECT_EQ(FindExperimentSetting("env")->help,
-            "Environment: acrobot, cartpole, mountaincar or racecar.");
+            "Environment: acrobot, cartpole, mountaincar, racecar, or "
+            "plugin:PATH.so, a C plugin (docs/environments.md).");
   EXPECT_EQ(FindExperimentSetting("planning")->help,
             "How many traces each real step gets: fixed (--n_mcts every "
             "step), paper (the original's variance rule), visit_cap (--n_mcts "
@@ -213,7 +221,8 @@ TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {
                   Pair("value_target", "search")));
   // The environment with its options.
   EXPECT_EQ(EveryFieldChanged().AgreedSettings().front().second,
-            "mountaincar:episode=upstream,reward=classic,time_limit=300");
+            "mountaincar:episode=upstream,options=rows=8,reward=classic,"
+            "time_limit=300");
   ExperimentConfig other;
   other.env.options["reward"] = "classic";
   EXPECT_NE(other.SettingsHash(), ExperimentConfig().SettingsHash());
