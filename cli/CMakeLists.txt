@@ -16,6 +16,7 @@ add_executable(ponder main.cc
   flag_values.cc
   plot_command.cc
   run_command.cc
+  run_keys.cc
   serve_command.cc
   sweep_command.cc
   tune_command.cc
