@@ -14,6 +14,7 @@ ponder_test(run_cli_test run_cli_test.cc
 ponder_test(run_crash_test run_crash_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
   RUNS_PONDER)
 ponder_test(sweep_crash_test sweep_crash_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
@@ -26,6 +27,19 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
 ponder_test(tune_cli_test tune_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
+  RUNS_PONDER)
+# One learner per run directory, links never followed, a resume bound to
+# its run, a finished run without its final checkpoint.
+ponder_test(run_files_test run_files_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
+  RUNS_PONDER)
+# A full disk on a small tmpfs (skipped without root).
+ponder_test(full_disk_test full_disk_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  ponder_testing_processes absl::strings absl::time
+  ponder_testing_run_checks
   RUNS_PONDER)
 # A modeled budget makes a run the same under any load.
 ponder_test(modeled_run_test modeled_run_test.cc
@@ -78,7 +92,7 @@ ponder_test(episode_meaning_test episode_meaning_test.cc
 # keys, an exposed bind refused without keys, bad key files.
 ponder_test(curve_auth_test curve_auth_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
-  absl::strings
+  absl::strings absl::str_format
   RUNS_PONDER)
 
 # The learner and two actors on separate network hosts (ip netns), compared
