@@ -32,15 +32,17 @@ extern const Subcommand kProbeCommand;
 extern const Subcommand kRolloutCommand;
 extern const Subcommand kRunCommand;
 extern const Subcommand kSweepCommand;
+extern const Subcommand kServeCommand;
 extern const Subcommand kTuneCommand;
 extern const Subcommand kPlotCommand;
 
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,    &kSweepCommand,     &kTuneCommand,
-    &kEvalCommand,    &kPlotCommand,   &kLearnerCommand,   &kActorCommand,
-    &kProbeCommand,   &kKeygenCommand, &kCalibrateCommand, &kCheckEnvCommand,
+    &kRolloutCommand, &kRunCommand,   &kSweepCommand,     &kTuneCommand,
+    &kEvalCommand,    &kPlotCommand,  &kServeCommand,     &kLearnerCommand,
+    &kActorCommand,   &kProbeCommand, &kKeygenCommand,    &kCalibrateCommand,
+    &kCheckEnvCommand,
 };
 
 std::string Usage() {

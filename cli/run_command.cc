@@ -26,6 +26,7 @@
 #include "cli/run_keys.h"
 #include "cli/slurm_flags.h"
 #include "cli/subcommand.h"
+#include "cli/watch_flags.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/progress_view.h"
@@ -45,7 +46,8 @@ namespace {
 
 std::vector<std::string_view> RunFlagNames() {
   std::vector<std::string_view> names =
-      ExperimentFlagNames({"out", "resume", "restart_actors", "emit"});
+      ExperimentFlagNames({"out", "resume", "restart_actors", "emit",
+                           "metrics_bind", "serve", "serve_bind"});
   for (std::string_view name : kSlurmFlags) names.push_back(name);
   return names;
 }
@@ -194,6 +196,10 @@ int RunMain(const std::vector<char*>& args) {
   absl::Status valid = config.status();
   if (valid.ok() && !resume) valid = CheckFreshRunDir(out);
   const int restart_actors = absl::GetFlag(FLAGS_restart_actors);
+  if (const std::string metrics = absl::GetFlag(FLAGS_metrics_bind);
+      valid.ok() && !metrics.empty()) {
+    valid = ParseHttpBind(metrics, "--metrics_bind").status();
+  }
   if (valid.ok() && restart_actors < 0) {
     valid = absl::InvalidArgumentError(absl::StrCat(
         "--restart_actors must be at least 0, got ", restart_actors));
@@ -201,6 +207,14 @@ int RunMain(const std::vector<char*>& args) {
   if (!valid.ok()) {
     std::fprintf(stderr, "ponder run: %s\n",
                  std::string(valid.message()).c_str());
+    return 2;
+  }
+  // Up before the run, so the page shows it from its first line.
+  absl::StatusOr<std::unique_ptr<PageServer>> page =
+      ServeIfAsked(out, ServedKind::kRun);
+  if (!page.ok()) {
+    std::fprintf(stderr, "ponder run: --serve: %s\n",
+                 std::string(page.status().message()).c_str());
     return 2;
   }
   // Made for this run only, so that no other local user can join it.
@@ -219,6 +233,10 @@ int RunMain(const std::vector<char*>& args) {
   options.rewrite_line = isatty(STDOUT_FILENO) != 0;
   options.restart_actors = restart_actors;
   options.resume = resume;
+  if (const std::string metrics = absl::GetFlag(FLAGS_metrics_bind);
+      !metrics.empty()) {
+    options.learner_flags.push_back("--metrics_bind=" + metrics);
+  }
   absl::StatusOr<RunOutcome> outcome = LaunchRun(options);
   if (!outcome.ok()) {
     std::fprintf(stderr, "ponder run: %s\n",

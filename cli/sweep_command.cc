@@ -36,6 +36,7 @@
 #include "cli/out_flag.h"
 #include "cli/slurm_flags.h"
 #include "cli/subcommand.h"
+#include "cli/watch_flags.h"
 #include "common/interrupt.h"
 #include "common/status_macros.h"
 #include "experiment/figures.h"
@@ -614,6 +615,12 @@ int SweepMain(const std::vector<char*>& args) {
   absl::StatusOr<SweepLock> lock = PrepareSweepDir(dir, sweep->spec);
   if (!lock.ok()) return Fail(lock.status(), 2);
   std::printf("%s\n", fairness->c_str());
+  absl::StatusOr<std::unique_ptr<MetricsServer>> metrics =
+      SweepMetricsIfAsked(dir);
+  if (!metrics.ok()) return Fail(metrics.status(), 2);
+  absl::StatusOr<std::unique_ptr<PageServer>> page =
+      ServeIfAsked(dir, ServedKind::kSweep);
+  if (!page.ok()) return Fail(page.status(), 2);
 
   InstallInterruptHandler();
   absl::StatusOr<SweepRunnerReport> report =
@@ -641,7 +648,8 @@ int SweepMain(const std::vector<char*>& args) {
 std::vector<std::string_view> SweepCommandFlags() {
   std::vector<std::string_view> names =
       SweepFlagNames({"seeds", "grid", "rule_n_mcts", "only_index", "emit",
-                      "aggregate", "allow_missing", "unfinished"});
+                      "aggregate", "allow_missing", "unfinished", "metrics_bind",
+                      "serve", "serve_bind"});
   names.insert(names.end(), std::begin(kSlurmFlags), std::end(kSlurmFlags));
   return names;
 }

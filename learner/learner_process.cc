@@ -16,6 +16,7 @@
 #include "learner/learner_session.h"
 #include "learner/resume_point.h"
 #include "learner/training_schedule.h"
+#include "metrics/metrics_server.h"
 #include "net/layout.h"
 #include "rundir/run_lock.h"
 #include "rundir/run_reader.h"
@@ -111,6 +112,13 @@ absl::StatusOr<std::unique_ptr<RunWriter>> OpenRun(
   return writer;
 }
 
+// The run directory's own name, the metrics' label `run`.
+std::string RunName(const std::string& out_dir) {
+  std::filesystem::path path(out_dir);
+  if (!path.has_filename()) path = path.parent_path();
+  return path.filename().string();
+}
+
 }  // namespace
 
 absl::Status RunLearner(const ExperimentConfig& config,
@@ -141,6 +149,18 @@ absl::Status RunLearner(const ExperimentConfig& config,
                    options.security));
   parts.socket = socket.get();
   parts.peers_authenticated = options.security.curve;
+  // Bound before the run directory is made, as the socket is.
+  PublishedMetrics published;
+  std::unique_ptr<MetricsServer> metrics;
+  if (!options.metrics_bind.empty()) {
+    PONDER_ASSIGN_OR_RETURN(
+        const HttpBind bind,
+        ParseHttpBind(options.metrics_bind, "--metrics_bind"));
+    PONDER_ASSIGN_OR_RETURN(
+        metrics, MetricsServer::Start(bind, [&] { return published.Text(); }));
+    parts.metrics = &published;
+    Log(kLearnerLog, absl::StrCat("metrics on ", metrics->url()));
+  }
   // Without --resume, or with nothing to resume, the run starts.
   std::error_code error;
   const bool new_run =
@@ -164,6 +184,10 @@ absl::Status RunLearner(const ExperimentConfig& config,
   PONDER_RETURN_IF_ERROR(writer->WriteEndpoint(socket->endpoint()));
 
   LearnerSession session(config, options, parts, interrupted);
+  published.SetConstantLabels(
+      {{"run_id", absl::StrFormat("%016x", session.run_id())},
+       {"run", RunName(options.out_dir)},
+       {"env", config.env.Canonical()}});
   absl::Status status =
       resumed.has_value() ? session.Restore(*resumed) : absl::OkStatus();
   if (status.ok()) status = session.Begin();

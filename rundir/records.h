@@ -91,6 +91,10 @@ struct TracesPerStep {
   std::vector<double> by_episode_step;  // [t]: mean at episode step t
 };
 
+// The paper's final performance averages the episodes that finished in
+// this last share of the budget.
+inline constexpr double kFinalWindowShare = 0.15;
+
 struct RunSummary {
   std::string env;
   int64_t n_mcts = 0;
