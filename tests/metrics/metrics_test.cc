@@ -107,7 +107,7 @@ TEST(SweepMetricsTest, RunsByStateAndEachStartedRunsMetrics) {
   std::filesystem::remove_all(sweep);
   SweepConfig spec;
   spec.n_mcts = {2, 8};
-  spec.seeds = 1;
+  spec.seeds = {1};
   spec.settings["env"] = "cartpole";
   std::filesystem::create_directories(sweep);
   ASSERT_TRUE(WriteSweepConfig(sweep, spec).ok());

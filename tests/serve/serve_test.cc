@@ -53,7 +53,7 @@ void WriteRun(const std::string& dir, int episodes, double each, bool finished,
     row.actor = "actor-0";
     row.episode = i;
     row.result.set_total_return(each);
-    ASSERT_TRUE(writer->AppendEpisode(row).ok());
+    writer->AppendEpisode(row);
   }
   if (cut)
     std::ofstream(RunDirectory(dir).episodes(), std::ios::app) << "9.5,act";
@@ -120,7 +120,7 @@ TEST(SweepPageDataTest, RowsAndEveryRunsState) {
   const std::string sweep = FreshDir("sweep");
   SweepConfig spec;
   spec.n_mcts = {2, 8};
-  spec.seeds = 2;
+  spec.seeds = {1, 2};
   std::filesystem::create_directories(sweep);
   ASSERT_TRUE(WriteSweepConfig(sweep, spec).ok());
   const SweepDirectory directory(sweep);
