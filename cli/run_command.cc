@@ -33,6 +33,7 @@
 #include "experiment/slurm_scripts.h"
 #include "rundir/run_directory.h"
 #include "rundir/run_reader.h"
+#include "rundir/run_writer.h"
 
 ABSL_FLAG(int, restart_actors, 0,
           "How often each actor's place may get a new actor, with the same "
@@ -131,13 +132,10 @@ int EmitSlurmJob(const std::string& out) {
         "--out must name the run directory the job creates, e.g. "
         "--out=runs/exp1 on storage every node sees");
   }
+  // Refused now, not by the learner when the job starts.
   std::error_code error;
-  if (valid.ok() &&
-      std::filesystem::exists(RunDirectory(out).config(), error)) {
-    valid = absl::InvalidArgumentError(absl::StrCat(
-        "--out=", out,
-        " already holds a run; a run never overwrites another: choose "
-        "another --out"));
+  if (valid.ok() && std::filesystem::exists(out, error)) {
+    valid = RunWriter::CheckNewRunDirectory(out);
   }
   if (valid.ok() && (absl::GetFlag(FLAGS_resume) ||
                      absl::GetFlag(FLAGS_restart_actors) != 0)) {

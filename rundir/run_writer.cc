@@ -27,9 +27,10 @@ namespace {
 
 using Csv = RunWriter::Csv;
 
-// What a launcher (logs/) and the run's lock put into a run directory
-// before its learner creates the run.
-constexpr const char* kBeforeTheRun[] = {"logs", "learner.lock"};
+// What a launcher (logs/), the run's lock and `ponder run --emit=slurm`
+// (slurm/: the job, its keys) put into a run directory before its learner
+// creates the run.
+constexpr const char* kBeforeTheRun[] = {"logs", "learner.lock", "slurm"};
 
 absl::Status WriteJsonFile(const std::string& path, const Json& json) {
   return WriteFileAtomically(path, DumpJson(json) + "\n");

@@ -16,8 +16,9 @@ flags=(--env=cartpole --n_mcts=4 --budget=3s --budget_kind=modeled
 for run in ok failing; do
   "$ponder" run "${flags[@]}" --emit=slurm --out="$work/$run" >/dev/null
 done
-# The learner cannot make its checkpoints folder: it fails (exit 1).
-touch "$work/failing/checkpoints"
+# A file no run directory holds before its run: the learner refuses the
+# directory (exit 2, a usage error).
+touch "$work/failing/stray"
 ok_job=$(sbatch --parsable "$work/ok/slurm/run.sbatch")
 failing_job=$(sbatch --parsable "$work/failing/slurm/run.sbatch")
 jobs_to_cancel+=("$ok_job" "$failing_job")
@@ -36,9 +37,10 @@ print("finished: %s, %d episodes, actors in episodes.csv: %s"
       % (summary["finished"], summary["episodes"], " ".join(actors)))
 sys.exit(not (summary["finished"] and actors == ["actor-0", "actor-1"]))
 PY
-[[ $(job_states "$failing_job") == "FAILED 1:0" ]] ||
+[[ $(job_states "$failing_job") == "FAILED 2:0" ]] ||
   fail "the failing learner's job ended $(job_states "$failing_job")"
-grep -q "cannot create the run directory" "$work/failing/logs/learner.log" ||
+grep -q "is not empty and holds no run (it has stray)" \
+  "$work/failing/logs/learner.log" ||
   fail "the failing learner says: $(cat "$work/failing/logs/learner.log")"
-echo "a failing learner's job ended FAILED 1:0, its exit status"
+echo "a failing learner's job ended FAILED 2:0, its exit status"
 echo "PASS: $slurm_test"
