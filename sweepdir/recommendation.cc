@@ -28,9 +28,14 @@ std::string BestText(const BudgetRow& best, const std::string& label) {
   return absl::StrCat(text, ")");
 }
 
-// Intervals of n seeds cover at most 1 - 2^(1-n): said when below 95%.
+// Intervals of n seeds cover at most 1 - 2^(1-n): said when below 95%
+// (one seed has no interval at all).
 std::string CoverageCaveat(const BudgetRow& best) {
   if (best.runs_with_final >= kSeedsForFullCoverage) return "";
+  if (best.runs_with_final == 1) {
+    return " With 1 seed there is no interval and nothing is told apart: "
+           "run more seeds.";
+  }
   return absl::StrFormat(
       " With %d seeds a bootstrap interval covers at most %.0f%%: more seeds "
       "would sharpen this.",

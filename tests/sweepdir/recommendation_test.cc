@@ -91,6 +91,10 @@ TEST(RecommendationTest, FewSeedsSayHowFarTheirIntervalsCover) {
                         "75%"));
   EXPECT_THAT(Recommendation(Curve()),
               ::testing::Not(HasSubstr("covers at most")));
+  rows[2].runs_with_final = 1;
+  EXPECT_THAT(Recommendation(rows),
+              HasSubstr("With 1 seed there is no interval and nothing is "
+                        "told apart: run more seeds."));
 }
 
 TEST(RecommendationTest, NoneWithoutAFinalPerformance) {
