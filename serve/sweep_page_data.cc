@@ -18,8 +18,16 @@ Json OrNull(const std::optional<double>& value) {
   return value.has_value() ? Json(*value) : Json(nullptr);
 }
 
+// Setting name -> value of each extra axis (--grid); {} without.
+Json AxesJson(const SweepSettings& axes) {
+  Json json = Json::object();
+  for (const auto& [name, value] : axes) json[name] = value;
+  return json;
+}
+
 Json RowJson(const BudgetRow& row) {
-  return {{"planning", row.planning},
+  return {{"axes", AxesJson(row.axes)},
+          {"planning", row.planning},
           {"n_mcts", row.n_mcts},
           {"runs", row.runs},
           {"mean_final", OrNull(row.mean_final)},
@@ -35,6 +43,7 @@ Json RunJson(const std::string& sweep_dir, const SweepRun& run) {
   Json json = {
       {"name", run.Name()},
       {"dir", SweepDirectory::RunFolder(run.Name())},
+      {"axes", AxesJson(run.axes)},
       {"planning", run.planning},
       {"n_mcts", run.n_mcts},
       {"seed", run.seed},

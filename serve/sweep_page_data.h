@@ -1,9 +1,10 @@
 // The data of a sweep's page (`ponder serve`), as JSON, read through the
 // sweep directory's owners (sweepdir/) and aggregated as `ponder sweep`
 // aggregates (experiment/sweep_report.h): the grid, the trade-off rows
-// (final performance per rule and n_mcts, mean and standard error, the best
-// marked), the table of results.md, and every run of the grid with its
-// state (finished, live with its progress, dead, not started: missing).
+// (final performance per combination of the extra axes, rule and n_mcts,
+// mean and standard error, each combination's best marked), the table of
+// results.md, and every run of the grid with its axes and state (finished,
+// live with its progress, dead, not started: missing).
 //
 //   PONDER_ASSIGN_OR_RETURN(Json data, SweepPageData("sweeps/cartpole"));
 //   data["rows"][0]["mean_final"];

@@ -302,31 +302,62 @@
 
   // --- a sweep ------------------------------------------------------------
 
+  // "learning_rate=0.01, batch_size=32": a combination of the extra axes.
+  function axesText(axes) {
+    return Object.entries(axes || {}).map(([name, value]) => name + '=' + value).join(', ');
+  }
+
+  // One curve per combination of the extra axes and rule, as the rows come
+  // (experiment/sweep_report.h's order); its label names what tells it
+  // apart from the others.
+  function curvesOf(rows) {
+    const curves = [];
+    for (const row of rows) {
+      const key = JSON.stringify([row.axes, row.planning]);
+      let curve = curves.find((c) => c.key === key);
+      if (!curve) {
+        curve = { key: key, axes: axesText(row.axes), planning: row.planning, rows: [] };
+        curves.push(curve);
+      }
+      curve.rows.push(row);
+    }
+    const rules = new Set(curves.map((c) => c.planning));
+    for (const curve of curves) {
+      curve.label = [rules.size > 1 || !curve.axes ? curve.planning : '', curve.axes]
+        .filter((part) => part).join(', ');
+    }
+    return curves;
+  }
+
   function tradeoffChart(host, data) {
     const rows = data.rows;
     host.replaceChildren();
     if (!rows.length) {
       host.append(el('p', { class: 'note', text: 'no run has finished yet' }));
-      page.counts.tradeoff = 0;
+      Object.assign(page.counts, { tradeoff: 0, curves: 0, tradeoff_points: 0, best: 0 });
       return;
     }
     // x: n_mcts, or the realised traces per step of a rule that sets its
-    // own (n_mcts 0); one series per rule, error bars of one s.e.
+    // own (n_mcts 0); error bars of one s.e.
     const xOf = (row) => row.n_mcts > 0 ? row.n_mcts : row.mean_traces_per_step;
     const xs = [...new Set(rows.map(xOf))].filter((x) => x > 0).sort((a, b) => a - b);
-    const rules = [...new Set(rows.map((row) => row.planning))];
-    const ys = rules.map(() => xs.map(() => null));
-    const errors = rules.map(() => xs.map(() => null));
-    let best = null;
-    for (const row of rows) {
-      const r = rules.indexOf(row.planning);
-      const i = xs.indexOf(xOf(row));
-      if (i < 0) continue;
-      ys[r][i] = row.mean_final;
-      errors[r][i] = row.standard_error;
-      if (row.best) best = { r: r, i: i, row: row };
-    }
-    // The rows may gain rules and n_mcts values: a new chart each time.
+    const curves = curvesOf(rows);
+    const ys = curves.map(() => xs.map(() => null));
+    const errors = curves.map(() => xs.map(() => null));
+    // Each combination of the axes' best (what results.md bolds): with one
+    // rule, each curve's.
+    const bests = [];
+    curves.forEach((curve, c) => {
+      for (const row of curve.rows) {
+        const i = xs.indexOf(xOf(row));
+        if (i < 0) continue;
+        ys[c][i] = row.mean_final;
+        errors[c][i] = row.standard_error;
+        if (row.best && row.mean_final !== null) bests.push({ c: c, i: i });
+      }
+    });
+    const color = (c) => SERIES_COLORS[c % SERIES_COLORS.length];
+    // The rows may gain curves and n_mcts values: a new chart each time.
     if (page.charts.tradeoff) page.charts.tradeoff.destroy();
     delete page.charts.tradeoff;
     // The y range holds every error bar.
@@ -334,25 +365,26 @@
       [row.mean_final - (row.standard_error || 0), row.mean_final + (row.standard_error || 0)]);
     const low = Math.min(...ends);
     const high = Math.max(...ends);
-    const pad = 0.05 * (high - low || 1);
+    // Room for the best marks' rings and labels.
+    const pad = 0.1 * (high - low || 1);
     plot('tradeoff', host, (width) => ({
       width: width, height: 320, legend: { live: false },
       scales: { x: { time: false, distr: 3, log: 2 },
                 y: ends.length ? { range: () => [low - pad, high + pad] } : {} },
       axes: [{ label: 'n_mcts (traces per real step)' },
              { label: 'final performance' }],
-      series: [{ label: 'n_mcts' }, ...rules.map((rule, r) => ({
-        label: rule, stroke: SERIES_COLORS[r % SERIES_COLORS.length], width: 2,
+      series: [{ label: 'n_mcts' }, ...curves.map((curve, c) => ({
+        label: curve.label, stroke: color(c), width: 2,
         spanGaps: true, points: { show: true, size: 7 } }))],
       hooks: { draw: [(u) => {
         const ctx = u.ctx;
         ctx.save();
         ctx.lineWidth = 1.5;
-        rules.forEach((rule, r) => {
-          ctx.strokeStyle = SERIES_COLORS[r % SERIES_COLORS.length];
+        curves.forEach((curve, c) => {
+          ctx.strokeStyle = color(c);
           xs.forEach((x, i) => {
-            const y = ys[r][i];
-            const se = errors[r][i];
+            const y = ys[c][i];
+            const se = errors[c][i];
             if (y === null || se === null) return;
             const px = u.valToPos(x, 'x', true);
             const lo = u.valToPos(y - se, 'y', true);
@@ -364,21 +396,24 @@
             ctx.stroke();
           });
         });
-        if (best) {
+        ctx.font = '12px sans-serif';
+        for (const best of bests) {
           const px = u.valToPos(xs[best.i], 'x', true);
-          const py = u.valToPos(ys[best.r][best.i], 'y', true);
+          const py = u.valToPos(ys[best.c][best.i], 'y', true);
           ctx.strokeStyle = '#d4a72c';
           ctx.lineWidth = 3;
           ctx.beginPath();
           ctx.arc(px, py, 9, 0, 2 * Math.PI);
           ctx.stroke();
-          ctx.fillStyle = '#222';
-          ctx.font = '12px sans-serif';
+          ctx.fillStyle = color(best.c);
           ctx.fillText('best', px + 12, py - 8);
         }
         ctx.restore();
       }] },
     }), [xs, ...ys]);
+    page.counts.curves = curves.length;
+    page.counts.tradeoff_points = ys.flat().filter((y) => y !== null).length;
+    page.counts.best = bests.length;
   }
 
   // results.md's table (markdown, from the same function that writes it).
@@ -400,8 +435,10 @@
 
   function runsTable(host, data) {
     host.replaceChildren();
+    // One column per extra axis: every run has the same.
+    const axes = data.runs.length ? Object.keys(data.runs[0].axes || {}) : [];
     host.append(el('table', {}, [
-      el('tr', {}, ['run', 'rule', 'n_mcts', 'seed', 'state', 'progress',
+      el('tr', {}, ['run', ...axes, 'rule', 'n_mcts', 'seed', 'state', 'progress',
                     'final performance'].map((h) => el('th', { text: h }))),
       ...data.runs.map((run) => {
         const p = run.progress;
@@ -411,7 +448,9 @@
         const link = run.liveness === 'not started'
           ? el('span', { text: run.name })
           : el('a', { href: '/run/' + run.dir + '/', text: run.name });
-        return el('tr', {}, [el('td', {}, [link]), el('td', { text: run.planning }),
+        return el('tr', {}, [el('td', {}, [link]),
+                             ...axes.map((axis) => el('td', { text: run.axes[axis] })),
+                             el('td', { text: run.planning }),
                              el('td', { text: String(run.n_mcts) }),
                              el('td', { text: String(run.seed) }),
                              el('td', {}, [badge(run.liveness)]),

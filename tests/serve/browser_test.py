@@ -62,19 +62,28 @@ def raw_get(url, path):
 
 def finished_sweep(args, tmp):
     sweep = os.path.join(tmp, "sweep")
-    subprocess.run([args.ponder, "sweep", "--n_mcts=2,8", "--seeds=2",
-                    "--budget=10s", "--noplot", "--out=" + sweep] + MODELED,
+    # One extra axis of two values: one curve per value, each with its own
+    # best.
+    subprocess.run([args.ponder, "sweep", "--grid=learning_rate=0.001,0.01",
+                    "--n_mcts=2,8", "--seeds=1", "--budget=10s", "--noplot",
+                    "--out=" + sweep] + MODELED,
                    check=True, stdout=subprocess.DEVNULL, timeout=300)
     serve = subprocess.Popen([args.ponder, "serve", sweep,
                               "--bind=127.0.0.1:0"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
     try:
         url = first_url(serve, "serving the sweep")
-        page_check(args, url, "--expect-tradeoff=2", "--expect-links=4",
-                   "--screenshot=" + os.path.join(args.shots, "sweep_page.png"))
+        checked = page_check(
+            args, url, "--expect-tradeoff=2", "--expect-curves=2",
+            "--expect-points=4", "--expect-best=2", "--expect-links=4",
+            "--screenshot=" + os.path.join(args.shots, "sweep_page.png"))
+        print(f"sweep: {checked['counts']['curves']} curves, "
+              f"{checked['counts']['tradeoff_points']} points, "
+              f"{checked['counts']['best']} best marks drawn")
         # Each run's page, one click away.
-        page_check(args, url + "run/runs/n8-s1/",
-                   "--episodes=" + os.path.join(sweep, "runs/n8-s1/episodes.csv"))
+        run = "runs/learning_rate=0.01_n8-s1"
+        page_check(args, url + "run/" + run + "/",
+                   "--episodes=" + os.path.join(sweep, run, "episodes.csv"))
         status, answer = raw_get(url, "/files/../../../../etc/passwd")
         if status != 404 or b"root:" in answer:
             fail(f"a path outside the sweep answered {status}")

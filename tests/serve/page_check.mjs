@@ -5,14 +5,16 @@
 // held, 1 otherwise.
 //
 //   node page_check.mjs --url=http://127.0.0.1:PORT/ [--episodes=CSV]
-//     [--live] [--expect-tradeoff=N] [--expect-links=N] [--screenshot=PNG]
+//     [--live] [--expect-tradeoff=N] [--expect-curves=N] [--expect-points=N]
+//     [--expect-best=N] [--expect-links=N] [--screenshot=PNG]
 //     [--chromium=/usr/bin/chromium] [--timeout=60]
 //
 // --episodes: the return chart draws one point per row of this episodes.csv
 // once the page settles (its run finished). --live: while the run is live
 // the points are never more than the rows written and grow at least twice.
-// --expect-tradeoff / --expect-links: a sweep's trade-off chart draws N
-// n_mcts values and its runs table links N runs.
+// --expect-tradeoff / --expect-curves / --expect-points / --expect-best /
+// --expect-links: a sweep's trade-off chart draws N n_mcts values, N curves,
+// N points in all and N best marks, and its runs table links N runs.
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -125,8 +127,15 @@ async function main() {
     const growing = liveCounts.filter((c) => c > 0);
     if (growing.length < 2) failures.push(`the points grew only ${growing.length} time(s) while the run was live: ${liveCounts}`);
   }
-  if (args['expect-tradeoff'] && (!last.counts || last.counts.tradeoff !== Number(args['expect-tradeoff']))) {
-    failures.push(`the trade-off drew ${last.counts && last.counts.tradeoff} n_mcts values, expected ${args['expect-tradeoff']}`);
+  // --expect-FLAG: page.counts[COUNT], what it counts.
+  const expectations = [['tradeoff', 'tradeoff', 'n_mcts values'], ['curves', 'curves', 'curves'],
+                        ['points', 'tradeoff_points', 'points'], ['best', 'best', 'best marks']];
+  for (const [flag, count, what] of expectations) {
+    const expected = args['expect-' + flag];
+    const drawn = last && last.counts ? last.counts[count] : undefined;
+    if (expected !== undefined && drawn !== Number(expected)) {
+      failures.push(`the trade-off drew ${drawn} ${what}, expected ${expected}`);
+    }
   }
   if (args['expect-links'] && result.links !== Number(args['expect-links'])) {
     failures.push(`${result.links} run links, expected ${args['expect-links']}`);

@@ -144,6 +144,38 @@ TEST(SweepPageDataTest, RowsAndEveryRunsState) {
   EXPECT_EQ(runs[3]["dir"], "runs/n8-s2");
 }
 
+TEST(SweepPageDataTest, OneCurvePerAxisValueEachWithItsBest) {
+  const std::string sweep = FreshDir("grid-sweep");
+  SweepConfig spec;
+  spec.n_mcts = {2, 8};
+  spec.seeds = {1};
+  spec.grid = {{"learning_rate", {"0.001", "0.01"}}};
+  std::filesystem::create_directories(sweep);
+  ASSERT_TRUE(WriteSweepConfig(sweep, spec).ok());
+  // 0.001 is best at n_mcts 8, 0.01 at 2.
+  const std::vector<double> finals = {10.0, 30.0, 50.0, 20.0};
+  const std::vector<SweepRun> grid = spec.Runs();
+  ASSERT_EQ(grid.size(), finals.size());
+  for (size_t i = 0; i < grid.size(); ++i) {
+    WriteRun(SweepDirectory(sweep).Run(grid[i].Name()), 2, finals[i], true);
+  }
+  absl::StatusOr<Json> data = SweepPageData(sweep);
+  ASSERT_TRUE(data.ok()) << data.status();
+  const Json& rows = (*data)["rows"];
+  ASSERT_EQ(rows.size(), 4u);
+  std::vector<std::string> bests;
+  for (const Json& row : rows) {
+    if (row["best"].get<bool>()) {
+      bests.push_back(
+          absl::StrCat(row.at("axes").at("learning_rate").get<std::string>(),
+                       " n", row["n_mcts"].get<int>()));
+    }
+  }
+  EXPECT_THAT(bests, ::testing::ElementsAre("0.001 n8", "0.01 n2"));
+  EXPECT_EQ((*data)["runs"][3].at("axes").at("learning_rate"), "0.01");
+  EXPECT_EQ((*data)["runs"][3]["dir"], "runs/learning_rate=0.01_n8-s1");
+}
+
 class PageServerTest : public testing::Test {
  protected:
   void SetUp() override {
