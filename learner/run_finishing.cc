@@ -145,7 +145,9 @@ absl::Status RunFinishing::WriteProgress(proto::RunState state) {
   progress.actors_expected = config_.actors;
   progress.state = state;
   PONDER_RETURN_IF_ERROR(parts_.writer->WriteProgress(progress));
-  if (parts_.metrics != nullptr) PublishMetrics(progress);
+  const BudgetReport so_far = MakeBudgetReport(ReportInputs(budget_.Used()));
+  PONDER_RETURN_IF_ERROR(parts_.writer->WriteBudgetSoFar(so_far));
+  if (parts_.metrics != nullptr) PublishMetrics(progress, so_far);
   return absl::OkStatus();
 }
 
@@ -162,10 +164,9 @@ RunReportInputs RunFinishing::ReportInputs(double elapsed_s) const {
           .refused_connections = checkpoints_->RefusedConnections()};
 }
 
-void RunFinishing::PublishMetrics(const RunProgress& progress) const {
-  const RunReportInputs inputs = ReportInputs(budget_.Used());
-  const RunSummary counts = MakeRunSummary(inputs);
-  const BudgetReport budget = MakeBudgetReport(inputs);
+void RunFinishing::PublishMetrics(const RunProgress& progress,
+                                  const BudgetReport& budget) const {
+  const RunSummary counts = MakeRunSummary(ReportInputs(budget_.Used()));
   MetricFamilies metrics;
   AddRunMetrics({.progress = &progress,
                  .summary = &counts,

@@ -1,8 +1,9 @@
 // How a learner session's run ends, and what it reports: Stop to the
 // actors, their final reports and departures while the run finishes, the
-// end of the stop grace, and the records: progress.json as the run goes,
-// budget.json and summary.json at its end (learner/run_report.h); with
-// --metrics_bind, each progress.json's moment also as metrics.
+// end of the stop grace, and the records: progress.json and
+// budget_so_far.json as the run goes, budget.json and summary.json at its
+// end (learner/run_report.h); with --metrics_bind, each progress.json's
+// moment also as metrics.
 //
 //   RunFinishing finishing(config, options, parts, state, ...);
 //   finishing.Begin("the budget is spent");  // once the state is FINISHING
@@ -60,8 +61,9 @@ class RunFinishing {
   // unreported departed); the run then ends.
   bool Over(double now);
 
-  // progress.json, every options.progress_every_s of wall time `now`. One
-  // that cannot be written (a full disk) is logged and left for the next.
+  // progress.json and budget_so_far.json, every options.progress_every_s
+  // of wall time `now`. One that cannot be written (a full disk) is logged
+  // and left for the next.
   void WriteProgressIfDue(double now);
   absl::Status WriteProgress(proto::RunState state);
   // The final checkpoint, budget.json, summary.json and progress.json. A
@@ -77,8 +79,10 @@ class RunFinishing {
   // the run finished and that never sent their final report departed.
   void DepartDroppedUnreported();
   RunReportInputs ReportInputs(double elapsed_s) const;
-  // --metrics_bind: the run so far, as the metrics server serves it.
-  void PublishMetrics(const RunProgress& progress) const;
+  // --metrics_bind: the run so far (`budget` its report as of now), as the
+  // metrics server serves it.
+  void PublishMetrics(const RunProgress& progress,
+                      const BudgetReport& budget) const;
 
   const ExperimentConfig& config_;
   const LearnerOptions& options_;

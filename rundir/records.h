@@ -1,6 +1,7 @@
 // The records of a run directory (docs/run_directory.md), each with the one
 // function that writes it and the one that reads it back: config.json,
-// progress.json, summary.json, budget.json, and the rows of episodes.csv and
+// progress.json, summary.json, budget.json (and budget_so_far.json, the same
+// record while the run goes on), and the rows of episodes.csv and
 // learner.csv.
 //
 //   RunSummary summary;
@@ -142,7 +143,8 @@ struct ProcessBudget {
   OperationCounts operations;
 };
 
-// budget.json: where every process's time went.
+// budget.json: where every process's time went; budget_so_far.json: the
+// same so far, an actor's as of its last report.
 struct BudgetReport {
   BudgetKind kind = BudgetKind::kWall;
   std::optional<std::string> cost_profile;  // modeled budgets

@@ -32,6 +32,9 @@ class RunDirectory {
   std::string episodes() const { return Path("episodes.csv"); }
   std::string learner() const { return Path("learner.csv"); }
   std::string budget() const { return Path("budget.json"); }
+  // budget.json's report as of the newest progress.json, while the run goes
+  // on (a live page's "where the time went").
+  std::string budget_so_far() const { return Path("budget_so_far.json"); }
   std::string summary() const { return Path("summary.json"); }
   // Held by the run's learner for its whole life (rundir/run_lock.h).
   std::string lock() const { return Path("learner.lock"); }

@@ -1,6 +1,5 @@
 #include "rundir/run_reader.h"
 
-
 #include <filesystem>
 #include <system_error>
 
@@ -67,6 +66,10 @@ absl::StatusOr<RunProgress> ReadRunProgress(const std::string& run_dir) {
 
 absl::StatusOr<BudgetReport> ReadBudgetReport(const std::string& run_dir) {
   return ReadRecord<BudgetReport>(RunDirectory(run_dir).budget());
+}
+
+absl::StatusOr<BudgetReport> ReadBudgetSoFar(const std::string& run_dir) {
+  return ReadRecord<BudgetReport>(RunDirectory(run_dir).budget_so_far());
 }
 
 absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(

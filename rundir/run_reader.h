@@ -26,6 +26,9 @@ namespace ponder {
 absl::StatusOr<RunSummary> ReadRunSummary(const std::string& run_dir);
 absl::StatusOr<RunProgress> ReadRunProgress(const std::string& run_dir);
 absl::StatusOr<BudgetReport> ReadBudgetReport(const std::string& run_dir);
+// budget_so_far.json: NotFound before the learner's first progress.json
+// (and in a run an older build wrote).
+absl::StatusOr<BudgetReport> ReadBudgetSoFar(const std::string& run_dir);
 absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodes(
     const std::string& run_dir);
 absl::StatusOr<std::vector<LearnerRow>> ReadLearnerRows(

@@ -301,6 +301,10 @@ absl::Status RunWriter::WriteBudget(const BudgetReport& budget) {
   return WriteJsonFile(directory_.budget(), ToJson(budget));
 }
 
+absl::Status RunWriter::WriteBudgetSoFar(const BudgetReport& budget) {
+  return WriteJsonFile(directory_.budget_so_far(), ToJson(budget));
+}
+
 absl::Status RunWriter::WriteEndpoint(const std::string& endpoint) {
   return WriteFileAtomically(directory_.endpoint(), endpoint + "\n");
 }

@@ -93,6 +93,8 @@ class RunWriter {
   absl::Status WriteProgress(const RunProgress& progress);
   absl::Status WriteSummary(const RunSummary& summary);
   absl::Status WriteBudget(const BudgetReport& budget);
+  // budget_so_far.json: the report as of now, with each progress.json.
+  absl::Status WriteBudgetSoFar(const BudgetReport& budget);
   // The endpoint the learner bound (a "*" port resolved).
   absl::Status WriteEndpoint(const std::string& endpoint);
   // Replaces `path` with the observations of `states`, one per line under a

@@ -109,6 +109,7 @@ Json RunPageData(const std::string& run_dir) {
   data["progress"] = OrNull(ReadRunProgress(run_dir), to_json, &errors);
   data["summary"] = OrNull(ReadRunSummary(run_dir), to_json, &errors);
   data["budget"] = OrNull(ReadBudgetReport(run_dir), to_json, &errors);
+  data["budget_so_far"] = OrNull(ReadBudgetSoFar(run_dir), to_json, &errors);
   const absl::StatusOr<std::vector<EpisodeRow>> episodes =
       ReadEpisodesSoFar(run_dir);
   data["episodes"] = OrNull(episodes, EpisodeColumnsOf, &errors);

@@ -1,6 +1,7 @@
 // The data of a run's page (`ponder serve`), as JSON, read through the run
 // directory's owners (rundir/): its settings, whether it is live, its
-// progress, summary and budget report as their records write them, its
+// progress, summary and budget report (and the report so far, while it
+// goes on) as their records write them, its
 // episodes and learner rows so far (a half-written last line left out), the
 // actors that played, and the start of the final-performance window.
 //

@@ -198,13 +198,16 @@
 
   function timeSplit(host, data) {
     host.replaceChildren();
-    const budget = data.budget;
+    // budget.json once the run ended; while it goes on budget_so_far.json,
+    // rewritten with progress.json.
+    const budget = data.budget || data.budget_so_far;
     if (!budget) {
       host.append(el('p', { class: 'note', text:
-        'budget.json, where every process\'s time went, is written when the run ends' }));
+        'where every process\'s time went shows once the learner has written its first progress.json' }));
+      page.counts.split = 0;
       return;
     }
-    const kind = budget.kind === 'modeled' ? 'modeled' : budget.kind;
+    const kind = budget.kind;
     const rows = budget.processes.map((process) => {
       const split = splitOf(process, kind);
       const total = CATEGORIES.reduce((sum, c) => sum + (split[c] || 0), 0);
@@ -224,6 +227,11 @@
                     ...CATEGORIES.map((c) => el('th', { text: c })),
                     el('th', { text: 'total' })]),
       ...rows]));
+    host.append(el('p', { class: 'note', text: data.budget
+      ? 'the whole run (budget.json)'
+      : 'so far, at ' + fmt(budget.elapsed_s) + ' of ' + fmt(budget.budget_s) +
+        ' s of budget; each actor as of its last report (budget_so_far.json)' }));
+    page.counts.split = rows.length;
   }
 
   function actorsTable(host, data) {

@@ -68,8 +68,8 @@ TEST(RunCliTest, ARunLeavesEveryFileOfTheRunDirectory) {
   EXPECT_THAT(result.output, HasSubstr("final performance"));
   for (const char* file :
        {"config.json", "endpoint", "progress.json", "episodes.csv",
-        "learner.csv", "budget.json", "summary.json", "checkpoint.bin",
-        "logs/learner.log", "logs/actor-0.log"}) {
+        "learner.csv", "budget.json", "budget_so_far.json", "summary.json",
+        "checkpoint.bin", "logs/learner.log", "logs/actor-0.log"}) {
     EXPECT_TRUE(fs::exists(out + "/" + file)) << file;
   }
   EXPECT_FALSE(fs::is_empty(out + "/checkpoints"));

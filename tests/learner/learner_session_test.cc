@@ -225,6 +225,24 @@ TEST_F(LearnerSessionTest, RunsAWholeSyncRunOnTheSimulatedClock) {
   EXPECT_EQ(progress->state, proto::RUN_STATE_DONE);
 }
 
+TEST_F(LearnerSessionTest, WhereTheTimeWentIsWrittenWhileTheRunGoesOn) {
+  Join();
+  clock_.AdvanceWall(2.0);
+  Send(Ledger(/*final=*/false, /*wall_s=*/1.5));
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(session()->Step().ok());
+  clock_.AdvanceWall(options_.progress_every_s);
+  ASSERT_TRUE(session()->Step().ok());
+  ASSERT_EQ(session()->state(), proto::RUN_STATE_RUNNING);
+  absl::StatusOr<BudgetReport> so_far = ReadBudgetSoFar(dir_);
+  ASSERT_TRUE(so_far.ok()) << so_far.status();
+  ASSERT_EQ(so_far->processes.size(), 2u);
+  EXPECT_EQ(so_far->processes[0].name, "learner");
+  EXPECT_EQ(so_far->processes[1].name, "actor-0");
+  EXPECT_DOUBLE_EQ(so_far->processes[1].wall[TimeCategory::kPlan], 1.5);
+  EXPECT_GT(so_far->elapsed_s, 0.0);
+  EXPECT_TRUE(absl::IsNotFound(ReadBudgetReport(dir_).status()));
+}
+
 TEST_F(LearnerSessionTest, RefusesDifferentSettingsNamingTheSetting) {
   parts_.peers_authenticated = true;
   ExperimentConfig other = config_;

@@ -1,8 +1,9 @@
 """`ponder serve` in a real browser: headless Chromium (page_check.mjs)
-loads the page of a finished sweep, of one of its runs, and of a live
+loads the page of a finished sweep with an extra axis (one trade-off curve
+per value, each with its best), of one of its runs, and of a live
 `ponder run --serve`; the return chart draws one point per row of
-episodes.csv, grows while the run goes on, and no JavaScript error is
-thrown or logged. Also: `ponder serve` refuses a PATH that is neither a run
+episodes.csv, grows while the run goes on, where the time went shows
+before the run ends, and no JavaScript error is thrown or logged. Also: `ponder serve` refuses a PATH that is neither a run
 nor a sweep, and a path outside PATH. Screenshots land in --shots.
 
     browser_test.py --ponder=BUILD/cli/ponder --check=page_check.mjs --shots=DIR
@@ -117,7 +118,8 @@ def live_run(args, tmp):
     if process.returncode != 0:
         fail(f"ponder run exited {process.returncode}: {output[-2000:]}")
     print(f"live run: the page drew {checked['live_counts']} points while "
-          f"the run went on, {checked['rows']} at its end")
+          f"the run went on, {checked['rows']} at its end; the time split of "
+          f"{checked['split_while_live']} processes while it went on")
 
 
 def main():

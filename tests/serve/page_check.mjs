@@ -11,7 +11,8 @@
 //
 // --episodes: the return chart draws one point per row of this episodes.csv
 // once the page settles (its run finished). --live: while the run is live
-// the points are never more than the rows written and grow at least twice.
+// the points are never more than the rows written and grow at least twice,
+// and where the time went is shown for the learner and an actor at least.
 // --expect-tradeoff / --expect-curves / --expect-points / --expect-best /
 // --expect-links: a sweep's trade-off chart draws N n_mcts values, N curves,
 // N points in all and N best marks, and its runs table links N runs.
@@ -99,6 +100,9 @@ async function main() {
   };
   const started = Date.now();
   const liveCounts = [];
+  // The most processes whose time split the page showed while the run was
+  // live.
+  let splitWhileLive = 0;
   let last = null;
   while (Date.now() - started < timeoutMs) {
     last = await state();
@@ -111,13 +115,17 @@ async function main() {
         if (drawn < (liveCounts[liveCounts.length - 1] || 0)) failures.push('the points went down');
         liveCounts.push(drawn);
       }
+      if (last.liveness === 'live' && last.counts) {
+        splitWhileLive = Math.max(splitWhileLive, last.counts.split || 0);
+      }
     }
     if (last.settled) break;
     await sleep(args.live ? 200 : 100);
   }
   if (!last || !last.settled) failures.push(`the page did not settle in ${args.timeout || 60} s`);
   const result = { url: args.url, counts: last && last.counts, refreshes: last && last.refreshes,
-                   live_counts: liveCounts, links: last ? last.links.length : 0 };
+                   live_counts: liveCounts, split_while_live: splitWhileLive,
+                   links: last ? last.links.length : 0 };
   if (args.episodes) {
     result.rows = rowsOf(args.episodes);
     const drawn = last && last.counts ? last.counts.returns : undefined;
@@ -126,6 +134,7 @@ async function main() {
   if (args.live) {
     const growing = liveCounts.filter((c) => c > 0);
     if (growing.length < 2) failures.push(`the points grew only ${growing.length} time(s) while the run was live: ${liveCounts}`);
+    if (splitWhileLive < 2) failures.push(`while the run was live the time split showed ${splitWhileLive} process(es), not the learner and its actor`);
   }
   // --expect-FLAG: page.counts[COUNT], what it counts.
   const expectations = [['tradeoff', 'tradeoff', 'n_mcts values'], ['curves', 'curves', 'curves'],
