@@ -11,6 +11,7 @@ add_executable(ponder main.cc
   keygen_command.cc
   learner_command.cc
   out_flag.cc
+  own_flags.cc
   resume_flag.cc
   slurm_flags.cc
   probe_command.cc

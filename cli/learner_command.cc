@@ -25,8 +25,7 @@ ABSL_FLAG(std::string, bind, "tcp://127.0.0.1:5555",
           "it. A port of * lets the system pick one; the endpoint bound is "
           "written to --out's endpoint file. An address other hosts reach "
           "(tcp://*:5555, 0.0.0.0, a host's address) needs --curve_key and "
-          "--authorized_keys (see `ponder keygen`), or --insecure. "
-          "`ponder serve`: HOST:PORT of its page (default 127.0.0.1:8080).");
+          "--authorized_keys (see `ponder keygen`), or --insecure.");
 
 namespace ponder::cli {
 namespace {

@@ -12,6 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "cli/flag_values.h"
+#include "cli/own_flags.h"
 #include "cli/subcommand.h"
 #include "common/file_limit.h"
 #include "pybridge/python_environment.h"
@@ -39,9 +40,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,   &kSweepCommand,     &kTuneCommand,
-    &kEvalCommand,    &kPlotCommand,  &kServeCommand,     &kLearnerCommand,
-    &kActorCommand,   &kProbeCommand, &kKeygenCommand,    &kCalibrateCommand,
+    &kRolloutCommand,  &kRunCommand,   &kSweepCommand,  &kTuneCommand,
+    &kEvalCommand,     &kPlotCommand,  &kServeCommand,  &kLearnerCommand,
+    &kActorCommand,    &kProbeCommand, &kKeygenCommand, &kCalibrateCommand,
     &kCheckEnvCommand,
 };
 
@@ -76,6 +77,11 @@ std::string SubcommandHelp(const Subcommand& command) {
     if (flag == nullptr) continue;
     absl::StrAppend(&help, "  --", std::string(name), "  ", flag->Help(),
                     "\n      default: ", flag->DefaultValue(), "\n");
+  }
+  for (const OwnFlag& flag : command.own_flags) {
+    absl::StrAppend(&help, "  --", std::string(flag.name), "  ",
+                    std::string(flag.help),
+                    "\n      default: ", std::string(flag.default_value), "\n");
   }
   return help;
 }
@@ -176,6 +182,10 @@ int main(int argc, char** argv) {
     for (std::string_view flag : listed->flags) {
       std::printf("%.*s\n", static_cast<int>(flag.size()), flag.data());
     }
+    for (const ponder::cli::OwnFlag& flag : listed->own_flags) {
+      std::printf("%.*s\n", static_cast<int>(flag.name.size()),
+                  flag.name.data());
+    }
     return 0;
   }
   const Subcommand* command = ponder::cli::Find(argv[1]);
@@ -188,10 +198,24 @@ int main(int argc, char** argv) {
     std::fputs(ponder::cli::SubcommandHelp(*command).c_str(), stdout);
     return 0;
   }
+  // The subcommand's own flags never reach absl, which holds another
+  // subcommand's flag by the same name.
+  absl::StatusOr<std::vector<char*>> rest = ponder::cli::TakeOwnFlags(
+      *command, std::vector<char*>(argv, argv + argc));
+  if (!rest.ok()) {
+    std::fprintf(stderr, "ponder %s: %s\n", argv[1],
+                 std::string(rest.status().message()).c_str());
+    return 2;
+  }
+  argc = static_cast<int>(rest->size());
+  argv = rest->data();
   std::string_view foreign = ponder::cli::ForeignFlag(*command, argc, argv);
   if (!foreign.empty()) {
     std::vector<std::string> accepted(command->flags.begin(),
                                       command->flags.end());
+    for (const ponder::cli::OwnFlag& flag : command->own_flags) {
+      accepted.emplace_back(flag.name);
+    }
     std::fprintf(stderr, "ponder %s: unknown flag --%.*s (accepted: --%s)\n",
                  argv[1], static_cast<int>(foreign.size()), foreign.data(),
                  absl::StrJoin(accepted, ", --").c_str());

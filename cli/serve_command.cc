@@ -7,21 +7,14 @@
 #include <thread>
 #include <vector>
 
-#include "absl/flags/declare.h"
-#include "absl/flags/flag.h"
-#include "cli/flag_values.h"
+#include "cli/own_flags.h"
 #include "cli/subcommand.h"
 #include "common/interrupt.h"
 #include "serve/page_server.h"
 #include "serve/served_directory.h"
 
-// The learner's flag (cli/learner_command.cc), here HOST:PORT of the page.
-ABSL_DECLARE_FLAG(std::string, bind);
-
 namespace ponder::cli {
 namespace {
-
-constexpr char kDefaultServeBind[] = "127.0.0.1:8080";
 
 int ServeMain(const std::vector<char*>& args) {
   if (args.size() != 1) {
@@ -31,10 +24,7 @@ int ServeMain(const std::vector<char*>& args) {
   }
   const std::string root = args[0];
   absl::StatusOr<ServedKind> kind = KindOfDirectory(root);
-  const std::string bind_text = FlagGivenOnCommandLine("bind")
-                                    ? absl::GetFlag(FLAGS_bind)
-                                    : kDefaultServeBind;
-  absl::StatusOr<HttpBind> bind = ParseHttpBind(bind_text, "--bind");
+  absl::StatusOr<HttpBind> bind = ParseHttpBind(OwnFlagValue("bind"), "--bind");
   const absl::Status valid = !kind.ok() ? kind.status() : bind.status();
   if (!valid.ok()) {
     std::fprintf(stderr, "ponder serve: %s\n",
@@ -63,8 +53,16 @@ int ServeMain(const std::vector<char*>& args) {
 extern const Subcommand kServeCommand = {
     .name = "serve",
     .summary = "serve the live page of a run or sweep directory (read only)",
-    .flags = {"bind"},
+    .flags = {},
     .run = ServeMain,
+    // `ponder learner --bind` is its endpoint (cli/learner_command.cc).
+    .own_flags = {{.name = "bind",
+                   .help =
+                       "HOST:PORT the page is served at: PORT alone "
+                       "binds loopback, port 0 picks a free one (the "
+                       "address is printed). An address other than loopback "
+                       "lets other hosts read PATH's files.",
+                   .default_value = "127.0.0.1:8080"}},
 };
 
 }  // namespace ponder::cli

@@ -10,3 +10,6 @@ add_test(NAME browser_test
     --shots=${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(browser_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "serve;browser")
+ponder_test(serve_cli_test serve_cli_test.cc
+  LIBS ponder_experiment ponder_common ponder_testing_ponder_process
+  RUNS_PONDER)
