@@ -413,8 +413,11 @@
           ctx.beginPath();
           ctx.arc(px, py, 9, 0, 2 * Math.PI);
           ctx.stroke();
+          // Beside the ring, on its left at the plot's right edge.
+          const width = ctx.measureText('best').width;
+          const right = px + 12 + width <= u.bbox.left + u.bbox.width;
           ctx.fillStyle = color(best.c);
-          ctx.fillText('best', px + 12, py - 8);
+          ctx.fillText('best', right ? px + 12 : px - 12 - width, py - 8);
         }
         ctx.restore();
       }] },
