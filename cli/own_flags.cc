@@ -1,7 +1,10 @@
 #include "cli/own_flags.h"
 
+#include <functional>
 #include <map>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
