@@ -30,6 +30,8 @@ endif()
 # OFF builds the libraries and the `ponder` binary only, without looking for
 # GoogleTest or Google Benchmark (the Docker image builds so).
 option(PONDER_BUILD_TESTS "Build the tests and benchmarks" ON)
+# The benchmarks (bench/) with the tests; the sanitizer stage builds none.
+option(PONDER_BUILD_BENCHMARKS "Build the benchmarks too (with PONDER_BUILD_TESTS)" ON)
 # A tree for finding memory errors and undefined behaviour (build-asan/ in
 # scripts/test.sh): every Ponder target built with ASan and UBSan, and UBSan
 # errors fatal so that a test fails on them.
@@ -133,8 +135,10 @@ add_subdirectory(serve)
 add_subdirectory(cli)
 add_subdirectory(examples)
 
-if(PONDER_BUILD_TESTS)
+if(PONDER_BUILD_TESTS AND PONDER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(PONDER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -24,11 +24,16 @@ stages=("$@")
 ((${#stages[@]})) || stages=(native)
 jobs=$(nproc)
 
-# configure_clang DIR OPTION: a RelWithDebInfo clang tree with OPTION on.
+# configure_clang DIR OPTION...: an optimised clang tree with OPTIONs on.
+# Line tables are all the debug information a sanitizer's report needs
+# (file and line of every frame); full -g doubles the link time.
 configure_clang() {
+  local dir=$1
+  shift
   ./scripts/setup.sh --sanitize
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_COMPILER=clang++-14 "-D$2=ON" >/dev/null
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+    -DCMAKE_CXX_COMPILER=clang++-14 "${@/#/-D}" >/dev/null
 }
 
 # A sanitizer report says where; UBSan's then gives the whole stack.
@@ -75,15 +80,19 @@ for stage in "${stages[@]}"; do
       fi
       ;;
     sanitize)
-      configure_clang build-asan PONDER_SANITIZE
+      configure_clang build-asan PONDER_SANITIZE=ON PONDER_BUILD_BENCHMARKS=OFF
       cmake --build build-asan -j"$jobs"
       # The container tests run the image's own (uninstrumented) build; the
-      # Slurm tests need the slurm stage's cluster.
+      # Slurm tests need the slurm stage's cluster. Two tests of results,
+      # not of memory, run natively only: same files under a CPU load the
+      # test makes (the modeled runs it repeats run in other tests too) and
+      # MountainCar's learning (a long run of code the others exercise).
       ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-        -LE "containers|slurm"
+        -LE "containers|slurm" \
+        -E "SameSettingsGiveTheSameFilesUnderAnyLoad|MountainCarLearningTest"
       ;;
     fuzz)
-      configure_clang build-fuzz PONDER_FUZZ
+      configure_clang build-fuzz PONDER_FUZZ=ON
       cmake --build build-fuzz --target ponder_fuzzers -j"$jobs"
       # Verbose: each target's line of executions, rate and crashes.
       ctest --test-dir build-fuzz -L fuzz --verbose -j"$jobs"
