@@ -133,7 +133,8 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
   }
   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
   absl::StatusOr<ChargeRates> priced =
-      profile.ok() ? profile->RatesFor(env_name, 0.0) : profile.status();
+      profile.ok() ? profile->RatesFor(env_name, 0.0, n_mcts)
+                   : profile.status();
   if (!priced.ok()) {
     state.SkipWithError(std::string(priced.status().message()).c_str());
     return;
@@ -209,7 +210,8 @@ void BM_Search(benchmark::State& state, const std::string& env_name,
 void BM_ModeledStopCheck(benchmark::State& state) {
   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
   absl::StatusOr<ChargeRates> priced =
-      profile.ok() ? profile->RatesFor("cartpole", 0.0) : profile.status();
+      profile.ok() ? profile->RatesFor("cartpole", 0.0, /*traces_per_step=*/8)
+                   : profile.status();
   if (!priced.ok()) {
     state.SkipWithError(std::string(priced.status().message()).c_str());
     return;

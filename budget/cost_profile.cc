@@ -1,11 +1,17 @@
 #include "budget/cost_profile.h"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <optional>
 #include <set>
 #include <utility>
 
+#include "absl/algorithm/container.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/types/span.h"
 #include "budget/builtin_profiles.h"
 #include "common/file_util.h"
 #include "common/status_macros.h"
@@ -22,12 +28,35 @@ constexpr absl::string_view kCostKeys[] = {
     "training_call_s", "flop_s"};
 constexpr absl::string_view kReplayPath = "replay_path";
 constexpr absl::string_view kDefaultSection = "default";
+// The original's trace depth over a run (ReplayDepth), optional and all or
+// none in a section: mean depths before and after the ramp at one trace per
+// real step and their rise per doubling of the traces, clamped to [1, most];
+// where the ramp starts and ends, in real steps' worth of traces at one
+// trace per step, scaling as (traces per step)^-exponent.
+constexpr absl::string_view kDepthStart = "replay_depth_start";
+constexpr absl::string_view kDepthStartPerDoubling =
+    "replay_depth_start_per_doubling";
+constexpr absl::string_view kDepthEnd = "replay_depth_end";
+constexpr absl::string_view kDepthEndPerDoubling =
+    "replay_depth_end_per_doubling";
+constexpr absl::string_view kDepthMost = "replay_depth_most";
+constexpr absl::string_view kRampFromSteps = "replay_depth_ramp_from_steps";
+constexpr absl::string_view kRampToSteps = "replay_depth_ramp_to_steps";
+constexpr absl::string_view kRampExponent = "replay_depth_ramp_exponent";
+constexpr absl::string_view kDepthKeys[] = {
+    kDepthStart, kDepthStartPerDoubling, kDepthEnd,    kDepthEndPerDoubling,
+    kDepthMost,  kRampFromSteps,         kRampToSteps, kRampExponent};
+
+constexpr absl::string_view kSignedDepthKeys[] = {
+    kDepthStart, kDepthStartPerDoubling, kDepthEnd, kDepthEndPerDoubling,
+    kRampExponent};
+
+bool IsIn(absl::string_view key, absl::Span<const absl::string_view> keys) {
+  return absl::c_linear_search(keys, key);
+}
 
 bool IsCostKey(absl::string_view key) {
-  for (absl::string_view known : kCostKeys) {
-    if (key == known) return true;
-  }
-  return false;
+  return IsIn(key, kCostKeys) || IsIn(key, kDepthKeys);
 }
 
 absl::Status Bad(absl::string_view origin, absl::string_view what) {
@@ -58,7 +87,8 @@ absl::StatusOr<std::map<std::string, double>> ParseSection(
     const std::string where = absl::StrCat("costs.", name, ".", key);
     if (!IsCostKey(key)) {
       return Bad(origin, absl::StrCat("unknown key '", where, "' (known: ",
-                                      absl::StrJoin(kCostKeys, ", "), ")"));
+                                      absl::StrJoin(kCostKeys, ", "), ", ",
+                                      absl::StrJoin(kDepthKeys, ", "), ")"));
     }
     if (key == kReplayPath) {
       if (!value.is_boolean())
@@ -66,14 +96,86 @@ absl::StatusOr<std::map<std::string, double>> ParseSection(
       values[key] = value.get<bool>() ? 1.0 : 0.0;
       continue;
     }
-    if (!value.is_number() || value.get<double>() < 0.0) {
-      return Bad(origin,
-                 absl::StrCat(where, " must be a number of seconds >= 0 (got ",
-                              DumpJson(value), ")"));
+    // A depth's intercepts, rises and the ramp's exponent may have any
+    // sign: the depths they give are clamped to [1, replay_depth_most].
+    const bool any_sign = IsIn(key, kSignedDepthKeys);
+    if (!value.is_number() || !std::isfinite(value.get<double>()) ||
+        (!any_sign && value.get<double>() < 0.0)) {
+      const char* kind = any_sign                ? "finite number"
+                         : IsIn(key, kDepthKeys) ? "number >= 0"
+                                                 : "number of seconds >= 0";
+      return Bad(origin, absl::StrCat(where, " must be a ", kind, " (got ",
+                                      DumpJson(value), ")"));
     }
     values[key] = value.get<double>();
   }
   return values;
+}
+
+// A section's replay depths: all of the keys or none, a ramp that ends
+// after it starts, a most of at least the one step every trace takes, and
+// only where traces replay their path (`replays`: the section's
+// replay_path, or the default's).
+absl::Status CheckReplayDepth(const std::map<std::string, double>& values,
+                              const std::string& name, bool replays,
+                              absl::string_view origin) {
+  std::vector<absl::string_view> missing;
+  for (absl::string_view key : kDepthKeys) {
+    if (!values.contains(std::string(key))) missing.push_back(key);
+  }
+  if (missing.size() == std::size(kDepthKeys)) return absl::OkStatus();
+  const std::string where = absl::StrCat("costs.", name);
+  if (!missing.empty()) {
+    return Bad(origin, absl::StrCat(where,
+                                    " gives some replay_depth_* keys "
+                                    "but not ",
+                                    absl::StrJoin(missing, ", "),
+                                    " (all of them or none)"));
+  }
+  if (!replays) {
+    return Bad(origin, absl::StrCat(where,
+                                    ".replay_depth_* need replay_path "
+                                    "true (they price a replayed path)"));
+  }
+  if (values.at(std::string(kDepthMost)) < 1.0) {
+    return Bad(origin, absl::StrCat(where, ".", kDepthMost,
+                                    " must be >= 1 (a trace takes at least "
+                                    "one step)"));
+  }
+  if (values.at(std::string(kRampFromSteps)) >
+      values.at(std::string(kRampToSteps))) {
+    return Bad(origin, absl::StrCat(where, ".", kRampFromSteps,
+                                    " must not exceed ", kRampToSteps));
+  }
+  return absl::OkStatus();
+}
+
+double Value(const std::map<std::string, double>& values,
+             absl::string_view key) {
+  return values.at(std::string(key));
+}
+
+// The replay depths of a run of `traces_per_step` traces per real step
+// from the merged section `values`, if it gives them.
+std::optional<ReplayDepth> ReplayDepthFor(
+    const std::map<std::string, double>& values, int traces_per_step) {
+  if (!values.contains(std::string(kDepthStart))) return std::nullopt;
+  const double traces = std::max(traces_per_step, 1);
+  const double doublings = std::log2(traces);
+  const double most = Value(values, kDepthMost);
+  const auto depth = [&](absl::string_view at_one, absl::string_view rise) {
+    return std::clamp(Value(values, at_one) + Value(values, rise) * doublings,
+                      1.0, most);
+  };
+  // Traces in one real step's worth of progress, scaled by the exponent.
+  const double traces_per_ramp_step =
+      traces * std::pow(traces, -Value(values, kRampExponent));
+  ReplayDepth replay;
+  replay.start = depth(kDepthStart, kDepthStartPerDoubling);
+  replay.end = depth(kDepthEnd, kDepthEndPerDoubling);
+  replay.ramp_from = Value(values, kRampFromSteps) * traces_per_ramp_step;
+  replay.ramp_to = Value(values, kRampToSteps) * traces_per_ramp_step;
+  return replay;
 }
 
 }  // namespace
@@ -82,11 +184,29 @@ const char* BudgetCheckName(BudgetCheck check) {
   return check == BudgetCheck::kEveryCharge ? "charge" : "episode";
 }
 
+double ReplayDepth::StepsOf(int64_t traces) const {
+  const double t = static_cast<double>(traces);
+  double steps = start * t;
+  if (t <= ramp_from) return steps;
+  // The ramp adds (end - start), growing linearly over its width.
+  const double width = ramp_to - ramp_from;
+  const double rise = end - start;
+  if (t <= ramp_to)
+    return steps + rise * (t - ramp_from) * (t - ramp_from) / (2.0 * width);
+  return steps + rise * (width / 2.0 + (t - ramp_to));
+}
+
+double ChargeRates::ChargedSearchSteps(const OperationCounts& counts) const {
+  if (!replay_path) return static_cast<double>(counts.model_steps);
+  if (replay_depth.has_value()) return replay_depth->StepsOf(counts.traces);
+  return static_cast<double>(counts.path_steps);
+}
+
 CategorySeconds ChargeRates::Charge(const OperationCounts& counts) const {
   CategorySeconds seconds;
   seconds[TimeCategory::kPlan] =
       trace * static_cast<double>(counts.traces) +
-      search_step * static_cast<double>(ChargedSearchSteps(counts)) +
+      search_step * ChargedSearchSteps(counts) +
       evaluation * static_cast<double>(counts.evaluations);
   seconds[TimeCategory::kAct] =
       real_step * static_cast<double>(counts.real_steps) +
@@ -177,6 +297,14 @@ absl::StatusOr<CostProfile> CostProfile::Parse(absl::string_view text,
       return Bad(origin, absl::StrCat("costs.default.", key, " is missing"));
     }
   }
+  for (const auto& [section, values] : profile.sections_) {
+    auto replays = values.find(std::string(kReplayPath));
+    PONDER_RETURN_IF_ERROR(CheckReplayDepth(
+        values, section,
+        (replays != values.end() ? replays->second
+                                 : Value(defaults->second, kReplayPath)) != 0.0,
+        origin));
+  }
   if (json.contains("sources")) {
     const Json& sources = json["sources"];
     if (!sources.is_object()) return Bad(origin, "'sources' must be an object");
@@ -212,10 +340,13 @@ absl::Status CostProfile::CheckPrices(absl::string_view env) const {
 }
 
 absl::StatusOr<ChargeRates> CostProfile::RatesFor(absl::string_view env,
-                                                  double forward_flops) const {
+                                                  double forward_flops,
+                                                  int traces_per_step) const {
   PONDER_RETURN_IF_ERROR(CheckPrices(env));
   std::map<std::string, double> values =
       sections_.at(std::string(kDefaultSection));
+  // Replay depths come whole (all or none in a section), from the
+  // environment's section or from the default.
   for (const auto& [key, value] : sections_.at(std::string(env))) {
     values[key] = value;
   }
@@ -224,6 +355,9 @@ absl::StatusOr<ChargeRates> CostProfile::RatesFor(absl::string_view env,
   rates.trace = values.at("trace_s");
   rates.search_step = values.at("search_step_s");
   rates.replay_path = values.at("replay_path") != 0.0;
+  if (rates.replay_path) {
+    rates.replay_depth = ReplayDepthFor(values, traces_per_step);
+  }
   rates.evaluation = values.at("evaluation_s") + flop * forward_flops;
   rates.real_step = values.at("real_step_s");
   rates.episode = values.at("episode_s");

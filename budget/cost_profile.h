@@ -11,12 +11,14 @@
 //
 //   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
 //   absl::StatusOr<ChargeRates> rates =
-//       profile->RatesFor("cartpole", forward_flops);
+//       profile->RatesFor("cartpole", forward_flops, config.n_mcts);
 //   double seconds = rates.Seconds(counts);
 #ifndef PONDER_BUDGET_COST_PROFILE_H_
 #define PONDER_BUDGET_COST_PROFILE_H_
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,12 +39,30 @@ enum class BudgetCheck { kEveryCharge, kBetweenEpisodes };
 // "charge" or "episode".
 const char* BudgetCheckName(BudgetCheck check);
 
+// How deep the original's traces were over its run, when a profile says
+// (its replay_depth_* keys): a trace is then charged the replay of that
+// many steps from the root, whatever depth this build's search reached.
+// The mean depth is `start` up to the actor's `ramp_from`-th trace, rises
+// linearly to `end` at its `ramp_to`-th and stays there.
+struct ReplayDepth {
+  double start = 1.0;
+  double end = 1.0;
+  double ramp_from = 0.0;  // traces the actor has run
+  double ramp_to = 0.0;
+
+  // Steps replayed by an actor's first `traces` traces: the depth summed
+  // over them, exact in double arithmetic on the integer count.
+  double StepsOf(int64_t traces) const;
+};
+
 // One run's price list: a profile's costs for its environment, with the
 // network's FLOPs folded in. Seconds per operation.
 struct ChargeRates {
-  double trace = 0.0;          // per search trace (root copy, bookkeeping)
-  double search_step = 0.0;    // per environment step inside the search
-  bool replay_path = false;    // a trace replays its path from the root
+  double trace = 0.0;        // per search trace (root copy, bookkeeping)
+  double search_step = 0.0;  // per environment step inside the search
+  bool replay_path = false;  // a trace replays its path from the root
+  // With replay_path: the original's depths, charged instead of the path.
+  std::optional<ReplayDepth> replay_depth;
   double evaluation = 0.0;     // per network evaluation of one state
   double real_step = 0.0;      // per real environment step
   double episode = 0.0;        // per episode (reset, bookkeeping)
@@ -56,11 +76,10 @@ struct ChargeRates {
   CategorySeconds Charge(const OperationCounts& counts) const;
   // Charge(counts).Total(), cheap enough to call before every trace.
   double Seconds(const OperationCounts& counts) const;
-  // Search steps charged: path_steps when a trace replays its path,
-  // else the steps the search really simulated.
-  int64_t ChargedSearchSteps(const OperationCounts& counts) const {
-    return replay_path ? counts.path_steps : counts.model_steps;
-  }
+  // Search steps charged: when a trace replays its path, the original's
+  // depths over the traces if the profile gives them, else path_steps;
+  // without replay, the steps the search really simulated.
+  double ChargedSearchSteps(const OperationCounts& counts) const;
 };
 
 class CostProfile {
@@ -85,10 +104,13 @@ class CostProfile {
   absl::Status CheckPrices(absl::string_view env) const;
   // The rates for `env` (the default section overridden by the
   // environment's), with flop_s charged on `forward_flops` per evaluation
-  // and three times that per sample of an update (forward and backward);
-  // CheckPrices' error if the profile does not price `env`.
+  // and three times that per sample of an update (forward and backward),
+  // and the replay depths of a run of `traces_per_step` traces per real
+  // step (--n_mcts, an adaptive rule's target mean); CheckPrices' error if
+  // the profile does not price `env`.
   absl::StatusOr<ChargeRates> RatesFor(absl::string_view env,
-                                       double forward_flops) const;
+                                       double forward_flops,
+                                       int traces_per_step) const;
 
   const std::string& name() const { return name_; }
   BudgetCheck budget_check() const { return check_; }

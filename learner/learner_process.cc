@@ -139,7 +139,8 @@ absl::Status RunLearner(const ExperimentConfig& config,
     PONDER_ASSIGN_OR_RETURN(
         const ChargeRates rates,
         profile->RatesFor(config.env.name,
-                          Layout::For(parts.shape.network).ForwardFlops()));
+                          Layout::For(parts.shape.network).ForwardFlops(),
+                          config.n_mcts));
     parts.prices = Prices{profile->name(), rates};
   }
   // Bind first: a taken port then leaves no half-made run directory.

@@ -93,6 +93,13 @@ void ToProto(const ChargeRates& rates, proto::ChargeRates* out) {
   out->set_update_sample(rates.update_sample);
   out->set_training_call(rates.training_call);
   out->set_check_between_episodes(rates.check == BudgetCheck::kBetweenEpisodes);
+  if (rates.replay_depth.has_value()) {
+    proto::ReplayDepth* depth = out->mutable_replay_depth();
+    depth->set_start(rates.replay_depth->start);
+    depth->set_end(rates.replay_depth->end);
+    depth->set_ramp_from(rates.replay_depth->ramp_from);
+    depth->set_ramp_to(rates.replay_depth->ramp_to);
+  }
 }
 
 ChargeRates FromProto(const proto::ChargeRates& rates) {
@@ -108,6 +115,13 @@ ChargeRates FromProto(const proto::ChargeRates& rates) {
   out.training_call = rates.training_call();
   out.check = rates.check_between_episodes() ? BudgetCheck::kBetweenEpisodes
                                              : BudgetCheck::kEveryCharge;
+  if (rates.has_replay_depth()) {
+    const proto::ReplayDepth& depth = rates.replay_depth();
+    out.replay_depth = ReplayDepth{.start = depth.start(),
+                                   .end = depth.end(),
+                                   .ramp_from = depth.ramp_from(),
+                                   .ramp_to = depth.ramp_to()};
+  }
   return out;
 }
 

@@ -60,6 +60,16 @@ absl::Status CheckRates(const proto::ChargeRates& rates) {
                          rates.update_sample(), rates.training_call()}) {
     PONDER_RETURN_IF_ERROR(CheckSeconds("start.rates", seconds));
   }
+  if (!rates.has_replay_depth()) return absl::OkStatus();
+  // Depths of at least the one step every trace takes; a ramp over traces
+  // that ends after it starts.
+  const proto::ReplayDepth& depth = rates.replay_depth();
+  const auto is_depth = [](double d) { return std::isfinite(d) && d >= 1.0; };
+  if (!is_depth(depth.start()) || !is_depth(depth.end()) ||
+      !std::isfinite(depth.ramp_to()) || !(depth.ramp_from() >= 0.0) ||
+      depth.ramp_from() > depth.ramp_to()) {
+    return Bad("start.rates.replay_depth is not a valid depth and ramp");
+  }
   return absl::OkStatus();
 }
 

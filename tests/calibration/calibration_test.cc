@@ -25,7 +25,8 @@ TEST(CalibrationTest, WritesANativeProfileForEveryEnvironment) {
   EXPECT_EQ(profile->budget_check(), BudgetCheck::kEveryCharge);
   for (const std::string& env : EnvironmentNames()) {
     EXPECT_TRUE(json->at("costs").contains(env)) << env;
-    absl::StatusOr<ChargeRates> priced = profile->RatesFor(env, 1.0e5);
+    absl::StatusOr<ChargeRates> priced =
+        profile->RatesFor(env, 1.0e5, /*traces_per_step=*/8);
     ASSERT_TRUE(priced.ok()) << priced.status();
     const ChargeRates& rates = *priced;
     EXPECT_GT(rates.evaluation, 0.0) << env;

@@ -650,7 +650,8 @@ OperationCounts MostSearch(int64_t steps, int64_t traces) {
 ChargeRates Paper2019CartPole() {
   absl::StatusOr<CostProfile> profile = CostProfile::Load("paper2019");
   EXPECT_TRUE(profile.ok()) << profile.status();
-  absl::StatusOr<ChargeRates> rates = profile->RatesFor("cartpole", 0.0);
+  absl::StatusOr<ChargeRates> rates =
+      profile->RatesFor("cartpole", 0.0, /*traces_per_step=*/8);
   EXPECT_TRUE(rates.ok()) << rates.status();
   return rates.value_or(ChargeRates{});
 }

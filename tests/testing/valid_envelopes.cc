@@ -128,7 +128,8 @@ absl::StatusOr<ValidEnvelopes> MakeValidEnvelopes(
   PONDER_ASSIGN_OR_RETURN(
       const ChargeRates rates,
       profile.RatesFor(config.env.name,
-                       Layout::For(shape.network).ForwardFlops()));
+                       Layout::For(shape.network).ForwardFlops(),
+                       config.n_mcts));
   const Prices prices{profile.name(), rates};
   for (BudgetKind kind :
        {BudgetKind::kWall, BudgetKind::kCpu, BudgetKind::kModeled}) {

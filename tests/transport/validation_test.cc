@@ -121,6 +121,43 @@ TEST_F(ValidationTest, RefusesNonFiniteAndOutOfRangeNumbers) {
   EXPECT_FALSE(ForLearner(ledger).ok());
 }
 
+// A Start's replay depths travel whole and arrive as they were sent; depths
+// below the one step a trace takes, or a ramp that ends before it starts,
+// are refused.
+TEST_F(ValidationTest, StartsReplayDepthsRoundTripAndMustBeDepths) {
+  ChargeRates rates;
+  rates.replay_path = true;
+  rates.replay_depth =
+      ReplayDepth{.start = 1.5, .end = 4.5, .ramp_from = 10, .ramp_to = 20};
+  const auto start = [&](const ChargeRates& sent) {
+    return MakeEnvelope([&](proto::Envelope* e) {
+      e->mutable_start()->set_budget_kind(proto::BUDGET_KIND_MODELED);
+      e->mutable_start()->set_remaining_seconds(10.0);
+      ToProto(sent, e->mutable_start()->mutable_rates());
+    });
+  };
+  const proto::Envelope good = start(rates);
+  EXPECT_TRUE(ForActor(good).ok()) << ForActor(good);
+  const ChargeRates back = FromProto(good.start().rates());
+  ASSERT_TRUE(back.replay_depth.has_value());
+  EXPECT_EQ(back.replay_depth->start, 1.5);
+  EXPECT_EQ(back.replay_depth->end, 4.5);
+  EXPECT_EQ(back.replay_depth->ramp_from, 10.0);
+  EXPECT_EQ(back.replay_depth->ramp_to, 20.0);
+  EXPECT_FALSE(
+      FromProto(start(ChargeRates()).start().rates()).replay_depth.has_value());
+  for (const ReplayDepth& bad :
+       {ReplayDepth{.start = 0.5, .end = 2, .ramp_from = 0, .ramp_to = 1},
+        ReplayDepth{
+            .start = 1, .end = std::nan(""), .ramp_from = 0, .ramp_to = 1},
+        ReplayDepth{.start = 1, .end = 2, .ramp_from = 5, .ramp_to = 1},
+        ReplayDepth{.start = 1, .end = 2, .ramp_from = -1, .ramp_to = 1}}) {
+    rates.replay_depth = bad;
+    EXPECT_THAT(ForActor(start(rates)).message(),
+                HasSubstr("start.rates.replay_depth is not a valid depth"));
+  }
+}
+
 TEST_F(ValidationTest, LossWeightsMustBeInTheUnitInterval) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (float bad :
