@@ -2,25 +2,34 @@
 """Derive the `paper2019` cost profile: what each operation cost in the
 original implementation of "Think Too Fast Nor Too Slow" (Python, TF1, PyBullet).
 
-RaceCar costs are least-squares fits to the original runs' per-episode timings
+RaceCar costs are fits to the original runs' per-episode timings
 (../shared/reference/paper_racecar_timings.csv):
 
   training_s = update_s * n_updates + 2 * training_call_s
-  acting_s   = traces * fixed_trace_s + (path_steps + 20) * search_step_s + episode_s
+  acting_s   = traces * trace_s + (path_steps + 20) * search_step_s + episode_s
 
-where path_steps = traces * mean_depth(n_mcts, episode) (each trace restores the
-root and replays its path from the root, one PyBullet step per level) and the
-20 real steps cost the same PyBullet step (real_step_s = search_step_s), which
-resolves their collinearity with episode_s. The per-trace fixed cost is split
-into evaluation_s (two forward-only TF1 session calls, priced from the fitted
-training update) and racecar.trace_s (the rest: PyBullet's root restore and
-Python bookkeeping).
+where path_steps = traces * mean_depth (each trace restores the root and
+replays its path from the root, one PyBullet step per level) and the 20 real
+steps cost the same PyBullet step (real_step_s = search_step_s), which resolves
+their collinearity with episode_s.
 
-Mean depths come from --depths (CSV n_mcts,episode,mean_depth, e.g. measured
-in Ponder's own RaceCar runs). Without it the acting fit is PROVISIONAL: it
-uses only each run's first EARLY_EPISODES episodes, with the depth of an
-uninformed search (uniform priors, equal values: least-visited child first),
-which is what an untrained network gives.
+1. The per-trace and per-step costs are fitted on each run's first
+   EARLY_EPISODES episodes, where the network is untrained and the trees' mean
+   depth is known: that of an uninformed search (uniform priors, equal values:
+   least-visited child first), simulated here; Ponder's own searches measure the
+   same depth there (--depths compares them).
+2. With those costs every later episode implies the mean depth the original's
+   search reached. Its trees deepen 2-3x as the network learns, far sooner and
+   more than Ponder's, so a trace is charged the original's depth, not
+   Ponder's: a ramp over the actor's traces from a start depth to an end depth,
+   both linear in log2(n_mcts) and clamped to [1, most], between points that
+   scale as n_mcts^-exponent (the replay_depth_* keys, budget/cost_profile.h
+   ReplayDepth). Its 8 parameters are fitted by Nelder-Mead to the median
+   per-episode charge (acting + training) in the windows of episodes
+   WINDOWS, per n_mcts, against the original's recorded medians.
+
+The per-trace fixed cost holds the network evaluation (two forward-only TF1
+session calls): the RaceCar section charges it in trace_s, with evaluation_s 0.
 
 CartPole, MountainCar and Acrobot have no recorded timings: their environment
 and search costs are measured here (CPU time medians) on pure-Python copies of
@@ -31,12 +40,8 @@ profile with --add-env, which measures one environment and leaves every other
 number of the profile as it was:
   /usr/bin/python3 scripts/fit_paper2019.py --add-env acrobot \
     --write budget/profiles/paper2019.json
-
-Run from anywhere; --depths takes a CSV or the folder of a Ponder RaceCar
-sweep, which gives the shipped profile:
-  build/cli/ponder sweep --env=racecar --n_mcts=16,32,64,128 --seeds=1 \
-    --budget=16200s --budget_kind=modeled --plot=false --out=sweeps/racecar-depths
-  /usr/bin/python3 scripts/fit_paper2019.py --depths sweeps/racecar-depths \
+and --racecar refits the RaceCar section alone the same way (the shipped one):
+  /usr/bin/python3 scripts/fit_paper2019.py --racecar \
     --write budget/profiles/paper2019.json
 """
 
@@ -70,9 +75,18 @@ TRAINING_CALLS_PER_EPISODE = 2  # buffer pass + episode pass
 BUDGET_S = 16200.0
 REPLAY_CAPACITY = 5000
 BATCH_SIZE = 16
-EARLY_EPISODES = 25             # untrained-network window used by the provisional fit
+EARLY_EPISODES = 25             # untrained-network window of the per-trace and per-step fit
+# Windows of episodes in which the modeled charge is compared with the original's.
+WINDOWS = ((0, 25), (25, 100), (100, 200), (200, 300), (300, 10**6))
+# Nelder-Mead start for the replay depth's parameters (REPLAY_DEPTH_PARAMS
+# order; ramp points as logarithms): a per-episode least-squares fit's result.
+REPLAY_DEPTH_START = (0.573, 0.239, -0.326, 0.99, 8.832, 10.398, 0.658, 4.515)
+REPLAY_DEPTH_STEPS = ((0.1, 0.05, 0.5, 0.1, 0.5, 0.5, 0.1, 0.3),
+                      (0.05, 0.02, 0.2, 0.05, 0.2, 0.2, 0.05, 0.1))
+NELDER_MEAD_ITERATIONS = 1500
 PROXY_EPISODES = 40             # simulated episodes per n_mcts for the depth proxy
-VALIDATION_TARGET = 0.15
+VALIDATION_TARGET = 0.10
+WINDOW_TARGET = 0.10
 UCT_C = 1.0
 EVALUATION_RANGE = (0.25, 4.0)  # plausible factors on evaluation_s, the least certain cost
 # A new node costs two forward-only TF1 session calls (value and policy), each
@@ -218,15 +232,6 @@ def load_depth_table(path):
     return table
 
 
-def table_depth_lookup(table):
-    """depth_of(n_mcts, episode): the nearest episode of the same n_mcts."""
-    def depth_of(n_mcts, episode):
-        if n_mcts not in table:
-            sys.exit(f"depth table has no rows for n_mcts={n_mcts}")
-        return min(table[n_mcts], key=lambda e: (abs(e[0] - episode), e[0]))[1]
-    return depth_of
-
-
 class ProxyNode:
     """Visit counts of an uninformed search node (children created lazily)."""
     __slots__ = ("children", "counts")
@@ -274,13 +279,135 @@ def proxy_depth_lookup():
     return lambda n_mcts, episode: depth[n_mcts]
 
 
+# ---------------------------------------------------------------- the original's depth over a run
+
+REPLAY_DEPTH_PARAMS = ("start", "start_per_doubling", "end", "end_per_doubling",
+                       "log_ramp_from_steps", "log_ramp_width_steps", "ramp_exponent", "most")
+
+
+def ramp_integral(s, ramp_from, ramp_to):
+    """The ramp's rise (0 to 1) integrated over progress 0..s (real steps)."""
+    return np.where(s <= ramp_from, 0.0,
+                    np.where(s <= ramp_to,
+                             (s - ramp_from) ** 2 / (2 * np.maximum(ramp_to - ramp_from, 1e-9)),
+                             (ramp_to - ramp_from) / 2 + (s - ramp_to)))
+
+
+def replay_mean_depth(p, n, episode):
+    """Mean depth over an episode of a run at n traces per step (arrays
+    broadcast), as budget/cost_profile.cc ReplayDepth charges it: progress is
+    the actor's traces over n, i.e. its real steps."""
+    a0, b0, a1, b1, log_from, log_width, exponent, most = p
+    ramp_from = np.exp(log_from) * n ** (-exponent)
+    ramp_to = ramp_from + np.exp(log_width) * n ** (-exponent)
+    s0, s1 = STEPS_PER_EPISODE * episode, STEPS_PER_EPISODE * (episode + 1)
+    rise = (ramp_integral(s1, ramp_from, ramp_to) - ramp_integral(s0, ramp_from, ramp_to)) \
+        / STEPS_PER_EPISODE
+    doublings = np.log2(n)
+    start = np.clip(a0 + b0 * doublings, 1, most)
+    end = np.clip(a1 + b1 * doublings, 1, most)
+    return (1 - rise) * start + rise * end
+
+
+def episode_charge_s(acting, training, p, n, episode, n_updates):
+    """Modeled acting + training seconds of an episode."""
+    traces = STEPS_PER_EPISODE * n
+    return (traces * acting["fixed_trace_s"]
+            + (traces * replay_mean_depth(p, n, episode) + STEPS_PER_EPISODE)
+            * acting["search_step_s"]
+            + acting["episode_s"] + training["update_s"] * n_updates
+            + TRAINING_CALLS_PER_EPISODE * training["training_call_s"])
+
+
+def nelder_mead(loss, start, steps, iterations):
+    """Minimises loss from start (a simplex of one step along each axis)."""
+    points = [np.array(start, float)]
+    for i, step in enumerate(steps):
+        x = np.array(start, float)
+        x[i] += step
+        points.append(x)
+    values = [loss(x) for x in points]
+    for _ in range(iterations):
+        order = np.argsort(values)
+        points, values = [points[i] for i in order], [values[i] for i in order]
+        centre = np.mean(points[:-1], axis=0)
+        reflected = centre + (centre - points[-1])
+        at_reflected = loss(reflected)
+        if at_reflected < values[0]:
+            expanded = centre + 2 * (centre - points[-1])
+            at_expanded = loss(expanded)
+            points[-1], values[-1] = ((expanded, at_expanded) if at_expanded < at_reflected
+                                      else (reflected, at_reflected))
+        elif at_reflected < values[-2]:
+            points[-1], values[-1] = reflected, at_reflected
+        else:
+            contracted = centre + 0.5 * (points[-1] - centre)
+            at_contracted = loss(contracted)
+            if at_contracted < values[-1]:
+                points[-1], values[-1] = contracted, at_contracted
+            else:
+                points = [points[0] + 0.5 * (x - points[0]) for x in points]
+                values = [loss(x) for x in points]
+    best = int(np.argmin(values))
+    return points[best], values[best]
+
+
+def window_groups(rows):
+    """[(mask over rows, the original's median charge)] per n_mcts and window."""
+    n = np.array([int(r["n_mcts"]) for r in rows], float)
+    episode = np.array([r["episode"] for r in rows], float)
+    charge = np.array([r["acting_s"] + r["training_s"] for r in rows])
+    groups = []
+    for n_mcts in FIXED_N_MCTS:
+        for lo, hi in WINDOWS:
+            mask = (n == n_mcts) & (episode >= lo) & (episode < hi)
+            if mask.sum():
+                groups.append((n_mcts, (lo, hi), mask, float(np.median(charge[mask]))))
+    return groups
+
+
+def fit_replay_depth(rows, acting, training):
+    """The replay depth's parameters: the squared log ratios of modeled to
+    recorded median charge per window and n_mcts, summed, at their least."""
+    n = np.array([int(r["n_mcts"]) for r in rows], float)
+    episode = np.array([r["episode"] for r in rows], float)
+    updates = np.array([r["n_updates"] for r in rows], float)
+    groups = window_groups(rows)
+
+    def loss(p):
+        charge = episode_charge_s(acting, training, p, n, episode, updates)
+        return sum(np.log(np.median(charge[mask]) / recorded) ** 2
+                   for _, _, mask, recorded in groups)
+    p = REPLAY_DEPTH_START
+    for steps in REPLAY_DEPTH_STEPS:
+        p, value = nelder_mead(loss, p, steps, NELDER_MEAD_ITERATIONS)
+    return p, value
+
+
+def replay_depth_keys(p):
+    """The profile's replay_depth_* keys from the fitted parameters."""
+    a0, b0, a1, b1, log_from, log_width, exponent, most = p
+    ramp_from = math.exp(log_from)
+    return {
+        "replay_depth_start": a0,
+        "replay_depth_start_per_doubling": b0,
+        "replay_depth_end": a1,
+        "replay_depth_end_per_doubling": b1,
+        "replay_depth_most": most,
+        "replay_depth_ramp_from_steps": ramp_from,
+        "replay_depth_ramp_to_steps": ramp_from + math.exp(log_width),
+        "replay_depth_ramp_exponent": exponent,
+    }
+
+
 # ---------------------------------------------------------------- validation
 
-def simulate_run(n_mcts, acting, training, depth_of):
+def simulate_run(n_mcts, acting, training, depth):
     """Episodes completed by BUDGET_S and training share, with fitted costs."""
     clock, train_total, episode = 0.0, 0.0, 0
     while True:
-        act = acting_model_s(acting, STEPS_PER_EPISODE * n_mcts, depth_of(n_mcts, episode))
+        act = acting_model_s(acting, STEPS_PER_EPISODE * n_mcts,
+                             float(replay_mean_depth(depth, n_mcts, episode)))
         train = training_model_s(training, n_updates_for_episode(episode))
         if clock + act + train > BUDGET_S:
             return episode, train_total / clock
@@ -725,44 +852,53 @@ def python_section(m):
     }
 
 
-def build_profile(training, acting, evaluation_s, measured, provisional):
-    racecar = {
-        "trace_s": acting["fixed_trace_s"] - evaluation_s,
+def racecar_section(acting, depth):
+    """RaceCar's costs: the fitted fixed cost per trace (its evaluation
+    included) and PyBullet step, the original's depths over a run."""
+    return rounded({
+        "trace_s": acting["fixed_trace_s"],
         "search_step_s": acting["search_step_s"],
         "replay_path": True,
+        "evaluation_s": 0.0,
         "real_step_s": acting["search_step_s"],
         "episode_s": acting["episode_s"],
-    }
+        **replay_depth_keys(depth),
+    })
+
+
+def build_profile(training, acting, depth, evaluation_s, measured):
     classic = {name: python_section(m) for name, m in measured.items()}
     default = dict(classic["cartpole"], evaluation_s=evaluation_s,
                    update_s=training["update_s"], update_sample_s=0.0,
                    training_call_s=training["training_call_s"], flop_s=0.0)
-    costs = {"default": default, **classic, "racecar": racecar}
-    costs = {name: rounded(section) for name, section in costs.items()}
+    costs = {name: rounded(section) for name, section in
+             {"default": default, **classic}.items()}
+    costs["racecar"] = racecar_section(acting, depth)
     return {
         "name": "paper2019",
-        "description": describe(costs, acting, provisional),
+        "description": describe(costs),
         "budget_check": "episode",
         "costs": costs,
-        "sources": sources(acting, provisional),
+        "sources": sources(acting),
     }
 
 
-def describe(costs, acting, provisional):
+def describe(costs):
     ev = costs["default"]["evaluation_s"]
     lo, hi = EVALUATION_RANGE
-    status = ("PROVISIONAL acting fit (untrained-network depth proxy on each run's first "
-              f"{EARLY_EPISODES} episodes; refit with --depths from Ponder's RaceCar runs). "
-              if provisional else "Acting fit uses measured tree depths (--depths). ")
     return (
         "Costs of the original implementation of Moerland et al. 2020 (Python 3, TF1 sessions "
         "on CPU, PyBullet racecar, gym classic control), so that a modeled-clock run spends its "
         "budget as the paper's code did; the budget is checked between episodes, as there. "
         "RaceCar and training costs are least-squares fits to the 15 shipped RaceCar runs' "
         "per-episode timings (paper_racecar_timings.csv): a trace restores the root and replays "
-        "its path, one PyBullet step per level (search_step_s = real_step_s); training is "
-        "update_s per minibatch of 16 plus training_call_s per call, two calls per episode. "
-        + status +
+        "its path, one PyBullet step per level (search_step_s = real_step_s), its fixed cost "
+        f"and the step's fitted on each run's first {EARLY_EPISODES} episodes, where the "
+        "untrained network's trees have a known depth; later, a trace is charged the depth the "
+        "original's search reached at that point of its run (replay_depth_*: a ramp over the "
+        "actor's traces, fitted to the recorded per-episode times), not the depth Ponder's "
+        "reached; training is update_s per minibatch of 16 plus training_call_s per call, two "
+        "calls per episode. " +
         "CartPole and MountainCar acting costs are CPU-time medians, measured on a modern CPU, "
         "of pure-Python copies of gym 0.26's environments running the original's deepcopy, "
         "step, UCT selection and backup.\n\n"
@@ -771,16 +907,14 @@ def describe(costs, acting, provisional):
         "training update's call (forward, backward and Adam on 16 samples). It sets most of a "
         "CartPole/MountainCar trace's cost. Plausible range "
         f"x{lo:g}..x{hi:g} ({sig4(ev * lo):g}..{sig4(ev * hi):g} s): the low end is two bare "
-        "session.run calls, the high end the whole fitted RaceCar fixed cost per trace "
-        f"({sig4(acting['fixed_trace_s']):g} s), which also holds PyBullet's root restore "
-        "(racecar.trace_s carries that rest)."
+        "session.run calls, the high end the first RaceCar fit's fixed cost per trace (0.03545 "
+        "s, on Ponder's depths). The RaceCar refit puts the whole fixed cost per trace, "
+        f"evaluation included, at {costs['racecar']['trace_s']:g} s, in the low half; "
+        "RaceCar charges it in racecar.trace_s (racecar.evaluation_s 0)."
     )
 
 
-def sources(acting, provisional):
-    depth = ("untrained-network depth proxy, first episodes only (PROVISIONAL)" if provisional
-             else "depth table from --depths")
-    fit = f"scripts/fit_paper2019.py RaceCar acting least squares ({depth})"
+def sources(acting):
     src = {
         "default.update_s": "RaceCar training least squares: training_s = update_s*n_updates "
                             "+ 2*training_call_s, fixed-n_mcts rows",
@@ -793,19 +927,64 @@ def sources(acting, provisional):
         "default.flop_s": "0: costs are per call, not per FLOP",
         "default.replay_path": "the original deep-copies/restores the env at the root each "
                                "trace and replays the path",
-        "racecar.trace_s": f"{fit}: fixed cost per trace less evaluation_s (PyBullet root "
-                           "restore, Python node bookkeeping)",
+        **racecar_sources(acting),
+    }
+    src.update(python_sources("default"))
+    for env in PYTHON_ENVS:
+        src.update(python_sources(env))
+    return src
+
+
+def racecar_sources(acting):
+    """Where the RaceCar section's numbers come from."""
+    fit = ("scripts/fit_paper2019.py RaceCar acting least squares on each run's first "
+           f"{EARLY_EPISODES} episodes, at the untrained network's known depth (uninformed-search "
+           "proxy, = Ponder's measured)")
+    depth = ("scripts/fit_paper2019.py: Nelder-Mead fit of the original's depth over its run "
+             "(implied by the acting fit's costs) to the median recorded per-episode charge per "
+             "n_mcts 16/32/64/128 and window of episodes "
+             + ", ".join(f"{lo}-{hi}" if hi < 10**6 else f"{lo}+" for lo, hi in WINDOWS))
+    return {
+        "racecar.trace_s": f"{fit}: fixed cost per trace (root restore, the new node's two "
+                           "TF1 session calls, Python bookkeeping; not separable)",
+        "racecar.evaluation_s": "0: the evaluation is charged in racecar.trace_s",
         "racecar.search_step_s": f"{fit}: cost per replayed PyBullet step",
         "racecar.replay_path": "the original restores the root and replays the path per trace",
         "racecar.real_step_s": "set equal to search_step_s (the same PyBullet step); makes "
                                "20*real_step_s separable from episode_s",
         "racecar.episode_s": f"{fit}: intercept, {acting['intercept']} (reset with its "
                              "settle substeps, end-of-episode bookkeeping)",
+        "racecar.replay_depth_start": f"{depth}: mean depth before the ramp at 1 trace per "
+                                      "step (early episodes: the untrained network's)",
+        "racecar.replay_depth_start_per_doubling": f"{depth}: its rise per doubling of n_mcts",
+        "racecar.replay_depth_end": f"{depth}: mean depth after the ramp at 1 trace per step",
+        "racecar.replay_depth_end_per_doubling": f"{depth}: its rise per doubling of n_mcts",
+        "racecar.replay_depth_most": f"{depth}: the most either depth reaches",
+        "racecar.replay_depth_ramp_from_steps": f"{depth}: where the ramp starts, in real steps "
+                                                "at 1 trace per step",
+        "racecar.replay_depth_ramp_to_steps": f"{depth}: where it ends, likewise",
+        "racecar.replay_depth_ramp_exponent": f"{depth}: the ramp's points scale as "
+                                              "n_mcts^-exponent",
     }
-    src.update(python_sources("default"))
-    for env in PYTHON_ENVS:
-        src.update(python_sources(env))
-    return src
+
+
+def refit_racecar(profile_path, training, acting, depth):
+    """Writes the RaceCar section, its sources and the description into an
+    existing profile, leaving every other number as it is (the training
+    costs are checked to be the profile's)."""
+    profile = json.loads(profile_path.read_text())
+    default = profile["costs"]["default"]
+    for key in ("update_s", "training_call_s"):
+        if default[key] != sig4(training[key]):
+            sys.exit(f"{profile_path}: default.{key} {default[key]} is not this fit's "
+                     f"{sig4(training[key])}; regenerate the whole profile")
+    profile["costs"]["racecar"] = racecar_section(acting, depth)
+    profile["sources"] = {k: v for k, v in profile["sources"].items()
+                          if not k.startswith("racecar.")}
+    profile["sources"].update(racecar_sources(acting))
+    profile["description"] = describe(profile["costs"])
+    profile_path.write_text(json.dumps(profile, indent=2) + "\n")
+    print(f"\nwrote the racecar section into {profile_path}")
 
 
 def python_sources(env):
@@ -872,51 +1051,73 @@ def report_training(fit, rows, adaptive_rows):
               f"{model / (acting + model):6.2%}")
 
 
-def report_acting(fit, rows, depth_of, provisional):
+def report_acting(fit, depth_of):
     print("\n== Acting fit (RaceCar) ==")
-    if provisional:
-        print(f"PROVISIONAL: no --depths; fitted on episodes < {EARLY_EPISODES} with the "
-              "uninformed-search depth proxy:")
-        for n in FIXED_N_MCTS:
-            print(f"  n_mcts {n:4d}: proxy mean depth {depth_of(n, 0):.3f}")
+    print(f"fitted on episodes < {EARLY_EPISODES} at the uninformed-search depth:")
+    for n in FIXED_N_MCTS:
+        print(f"  n_mcts {n:4d}: mean depth {depth_of(n, 0):.3f}")
     print(f"fixed per-trace cost = {fit['fixed_trace_s']:.5g} s (evaluation + restore + bookkeeping)")
     print(f"search_step_s = real_step_s = {fit['search_step_s']:.5g} s per PyBullet step")
     print(f"episode_s     = {fit['episode_s']:.5g} s (intercept {fit['intercept']})")
     print(f"R^2 = {fit['r2']:.4f}, median relative error = {fit['mre']:.2%} "
           f"({fit['rows']} rows fitted)")
-    all_q = fit_quality([acting_model_s(fit, r["traces"], depth_of(int(r["n_mcts"]), r["episode"]))
-                         for r in rows], [r["acting_s"] for r in rows])
-    print(f"on all {len(rows)} fixed rows: R^2 = {all_q[0]:.4f}, "
-          f"median relative error = {all_q[1]:.2%}")
     if min(fit["fixed_trace_s"], fit["search_step_s"], fit["episode_s"]) < 0:
         print("WARNING: a fitted acting cost is negative")
 
 
-def report_implied_depths(fit, rows):
-    windows = [(0, 25), (25, 100), (100, 200), (200, 400), (400, 800)]
-    print("\nmean depth implied by the fitted costs (median per episode window; "
-          "compare with --depths):")
-    print("  n_mcts " + "".join(f"{f'{lo}-{hi}':>10}" for lo, hi in windows))
+def window_name(lo, hi):
+    return f"{lo}-{hi}" if hi < 10**6 else f"{lo}+"
+
+
+def report_depths(acting, depth, rows, ponder_table):
+    """Median implied depth per window beside the fitted ramp's and, with
+    --depths, Ponder's measured mean depth."""
+    print("\n== The original's depth over a run ==")
+    print("fitted: " + ", ".join(f"{k} {v:.4g}" for k, v in replay_depth_keys(depth).items()))
+    print("mean depth per window of episodes: original (implied by the costs) / fitted ramp"
+          + (" / Ponder (--depths)" if ponder_table else ""))
+    print("  n_mcts " + "".join(f"{window_name(lo, hi):>20}" for lo, hi in WINDOWS))
     for n in FIXED_N_MCTS:
         cells = []
-        for lo, hi in windows:
-            sub = [implied_depth(r, fit) for r in rows
-                   if r["n_mcts"] == str(n) and lo <= r["episode"] < hi]
-            cells.append(f"{statistics.median(sub):10.2f}" if sub else f"{'-':>10}")
+        for lo, hi in WINDOWS:
+            sub = [r for r in rows if r["n_mcts"] == str(n) and lo <= r["episode"] < hi]
+            if not sub:
+                cells.append(f"{'-':>20}")
+                continue
+            cell = (f"{statistics.median(implied_depth(r, acting) for r in sub):.2f} / "
+                    f"{statistics.median(float(replay_mean_depth(depth, n, r['episode'])) for r in sub):.2f}")
+            ponder = [d for e, d in (ponder_table or {}).get(n, []) if lo <= e < hi]
+            if ponder:
+                cell += f" / {statistics.median(ponder):.2f}"
+            cells.append(f"{cell:>20}")
         print(f"  {n:6d} " + "".join(cells))
 
 
-def report_validation(all_rows, kept_rows, acting, training, depth_of, provisional):
+def report_windows(rows, acting, training, depth):
+    print("\n== Per-episode charge (acting + training s), median per window: "
+          f"model / original (target within {WINDOW_TARGET:.0%}) ==")
+    print("  n_mcts " + "".join(f"{window_name(lo, hi):>22}" for lo, hi in WINDOWS))
+    cells = {}
+    for n_mcts, window, mask, recorded in window_groups(rows):
+        sub = [r for r, m in zip(rows, mask) if m]
+        model = statistics.median(float(episode_charge_s(acting, training, depth, n_mcts,
+                                                         r["episode"], r["n_updates"]))
+                                  for r in sub)
+        err = model / recorded - 1.0
+        flag = "!" if abs(err) > WINDOW_TARGET else " "
+        cells[(n_mcts, window)] = f"{model:.1f}/{recorded:.1f} {err:+.1%}{flag}"
+    for n in FIXED_N_MCTS:
+        print(f"  {n:6d} " + "".join(f"{cells.get((n, w), '-'):>22}" for w in WINDOWS))
+
+
+def report_validation(all_rows, kept_rows, acting, training, depth):
     print(f"\n== Validation: episodes completed by {BUDGET_S:.0f} s "
           f"(target within {VALIDATION_TARGET:.0%}) ==")
-    if provisional:
-        print("PROVISIONAL: depths are the untrained-network proxy for the whole run, so "
-              "late episodes are too cheap")
     print("  n_mcts  runs (episodes)          data mean  model   error   "
           "train share data / model")
     for n in FIXED_N_MCTS:
         runs = recorded_runs(all_rows, kept_rows, n)
-        episodes, share = simulate_run(n, acting, training, depth_of)
+        episodes, share = simulate_run(n, acting, training, depth)
         data_eps = statistics.fmean(e for e, _ in runs.values())
         data_share = statistics.fmean(s for _, s in runs.values())
         err = episodes / data_eps - 1.0
@@ -946,15 +1147,19 @@ def parse_args():
     parser.add_argument("--timings", type=Path, default=DEFAULT_TIMINGS,
                         help="paper_racecar_timings.csv (default: %(default)s)")
     parser.add_argument("--depths", type=Path,
-                        help="CSV n_mcts,episode,mean_depth from RaceCar runs")
+                        help="CSV n_mcts,episode,mean_depth or a Ponder RaceCar sweep folder: "
+                        "Ponder's measured depths, shown beside the original's")
     parser.add_argument("--write", type=Path, help="write the profile JSON here "
                         "(default: print it)")
     parser.add_argument("--add-env", choices=sorted(PYTHON_ENVS),
                         help="only measure this classic-control environment and write its "
                         "section into the existing profile --write names")
+    parser.add_argument("--racecar", action="store_true",
+                        help="only refit the RaceCar section of the existing profile --write "
+                        "names (no Python measurements)")
     args = parser.parse_args()
-    if args.add_env and not args.write:
-        parser.error("--add-env needs --write PROFILE")
+    if (args.add_env or args.racecar) and not args.write:
+        parser.error("--add-env and --racecar need --write PROFILE")
     return args
 
 
@@ -966,24 +1171,28 @@ def main():
     all_rows = load_timings(args.timings)
     kept = drop_duplicates(all_rows)
     rows = fixed_rows(kept)
-    provisional = args.depths is None
-    depth_of = proxy_depth_lookup() if provisional else table_depth_lookup(load_depth_table(args.depths))
 
     training = fit_training(rows)
     report_training(training, rows, [r for r in kept if r["n_mcts"] == "adaptive"])
 
-    acting_rows = [r for r in rows if r["episode"] < EARLY_EPISODES] if provisional else rows
-    acting = fit_acting(acting_rows, depth_of, free_intercept=not provisional)
-    report_acting(acting, rows, depth_of, provisional)
-    report_implied_depths(acting, rows)
-    report_validation(all_rows, kept, acting, training, depth_of, provisional)
+    uninformed_depth = proxy_depth_lookup()
+    acting = fit_acting([r for r in rows if r["episode"] < EARLY_EPISODES], uninformed_depth,
+                        free_intercept=True)
+    report_acting(acting, uninformed_depth)
+    depth, _ = fit_replay_depth(rows, acting, training)
+    report_depths(acting, depth, rows, load_depth_table(args.depths) if args.depths else None)
+    report_windows(rows, acting, training, depth)
+    report_validation(all_rows, kept, acting, training, depth)
+    if args.racecar:
+        refit_racecar(args.write, training, acting, depth)
+        return
 
     measured = measure_python()
     racecar_node_s = measure_racecar_node_s()
     evaluation_s = SESSION_CALLS_PER_EVALUATION * FORWARD_SHARE_OF_UPDATE * training["update_s"]
     report_python(measured, racecar_node_s, evaluation_s)
 
-    profile = build_profile(training, acting, evaluation_s, measured, provisional)
+    profile = build_profile(training, acting, depth, evaluation_s, measured)
     text = json.dumps(profile, indent=2) + "\n"
     if args.write:
         args.write.parent.mkdir(parents=True, exist_ok=True)
