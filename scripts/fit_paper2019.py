@@ -1127,6 +1127,60 @@ def report_validation(all_rows, kept_rows, acting, training, depth):
               f"{data_share:6.2%} / {share:6.2%}{flag}")
 
 
+def finished_runs(sweep):
+    """{n_mcts: [(seed, summary, per-episode charges)]} of a Ponder RaceCar
+    sweep's finished fixed runs. An episode's charge is the step of the
+    modeled clock (episodes.csv time_s) from the previous episode's end: its
+    acting and the previous episode's training."""
+    runs = {}
+    for path in sorted((sweep / sweep_files.RUNS).iterdir()):
+        if not (path / run_files.SUMMARY_JSON).exists():
+            continue
+        summary = run_files.read_summary(path)
+        times = [float(e["time_s"]) for e in run_files.read_episodes(path)]
+        charges = [t - before for t, before in zip(times, [0.0] + times[:-1])]
+        runs.setdefault(summary["n_mcts"], []).append((summary["seed"], summary, charges))
+    return runs
+
+
+def report_check(sweep, all_rows, kept_rows, rows):
+    """A Ponder sweep's per-episode charges and episode counts against the
+    original's recorded ones, and its final performance."""
+    runs = finished_runs(sweep)
+    print(f"\n== {sweep}: per-episode charge, median per window: Ponder / original "
+          f"(target within {WINDOW_TARGET:.0%}) ==")
+    print("  n_mcts seeds " + "".join(f"{window_name(lo, hi):>22}" for lo, hi in WINDOWS))
+    recorded = {(n, w): median for n, w, _, median in window_groups(rows)}
+    for n in sorted(runs):
+        cells = []
+        for lo, hi in WINDOWS:
+            charges = [c for _, _, run in runs[n] for c in run[lo:hi]]
+            if not charges or (n, (lo, hi)) not in recorded:
+                cells.append(f"{'-':>22}")
+                continue
+            ponder, original = statistics.median(charges), recorded[(n, (lo, hi))]
+            err = ponder / original - 1.0
+            flag = "!" if abs(err) > WINDOW_TARGET else " "
+            cells.append(f"{ponder:.1f}/{original:.1f} {err:+.1%}{flag}".rjust(22))
+        seeds = ",".join(str(seed) for seed, _, _ in runs[n])
+        print(f"  {n:6d} {seeds:>5} " + "".join(cells))
+    print(f"\nepisodes completed by {BUDGET_S:.0f} s: Ponder (per seed) / original (per run)")
+    for n in sorted(runs):
+        ponder = [summary["episodes"] for _, summary, _ in runs[n]]
+        original = [e for e, _ in recorded_runs(all_rows, kept_rows, n).values()]
+        err = statistics.fmean(ponder) / statistics.fmean(original) - 1.0
+        flag = "" if abs(err) <= VALIDATION_TARGET else "  MISS"
+        print(f"  n_mcts {n:4d}: {statistics.fmean(ponder):6.1f} {ponder} / "
+              f"{statistics.fmean(original):6.1f} {original}  {err:+.1%}{flag}")
+    print("\nfinal performance (mean return over the last 15% of the budget), mean +- s.e. "
+          "over seeds")
+    for n in sorted(runs):
+        finals = [summary["final_performance"] for _, summary, _ in runs[n]]
+        se = statistics.stdev(finals) / math.sqrt(len(finals)) if len(finals) > 1 else float("nan")
+        print(f"  n_mcts {n:4d}: {statistics.fmean(finals):7.2f} +- {se:.2f}  "
+              f"({', '.join(f'{f:.2f}' for f in finals)})")
+
+
 def report_python(measured, racecar_node_s, evaluation_s):
     print("\n== Python measurements (CPU-time medians, this machine) ==")
     for env, m in measured.items():
@@ -1154,11 +1208,14 @@ def parse_args():
     parser.add_argument("--add-env", choices=sorted(PYTHON_ENVS),
                         help="only measure this classic-control environment and write its "
                         "section into the existing profile --write names")
+    parser.add_argument("--check", type=Path, metavar="SWEEP",
+                        help="compare a Ponder RaceCar sweep's per-episode charges, episode "
+                        "counts and final performance with the original's; writes nothing")
     parser.add_argument("--racecar", action="store_true",
                         help="only refit the RaceCar section of the existing profile --write "
                         "names (no Python measurements)")
     args = parser.parse_args()
-    if (args.add_env or args.racecar) and not args.write:
+    if (args.add_env or args.racecar) and not args.write and not args.check:
         parser.error("--add-env and --racecar need --write PROFILE")
     return args
 
@@ -1183,6 +1240,9 @@ def main():
     report_depths(acting, depth, rows, load_depth_table(args.depths) if args.depths else None)
     report_windows(rows, acting, training, depth)
     report_validation(all_rows, kept, acting, training, depth)
+    if args.check:
+        report_check(args.check, all_rows, kept, rows)
+        return
     if args.racecar:
         refit_racecar(args.write, training, acting, depth)
         return
