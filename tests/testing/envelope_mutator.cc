@@ -241,7 +241,7 @@ std::string EnvelopeMutator::Mutated() {
     bytes = RandomBytes(Below(256));
   } else if (kind < 15) {
     proto::Envelope envelope = AnySeed();
-    static const int kVersions[] = {0, 1, 2, 4, 99, -7, 1 << 30};
+    static const int kVersions[] = {0, 1, 2, 5, 99, -7, 1 << 30};
     envelope.set_protocol_version(
         static_cast<proto::ProtocolVersion>(kVersions[Below(7)]));
     bytes = envelope.SerializeAsString();
