@@ -1,8 +1,9 @@
 """`ponder serve` in a real browser: headless Chromium (page_check.mjs)
-loads the page of a finished sweep, of one of its runs, and of a live
+loads the page of a finished sweep with an extra axis (one trade-off curve
+per value, each with its best), of one of its runs, and of a live
 `ponder run --serve`; the return chart draws one point per row of
-episodes.csv, grows while the run goes on, and no JavaScript error is
-thrown or logged. Also: `ponder serve` refuses a PATH that is neither a run
+episodes.csv, grows while the run goes on, where the time went shows
+before the run ends, and no JavaScript error is thrown or logged. Also: `ponder serve` refuses a PATH that is neither a run
 nor a sweep, and a path outside PATH. Screenshots land in --shots.
 
     browser_test.py --ponder=BUILD/cli/ponder --check=page_check.mjs --shots=DIR
@@ -62,19 +63,28 @@ def raw_get(url, path):
 
 def finished_sweep(args, tmp):
     sweep = os.path.join(tmp, "sweep")
-    subprocess.run([args.ponder, "sweep", "--n_mcts=2,8", "--seeds=2",
-                    "--budget=10s", "--noplot", "--out=" + sweep] + MODELED,
+    # One extra axis of two values: one curve per value, each with its own
+    # best.
+    subprocess.run([args.ponder, "sweep", "--grid=learning_rate=0.001,0.01",
+                    "--n_mcts=2,8", "--seeds=1", "--budget=10s", "--noplot",
+                    "--out=" + sweep] + MODELED,
                    check=True, stdout=subprocess.DEVNULL, timeout=300)
     serve = subprocess.Popen([args.ponder, "serve", sweep,
                               "--bind=127.0.0.1:0"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
     try:
         url = first_url(serve, "serving the sweep")
-        page_check(args, url, "--expect-tradeoff=2", "--expect-links=4",
-                   "--screenshot=" + os.path.join(args.shots, "sweep_page.png"))
+        checked = page_check(
+            args, url, "--expect-tradeoff=2", "--expect-curves=2",
+            "--expect-points=4", "--expect-best=2", "--expect-links=4",
+            "--screenshot=" + os.path.join(args.shots, "sweep_page.png"))
+        print(f"sweep: {checked['counts']['curves']} curves, "
+              f"{checked['counts']['tradeoff_points']} points, "
+              f"{checked['counts']['best']} best marks drawn")
         # Each run's page, one click away.
-        page_check(args, url + "run/runs/n8-s1/",
-                   "--episodes=" + os.path.join(sweep, "runs/n8-s1/episodes.csv"))
+        run = "runs/learning_rate=0.01_n8-s1"
+        page_check(args, url + "run/" + run + "/",
+                   "--episodes=" + os.path.join(sweep, run, "episodes.csv"))
         status, answer = raw_get(url, "/files/../../../../etc/passwd")
         if status != 404 or b"root:" in answer:
             fail(f"a path outside the sweep answered {status}")
@@ -108,7 +118,8 @@ def live_run(args, tmp):
     if process.returncode != 0:
         fail(f"ponder run exited {process.returncode}: {output[-2000:]}")
     print(f"live run: the page drew {checked['live_counts']} points while "
-          f"the run went on, {checked['rows']} at its end")
+          f"the run went on, {checked['rows']} at its end; the time split of "
+          f"{checked['split_while_live']} processes while it went on")
 
 
 def main():
