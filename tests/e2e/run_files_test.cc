@@ -36,8 +36,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Sync and modeled: about 3 s of wall time, resume points every 15 s of the
-// budget.
+// Sync and modeled, resume points every 15 s of the budget. 240 s of budget
+// (a few seconds of wall time) so that a test catches the run midway: a
+// 60 s run once ended within the learner's first progress report (0.5 s)
+// on an idle machine.
 std::vector<std::string> RunFlags(const std::string& out,
                                   const std::string& seed = "--seed=5") {
   return {PONDER_BINARY,
@@ -47,7 +49,7 @@ std::vector<std::string> RunFlags(const std::string& out,
           seed,
           "--budget_kind=modeled",
           "--cost_profile=paper2019",
-          "--budget=60s",
+          "--budget=240s",
           "--checkpoint_every=15s",
           "--out=" + out};
 }
@@ -227,7 +229,7 @@ TEST(RunFilesTest, AResumePointIsBoundToItsRunItsSettingsAndItsRecords) {
   const std::vector<Case> cases = {
       {"budget_x10",
        [](const std::string& out) {
-         EditSettings(out, [](Json& s) { s["budget_s"] = 600.0; });
+         EditSettings(out, [](Json& s) { s["budget_s"] = 2400.0; });
        },
        "setting budget is "},
       {"n_mcts",
