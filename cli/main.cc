@@ -40,9 +40,9 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand, &kRunCommand,   &kSweepCommand,     &kTuneCommand,
-    &kEvalCommand,    &kPlotCommand,  &kServeCommand,     &kLearnerCommand,
-    &kActorCommand,   &kProbeCommand, &kKeygenCommand,    &kCalibrateCommand,
+    &kRolloutCommand,  &kRunCommand,   &kSweepCommand,  &kTuneCommand,
+    &kEvalCommand,     &kPlotCommand,  &kServeCommand,  &kLearnerCommand,
+    &kActorCommand,    &kProbeCommand, &kKeygenCommand, &kCalibrateCommand,
     &kCheckEnvCommand,
 };
 

@@ -646,10 +646,9 @@ int SweepMain(const std::vector<char*>& args) {
 // The flags of `ponder sweep`: SweepFlagNames(), its own and the Slurm
 // scripts'.
 std::vector<std::string_view> SweepCommandFlags() {
-  std::vector<std::string_view> names =
-      SweepFlagNames({"seeds", "grid", "rule_n_mcts", "only_index", "emit",
-                      "aggregate", "allow_missing", "unfinished", "metrics_bind",
-                      "serve", "serve_bind"});
+  std::vector<std::string_view> names = SweepFlagNames(
+      {"seeds", "grid", "rule_n_mcts", "only_index", "emit", "aggregate",
+       "allow_missing", "unfinished", "metrics_bind", "serve", "serve_bind"});
   names.insert(names.end(), std::begin(kSlurmFlags), std::end(kSlurmFlags));
   return names;
 }

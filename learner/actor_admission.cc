@@ -43,9 +43,7 @@ proto::Refusal ActorAdmission::Told(const proto::Refusal& refusal) const {
   return told;
 }
 
-proto::Envelope ActorAdmission::Start() const {
-  return StartMessage(budget_);
-}
+proto::Envelope ActorAdmission::Start() const { return StartMessage(budget_); }
 
 proto::Envelope ActorAdmission::Pong(uint64_t nonce, bool reveal_state) const {
   proto::Pong pong;

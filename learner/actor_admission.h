@@ -17,7 +17,6 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "settings/experiment_config.h"
 #include "budget/budget_meter.h"
 #include "common/rate_limited_log.h"
 #include "learner/actor_outbox.h"
@@ -26,6 +25,7 @@
 #include "learner/learner_training.h"
 #include "learner/run_statistics.h"
 #include "proto/ponder.pb.h"
+#include "settings/experiment_config.h"
 #include "transport/socket.h"
 
 namespace ponder {
