@@ -76,17 +76,25 @@ absl::Status EpisodePlayer::ApplyPlan(StepPlan plan, int t,
   record->sample.value = targets.value;
   record->sample.policy_weight = plan.policy_weight;
   record->sample.value_weight = plan.value_weight;
+  absl::StatusOr<std::vector<ActionStats>> root = search_.ActionStatsAt({});
   if (plan.action < 0) {
     record->action = search_.ChooseAction();
-    return absl::OkStatus();
-  }
-  absl::StatusOr<std::vector<ActionStats>> root = search_.ActionStatsAt({});
-  if (plan.action >= num_actions || !root.ok() ||
-      !(*root)[plan.action].expanded) {
+  } else if (plan.action >= num_actions || !root.ok() ||
+             !(*root)[plan.action].expanded) {
     return bad(
         absl::StrCat("action ", plan.action, " is not a tried root action"));
+  } else {
+    record->action = plan.action;
   }
-  record->action = plan.action;
+  if (root.ok()) {
+    for (int a = 1; a < num_actions; ++a) {
+      if ((*root)[a].visits > (*root)[record->most_visited].visits) {
+        record->most_visited = a;
+      }
+    }
+    record->action_most_visited =
+        (*root)[record->action].visits == (*root)[record->most_visited].visits;
+  }
   return absl::OkStatus();
 }
 
@@ -133,6 +141,7 @@ absl::StatusOr<EpisodeResult> EpisodePlayer::Play(
                                      observation_scratch_.end());
     PONDER_RETURN_IF_ERROR(ApplyPlan(std::move(plan), t, &record));
     record.traces = search.traces();
+    record.normalization = search_.normalization();
     const double act_start = clock_->WallSeconds();
     PONDER_ASSIGN_OR_RETURN(StepResult step, real_->Step(record.action));
     const double act_end = clock_->WallSeconds();

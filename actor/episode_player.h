@@ -51,6 +51,14 @@ struct StepRecord {
   int traces = 0;             // traces the planning rule ran for this step
   double plan_seconds = 0.0;  // wall time in search, targets and re-rooting
   double act_seconds = 0.0;   // wall time in the real environment's step
+  // The root's most visited action after the step's traces (visits include
+  // the reused ones; the lowest on a tie), and whether `action` has that
+  // many visits: what `ponder diagnose` compares the played action with.
+  int most_visited = 0;
+  bool action_most_visited = false;
+  // The search's return normalisation during the step's traces, so that a
+  // search from the same state can select as this one did.
+  ReturnNormalization normalization;
 };
 
 struct EpisodeResult {

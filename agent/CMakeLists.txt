@@ -14,7 +14,18 @@ add_library(ponder_run_evaluation
   run_evaluation.cc
 )
 target_link_libraries(ponder_run_evaluation
-  PUBLIC ponder_base ponder_envs ponder_experiment absl::statusor
-  PRIVATE ponder_actor ponder_common ponder_net ponder_rundir
-  ponder_settings ponder_transport absl::status absl::strings
-  absl::str_format)
+  PUBLIC ponder_actor ponder_base ponder_envs ponder_experiment ponder_net
+  ponder_settings absl::statusor
+  PRIVATE ponder_common ponder_rundir ponder_transport absl::status
+  absl::strings absl::str_format)
+
+# `ponder diagnose`: each step of an evaluation's episodes against a long
+# reference search, and its files.
+add_library(ponder_run_diagnosis
+  diagnosis_files.cc
+  run_diagnosis.cc
+)
+target_link_libraries(ponder_run_diagnosis
+  PUBLIC ponder_run_evaluation absl::statusor
+  PRIVATE ponder_actor ponder_common ponder_mcts ponder_transport
+  absl::status absl::strings absl::str_format)

@@ -231,7 +231,8 @@ absl::Status Replay(Environment* env, const std::vector<int>& actions,
 
 }  // namespace
 
-absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
+absl::StatusOr<LoadedEvaluation> LoadEvaluation(
+    const EvaluationOptions& options) {
   if (options.episodes < 1) {
     return absl::InvalidArgumentError(absl::StrCat(
         "evaluation: episodes must be >= 1, got ", options.episodes));
@@ -242,29 +243,37 @@ absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
         *options.n_mcts));
   }
   PONDER_ASSIGN_OR_RETURN(const LoadedRun run, LoadRun(options));
-  // The run's settings but for what the evaluation holds fixed.
-  ExperimentConfig config = run.config;
+  LoadedEvaluation loaded;
+  loaded.config = run.config;
+  ExperimentConfig& config = loaded.config;
   config.n_mcts = options.n_mcts.value_or(run.config.n_mcts);
   const bool search = config.n_mcts > 0;
-  RunEvaluation evaluation;
-  evaluation.settings = {
+  loaded.settings = {
       .checkpoint = run.checkpoint_name,
       .env = config.env.Canonical(),
       .n_mcts = config.n_mcts,
       .planning = search ? config.planning.rule : "none",
       .actions = search && !config.argmax_actions ? "sample" : "argmax",
       .exploration_c = search ? ExplorationAt(run) : 0.0};
-  config.c_start = config.c_end = evaluation.settings.exploration_c;
+  config.c_start = config.c_end = loaded.settings.exploration_c;
   config.c_decay_steps = 0;
-
-  const PlayerSeeds seeds =
-      SlotPlayerFactory::SlotSeeds(config, kEvaluationSlot);
+  loaded.episodes = options.episodes;
+  loaded.seeds = SlotPlayerFactory::SlotSeeds(config, kEvaluationSlot);
   PONDER_RETURN_IF_ERROR(
-      CheckSeedsDisjoint(run, seeds.reset, options.episodes));
+      CheckSeedsDisjoint(run, loaded.seeds.reset, options.episodes));
   PONDER_ASSIGN_OR_RETURN(
       PolicyValueNetwork network,
       PolicyValueNetwork::Create(run.checkpoint.shape, /*seed=*/0));
   PONDER_RETURN_IF_ERROR(network.SetParameters(run.checkpoint.parameters));
+  loaded.network = std::make_unique<PolicyValueNetwork>(std::move(network));
+  return loaded;
+}
+
+absl::StatusOr<RunEvaluation> PlayEvaluation(LoadedEvaluation* loaded) {
+  const ExperimentConfig& config = loaded->config;
+  const bool search = config.n_mcts > 0;
+  RunEvaluation evaluation;
+  evaluation.settings = loaded->settings;
   // The replays' environment, and the raw policy's.
   PONDER_ASSIGN_OR_RETURN(EpisodeEnvironments envs,
                           MakeEpisodeEnvironments(config.env));
@@ -273,16 +282,17 @@ absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
   if (search) {
     PONDER_ASSIGN_OR_RETURN(
         players, SlotPlayerFactory::Create(config, RealClock::Get()));
-    PONDER_ASSIGN_OR_RETURN(player, players->Make(kEvaluationSlot, &network));
+    PONDER_ASSIGN_OR_RETURN(
+        player, players->Make(kEvaluationSlot, loaded->network.get()));
   }
   std::vector<double> returns;
-  for (int e = 0; e < options.episodes; ++e) {
+  for (int e = 0; e < loaded->episodes; ++e) {
     EvaluatedEpisode episode;
     episode.episode = e;
-    episode.seed = seeds.reset + e;
+    episode.seed = loaded->seeds.reset + e;
     std::vector<int> actions;
     if (search) {
-      PONDER_ASSIGN_OR_RETURN(const EpisodeResult played,
+      PONDER_ASSIGN_OR_RETURN(EpisodeResult played,
                               player->Play([] { return false; }));
       for (const StepRecord& step : played.steps) {
         actions.push_back(step.action);
@@ -295,10 +305,11 @@ absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
             " returned ", episode.total_return, ", not the ",
             played.total_return, " played (its reset is not deterministic)"));
       }
+      episode.step_records = std::move(played.steps);
     } else {
       PONDER_ASSIGN_OR_RETURN(
           actions, PlayRawPolicy(envs.real.get(), envs.time_limit, episode.seed,
-                                 &network));
+                                 loaded->network.get()));
       PONDER_RETURN_IF_ERROR(Replay(envs.real.get(), actions, &episode));
     }
     returns.push_back(episode.total_return);
@@ -306,6 +317,11 @@ absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
   }
   evaluation.returns = MeanWithError(returns);
   return evaluation;
+}
+
+absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options) {
+  PONDER_ASSIGN_OR_RETURN(LoadedEvaluation loaded, LoadEvaluation(options));
+  return PlayEvaluation(&loaded);
 }
 
 }  // namespace ponder

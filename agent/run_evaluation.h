@@ -28,13 +28,17 @@
 #define PONDER_AGENT_RUN_EVALUATION_H_
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "actor/episode_player.h"
 #include "envs/environment.h"
 #include "experiment/sweep_report.h"
+#include "net/network.h"
+#include "settings/experiment_config.h"
 
 namespace ponder {
 
@@ -70,6 +74,9 @@ struct EvaluatedEpisode {
   bool terminated = false;  // the environment ended it, not the time limit
   int64_t traces = 0;       // the search's, over the episode
   std::vector<int> actions;
+  // With search, what the player recorded at each step (its targets, the
+  // root's most visited action); empty for the raw policy.
+  std::vector<StepRecord> step_records;
   // The environment's Diagnostics() after the reset and after each step
   // (steps + 1 entries; RaceCar: the car's pose and the ball); empty for an
   // environment that has none.
@@ -82,12 +89,32 @@ struct RunEvaluation {
   MeanAndError returns;  // over the episodes' total returns
 };
 
+// An ended run read, checked and set up to be played: what EvaluateRun
+// plays, and what `ponder diagnose` (agent/run_diagnosis.h) searches with
+// again.
+struct LoadedEvaluation {
+  // The run's settings but for what the evaluation holds fixed: n_mcts, and
+  // the exploration constant (c_start = c_end, no decay).
+  ExperimentConfig config;
+  EvaluationSettings settings;
+  int episodes = 0;
+  PlayerSeeds seeds;                            // kEvaluationSlot's
+  std::unique_ptr<PolicyValueNetwork> network;  // the checkpoint's weights
+};
+
 // Errors, each naming the run or the file: not a run directory, a run that
 // has not ended (no summary.json), no such checkpoint (listing those there
 // are), episodes < 1 or n_mcts < 0, a network or settings this build's
 // environment does not fit (the observation and action sizes, the settings
-// hash config.json recorded), seeds that would meet training's, and any
-// failure of the environment or the search.
+// hash config.json recorded), seeds that would meet training's.
+absl::StatusOr<LoadedEvaluation> LoadEvaluation(
+    const EvaluationOptions& options);
+
+// Plays the loaded run's episodes. Errors: any failure of the environment
+// or the search.
+absl::StatusOr<RunEvaluation> PlayEvaluation(LoadedEvaluation* loaded);
+
+// LoadEvaluation, then PlayEvaluation.
 absl::StatusOr<RunEvaluation> EvaluateRun(const EvaluationOptions& options);
 
 }  // namespace ponder

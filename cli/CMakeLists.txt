@@ -4,6 +4,7 @@ add_executable(ponder main.cc
   calibrate_command.cc
   check_env_command.cc
   connect_flag.cc
+  diagnose_command.cc
   emit_flag.cc
   eval_command.cc
   experiment_flags.cc
@@ -29,7 +30,8 @@ add_executable(ponder main.cc
 target_link_libraries(ponder PRIVATE ponder_base
   ponder_common ponder_envs ponder_pybridge ponder_mcts ponder_budget ponder_calibration
   ponder_proto ponder_transport ponder_actor_process ponder_learner_process
-  ponder_experiment ponder_paper_defaults ponder_run_evaluation ponder_metrics
+  ponder_experiment ponder_paper_defaults ponder_run_evaluation
+  ponder_run_diagnosis ponder_metrics
   ponder_serve
   absl::status absl::statusor absl::strings absl::str_format absl::time
   absl::flags absl::flags_commandlineflag absl::flags_marshalling

@@ -64,6 +64,9 @@ class RunDirectory {
   std::string eval_csv() const { return Path("eval.csv"); }
   std::string eval_steps() const { return Path("eval_steps.csv"); }
   std::string eval_paths_figure() const { return Path("eval_paths"); }
+  // `ponder diagnose`'s default --out (agent/diagnosis_files.h): a row per
+  // step of its episodes; its summary goes beside it as diagnostics.md.
+  std::string diagnostics_csv() const { return Path("diagnostics.csv"); }
 
   // Where a resumed run continues (learner/resume_point.h): the session's
   // state, naming the training state written with it.
