@@ -52,6 +52,11 @@ ponder_test(eval_cli_test eval_cli_test.cc
   LIBS ponder_rundir ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+# `ponder diagnose` on real short runs: a row per step eval plays, bounded
+# measures, argmax actions, the same bytes, bad input.
+ponder_test(diagnose_cli_test diagnose_cli_test.cc
+  LIBS ponder_common ponder_testing_ponder_process absl::strings
+  RUNS_PONDER)
 # MountainCar must keep learning (a short deterministic modeled run).
 ponder_test(mountaincar_learning_test mountaincar_learning_test.cc
   LIBS ponder_common ponder_testing_ponder_process absl::strings
