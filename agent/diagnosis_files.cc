@@ -64,7 +64,8 @@ void TakeMeans(DiagnosisBucket* bucket) {
 const std::vector<std::string>& DiagnosisColumns() {
   static const std::vector<std::string> columns = {
       "episode",         "step",
-      "traces",          "prior_entropy",
+      "traces",          "policy_weight",
+      "value_weight",    "prior_entropy",
       "target_entropy",  "reference_entropy",
       "value_net",       "value_target",
       "value_reference", "action",
@@ -77,13 +78,14 @@ const std::vector<std::string>& DiagnosisColumns() {
 std::string DiagnosisCsv(const RunDiagnosis& diagnosis) {
   std::string csv = absl::StrCat(absl::StrJoin(DiagnosisColumns(), ","), "\n");
   for (const StepDiagnosis& s : diagnosis.steps) {
-    absl::StrAppend(&csv, s.episode, ",", s.step, ",", s.traces, ",",
-                    ShortestDecimal(s.prior_entropy), ",",
-                    ShortestDecimal(s.target_entropy), ",",
-                    ShortestDecimal(s.reference_entropy), ",",
-                    ShortestDecimal(s.value_net), ",",
-                    ShortestDecimal(s.value_target), ",",
-                    ShortestDecimal(s.value_reference), ",");
+    absl::StrAppend(
+        &csv, s.episode, ",", s.step, ",", s.traces, ",",
+        ShortestDecimal(s.policy_weight), ",", ShortestDecimal(s.value_weight),
+        ",", ShortestDecimal(s.prior_entropy), ",",
+        ShortestDecimal(s.target_entropy), ",",
+        ShortestDecimal(s.reference_entropy), ",", ShortestDecimal(s.value_net),
+        ",", ShortestDecimal(s.value_target), ",",
+        ShortestDecimal(s.value_reference), ",");
     absl::StrAppend(&csv, s.action, ",", s.most_visited, ",",
                     s.action_is_most_visited ? 1 : 0, ",", s.reference_best,
                     ",", s.target_best_agrees ? 1 : 0, ",",

@@ -128,6 +128,8 @@ class EpisodeReplay {
     row.episode = episode;
     row.step = static_cast<int>(t);
     row.traces = record.traces;
+    row.policy_weight = record.sample.policy_weight;
+    row.value_weight = record.sample.value_weight;
     row.action = record.action;
     row.most_visited = record.most_visited;
     row.action_is_most_visited = record.action_most_visited;

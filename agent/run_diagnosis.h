@@ -43,8 +43,11 @@ struct DiagnosisOptions {
 // a tie.
 struct StepDiagnosis {
   int64_t episode = 0;
-  int step = 0;                    // within the episode, from 0
-  int traces = 0;                  // the played rule's at this step
+  int step = 0;    // within the episode, from 0
+  int traces = 0;  // the played rule's at this step
+  // The step's loss weights (pcr trains no policy on its cheap searches).
+  double policy_weight = 1.0;
+  double value_weight = 1.0;
   double prior_entropy = 0.0;      // the network's prior at the state
   double target_entropy = 0.0;     // the step's policy target (trained)
   double reference_entropy = 0.0;  // the reference's visit distribution
