@@ -45,29 +45,30 @@ std::vector<std::map<std::string, double>> ReadCsv(const std::string& path) {
 
 class DiagnoseCliTest : public ::testing::Test {
  protected:
-  // Two runs for the whole suite, only read: one sampling its actions from
-  // pi, one taking the most visited.
   static void SetUpTestSuite() {
     dir_ = new std::string(FreshDir("diagnose_cli"));
-    for (const auto& [name, flags] :
-         {std::pair{"sampled", std::vector<std::string>{"--seed=3"}},
-          std::pair{"argmax", std::vector<std::string>{"--seed=4",
-                                                       "--argmax_actions"}}}) {
-      std::vector<std::string> args = {"run",
-                                       "--env=cartpole",
-                                       "--n_mcts=4",
-                                       "--budget=40s",
-                                       "--budget_kind=modeled",
-                                       "--cost_profile=paper2019",
-                                       "--out=" + *dir_ + "/" + name};
-      args.insert(args.end(), flags.begin(), flags.end());
-      const PonderResult result = RunPonder(args, *dir_);
-      ASSERT_EQ(result.exit_code, 0) << result.output;
-    }
   }
   static void TearDownTestSuite() { delete dir_; }
 
-  static std::string Run(const std::string& name) { return *dir_ + "/" + name; }
+  // A short run, only read, made by the first test of this process that
+  // asks for it (each test runs in a process of its own): "sampled" samples
+  // its actions from pi, "argmax" takes the most visited.
+  static std::string Run(const std::string& name) {
+    const std::string run = *dir_ + "/" + name;
+    if (fs::exists(run + "/summary.json")) return run;
+    std::vector<std::string> args = {
+        "run",          "--env=cartpole",        "--n_mcts=4",
+        "--budget=40s", "--budget_kind=modeled", "--cost_profile=paper2019",
+        "--out=" + run};
+    if (name == "argmax") {
+      args.insert(args.end(), {"--seed=4", "--argmax_actions"});
+    } else {
+      args.push_back("--seed=3");
+    }
+    const PonderResult result = RunPonder(args, *dir_);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return run;
+  }
   static PonderResult Ponder(const std::vector<std::string>& args) {
     return RunPonder(args, *dir_);
   }
