@@ -3,6 +3,7 @@ add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
   check_env_command.cc
+  compare_command.cc
   connect_flag.cc
   emit_flag.cc
   eval_command.cc

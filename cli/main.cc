@@ -26,6 +26,7 @@ namespace ponder::cli {
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
 extern const Subcommand kCheckEnvCommand;
+extern const Subcommand kCompareCommand;
 extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
 extern const Subcommand kLearnerCommand;
@@ -40,10 +41,10 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand,  &kRunCommand,   &kSweepCommand,  &kTuneCommand,
-    &kEvalCommand,     &kPlotCommand,  &kServeCommand,  &kLearnerCommand,
-    &kActorCommand,    &kProbeCommand, &kKeygenCommand, &kCalibrateCommand,
-    &kCheckEnvCommand,
+    &kRolloutCommand,   &kRunCommand,      &kSweepCommand, &kTuneCommand,
+    &kCompareCommand,   &kEvalCommand,     &kPlotCommand,  &kServeCommand,
+    &kLearnerCommand,   &kActorCommand,    &kProbeCommand, &kKeygenCommand,
+    &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {

@@ -348,12 +348,18 @@ absl::Status WriteTables(const std::string& dir, const SweepConfig& spec,
                          const std::string& finish_hint) {
   PONDER_ASSIGN_OR_RETURN(std::vector<RunRecord> runs,
                           CollectFinishedRuns(dir, grid));
-  const std::vector<BudgetRow> rows = AggregateByBudget(runs);
-  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir, runs, rows));
   if (runs.size() < grid.size()) {
     notes.push_back(absl::StrCat("**Incomplete:** ", runs.size(), " of ",
                                  grid.size(), " runs finished; ", finish_hint));
   }
+  return WriteRunTables(dir, spec, runs, notes);
+}
+
+absl::Status WriteRunTables(const std::string& dir, const SweepConfig& spec,
+                            const std::vector<RunRecord>& runs,
+                            const std::vector<std::string>& notes) {
+  const std::vector<BudgetRow> rows = AggregateByBudget(runs);
+  PONDER_RETURN_IF_ERROR(WriteSweepCsv(dir, runs, rows));
   PONDER_RETURN_IF_ERROR(WriteResultsMarkdown(dir, spec, rows, runs, notes));
   const SweepDirectory sweep(dir);
   std::printf("\n%s\n%s\n\nresults: %s, %s\n", ResultsTable(rows).c_str(),

@@ -1,8 +1,9 @@
 // The parts of `ponder sweep` (cli/sweep_command.cc) that `ponder tune`
 // runs too, so both read the same flags, share a sweep directory the same
-// way and write the same tables: the sweep's flags with its presets, the
-// runs' budget, --parallel and whether it is fair, the locked sweep
-// directory, the runner's options, the tables and the figures.
+// way and write the same tables (which `ponder compare` writes too): the
+// sweep's flags with its presets, the runs' budget, --parallel and whether it
+// is fair, the locked sweep directory, the runner's options, the tables and the
+// figures.
 //
 //   PONDER_ASSIGN_OR_RETURN(ValidatedSweep sweep, ReadSweepFlags());
 //   PONDER_ASSIGN_OR_RETURN(SweepLock lock, PrepareSweepDir(dir, sweep.spec));
@@ -74,6 +75,12 @@ absl::Status WriteTables(const std::string& dir, const SweepConfig& spec,
                          const std::vector<SweepRun>& grid,
                          std::vector<std::string> notes,
                          const std::string& finish_hint);
+
+// The same of the finished runs `runs` (of `spec`, or of a combination of
+// sweeps that `spec` describes), with `notes` under results.md's title.
+absl::Status WriteRunTables(const std::string& dir, const SweepConfig& spec,
+                            const std::vector<RunRecord>& runs,
+                            const std::vector<std::string>& notes);
 
 // The figures, unless --noplot.
 absl::Status WriteSweepFigures(const std::string& dir);

@@ -38,6 +38,7 @@ add_library(ponder_experiment
   sweep_config.cc
   sweep_manifests.cc
   sweep_presets.cc
+  sweep_comparison.cc
   sweep_report.cc
   sweep_runner.cc
   tuner.cc

@@ -21,6 +21,9 @@ inline constexpr char kSweepConfigFile[] = "sweep.json";
 inline constexpr char kSweepCsvFile[] = "sweep.csv";
 inline constexpr char kResultsFile[] = "results.md";
 inline constexpr char kSweepLockFile[] = "sweep.lock";
+// What marks a directory of `ponder compare`'s tables: the sweeps they
+// combine.
+inline constexpr char kCompareSourcesFile[] = "compare.json";
 // The Jobs' manifests, which the kustomizations beside them name.
 inline constexpr char kSweepJobFile[] = "sweep-job.yaml";
 inline constexpr char kAggregateJobFile[] = "aggregate-job.yaml";
@@ -61,6 +64,9 @@ class SweepDirectory {
   // The tables (sweep_tables.h).
   std::string sweep_csv() const { return Path(kSweepCsvFile); }
   std::string results() const { return Path(kResultsFile); }
+  // In a directory of `ponder compare` instead of sweep.json: the sweep
+  // directories its tables combine.
+  std::string compare_sources() const { return Path(kCompareSourcesFile); }
   // The figures, the script that drew them with the modules it imports, and
   // the data computed for them (experiment/figures.h).
   std::string figures() const { return Path("figures"); }
