@@ -24,6 +24,11 @@ ponder_test(sweep_cli_test sweep_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
   RUNS_PONDER)
+# `ponder compare` of several sweep directories.
+ponder_test(compare_cli_test compare_cli_test.cc
+  LIBS ponder_rundir ponder_sweepdir ponder_common
+  ponder_testing_ponder_process absl::strings
+  RUNS_PONDER)
 ponder_test(tune_cli_test tune_cli_test.cc
   LIBS ponder_experiment ponder_common ponder_testing_ponder_process
   absl::strings
