@@ -57,22 +57,29 @@ size_t DirColumn(const std::string& header) {
   return std::find(names.begin(), names.end(), "dir") - names.begin();
 }
 
+// Each sweep (its --out and extra flags), each expected to succeed.
+void RunSweeps(
+    const std::string& log_dir,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>&
+        sweeps) {
+  for (const auto& [out, extra] : sweeps) {
+    PonderResult sweep = RunPonder(SweepArgs(out, extra), log_dir);
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  }
+}
+
 TEST(CompareCliTest, SplitSweepsGiveTheWholeSweepsTableAndASettingAnAxis) {
   const std::string dir = FreshDir("compare");
   const std::string whole = dir + "/whole";
   const std::string fixed = dir + "/fixed";
   const std::string gumbel = dir + "/gumbel";
   const std::string sharp = dir + "/gumbel-c0.01";
-  for (const auto& [out, extra] :
-       std::vector<std::pair<std::string, std::vector<std::string>>>{
-           {whole, {"--planning=fixed,gumbel", "--n_mcts=2,4"}},
-           {fixed, {"--planning=fixed", "--n_mcts=2,4"}},
-           {gumbel, {"--planning=gumbel", "--n_mcts=2,4"}},
-           {sharp,
-            {"--planning=gumbel", "--n_mcts=2,4", "--gumbel_c_scale=0.01"}}}) {
-    PonderResult sweep = RunPonder(SweepArgs(out, extra), dir);
-    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
-  }
+  ASSERT_NO_FATAL_FAILURE(RunSweeps(
+      dir, {{whole, {"--planning=fixed,gumbel", "--n_mcts=2,4"}},
+            {fixed, {"--planning=fixed", "--n_mcts=2,4"}},
+            {gumbel, {"--planning=gumbel", "--n_mcts=2,4"}},
+            {sharp,
+             {"--planning=gumbel", "--n_mcts=2,4", "--gumbel_c_scale=0.01"}}}));
 
   // One rule per directory, the same settings: the one sweep's statistics,
   // every run's cell, the recommendation.
@@ -185,14 +192,10 @@ TEST(CompareCliTest, RefusesOtherCostsOtherEnvironmentsAndNoSweeps) {
   const std::string base = dir + "/base";
   const std::string longer = dir + "/longer";
   const std::string mountaincar = dir + "/mountaincar";
-  for (const auto& [out, extra] :
-       std::vector<std::pair<std::string, std::vector<std::string>>>{
-           {base, {"--n_mcts=2", "--seeds=1"}},
-           {longer, {"--n_mcts=2", "--seeds=1", "--budget=2s"}},
-           {mountaincar, {"--n_mcts=2", "--seeds=1", "--env=mountaincar"}}}) {
-    PonderResult sweep = RunPonder(SweepArgs(out, extra), dir);
-    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
-  }
+  ASSERT_NO_FATAL_FAILURE(RunSweeps(
+      dir, {{base, {"--n_mcts=2", "--seeds=1"}},
+            {longer, {"--n_mcts=2", "--seeds=1", "--budget=2s"}},
+            {mountaincar, {"--n_mcts=2", "--seeds=1", "--env=mountaincar"}}}));
   const std::string out = dir + "/out";
   auto compare = [&](std::vector<std::string> args) {
     args.insert(args.begin(), "compare");
