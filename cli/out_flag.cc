@@ -4,6 +4,7 @@
 
 ABSL_FLAG(std::string, out, "",
           "Output folder: the run directory (run, learner), the sweep "
-          "directory (sweep), or where eval.csv goes (eval; default: the run "
-          "directory). `ponder run` and `ponder sweep` refuse a folder that "
+          "directory (sweep), the combined tables (compare), or where eval.csv "
+          "goes (eval; default: the run directory). `ponder run` and `ponder "
+          "sweep` refuse a folder that "
           "exists and holds something else.");
