@@ -3,6 +3,7 @@ add_executable(ponder main.cc
   actor_command.cc
   calibrate_command.cc
   check_env_command.cc
+  compare_command.cc
   connect_flag.cc
   diagnose_command.cc
   emit_flag.cc

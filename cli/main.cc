@@ -26,6 +26,7 @@ namespace ponder::cli {
 extern const Subcommand kActorCommand;
 extern const Subcommand kCalibrateCommand;
 extern const Subcommand kCheckEnvCommand;
+extern const Subcommand kCompareCommand;
 extern const Subcommand kDiagnoseCommand;
 extern const Subcommand kEvalCommand;
 extern const Subcommand kKeygenCommand;
@@ -41,10 +42,10 @@ extern const Subcommand kPlotCommand;
 namespace {
 
 const std::vector<const Subcommand*> kSubcommands = {
-    &kRolloutCommand,   &kRunCommand,      &kSweepCommand, &kTuneCommand,
-    &kEvalCommand,      &kDiagnoseCommand, &kPlotCommand,  &kServeCommand,
-    &kLearnerCommand,   &kActorCommand,    &kProbeCommand, &kKeygenCommand,
-    &kCalibrateCommand, &kCheckEnvCommand,
+    &kRolloutCommand, &kRunCommand,       &kSweepCommand,    &kTuneCommand,
+    &kCompareCommand, &kEvalCommand,      &kDiagnoseCommand, &kPlotCommand,
+    &kServeCommand,   &kLearnerCommand,   &kActorCommand,    &kProbeCommand,
+    &kKeygenCommand,  &kCalibrateCommand, &kCheckEnvCommand,
 };
 
 std::string Usage() {
