@@ -48,5 +48,5 @@ add_library(ponder_experiment
 target_link_libraries(ponder_experiment
   PUBLIC ponder_base ponder_common ponder_rundir ponder_sweepdir absl::status
   absl::statusor
-  PRIVATE ponder_budget ponder_net ponder_paper_defaults absl::strings
-  absl::str_format)
+  PRIVATE ponder_budget ponder_net ponder_paper_defaults ponder_planning
+  absl::strings absl::str_format)

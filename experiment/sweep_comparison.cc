@@ -15,6 +15,7 @@
 #include "experiment/paper_defaults.h"
 #include "experiment/sweep_config.h"
 #include "experiment/sweep_report.h"
+#include "planning/planning_rules.h"
 #include "sweepdir/sweep_config_file.h"
 #include "sweepdir/sweep_directory.h"
 
@@ -167,6 +168,43 @@ void AppendNew(const T& value, std::vector<T>* values) {
   if (PositionOf(*values, value) == values->size()) values->push_back(value);
 }
 
+// Whether `setting` is an option of a planning rule other than `rule`
+// (e.g. gumbel_c_scale for a fixed run): one the run never reads, so its
+// value does not describe the run.
+bool IgnoredByRule(const std::string& rule, const std::string& setting) {
+  bool rule_option = false;
+  for (const RuleRegistration* registration : PlanningRules()) {
+    for (const RuleOption& option : registration->options) {
+      if (option.name != setting) continue;
+      if (registration->name == rule) return false;
+      rule_option = true;
+    }
+  }
+  return rule_option;
+}
+
+// The combined axes of a run whose own are `own`: one set, or, for each
+// axis the run's rule does not read, one per value the runs that read it
+// take (`values`; the run's own if none reads it).
+std::vector<SweepSettings> AxesOf(
+    const std::string& rule, const SweepSettings& own,
+    const std::map<std::string, std::vector<std::string>>& values) {
+  std::vector<SweepSettings> combinations = {own};
+  for (const auto& [name, value] : own) {
+    if (!IgnoredByRule(rule, name) || values.at(name).empty()) continue;
+    std::vector<SweepSettings> wider;
+    for (const SweepSettings& combination : combinations) {
+      for (const std::string& read : values.at(name)) {
+        SweepSettings with = combination;
+        with[name] = read;
+        wider.push_back(std::move(with));
+      }
+    }
+    combinations = std::move(wider);
+  }
+  return combinations;
+}
+
 // The notes of results.md and what the terminal hears of unfinished runs.
 void WriteNotes(const std::vector<Source>& sources,
                 const std::set<std::string>& axes, size_t duplicates,
@@ -202,7 +240,9 @@ void WriteNotes(const std::vector<Source>& sources,
         "makes one): `",
         absl::StrJoin(axes, "`, `"),
         "`. Each combination of their values has its own best, and its rows "
-        "are compared with that best only."));
+        "are compared with that best only. A run whose rule does not read an "
+        "axis (another rule's option, as gumbel_c_scale is to fixed) is "
+        "listed under every value of it that the runs reading it take."));
   }
   if (!unfinished.empty()) {
     comparison->unfinished =
@@ -247,6 +287,19 @@ absl::StatusOr<SweepComparison> CombineSweeps(
     seeds.insert(source.spec.seeds.begin(), source.spec.seeds.end());
     for (const SweepRun& run : source.spec.Runs()) {
       for (const std::string& name : axes) {
+        std::vector<std::string>& values = spec.grid[name];
+        if (IgnoredByRule(run.planning, name)) continue;
+        AppendNew(source.settings.at(run.axes).at(name), &values);
+      }
+    }
+  }
+  // An axis no run reads (a rule option of a rule none of them runs) keeps
+  // the values it has.
+  const std::map<std::string, std::vector<std::string>> read_values = spec.grid;
+  for (const Source& source : sources) {
+    for (const SweepRun& run : source.spec.Runs()) {
+      for (const std::string& name : axes) {
+        if (!read_values.at(name).empty()) continue;
         AppendNew(source.settings.at(run.axes).at(name), &spec.grid[name]);
       }
     }
@@ -260,28 +313,32 @@ absl::StatusOr<SweepComparison> CombineSweeps(
   size_t duplicates = 0;
   for (const Source& source : sources) {
     for (const RunRecord& record : source.runs) {
-      RunRecord combined = record;
-      combined.run.axes.clear();
+      SweepSettings own;
       for (const std::string& name : axes) {
-        combined.run.axes[name] = source.settings.at(record.run.axes).at(name);
+        own[name] = source.settings.at(record.run.axes).at(name);
       }
       const std::string path =
           SweepDirectory(source.dir).Run(record.run.Name());
-      combined.dir = FolderFrom(out_dir, path);
-      const RunKey key = {combined.run.axes, combined.run.planning,
-                          combined.run.n_mcts, combined.run.seed};
-      auto [seen, added] = found.try_emplace(key, &record, path);
-      if (added) {
-        comparison.runs.push_back(std::move(combined));
-        continue;
+      for (const SweepSettings& listed :
+           AxesOf(record.run.planning, own, read_values)) {
+        RunRecord combined = record;
+        combined.run.axes = listed;
+        combined.dir = FolderFrom(out_dir, path);
+        const RunKey key = {combined.run.axes, combined.run.planning,
+                            combined.run.n_mcts, combined.run.seed};
+        auto [seen, added] = found.try_emplace(key, &record, path);
+        if (added) {
+          comparison.runs.push_back(std::move(combined));
+          continue;
+        }
+        if (!SameResults(*seen->second.first, record)) {
+          return absl::FailedPreconditionError(absl::StrCat(
+              seen->second.second, " and ", path,
+              " are the same run (the same settings and seed) with different "
+              "results; compare without one of their directories"));
+        }
+        ++duplicates;
       }
-      if (!SameResults(*seen->second.first, record)) {
-        return absl::FailedPreconditionError(absl::StrCat(
-            seen->second.second, " and ", path,
-            " are the same run (the same settings and seed) with different "
-            "results; compare without one of their directories"));
-      }
-      ++duplicates;
     }
   }
   if (comparison.runs.empty()) {

@@ -122,11 +122,23 @@ TEST(CompareCliTest, SplitSweepsGiveTheWholeSweepsTableAndASettingAnAxis) {
   ASSERT_EQ(with_axis.exit_code, 0) << with_axis.output;
   const std::vector<std::string> axis_csv =
       Lines(SweepDirectory(axis).sweep_csv());
-  ASSERT_EQ(axis_csv.size(), 13u);
+  // Fixed runs do not read gumbel_c_scale: they are listed, and judged,
+  // under both of its values.
+  ASSERT_EQ(axis_csv.size(), 17u);
   EXPECT_THAT(axis_csv[0], StartsWith("gumbel_c_scale,planning,n_mcts,seed,"));
   EXPECT_THAT(axis_csv[1], StartsWith("1,fixed,2,1,"));
   EXPECT_THAT(axis_csv[8], StartsWith("1,gumbel,4,2,"));
-  EXPECT_THAT(axis_csv[9], StartsWith("0.01,gumbel,2,1,"));
+  EXPECT_THAT(axis_csv[9], StartsWith("0.01,fixed,2,1,"));
+  EXPECT_THAT(axis_csv[13], StartsWith("0.01,gumbel,2,1,"));
+  for (size_t i = 1; i <= 4; ++i) {
+    const std::vector<std::string> one = absl::StrSplit(axis_csv[i], ',');
+    const std::vector<std::string> sharp_group =
+        absl::StrSplit(axis_csv[i + 8], ',');
+    for (size_t column :
+         {size_t{1}, size_t{2}, size_t{3}, size_t{4}, dir_column + 1}) {
+      EXPECT_EQ(sharp_group[column], one[column]) << axis_csv[i + 8];
+    }
+  }
   // The first combination is the whole sweep.
   for (size_t i = 1; i <= 8; ++i) {
     EXPECT_EQ(WithoutDir(axis_csv[i], dir_column + 1),
