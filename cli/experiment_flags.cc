@@ -83,6 +83,7 @@ PONDER_SETTING_FLAG(double, pcr_cheap_value_weight);
 PONDER_SETTING_FLAG(int, gumbel_considered_actions);
 PONDER_SETTING_FLAG(double, gumbel_c_visit);
 PONDER_SETTING_FLAG(double, gumbel_c_scale);
+PONDER_SETTING_FLAG(double, gumbel_spread_floor);
 PONDER_SETTING_FLAG(absl::Duration, budget);
 PONDER_SETTING_FLAG(ponder::BudgetKind, budget_kind);
 PONDER_SETTING_FLAG(std::string, cost_profile);

@@ -42,7 +42,14 @@ const RuleRegistration& GumbelRule::Registration() {
                   FiniteAtLeast(0))},
            {"gumbel_c_scale", "--planning=gumbel: c_scale of sigma(q).",
             Field(&PlanningOptions::gumbel, &GumbelOptions::c_scale,
-                  FinitePositive())}},
+                  FinitePositive())},
+           {"gumbel_spread_floor",
+            "--planning=gumbel: rescale Q by at least this many of the "
+            "search's return scale (its running standard deviation of root "
+            "returns) instead of by the root's own spread alone; 0: Mctx's "
+            "rescaling.",
+            Field(&PlanningOptions::gumbel, &GumbelOptions::spread_floor,
+                  FiniteAtLeast(0))}},
       .make = [](const PlanningOptions& options, int n_mcts) {
         return std::make_unique<GumbelRule>(options.gumbel, n_mcts);
       }};
@@ -74,7 +81,8 @@ void GumbelRule::Score(const RootSearch& search) {
     low = std::min(low, sigma_[a]);
     high = std::max(high, sigma_[a]);
   }
-  const double spread = std::max(high - low, kMinQSpread);
+  const double spread = std::max(
+      {high - low, options_.spread_floor * search.return_scale(), kMinQSpread});
   const double scale = (options_.c_visit + max_visits) * options_.c_scale;
   for (int a = 0; a < actions; ++a) {
     sigma_[a] = scale * (sigma_[a] - low) / spread;

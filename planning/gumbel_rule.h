@@ -16,10 +16,15 @@
 //  4. The policy target is softmax(l + sigma(q_hat)) over all actions.
 // sigma(q) = (c_visit + max_b N(b)) * c_scale * q, N counting the root's
 // visits including those reused from the last step. q_hat is the completed
-// Q rescaled to [0, 1] by the min and max over all root actions (0 for all
-// when they are equal within 1e-8), as Mctx's
-// qtransform_completed_by_mix_value; an action without visits is completed with
-// the paper's v_mix (Appendix D):
+// Q rescaled by its spread, the max minus the min over all root actions, as
+// Mctx's qtransform_completed_by_mix_value (to [0, 1]; 0 for all when they
+// are equal within 1e-8). --gumbel_spread_floor = f > 0 divides by
+// max(spread, f * the search's return scale) instead: with few actions
+// (CartPole's 2) the root's own spread makes any difference of Q a full
+// 0-to-1 one, the target one-hot and the action greedy on a few traces'
+// noise; the floor keeps a difference that is small against the run's
+// returns a small one (docs/adaptive_planning.md). An action without visits is
+// completed with the paper's v_mix (Appendix D):
 //   v_mix = (v + N / sum_{b: N(b)>0} pi(b) * sum_{a: N(a)>0} pi(a) q(a))
 //           / (1 + N),  N = sum_b N(b), v the network's root value.
 //
@@ -28,9 +33,10 @@
 //   PONDER_ASSIGN_OR_RETURN(StepPlan plan, gumbel.PlanStep(context, &search));
 //   // plan.action and plan.policy are set
 //
-// Options: --gumbel_considered_actions (>= 1), --gumbel_c_visit (>= 0) and
-// --gumbel_c_scale (> 0). The noise comes only from the seed of StartEpisode;
-// no state is carried across episodes (State() is empty).
+// Options: --gumbel_considered_actions (>= 1), --gumbel_c_visit (>= 0),
+// --gumbel_c_scale (> 0) and --gumbel_spread_floor (>= 0, default 0: Mctx). The
+// noise comes only from the seed of StartEpisode; no state is carried across
+// episodes (State() is empty).
 #ifndef PONDER_PLANNING_GUMBEL_RULE_H_
 #define PONDER_PLANNING_GUMBEL_RULE_H_
 

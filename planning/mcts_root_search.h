@@ -37,6 +37,9 @@ class MctsRootSearch final : public RootSearch {
   int reused_visits() const override { return search_->reused_visits(); }
   std::vector<ActionStats> RootStats() const override;
   float root_value() const override { return search_->root_value(); }
+  double return_scale() const override {
+    return search_->normalization().sigma;
+  }
   absl::Span<const double> step_returns() const override {
     return search_->step_returns();
   }

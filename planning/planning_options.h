@@ -32,6 +32,9 @@ struct GumbelOptions {
   int considered_actions = 16;  // k before the caps; the paper's
   double c_visit = 50.0;        // the paper's
   double c_scale = 1.0;         // the paper's
+  // The least spread Q is rescaled by, in units of the search's return
+  // scale (planning/gumbel_rule.h); 0: the root's own spread, as Mctx.
+  double spread_floor = 0.0;
 
   bool operator==(const GumbelOptions&) const = default;
 };

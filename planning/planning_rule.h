@@ -59,6 +59,9 @@ class RootSearch {
   virtual std::vector<ActionStats> RootStats() const = 0;
   // The network's value of the root state.
   virtual float root_value() const = 0;
+  // The search's running scale of root returns (mcts/mcts.h
+  // ReturnNormalization::sigma): the unit its PUCT selection measures Q in.
+  virtual double return_scale() const = 0;
   // The raw returns this step's traces backed up through the root, oldest
   // first.
   virtual absl::Span<const double> step_returns() const = 0;

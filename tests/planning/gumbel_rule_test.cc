@@ -168,6 +168,40 @@ TEST(GumbelRoot, TheTargetIsTheSoftmaxOfLogitsPlusSigmaOfCompletedQ) {
   EXPECT_EQ(outcome.plan.action, 1);
 }
 
+// A floor above the root's spread (1 here; the search's return scale is 1
+// at a fresh search's first step) divides Q by the floor instead, softening
+// the target; one below it changes nothing.
+TEST(GumbelRoot, ASpreadFloorAboveTheRootsSpreadSoftensTheTarget) {
+  const std::vector<float> priors = {0.6f, 0.4f - 1e-6f, 1e-6f};
+  TableEvaluator evaluator({priors}, {0.2f});
+  const ToyMdp model = OneStep({0.0, 1.0, 0.5});
+  const Outcome floored = PlanFirstStep(
+      model, evaluator, {.considered_actions = 2, .spread_floor = 4.0}, 4, 9);
+  ASSERT_THAT(floored.visits, ElementsAre(2, 2, 0));
+  const double pis[3] = {priors[0], priors[1], priors[2]};
+  const double v_mix = (0.2f + 4.0 / (pis[0] + pis[1]) * pis[1]) / 5.0;
+  const double q_hat[3] = {0.0, 1.0 / 4.0, v_mix / 4.0};
+  double weights[3], total = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    weights[a] = pis[a] * std::exp(52.0 * q_hat[a]);
+    total += weights[a];
+  }
+  ASSERT_EQ(floored.plan.policy.size(), 3u);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(floored.plan.policy[a], weights[a] / total,
+                1e-6 * weights[a] / total + 1e-30)
+        << a;
+  }
+  EXPECT_GT(floored.plan.policy[0], 1e-6);  // no longer one-hot
+
+  const Outcome mctx =
+      PlanFirstStep(model, evaluator, {.considered_actions = 2}, 4, 9);
+  const Outcome below = PlanFirstStep(
+      model, evaluator, {.considered_actions = 2, .spread_floor = 0.5}, 4, 9);
+  EXPECT_EQ(below.plan.policy, mctx.plan.policy);
+  EXPECT_EQ(below.plan.action, mctx.plan.action);
+}
+
 // On a deeper tree, for many seeds: the target is a distribution, the
 // action was searched in this step, and a seed gives the same step again.
 TEST(GumbelRoot, TargetsAreDistributionsAndSeedsDecideTheStep) {
@@ -211,6 +245,10 @@ TEST(GumbelRoot, BadSettingsAreRefusedByName) {
       {{.c_visit = INFINITY}, 8, "--gumbel_c_visit"},
       {{.c_scale = 0.0}, 8, "--gumbel_c_scale must be finite and > 0"},
       {{.c_scale = NAN}, 8, "--gumbel_c_scale"},
+      {{.spread_floor = -0.5},
+       8,
+       "--gumbel_spread_floor must be finite and >= 0"},
+      {{.spread_floor = INFINITY}, 8, "--gumbel_spread_floor"},
       {GumbelOptions(), 0, "--n_mcts must be >= 1"},
   };
   for (const Case& c : cases) {

@@ -42,6 +42,7 @@ class RecordingSearch final : public RootSearch {
     return search_.RootStats();
   }
   float root_value() const override { return search_.root_value(); }
+  double return_scale() const override { return search_.return_scale(); }
   absl::Span<const double> step_returns() const override {
     return search_.step_returns();
   }

@@ -54,6 +54,7 @@ class ScriptedSearch final : public RootSearch {
   int reused_visits() const override { return reused_; }
   std::vector<ActionStats> RootStats() const override { return stats_; }
   float root_value() const override { return 0.0f; }
+  double return_scale() const override { return 1.0; }
   absl::Span<const double> step_returns() const override { return returns_; }
 
   // The n of every Run call, in order.
