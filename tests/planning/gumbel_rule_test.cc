@@ -138,25 +138,25 @@ TEST(GumbelRoot, RemaindersAndCapsOnTheConsideredActions) {
   EXPECT_EQ(outcome.plan.action, outcome.calls[0].action);
 }
 
-// The target by hand on a known tree: priors (0.6, 0.4 - 1e-6, 1e-6), root
-// value 0.2, rewards (0, 1, 0.5); k = 2 and 4 traces visit actions 0 and 1
-// twice each (action 2's logit is 13 below), so q = (0, 1) and action 2 is
-// completed by v_mix = (0.2 + 4 / (pi0 + pi1) * (pi1 * 1)) / 5. The
-// rescaled Q is (0, 1, v_mix), sigma = (50 + 2) * q_hat, and the target is
-// proportional to pi(a) exp(sigma(a)).
-TEST(GumbelRoot, TheTargetIsTheSoftmaxOfLogitsPlusSigmaOfCompletedQ) {
-  const std::vector<float> priors = {0.6f, 0.4f - 1e-6f, 1e-6f};
-  TableEvaluator evaluator({priors}, {0.2f});
-  const Outcome outcome = PlanFirstStep(OneStep({0.0, 1.0, 0.5}), evaluator,
-                                        {.considered_actions = 2}, 4, 9);
+// The one-step tree of OneStep({0, 1, 0.5}) with k = 2 and n = 4: actions 0
+// and 1 get 2 traces each, action 2 none, so the completed Q is
+// (0, 1, v_mix) and sigma = (50 + 2) * c_scale * (q - 0) / spread.
+const std::vector<float> kTargetPriors = {0.6f, 0.4f - 1e-6f, 1e-6f};
+
+Outcome PlanTargetStep(const GumbelOptions& options) {
+  TableEvaluator evaluator({kTargetPriors}, {0.2f});
+  return PlanFirstStep(OneStep({0.0, 1.0, 0.5}), evaluator, options, 4, 9);
+}
+
+// The target pi(a) exp(52 q(a) / spread), normalised, against the plan's.
+void ExpectTarget(const Outcome& outcome, double spread) {
   ASSERT_THAT(outcome.visits, ElementsAre(2, 2, 0));
-  const double pi0 = priors[0], pi1 = priors[1], pi2 = priors[2];
-  const double v_mix = (0.2f + 4.0 / (pi0 + pi1) * pi1) / 5.0;
-  const double q_hat[3] = {0.0, 1.0, v_mix};
+  const std::vector<float>& pi = kTargetPriors;
+  const double v_mix = (0.2f + 4.0 / (pi[0] + pi[1]) * pi[1]) / 5.0;
+  const double q[3] = {0.0, 1.0, v_mix};
   double weights[3], total = 0.0;
-  const double pis[3] = {pi0, pi1, pi2};
   for (int a = 0; a < 3; ++a) {
-    weights[a] = pis[a] * std::exp(52.0 * q_hat[a] - 52.0);
+    weights[a] = pi[a] * std::exp(52.0 * (q[a] - 1.0) / spread);
     total += weights[a];
   }
   ASSERT_EQ(outcome.plan.policy.size(), 3u);
@@ -165,39 +165,27 @@ TEST(GumbelRoot, TheTargetIsTheSoftmaxOfLogitsPlusSigmaOfCompletedQ) {
                 1e-6 * weights[a] / total + 1e-30)
         << a;
   }
+}
+
+// Mctx's rescaling: the root's own spread, 1.
+TEST(GumbelRoot, TheTargetIsTheSoftmaxOfLogitsPlusSigmaOfCompletedQ) {
+  const Outcome outcome = PlanTargetStep({.considered_actions = 2});
+  ExpectTarget(outcome, /*spread=*/1.0);
   EXPECT_EQ(outcome.plan.action, 1);
 }
 
-// A floor above the root's spread (1 here; the search's return scale is 1
-// at a fresh search's first step) divides Q by the floor instead, softening
-// the target; one below it changes nothing.
+// A floor above the root's spread (the search's return scale is 1 at a
+// fresh search's first step) divides Q by the floor instead, softening the
+// target; one below it changes nothing.
 TEST(GumbelRoot, ASpreadFloorAboveTheRootsSpreadSoftensTheTarget) {
-  const std::vector<float> priors = {0.6f, 0.4f - 1e-6f, 1e-6f};
-  TableEvaluator evaluator({priors}, {0.2f});
-  const ToyMdp model = OneStep({0.0, 1.0, 0.5});
-  const Outcome floored = PlanFirstStep(
-      model, evaluator, {.considered_actions = 2, .spread_floor = 4.0}, 4, 9);
-  ASSERT_THAT(floored.visits, ElementsAre(2, 2, 0));
-  const double pis[3] = {priors[0], priors[1], priors[2]};
-  const double v_mix = (0.2f + 4.0 / (pis[0] + pis[1]) * pis[1]) / 5.0;
-  const double q_hat[3] = {0.0, 1.0 / 4.0, v_mix / 4.0};
-  double weights[3], total = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    weights[a] = pis[a] * std::exp(52.0 * q_hat[a]);
-    total += weights[a];
-  }
-  ASSERT_EQ(floored.plan.policy.size(), 3u);
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(floored.plan.policy[a], weights[a] / total,
-                1e-6 * weights[a] / total + 1e-30)
-        << a;
-  }
+  const Outcome floored =
+      PlanTargetStep({.considered_actions = 2, .spread_floor = 4.0});
+  ExpectTarget(floored, /*spread=*/4.0);
   EXPECT_GT(floored.plan.policy[0], 1e-6);  // no longer one-hot
 
-  const Outcome mctx =
-      PlanFirstStep(model, evaluator, {.considered_actions = 2}, 4, 9);
-  const Outcome below = PlanFirstStep(
-      model, evaluator, {.considered_actions = 2, .spread_floor = 0.5}, 4, 9);
+  const Outcome mctx = PlanTargetStep({.considered_actions = 2});
+  const Outcome below =
+      PlanTargetStep({.considered_actions = 2, .spread_floor = 0.5});
   EXPECT_EQ(below.plan.policy, mctx.plan.policy);
   EXPECT_EQ(below.plan.action, mctx.plan.action);
 }
