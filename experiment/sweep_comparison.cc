@@ -183,25 +183,43 @@ bool IgnoredByRule(const std::string& rule, const std::string& setting) {
   return rule_option;
 }
 
-// The combined axes of a run whose own are `own`: one set, or, for each
-// axis the run's rule does not read, one per value the runs that read it
-// take (`values`; the run's own if none reads it).
-std::vector<SweepSettings> AxesOf(
-    const std::string& rule, const SweepSettings& own,
-    const std::map<std::string, std::vector<std::string>>& values) {
-  std::vector<SweepSettings> combinations = {own};
-  for (const auto& [name, value] : own) {
-    if (!IgnoredByRule(rule, name) || values.at(name).empty()) continue;
-    std::vector<SweepSettings> wider;
-    for (const SweepSettings& combination : combinations) {
-      for (const std::string& read : values.at(name)) {
-        SweepSettings with = combination;
-        with[name] = read;
-        wider.push_back(std::move(with));
-      }
-    }
-    combinations = std::move(wider);
+// Whether the run's rule reads a setting among `axes` that is some rule's
+// option (gumbel_c_scale for gumbel): the runs whose combinations others
+// are listed under.
+bool ReadsARuleOption(const std::string& rule, const SweepSettings& axes) {
+  const RuleRegistration* registration = FindPlanningRule(rule);
+  if (registration == nullptr) return false;
+  for (const RuleOption& option : registration->options) {
+    if (axes.contains(option.name)) return true;
   }
+  return false;
+}
+
+// The combinations a run whose own are `own` is listed under: its own if
+// its rule reads every axis; else every combination of `listed` that
+// agrees with it on the axes it reads (its own if none does).
+std::vector<SweepSettings> CombinationsOf(
+    const std::string& rule, const SweepSettings& own,
+    const std::vector<SweepSettings>& listed) {
+  std::vector<std::string> read;
+  bool ignores = false;
+  for (const auto& [name, value] : own) {
+    if (IgnoredByRule(rule, name)) {
+      ignores = true;
+    } else {
+      read.push_back(name);
+    }
+  }
+  if (!ignores) return {own};
+  std::vector<SweepSettings> combinations;
+  for (const SweepSettings& combination : listed) {
+    bool agrees = true;
+    for (const std::string& name : read) {
+      agrees = agrees && combination.at(name) == own.at(name);
+    }
+    if (agrees) combinations.push_back(combination);
+  }
+  if (combinations.empty()) combinations.push_back(own);
   return combinations;
 }
 
@@ -242,7 +260,8 @@ void WriteNotes(const std::vector<Source>& sources,
         "`. Each combination of their values has its own best, and its rows "
         "are compared with that best only. A run whose rule does not read an "
         "axis (another rule's option, as gumbel_c_scale is to fixed) is "
-        "listed under every value of it that the runs reading it take."));
+        "listed under every combination of the runs that read such an "
+        "option which agrees with it on the axes it reads."));
   }
   if (!unfinished.empty()) {
     comparison->unfinished =
@@ -285,44 +304,48 @@ absl::StatusOr<SweepComparison> CombineSweeps(
       n_mcts.insert(budgets.begin(), budgets.end());
     }
     seeds.insert(source.spec.seeds.begin(), source.spec.seeds.end());
-    for (const SweepRun& run : source.spec.Runs()) {
-      for (const std::string& name : axes) {
-        std::vector<std::string>& values = spec.grid[name];
-        if (IgnoredByRule(run.planning, name)) continue;
-        AppendNew(source.settings.at(run.axes).at(name), &values);
-      }
-    }
-  }
-  // An axis no run reads (a rule option of a rule none of them runs) keeps
-  // the values it has.
-  const std::map<std::string, std::vector<std::string>> read_values = spec.grid;
-  for (const Source& source : sources) {
-    for (const SweepRun& run : source.spec.Runs()) {
-      for (const std::string& name : axes) {
-        if (!read_values.at(name).empty()) continue;
-        AppendNew(source.settings.at(run.axes).at(name), &spec.grid[name]);
-      }
-    }
   }
   spec.seeds.assign(seeds.begin(), seeds.end());
   spec.n_mcts.assign(n_mcts.begin(), n_mcts.end());
+
+  // Each finished run's own combination of the axes; the combinations of
+  // the runs that read a rule option among them (else all), which a run
+  // whose rule does not read an axis is listed under.
+  std::vector<std::vector<SweepSettings>> own(sources.size());
+  std::vector<SweepSettings> listed;
+  std::vector<SweepSettings> all;
+  for (size_t i = 0; i < sources.size(); ++i) {
+    for (const RunRecord& record : sources[i].runs) {
+      SweepSettings combination;
+      for (const std::string& name : axes) {
+        combination[name] = sources[i].settings.at(record.run.axes).at(name);
+      }
+      if (ReadsARuleOption(record.run.planning, combination)) {
+        AppendNew(combination, &listed);
+      }
+      AppendNew(combination, &all);
+      own[i].push_back(std::move(combination));
+    }
+  }
+  if (listed.empty()) listed = all;
 
   // Each run under the combined axes, once, and where it came from.
   using RunKey = std::tuple<SweepSettings, std::string, int, int>;
   std::map<RunKey, std::pair<const RunRecord*, std::string>> found;
   size_t duplicates = 0;
-  for (const Source& source : sources) {
-    for (const RunRecord& record : source.runs) {
-      SweepSettings own;
-      for (const std::string& name : axes) {
-        own[name] = source.settings.at(record.run.axes).at(name);
-      }
+  for (size_t i = 0; i < sources.size(); ++i) {
+    const Source& source = sources[i];
+    for (size_t r = 0; r < source.runs.size(); ++r) {
+      const RunRecord& record = source.runs[r];
       const std::string path =
           SweepDirectory(source.dir).Run(record.run.Name());
-      for (const SweepSettings& listed :
-           AxesOf(record.run.planning, own, read_values)) {
+      for (const SweepSettings& combination :
+           CombinationsOf(record.run.planning, own[i][r], listed)) {
+        for (const auto& [name, value] : combination) {
+          AppendNew(value, &spec.grid[name]);
+        }
         RunRecord combined = record;
-        combined.run.axes = listed;
+        combined.run.axes = combination;
         combined.dir = FolderFrom(out_dir, path);
         const RunKey key = {combined.run.axes, combined.run.planning,
                             combined.run.n_mcts, combined.run.seed};

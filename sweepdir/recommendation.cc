@@ -83,11 +83,13 @@ std::string OneRecommendation(const std::vector<BudgetRow>& rows) {
     for (const BudgetRow* row : tied) {
       if (row != best) others.push_back(row);
     }
-    return absl::StrCat(
-        "Recommendation: ", BestText(*best, label(best)), "; ",
-        others.empty() ? "nothing else" : EnglishList(labels(others)),
-        " cannot be told apart from it at 95%; ", worse_text, ".",
-        CoverageCaveat(*best));
+    const std::string tied_text =
+        others.empty() ? "every other row can be told apart from it at 95%"
+                       : absl::StrCat(EnglishList(labels(others)),
+                                      " cannot be told apart from it at 95%");
+    return absl::StrCat("Recommendation: ", BestText(*best, label(best)), "; ",
+                        tied_text, "; ", worse_text, ".",
+                        CoverageCaveat(*best));
   }
   int low = best->n_mcts;
   int high = best->n_mcts;

@@ -74,12 +74,15 @@ TEST(CompareCliTest, SplitSweepsGiveTheWholeSweepsTableAndASettingAnAxis) {
   const std::string fixed = dir + "/fixed";
   const std::string gumbel = dir + "/gumbel";
   const std::string sharp = dir + "/gumbel-c0.01";
+  const std::string floored = dir + "/gumbel-floor0.5";
   ASSERT_NO_FATAL_FAILURE(RunSweeps(
-      dir, {{whole, {"--planning=fixed,gumbel", "--n_mcts=2,4"}},
-            {fixed, {"--planning=fixed", "--n_mcts=2,4"}},
-            {gumbel, {"--planning=gumbel", "--n_mcts=2,4"}},
-            {sharp,
-             {"--planning=gumbel", "--n_mcts=2,4", "--gumbel_c_scale=0.01"}}}));
+      dir,
+      {{whole, {"--planning=fixed,gumbel", "--n_mcts=2,4"}},
+       {fixed, {"--planning=fixed", "--n_mcts=2,4"}},
+       {gumbel, {"--planning=gumbel", "--n_mcts=2,4"}},
+       {sharp, {"--planning=gumbel", "--n_mcts=2,4", "--gumbel_c_scale=0.01"}},
+       {floored,
+        {"--planning=gumbel", "--n_mcts=2,4", "--gumbel_spread_floor=0.5"}}}));
 
   // One rule per directory, the same settings: the one sweep's statistics,
   // every run's cell, the recommendation.
@@ -153,6 +156,24 @@ TEST(CompareCliTest, SplitSweepsGiveTheWholeSweepsTableAndASettingAnAxis) {
       axis_results.substr(axis_results.find("Settings shared by every run:"));
   EXPECT_THAT(shared.substr(0, shared.find("; seeds")),
               Not(HasSubstr("gumbel_c_scale")));
+
+  // Two rule options changed in two sweeps: fixed is listed under the two
+  // combinations gumbel ran, not under (1, 0), which no gumbel run has.
+  const std::string two_axes = dir + "/two-axes";
+  PonderResult with_two =
+      RunPonder({"compare", "--out=" + two_axes, fixed, sharp, floored}, dir);
+  ASSERT_EQ(with_two.exit_code, 0) << with_two.output;
+  const std::vector<std::string> two_csv =
+      Lines(SweepDirectory(two_axes).sweep_csv());
+  ASSERT_EQ(two_csv.size(), 17u);
+  EXPECT_THAT(two_csv[0],
+              StartsWith("gumbel_c_scale,gumbel_spread_floor,planning,"));
+  size_t fixed_rows = 0;
+  for (const std::string& line : two_csv) {
+    EXPECT_THAT(line, Not(StartsWith("1,0,")));
+    if (absl::StrContains(line, ",fixed,")) ++fixed_rows;
+  }
+  EXPECT_EQ(fixed_rows, 8u);
 
   // The same inputs, the same bytes; an earlier comparison is overwritten.
   const std::string csv_before =

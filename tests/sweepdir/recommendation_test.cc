@@ -83,6 +83,16 @@ TEST(RecommendationTest, SeveralRulesAreNamedByRuleAndNmcts) {
             "fixed 32 is worse at 95%.");
 }
 
+TEST(RecommendationTest, ABestApartFromEveryOtherRowSaysSo) {
+  std::vector<BudgetRow> rows = {Row(4, -180, false),
+                                 Row(4, -146, true, "gumbel")};
+  rows[1].best = true;
+  EXPECT_EQ(Recommendation(rows),
+            "Recommendation: gumbel 4 is best (-146.00, 95% interval -166.00 "
+            "to -126.00); every other row can be told apart from it at 95%; "
+            "fixed 4 is worse at 95%.");
+}
+
 TEST(RecommendationTest, FewSeedsSayHowFarTheirIntervalsCover) {
   std::vector<BudgetRow> rows = Curve();
   rows[2].runs_with_final = 3;
