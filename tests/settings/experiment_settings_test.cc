@@ -28,19 +28,21 @@ ExperimentConfig EveryFieldChanged() {
   config.env_file_hash = "0123456789abcdef";
   config.seed = (uint64_t{1} << 63) + 1;
   config.n_mcts = 32;
-  config.planning = {
-      .rule = "kl",
-      .paper_base = 8,
-      .paper_min = 4,
-      .paper_max = 40,
-      .visit_cap_min = 3,
-      .kl_threshold = 0.25,
-      .kl_pace = 0.5,
-      .kl_bank = 0.5,
-      .pcr = {.full_probability = 0.5,
-              .cheap_ratio = 0.25,
-              .cheap_value_weight = 0.5},
-      .gumbel = {.considered_actions = 4, .c_visit = 10.0, .c_scale = 0.5}};
+  config.planning = {.rule = "kl",
+                     .paper_base = 8,
+                     .paper_min = 4,
+                     .paper_max = 40,
+                     .visit_cap_min = 3,
+                     .kl_threshold = 0.25,
+                     .kl_pace = 0.5,
+                     .kl_bank = 0.5,
+                     .pcr = {.full_probability = 0.5,
+                             .cheap_ratio = 0.25,
+                             .cheap_value_weight = 0.5},
+                     .gumbel = {.considered_actions = 4,
+                                .c_visit = 10.0,
+                                .c_scale = 0.5,
+                                .spread_floor = 0.25}};
   config.budget_seconds = 0.1;
   config.budget_kind = BudgetKind::kModeled;
   config.cost_profile = "native";
@@ -215,9 +217,10 @@ TEST(ExperimentSettingsTest, AgreedSettingsAreTodaysSetInTodaysText) {
                   Pair("pcr_cheap_value_weight", "1"),
                   Pair("gumbel_considered_actions", "16"),
                   Pair("gumbel_c_visit", "50"), Pair("gumbel_c_scale", "1"),
-                  Pair("hidden_units", "256"), Pair("hidden_layers", "2"),
-                  Pair("c_start", "0.8"), Pair("c_end", "0.05"),
-                  Pair("c_decay_steps", "500"), Pair("argmax_actions", "false"),
+                  Pair("gumbel_spread_floor", "0"), Pair("hidden_units", "256"),
+                  Pair("hidden_layers", "2"), Pair("c_start", "0.8"),
+                  Pair("c_end", "0.05"), Pair("c_decay_steps", "500"),
+                  Pair("argmax_actions", "false"),
                   Pair("value_target", "search")));
   // The environment with its options.
   EXPECT_EQ(EveryFieldChanged().AgreedSettings().front().second,
